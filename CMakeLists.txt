@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(dpmsr LANGUAGES CXX VERSION 0.1.0)
+
+# Verified reference and property-checking suite for the DP-MSR algorithms
+# of Dibaji & Ishii (2017). Layout: model/ (scenarios and graphs shared by
+# both engines), reference/ (exact engine), optimized/ (double engine),
+# robustness/ ((r,s)-robustness), cli/ (the dpmsr command), tests/ (unit),
+# properties/ (RapidCheck), bench/ (Google Benchmark), docs/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DPMSR_BUILD_TESTS "Build unit tests and properties" ON)
+option(DPMSR_BUILD_PROPERTIES "Build the RapidCheck property suites" ON)
+option(DPMSR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The seeded property budget used by ctest; override per run with the
+# RC_PARAMS environment variable (see README).
+set(DPMSR_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING
+    "Default RC_PARAMS for property tests under ctest")
+
+if(DPMSR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/DpmsrTesting.cmake)
+
+add_subdirectory(model)
+add_subdirectory(reference)
+add_subdirectory(robustness)
+add_subdirectory(optimized)
+add_subdirectory(cli)
+if(DPMSR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  if(DPMSR_BUILD_PROPERTIES)
+    find_package(rapidcheck REQUIRED)
+    add_subdirectory(properties)
+  endif()
+endif()
+if(DPMSR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

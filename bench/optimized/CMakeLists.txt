@@ -1,0 +1,1 @@
+# Optimised engine bench (issue 4).

@@ -1,0 +1,1 @@
+# Robustness bench (issue 3).

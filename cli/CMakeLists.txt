@@ -1,0 +1,1 @@
+# The dpmsr command.

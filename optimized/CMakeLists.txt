@@ -1,0 +1,1 @@
+# Optimised double engine (issue 4).

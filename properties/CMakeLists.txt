@@ -1,0 +1,3 @@
+# RapidCheck property suites (ctest label property).
+add_subdirectory(robustness)
+add_subdirectory(optimized)

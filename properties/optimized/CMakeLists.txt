@@ -1,0 +1,1 @@
+# Optimised engine properties (issue 4).

@@ -1,0 +1,1 @@
+# Robustness properties (issue 3).

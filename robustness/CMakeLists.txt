@@ -1,0 +1,1 @@
+# (r,s)-robustness library (issue 3).

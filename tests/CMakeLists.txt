@@ -1,0 +1,3 @@
+# Unit tests (ctest label unit).
+add_subdirectory(robustness)
+add_subdirectory(optimized)

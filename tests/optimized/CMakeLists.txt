@@ -1,0 +1,1 @@
+# Optimised engine tests (issue 4).

@@ -1,0 +1,1 @@
+# Robustness tests (issue 3).
