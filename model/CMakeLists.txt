@@ -2,6 +2,9 @@
 # JSON format, validation.
 add_library(dpmsr_model
   digraph.cc
+  rational.cc
+  scenario.cc
+  scenario_json.cc
 )
 add_library(dpmsr::model ALIAS dpmsr_model)
 target_include_directories(dpmsr_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,1 +1,11 @@
-# (r,s)-robustness library (issue 3).
+# (r,s)-robustness library (issue 3): exact decision, profile and
+# certificates (robustness.h), graph formats (graph_io.h), constructions
+# (constructions.h), the Usevitch-Panagou MILP exporter (milp.h).
+add_library(dpmsr_robustness
+  constructions.cc
+  graph_io.cc
+  robustness.cc
+)
+add_library(dpmsr::robustness ALIAS dpmsr_robustness)
+target_include_directories(dpmsr_robustness PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dpmsr_robustness PUBLIC dpmsr::model fmt::fmt)

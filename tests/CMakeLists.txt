@@ -1,3 +1,5 @@
 # Unit tests (ctest label unit).
+add_subdirectory(model)
+add_subdirectory(reference)
 add_subdirectory(robustness)
 add_subdirectory(optimized)

@@ -1,0 +1,28 @@
+// dpmsr: the command-line front end. Every error in the input is reported
+// as "error: FIELD: what is wrong" with exit status 2.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "cli/simulate_command.h"
+#include "model/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
+  app.require_subcommand(1);
+  dpmsr::AddSimulateCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const dpmsr::InputError& e) {
+    fmt::print(std::cerr, "error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(std::cerr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

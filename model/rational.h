@@ -1,0 +1,50 @@
+// Exact rationals (GMP) and their text forms. Every number a user gives is
+// read exactly: "0.3" is 3/10, "1/3" is 1/3, "-1.5e-3" is -3/2000; nothing
+// passes through a double.
+#ifndef DPMSR_MODEL_RATIONAL_H_
+#define DPMSR_MODEL_RATIONAL_H_
+
+#include <string>
+#include <string_view>
+
+#include <boost/multiprecision/gmp.hpp>
+
+namespace dpmsr {
+
+// Expression templates are off so that `auto` never captures an unevaluated
+// expression, and Eigen sees an ordinary value type.
+using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational,
+                                               boost::multiprecision::et_off>;
+using BigInt = boost::multiprecision::number<boost::multiprecision::gmp_int,
+                                             boost::multiprecision::et_off>;
+
+// Largest |exponent| accepted in scientific notation; 1e100000 would already
+// be a 40 KB integer, which is never what a scenario means.
+inline constexpr int kMaxDecimalExponent = 4000;
+
+// Parses an exact rational: [sign] digits [. digits] [e|E [sign] digits],
+// or [sign] digits / digits. Throws std::invalid_argument saying what is
+// wrong with `text` (empty, not a number, "nan"/"inf", zero denominator,
+// exponent beyond kMaxDecimalExponent).
+Rational ParseRational(std::string_view text);
+
+// "p/q" in lowest terms with q > 0, or "p" when q == 1.
+std::string FormatExact(const Rational& value);
+
+// `digits` significant digits, correctly rounded (ties away from zero), in
+// plain notation when the exponent is in [-6, 21) and scientific otherwise,
+// e.g. 0.19090000, 8.5394000, 1.0000000e+30. Requires digits >= 1.
+std::string FormatSignificant(const Rational& value, int digits);
+
+// The nearest double, rounded to nearest (for the double engine and plots).
+double ToDouble(const Rational& value);
+
+// The exact value of a finite double (every double is a dyadic rational).
+Rational FromDouble(double value);
+
+// Bits of the numerator plus bits of the denominator of the reduced value.
+size_t BitLength(const Rational& value);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_MODEL_RATIONAL_H_

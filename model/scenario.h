@@ -1,0 +1,115 @@
+// A simulation scenario: everything both engines need to run DP-MSR or the
+// conventional law on a network of double integrators (Section
+// `sect:problemsetting`). It mirrors the JSON scenario format documented in
+// docs/scenario-format.md; agents are 0-based here, 1-based in files.
+#ifndef DPMSR_MODEL_SCENARIO_H_
+#define DPMSR_MODEL_SCENARIO_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/digraph.h"
+#include "model/rational.h"
+
+namespace dpmsr {
+
+enum class Algorithm {
+  kDpMsr,         // Sections `dp-msr` and `Subsec: AsynchFormulation`
+  kConventional,  // control law `eq3` with the weights of the original graph
+};
+
+enum class MaliciousModel { kFTotal, kFLocal };
+
+// How a_ij[k] is chosen; every policy keeps a_ij >= gamma > 0 and
+// sum_j a_ij <= 1 as Section `graphnot` requires.
+enum class WeightPolicy {
+  kKept,      // a_ij = 1 / (1 + number of neighbours kept at the last update)
+  kDegree,    // a_ij = 1 / (1 + d_i[k]), d_i[k] the in-degree in G0[k]
+  kExplicit,  // a_ij given per edge in Scenario::edge_weights
+};
+
+// When a normal agent updates (samples and trims). k = 0 is always an update
+// time of every normal agent, whatever the schedule says.
+struct UpdateSchedule {
+  enum class Kind { kEveryStep, kPeriodic, kTimes };
+  Kind kind = Kind::kEveryStep;
+  int64_t period = 1;          // kPeriodic: k = offset + m * period
+  int64_t offset = 0;
+  std::vector<int64_t> times;  // kTimes: ascending, distinct
+  bool IsUpdateTime(int64_t k) const;
+};
+
+// tau_ij[k] for one edge: delays[k mod delays.size()] (a constant delay is a
+// list of one). Edges not listed have delay 0.
+struct EdgeDelay {
+  Edge edge;
+  std::vector<int64_t> delays;
+  int64_t At(int64_t k) const { return delays[static_cast<size_t>(k) % delays.size()]; }
+};
+
+// A malicious agent (Definition `normal node`): same double-integrator
+// dynamics, arbitrary input. Its strategy picks each next position and the
+// engine derives u exactly from `eqn: SecondOrderDynamicsDicrete`.
+struct MaliciousAgent {
+  enum class Strategy { kPositions };
+  int agent = 0;
+  Strategy strategy = Strategy::kPositions;
+  // kPositions: x_m[1], x_m[2], ... cycle through this list (x_m[0] is x0).
+  std::vector<Rational> positions;
+  // Times k at which this agent omits its transmission: a normal agent that
+  // updates at such k receives nothing from it (omissive fault, Section
+  // "Further Results"). Ascending, distinct.
+  std::vector<int64_t> omit_times;
+  bool OmitsAt(int64_t k) const;
+};
+
+// One piece of a time-varying edge set G0[k] (Corollary `Cor: Time-varying`):
+// from time `from` on (until the next piece), E[k] = edges.
+struct EdgeSetPiece {
+  int64_t from = 0;
+  Digraph graph;
+};
+
+struct Scenario {
+  Digraph graph;  // the underlying graph G (every G0[k] is a subgraph)
+  Rational T;
+  Rational alpha;
+  int f = 0;
+  MaliciousModel model = MaliciousModel::kFTotal;
+  Algorithm algorithm = Algorithm::kDpMsr;
+  WeightPolicy weights = WeightPolicy::kKept;
+  std::vector<Rational> edge_weights;  // kExplicit: one per graph.edges()
+  std::vector<Rational> x0, v0, delta;  // physical positions x, not x-hat
+  // history[l-1] = x[-l] for l = 1..tau (physical positions); together with
+  // x0 it forms z[0]. Defaults to x0 repeated.
+  std::vector<std::vector<Rational>> history;
+  std::vector<MaliciousAgent> malicious;  // ascending by agent
+  std::vector<UpdateSchedule> updates;    // one per agent
+  std::vector<EdgeDelay> delays;          // ascending by edge
+  int64_t tau = 0;
+  int64_t steps = 0;
+  // Empty: G0[k] = G for all k. Else pieces ascending by `from`, the first
+  // from 0; with edge_set_period > 0, G0[k] = piece at k mod period.
+  std::vector<EdgeSetPiece> edge_sets;
+  int64_t edge_set_period = 0;
+  // Run even though `eqn:alpha_T` fails (the lemmas then make no promise).
+  bool allow_alpha_T_violation = false;
+
+  int num_agents() const { return graph.num_agents(); }
+  // Index into `malicious`, or -1 for a normal agent.
+  int MaliciousIndex(int agent) const;
+  bool IsMalicious(int agent) const { return MaliciousIndex(agent) >= 0; }
+  // True when some normal agent does not update at every step, or some
+  // delay is nonzero: the asynchronous DP-MSR of Section
+  // `Subsec: AsynchFormulation` then applies.
+  bool IsAsynchronous() const;
+};
+
+// G0[k]: scenario.graph, or the piece of edge_sets in force at time k.
+const Digraph& GraphAt(const Scenario& scenario, int64_t k);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_MODEL_SCENARIO_H_

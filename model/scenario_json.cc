@@ -1,0 +1,672 @@
+#include "model/scenario_json.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace dpmsr {
+namespace {
+
+using nlohmann::json;
+
+// Builds a json DOM from SAX events, keeping the text of every non-integer
+// number (JSON floats become strings holding their lexeme, so "0.3" and 0.3
+// are both read exactly later) and refusing duplicate keys, which the
+// standard DOM parser would silently overwrite.
+class ExactDomBuilder {
+ public:
+  explicit ExactDomBuilder(std::string_view source) : source_(source) {}
+
+  bool null() { return Put(json(nullptr)); }
+  bool boolean(bool b) { return Put(json(b)); }
+  bool number_integer(json::number_integer_t v) { return Put(json(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return Put(json(v)); }
+  bool number_float(json::number_float_t, const json::string_t& lexeme) {
+    return Put(json(lexeme));
+  }
+  bool string(json::string_t& s) { return Put(json(s)); }
+  bool binary(json::binary_t&) { return Put(json(nullptr)); }
+  bool start_object(std::size_t) {
+    Put(json::object());
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool key(json::string_t& k) {
+    if (!keys_.back().insert(k).second) {
+      throw InputError(Path() + k, "the key appears twice in one object");
+    }
+    pending_key_ = k;
+    return true;
+  }
+  bool end_object() {
+    stack_.pop_back();
+    keys_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    Put(json::array());
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool end_array() { return end_object(); }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) {
+    throw InputError(std::string(source_),
+                     fmt::format("invalid JSON near byte {}: {}", position, ex.what()));
+  }
+
+  json Take() { return std::move(root_); }
+
+ private:
+  bool Put(json value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      last_ = &root_;
+    } else if (stack_.back()->is_array()) {
+      stack_.back()->push_back(std::move(value));
+      last_ = &stack_.back()->back();
+    } else {
+      last_ = &(*stack_.back())[pending_key_];
+      *last_ = std::move(value);
+    }
+    return true;
+  }
+  std::string Path() const { return stack_.size() <= 1 ? "" : "(nested) "; }
+
+  std::string_view source_;
+  json root_;
+  json* last_ = nullptr;
+  std::vector<json*> stack_;
+  std::vector<std::set<std::string>> keys_;
+  std::string pending_key_;
+};
+
+std::string Describe(const json& v) {
+  std::string text = v.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
+Rational ReadRational(const json& v, const std::string& field) {
+  if (v.is_number_integer()) {
+    return v.is_number_unsigned() ? Rational(v.get<uint64_t>()) : Rational(v.get<int64_t>());
+  }
+  if (v.is_string()) {
+    try {
+      return ParseRational(v.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(field, e.what());
+    }
+  }
+  throw InputError(field, fmt::format("expected a number, got {}", Describe(v)));
+}
+
+int64_t ReadInt(const json& v, const std::string& field, int64_t lo, int64_t hi) {
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<uint64_t>() > INT64_MAX)) {
+    throw InputError(field, fmt::format("expected an integer, got {}", Describe(v)));
+  }
+  const int64_t value = v.get<int64_t>();
+  if (value < lo || value > hi) {
+    throw InputError(field, fmt::format("{} is outside [{}, {}]", value, lo, hi));
+  }
+  return value;
+}
+
+const json& ExpectArray(const json& v, const std::string& field) {
+  if (!v.is_array()) throw InputError(field, fmt::format("expected a list, got {}", Describe(v)));
+  return v;
+}
+
+const json& ExpectObject(const json& v, const std::string& field) {
+  if (!v.is_object()) {
+    throw InputError(field, fmt::format("expected an object, got {}", Describe(v)));
+  }
+  return v;
+}
+
+void RejectUnknownKeys(const json& object, const std::string& field,
+                       std::initializer_list<const char*> known) {
+  for (const auto& [key, value] : object.items()) {
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+      std::string list;
+      for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
+      throw InputError(field.empty() ? key : field + "." + key,
+                       fmt::format("unknown key (known keys: {})", list));
+    }
+  }
+}
+
+std::vector<Rational> ReadRationals(const json& v, const std::string& field) {
+  std::vector<Rational> out;
+  ExpectArray(v, field);
+  for (size_t k = 0; k < v.size(); ++k) {
+    out.push_back(ReadRational(v[k], fmt::format("{}[{}]", field, k)));
+  }
+  return out;
+}
+
+std::vector<int64_t> ReadTimes(const json& v, const std::string& field) {
+  std::vector<int64_t> out;
+  ExpectArray(v, field);
+  for (size_t k = 0; k < v.size(); ++k) {
+    out.push_back(ReadInt(v[k], fmt::format("{}[{}]", field, k), 0, INT64_MAX));
+    if (k > 0 && out[k] <= out[k - 1]) {
+      throw InputError(fmt::format("{}[{}]", field, k), "times must be strictly increasing");
+    }
+  }
+  return out;
+}
+
+// An agent number 1..n, given as a JSON integer or as an object key.
+int ReadAgentKey(const std::string& key, const std::string& field, int n) {
+  int64_t value = -1;
+  if (!key.empty() && key.size() < 10 &&
+      std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    value = std::stoll(key);
+  }
+  if (value < 1 || value > n) {
+    throw InputError(field, fmt::format("\"{}\" is not an agent number in 1..{}", key, n));
+  }
+  return static_cast<int>(value - 1);
+}
+
+Edge ReadEdge(const json& v, const std::string& field, int n) {
+  if (!v.is_array() || v.size() != 2) {
+    throw InputError(field, fmt::format("expected an edge [j, i], got {}", Describe(v)));
+  }
+  const int64_t j = ReadInt(v[0], field + "[0]", INT64_MIN, INT64_MAX);
+  const int64_t i = ReadInt(v[1], field + "[1]", INT64_MIN, INT64_MAX);
+  if (j < 1 || j > n || i < 1 || i > n) {
+    throw InputError(field, fmt::format("edge [{},{}] names an unknown agent (agents are 1..{})",
+                                        j, i, n));
+  }
+  return {static_cast<int>(j - 1), static_cast<int>(i - 1)};
+}
+
+Digraph ReadGraph(const json& v, const std::string& field, int n, bool undirected) {
+  std::vector<Edge> edges;
+  ExpectArray(v, field);
+  for (size_t k = 0; k < v.size(); ++k) {
+    const Edge e = ReadEdge(v[k], fmt::format("{}[{}]", field, k), n);
+    edges.push_back(e);
+    if (undirected) edges.push_back({e.to, e.from});
+  }
+  try {
+    return Digraph(n, std::move(edges));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(field, std::string(e.what()) +
+                                (undirected ? " (\"undirected\": true adds every reverse edge)" : ""));
+  }
+}
+
+UpdateSchedule ReadSchedule(const json& v, const std::string& field) {
+  ExpectObject(v, field);
+  RejectUnknownKeys(v, field, {"period", "offset", "times"});
+  UpdateSchedule s;
+  if (v.contains("times")) {
+    if (v.contains("period") || v.contains("offset")) {
+      throw InputError(field, "give either \"times\" or \"period\"/\"offset\", not both");
+    }
+    s.kind = UpdateSchedule::Kind::kTimes;
+    s.times = ReadTimes(v["times"], field + ".times");
+    return s;
+  }
+  if (!v.contains("period")) throw InputError(field, "needs \"period\" or \"times\"");
+  s.kind = UpdateSchedule::Kind::kPeriodic;
+  s.period = ReadInt(v["period"], field + ".period", 1, INT64_MAX);
+  s.offset = v.contains("offset") ? ReadInt(v["offset"], field + ".offset", 0, s.period - 1) : 0;
+  return s;
+}
+
+json RationalJson(const Rational& r) { return json(FormatExact(r)); }
+
+json RationalsJson(const std::vector<Rational>& values) {
+  json out = json::array();
+  for (const Rational& r : values) out.push_back(RationalJson(r));
+  return out;
+}
+
+json EdgesJson(const Digraph& g) {
+  json out = json::array();
+  for (const Edge& e : g.edges()) out.push_back({e.from + 1, e.to + 1});
+  return out;
+}
+
+}  // namespace
+
+Scenario ParseScenario(std::string_view text, std::string_view source) {
+  ExactDomBuilder builder(source);
+  json::sax_parse(text.begin(), text.end(), &builder);
+  const json root = builder.Take();
+  ExpectObject(root, std::string(source));
+  RejectUnknownKeys(root, "",
+                    {"description", "agents", "edges", "undirected", "T", "alpha", "f", "model",
+                     "algorithm", "weights", "x0", "v0", "delta", "history", "malicious",
+                     "updates", "delays", "tau", "steps", "edge_sets", "edge_set_period",
+                     "allow_alpha_T_violation"});
+  for (const char* required : {"agents", "edges", "T", "alpha", "f", "x0", "v0"}) {
+    if (!root.contains(required)) throw InputError(required, "missing (required)");
+  }
+  Scenario s;
+  const int n = static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000));
+  bool undirected = false;
+  if (root.contains("undirected")) {
+    if (!root["undirected"].is_boolean()) throw InputError("undirected", "expected true or false");
+    undirected = root["undirected"].get<bool>();
+  }
+  s.graph = ReadGraph(root["edges"], "edges", n, undirected);
+  s.T = ReadRational(root["T"], "T");
+  s.alpha = ReadRational(root["alpha"], "alpha");
+  s.f = static_cast<int>(ReadInt(root["f"], "f", INT32_MIN, INT32_MAX));
+  if (root.contains("model")) {
+    const json& m = root["model"];
+    if (m == "f-total") {
+      s.model = MaliciousModel::kFTotal;
+    } else if (m == "f-local") {
+      s.model = MaliciousModel::kFLocal;
+    } else {
+      throw InputError("model", fmt::format("expected \"f-total\" or \"f-local\", got {}", Describe(m)));
+    }
+  }
+  if (root.contains("algorithm")) {
+    const json& a = root["algorithm"];
+    if (a == "dp-msr") {
+      s.algorithm = Algorithm::kDpMsr;
+    } else if (a == "conventional") {
+      s.algorithm = Algorithm::kConventional;
+    } else {
+      throw InputError("algorithm",
+                       fmt::format("expected \"dp-msr\" or \"conventional\", got {}", Describe(a)));
+    }
+  }
+  if (root.contains("weights")) {
+    const json& w = root["weights"];
+    if (w == "kept") {
+      s.weights = WeightPolicy::kKept;
+    } else if (w == "degree") {
+      s.weights = WeightPolicy::kDegree;
+    } else if (w.is_array()) {
+      s.weights = WeightPolicy::kExplicit;
+      std::vector<std::optional<Rational>> given(s.graph.num_edges());
+      for (size_t k = 0; k < w.size(); ++k) {
+        const std::string field = fmt::format("weights[{}]", k);
+        ExpectObject(w[k], field);
+        RejectUnknownKeys(w[k], field, {"edge", "weight"});
+        if (!w[k].contains("edge") || !w[k].contains("weight")) {
+          throw InputError(field, "needs \"edge\" and \"weight\"");
+        }
+        const Edge e = ReadEdge(w[k]["edge"], field + ".edge", n);
+        const int index = s.graph.EdgeIndex(e.from, e.to);
+        if (index < 0) throw InputError(field + ".edge", EdgeName(e) + " is not an edge of the graph");
+        if (given[index]) throw InputError(field + ".edge", EdgeName(e) + " has two weights");
+        given[index] = ReadRational(w[k]["weight"], field + ".weight");
+      }
+      for (int index = 0; index < s.graph.num_edges(); ++index) {
+        if (!given[index]) {
+          throw InputError("weights", "edge " + EdgeName(s.graph.edges()[index]) + " has no weight");
+        }
+        s.edge_weights.push_back(*given[index]);
+      }
+    } else {
+      throw InputError("weights", fmt::format(
+          "expected \"kept\", \"degree\" or a list of {{\"edge\", \"weight\"}}, got {}", Describe(w)));
+    }
+  }
+  s.x0 = ReadRationals(root["x0"], "x0");
+  s.v0 = ReadRationals(root["v0"], "v0");
+  s.delta = root.contains("delta") ? ReadRationals(root["delta"], "delta")
+                                   : std::vector<Rational>(n, Rational(0));
+  s.tau = root.contains("tau") ? ReadInt(root["tau"], "tau", INT64_MIN, INT64_MAX) : 0;
+  s.steps = root.contains("steps") ? ReadInt(root["steps"], "steps", INT64_MIN, INT64_MAX) : -1;
+  if (root.contains("history")) {
+    const json& h = ExpectArray(root["history"], "history");
+    for (size_t l = 0; l < h.size(); ++l) {
+      s.history.push_back(ReadRationals(h[l], fmt::format("history[{}]", l)));
+    }
+  } else if (s.tau > 0) {
+    s.history.assign(static_cast<size_t>(s.tau), s.x0);
+  }
+  if (root.contains("malicious")) {
+    const json& m = ExpectObject(root["malicious"], "malicious");
+    for (const auto& [key, value] : m.items()) {
+      const std::string field = "malicious." + key;
+      MaliciousAgent agent;
+      agent.agent = ReadAgentKey(key, field, n);
+      ExpectObject(value, field);
+      RejectUnknownKeys(value, field, {"strategy", "positions", "omit"});
+      if (value.contains("strategy") && value["strategy"] != "positions") {
+        throw InputError(field + ".strategy",
+                         fmt::format("unknown strategy {} (known: \"positions\")", Describe(value["strategy"])));
+      }
+      if (!value.contains("positions")) throw InputError(field, "needs \"positions\"");
+      agent.positions = ReadRationals(value["positions"], field + ".positions");
+      if (value.contains("omit")) agent.omit_times = ReadTimes(value["omit"], field + ".omit");
+      s.malicious.push_back(std::move(agent));
+    }
+    std::sort(s.malicious.begin(), s.malicious.end(),
+              [](const MaliciousAgent& a, const MaliciousAgent& b) { return a.agent < b.agent; });
+  }
+  s.updates.assign(n, UpdateSchedule{});
+  if (root.contains("updates")) {
+    const json& u = ExpectObject(root["updates"], "updates");
+    for (const auto& [key, value] : u.items()) {
+      const std::string field = "updates." + key;
+      s.updates[ReadAgentKey(key, field, n)] = ReadSchedule(value, field);
+    }
+  }
+  if (root.contains("delays")) {
+    const json& d = ExpectArray(root["delays"], "delays");
+    std::set<Edge> seen;
+    for (size_t k = 0; k < d.size(); ++k) {
+      const std::string field = fmt::format("delays[{}]", k);
+      ExpectObject(d[k], field);
+      RejectUnknownKeys(d[k], field, {"edge", "delay"});
+      if (!d[k].contains("edge") || !d[k].contains("delay")) {
+        throw InputError(field, "needs \"edge\" and \"delay\"");
+      }
+      EdgeDelay delay;
+      delay.edge = ReadEdge(d[k]["edge"], field + ".edge", n);
+      if (!s.graph.HasEdge(delay.edge.from, delay.edge.to)) {
+        throw InputError(field + ".edge", EdgeName(delay.edge) + " is not an edge of the graph");
+      }
+      if (!seen.insert(delay.edge).second) {
+        throw InputError(field + ".edge", EdgeName(delay.edge) + " has two delay entries");
+      }
+      const json& value = d[k]["delay"];
+      if (value.is_array()) {
+        if (value.empty()) throw InputError(field + ".delay", "the list of delays is empty");
+        for (size_t t = 0; t < value.size(); ++t) {
+          delay.delays.push_back(
+              ReadInt(value[t], fmt::format("{}.delay[{}]", field, t), INT64_MIN, INT64_MAX));
+        }
+      } else {
+        delay.delays.push_back(ReadInt(value, field + ".delay", INT64_MIN, INT64_MAX));
+      }
+      s.delays.push_back(std::move(delay));
+    }
+    std::sort(s.delays.begin(), s.delays.end(),
+              [](const EdgeDelay& a, const EdgeDelay& b) { return a.edge < b.edge; });
+  }
+  if (root.contains("edge_sets")) {
+    const json& e = ExpectArray(root["edge_sets"], "edge_sets");
+    for (size_t k = 0; k < e.size(); ++k) {
+      const std::string field = fmt::format("edge_sets[{}]", k);
+      ExpectObject(e[k], field);
+      RejectUnknownKeys(e[k], field, {"from", "edges"});
+      if (!e[k].contains("from") || !e[k].contains("edges")) {
+        throw InputError(field, "needs \"from\" and \"edges\"");
+      }
+      s.edge_sets.push_back({ReadInt(e[k]["from"], field + ".from", 0, INT64_MAX),
+                             ReadGraph(e[k]["edges"], field + ".edges", n, undirected)});
+    }
+  }
+  if (root.contains("edge_set_period")) {
+    s.edge_set_period = ReadInt(root["edge_set_period"], "edge_set_period", 1, INT64_MAX);
+  }
+  if (root.contains("allow_alpha_T_violation")) {
+    if (!root["allow_alpha_T_violation"].is_boolean()) {
+      throw InputError("allow_alpha_T_violation", "expected true or false");
+    }
+    s.allow_alpha_T_violation = root["allow_alpha_T_violation"].get<bool>();
+  }
+  return s;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  std::string text;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "cannot open the scenario file");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return ParseScenario(text, path);
+}
+
+void Validate(const Scenario& s) {
+  const int n = s.num_agents();
+  if (n < 2) throw InputError("agents", fmt::format("need at least 2 agents, got {}", n));
+  if (s.T <= 0) throw InputError("T", fmt::format("must be > 0, got {}", FormatExact(s.T)));
+  if (s.alpha <= 0) throw InputError("alpha", fmt::format("must be > 0, got {}", FormatExact(s.alpha)));
+  // Condition `eqn:alpha_T`: 1 + T^2/2 <= alpha T <= 2 - T^2/2.
+  const Rational half_t2 = s.T * s.T / 2;
+  const Rational alpha_t = s.alpha * s.T;
+  if (!s.allow_alpha_T_violation && (alpha_t < 1 + half_t2 || alpha_t > 2 - half_t2)) {
+    throw InputError("alpha", fmt::format(
+        "condition eqn:alpha_T fails: need 1 + T^2/2 <= alpha*T <= 2 - T^2/2, i.e. {} <= {} <= {} "
+        "(T = {}, alpha = {}); the lemmas then fail. Set \"allow_alpha_T_violation\": true "
+        "or pass --allow-alpha-T-violation to run anyway",
+        FormatSignificant(1 + half_t2, 6), FormatSignificant(alpha_t, 6),
+        FormatSignificant(2 - half_t2, 6), FormatExact(s.T), FormatExact(s.alpha)));
+  }
+  if (s.f < 0) throw InputError("f", fmt::format("must be >= 0, got {}", s.f));
+  if (s.tau < 0) throw InputError("tau", fmt::format("must be >= 0, got {}", s.tau));
+  if (s.steps < 0) {
+    throw InputError("steps", s.steps == -1 ? "missing: give \"steps\" in the scenario or --steps"
+                                            : fmt::format("must be >= 0, got {}", s.steps));
+  }
+  for (const auto& [name, values] :
+       {std::pair{"x0", &s.x0}, std::pair{"v0", &s.v0}, std::pair{"delta", &s.delta}}) {
+    if (static_cast<int>(values->size()) != n) {
+      throw InputError(name, fmt::format("has {} entries, expected one per agent ({})",
+                                         values->size(), n));
+    }
+  }
+  if (static_cast<int64_t>(s.history.size()) != s.tau) {
+    throw InputError("history", fmt::format("has {} rows, expected tau = {} rows (x[-1] .. x[-tau])",
+                                            s.history.size(), s.tau));
+  }
+  for (size_t l = 0; l < s.history.size(); ++l) {
+    if (static_cast<int>(s.history[l].size()) != n) {
+      throw InputError(fmt::format("history[{}]", l),
+                       fmt::format("has {} entries, expected {}", s.history[l].size(), n));
+    }
+  }
+  if (static_cast<int>(s.updates.size()) != n) {
+    throw InputError("updates", fmt::format("{} schedules for {} agents", s.updates.size(), n));
+  }
+  for (size_t m = 0; m < s.malicious.size(); ++m) {
+    const MaliciousAgent& agent = s.malicious[m];
+    const std::string field = fmt::format("malicious.{}", agent.agent + 1);
+    if (agent.agent < 0 || agent.agent >= n || (m > 0 && agent.agent <= s.malicious[m - 1].agent)) {
+      throw InputError(field, "malicious agents must be distinct agents 1..n");
+    }
+    if (agent.positions.empty()) throw InputError(field + ".positions", "the list is empty");
+    if (s.updates[agent.agent].kind != UpdateSchedule::Kind::kEveryStep) {
+      throw InputError(fmt::format("updates.{}", agent.agent + 1),
+                       "agent is malicious: its motion is given by its strategy, not a schedule");
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const UpdateSchedule& u = s.updates[i];
+    const std::string field = fmt::format("updates.{}", i + 1);
+    if (u.kind == UpdateSchedule::Kind::kPeriodic && (u.period < 1 || u.offset < 0 || u.offset >= u.period)) {
+      throw InputError(field, fmt::format("need period >= 1 and 0 <= offset < period, got {} and {}",
+                                          u.period, u.offset));
+    }
+    if (u.kind == UpdateSchedule::Kind::kTimes &&
+        !std::is_sorted(u.times.begin(), u.times.end(), std::less_equal<>())) {
+      throw InputError(field + ".times", "times must be strictly increasing");
+    }
+  }
+  for (const EdgeDelay& d : s.delays) {
+    const std::string field = "delays " + EdgeName(d.edge);
+    if (!s.graph.HasEdge(d.edge.from, d.edge.to)) throw InputError(field, "not an edge of the graph");
+    if (d.delays.empty()) throw InputError(field, "the list of delays is empty");
+    for (int64_t value : d.delays) {
+      if (value < 0 || value > s.tau) {
+        throw InputError(field, fmt::format("delay {} is outside [0, tau = {}]", value, s.tau));
+      }
+    }
+  }
+  if (s.weights == WeightPolicy::kExplicit) {
+    if (static_cast<int>(s.edge_weights.size()) != s.graph.num_edges()) {
+      throw InputError("weights", "need one weight per edge");
+    }
+    std::vector<Rational> row_sum(n, Rational(0));
+    for (int e = 0; e < s.graph.num_edges(); ++e) {
+      const Rational& w = s.edge_weights[e];
+      if (w <= 0 || w >= 1) {
+        throw InputError("weights", fmt::format("a_ij for edge {} is {}, outside (0, 1)",
+                                                EdgeName(s.graph.edges()[e]), FormatExact(w)));
+      }
+      row_sum[s.graph.edges()[e].to] += w;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (row_sum[i] > 1) {
+        throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1",
+                                                i + 1, FormatExact(row_sum[i])));
+      }
+    }
+  }
+  for (size_t p = 0; p < s.edge_sets.size(); ++p) {
+    const std::string field = fmt::format("edge_sets[{}]", p);
+    if (p == 0 && s.edge_sets[0].from != 0) throw InputError(field + ".from", "the first piece must start at 0");
+    if (p > 0 && s.edge_sets[p].from <= s.edge_sets[p - 1].from) {
+      throw InputError(field + ".from", "pieces must start at strictly increasing times");
+    }
+    if (s.edge_set_period > 0 && s.edge_sets[p].from >= s.edge_set_period) {
+      throw InputError(field + ".from", fmt::format("starts at or after edge_set_period = {}",
+                                                    s.edge_set_period));
+    }
+    for (const Edge& e : s.edge_sets[p].graph.edges()) {
+      if (!s.graph.HasEdge(e.from, e.to)) {
+        throw InputError(field + ".edges", EdgeName(e) + " is not an edge of \"edges\" (the union graph)");
+      }
+    }
+  }
+  if (s.edge_set_period > 0 && s.edge_sets.empty()) {
+    throw InputError("edge_set_period", "given without \"edge_sets\"");
+  }
+  // Effective delays (Section `Subsec: AsynchFormulation`): between updates a
+  // normal agent holds the positions it sampled, so at time k the value of
+  // neighbour j it uses is k - s old, s the sampling time; it must be <= tau.
+  std::vector<int64_t> delay_of_edge(s.graph.num_edges(), -1);
+  for (size_t d = 0; d < s.delays.size(); ++d) {
+    delay_of_edge[s.graph.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int64_t>(d);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (s.IsMalicious(i)) continue;
+    int64_t oldest_sample = 0;
+    int oldest_from = -1;
+    for (int64_t k = 0; k < s.steps; ++k) {
+      if (s.updates[i].IsUpdateTime(k)) {
+        oldest_sample = k;
+        oldest_from = -1;
+        for (int j : GraphAt(s, k).in_neighbours(i)) {
+          const int64_t d = delay_of_edge[s.graph.EdgeIndex(j, i)];
+          const int64_t sample = k - (d < 0 ? 0 : s.delays[d].At(k));
+          if (sample < oldest_sample) {
+            oldest_sample = sample;
+            oldest_from = j;
+          }
+        }
+      }
+      if (k - oldest_sample > s.tau) {
+        throw InputError("tau", fmt::format(
+            "agent {} at time {} uses a position sampled at time {}{}: effective delay {} exceeds "
+            "tau = {}; declare \"tau\": {} or more, or update more often",
+            i + 1, k, oldest_sample, oldest_from >= 0 ? fmt::format(" (from agent {})", oldest_from + 1) : "",
+            k - oldest_sample, s.tau, k - oldest_sample));
+      }
+    }
+  }
+}
+
+std::vector<std::string> ModelWarnings(const Scenario& s) {
+  std::vector<std::string> warnings;
+  const int n_m = static_cast<int>(s.malicious.size());
+  if (s.model == MaliciousModel::kFTotal && n_m > s.f) {
+    warnings.push_back(fmt::format(
+        "{} malicious agents exceed f = {} of the f-total model: the theorems make no promise", n_m, s.f));
+  }
+  if (s.model == MaliciousModel::kFLocal) {
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (s.IsMalicious(i)) continue;
+      int count = 0;
+      for (int j : s.graph.in_neighbours(i)) count += s.IsMalicious(j) ? 1 : 0;
+      if (count > s.f) {
+        warnings.push_back(fmt::format(
+            "normal agent {} has {} malicious in-neighbours, more than f = {} of the f-local model: "
+            "the theorems make no promise", i + 1, count, s.f));
+      }
+    }
+  }
+  return warnings;
+}
+
+std::string ToJson(const Scenario& s) {
+  json out = json::object();
+  out["agents"] = s.num_agents();
+  out["edges"] = EdgesJson(s.graph);
+  out["T"] = RationalJson(s.T);
+  out["alpha"] = RationalJson(s.alpha);
+  out["f"] = s.f;
+  out["model"] = s.model == MaliciousModel::kFTotal ? "f-total" : "f-local";
+  out["algorithm"] = s.algorithm == Algorithm::kDpMsr ? "dp-msr" : "conventional";
+  if (s.weights == WeightPolicy::kExplicit) {
+    json w = json::array();
+    for (int e = 0; e < s.graph.num_edges(); ++e) {
+      const Edge& edge = s.graph.edges()[e];
+      w.push_back({{"edge", {edge.from + 1, edge.to + 1}}, {"weight", RationalJson(s.edge_weights[e])}});
+    }
+    out["weights"] = w;
+  } else {
+    out["weights"] = s.weights == WeightPolicy::kKept ? "kept" : "degree";
+  }
+  out["x0"] = RationalsJson(s.x0);
+  out["v0"] = RationalsJson(s.v0);
+  out["delta"] = RationalsJson(s.delta);
+  if (!s.history.empty()) {
+    json h = json::array();
+    for (const auto& row : s.history) h.push_back(RationalsJson(row));
+    out["history"] = h;
+  }
+  if (!s.malicious.empty()) {
+    json m = json::object();
+    for (const MaliciousAgent& agent : s.malicious) {
+      json a = {{"positions", RationalsJson(agent.positions)}};
+      if (!agent.omit_times.empty()) a["omit"] = agent.omit_times;
+      m[std::to_string(agent.agent + 1)] = a;
+    }
+    out["malicious"] = m;
+  }
+  json updates = json::object();
+  for (int i = 0; i < s.num_agents(); ++i) {
+    const UpdateSchedule& u = s.updates[i];
+    if (u.kind == UpdateSchedule::Kind::kPeriodic) {
+      updates[std::to_string(i + 1)] = {{"period", u.period}, {"offset", u.offset}};
+    } else if (u.kind == UpdateSchedule::Kind::kTimes) {
+      updates[std::to_string(i + 1)] = {{"times", u.times}};
+    }
+  }
+  if (!updates.empty()) out["updates"] = updates;
+  if (!s.delays.empty()) {
+    json d = json::array();
+    for (const EdgeDelay& delay : s.delays) {
+      d.push_back({{"edge", {delay.edge.from + 1, delay.edge.to + 1}},
+                   {"delay", delay.delays.size() == 1 ? json(delay.delays[0]) : json(delay.delays)}});
+    }
+    out["delays"] = d;
+  }
+  out["tau"] = s.tau;
+  if (s.steps >= 0) out["steps"] = s.steps;
+  if (!s.edge_sets.empty()) {
+    json e = json::array();
+    for (const EdgeSetPiece& p : s.edge_sets) e.push_back({{"from", p.from}, {"edges", EdgesJson(p.graph)}});
+    out["edge_sets"] = e;
+    if (s.edge_set_period > 0) out["edge_set_period"] = s.edge_set_period;
+  }
+  if (s.allow_alpha_T_violation) out["allow_alpha_T_violation"] = true;
+  return out.dump(1);
+}
+
+}  // namespace dpmsr

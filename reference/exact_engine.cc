@@ -1,0 +1,250 @@
+#include "reference/exact_engine.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include <gmp.h>
+
+#include "model/scenario_json.h"
+#include "reference/trimming.h"
+
+namespace dpmsr {
+namespace {
+
+// Divide out the common factor every this many steps: often enough that the
+// numbers stay near their reduced size, rarely enough that the gcds (the
+// cost this representation avoids) stay a small part of a step.
+constexpr int64_t kReduceInterval = 8;
+
+BigInt Lcm(const BigInt& a, const BigInt& b) {
+  BigInt out;
+  mpz_lcm(out.backend().data(), a.backend().data(), b.backend().data());
+  return out;
+}
+
+int64_t Mod(int64_t t, int64_t m) { return ((t % m) + m) % m; }
+
+}  // namespace
+
+ExactEngine::LinearForm operator+(ExactEngine::LinearForm a, const ExactEngine::LinearForm& b) {
+  a.constant += b.constant;
+  a.terms.insert(a.terms.end(), b.terms.begin(), b.terms.end());
+  return a;
+}
+
+ExactEngine::LinearForm operator*(const Rational& c, ExactEngine::LinearForm a) {
+  a.constant *= c;
+  for (ExactEngine::Term& t : a.terms) t.coefficient *= c;
+  return a;
+}
+
+ExactEngine::LinearForm operator-(ExactEngine::LinearForm a, const ExactEngine::LinearForm& b) {
+  return a + Rational(-1) * b;
+}
+
+ExactEngine::ExactEngine(const Scenario& scenario)
+    : scenario_(scenario),
+      n_(scenario.num_agents()),
+      ring_size_(scenario.tau + 1),
+      held_(scenario.num_agents()),
+      updated_(scenario.num_agents(), false),
+      ignored_(scenario.num_agents()),
+      missed_(scenario.num_agents(), 0) {
+  Validate(scenario_);
+  delay_index_.assign(scenario_.graph.num_edges(), -1);
+  for (size_t d = 0; d < scenario_.delays.size(); ++d) {
+    const Edge& e = scenario_.delays[d].edge;
+    delay_index_[scenario_.graph.EdgeIndex(e.from, e.to)] = static_cast<int>(d);
+  }
+  // z[0]: x-hat[0] = x0 - delta and x-hat[-l] = history[l-1] - delta.
+  std::vector<std::vector<Rational>> hat(ring_size_, std::vector<Rational>(n_));
+  for (int j = 0; j < n_; ++j) {
+    hat[0][j] = scenario_.x0[j] - scenario_.delta[j];
+    for (int64_t l = 1; l <= scenario_.tau; ++l) {
+      hat[l][j] = scenario_.history[l - 1][j] - scenario_.delta[j];
+    }
+  }
+  denominator_ = 1;
+  for (const auto& row : hat) {
+    for (const Rational& value : row) denominator_ = Lcm(denominator_, denominator(value));
+  }
+  for (const Rational& value : scenario_.v0) denominator_ = Lcm(denominator_, denominator(value));
+  auto numerator_over_d = [&](const Rational& value) {
+    return BigInt(numerator(value) * (denominator_ / denominator(value)));
+  };
+  ring_.assign(ring_size_, std::vector<BigInt>(n_));
+  for (int64_t l = 0; l <= scenario_.tau; ++l) {
+    for (int j = 0; j < n_; ++j) ring_[Mod(-l, ring_size_)][j] = numerator_over_d(hat[l][j]);
+  }
+  velocity_.resize(n_);
+  for (int j = 0; j < n_; ++j) velocity_[j] = numerator_over_d(scenario_.v0[j]);
+}
+
+int ExactEngine::Slot(int j, int64_t time) const {
+  assert(time <= k_ && time >= k_ - scenario_.tau);
+  return static_cast<int>(Mod(time, ring_size_)) * n_ + j;
+}
+
+const BigInt& ExactEngine::SlotValue(int slot) const {
+  const int position_slots = static_cast<int>(ring_size_) * n_;
+  return slot < position_slots ? ring_[slot / n_][slot % n_] : velocity_[slot - position_slots];
+}
+
+ExactEngine::LinearForm ExactEngine::X(int j, int64_t time) const {
+  return {Rational(0), {{Slot(j, time), Rational(1)}}};
+}
+
+ExactEngine::LinearForm ExactEngine::V(int j) const {
+  return {Rational(0), {{static_cast<int>(ring_size_) * n_ + j, Rational(1)}}};
+}
+
+ExactEngine::LinearForm ExactEngine::Constant(const Rational& c) const { return {c, {}}; }
+
+int64_t ExactEngine::Delay(int j, int i, int64_t k) const {
+  const int d = delay_index_[scenario_.graph.EdgeIndex(j, i)];
+  return d < 0 ? 0 : scenario_.delays[d].At(k);
+}
+
+Rational ExactEngine::position_hat(int i, int64_t time) const {
+  return Rational(SlotValue(Slot(i, time)), denominator_);
+}
+
+Rational ExactEngine::position(int i) const { return position_hat(i, k_) + scenario_.delta[i]; }
+
+Rational ExactEngine::velocity(int i) const { return Rational(velocity_[i], denominator_); }
+
+size_t ExactEngine::denominator_bits() const { return msb(denominator_) + 1; }
+
+// Steps 1-2 of the (asynchronous) DP-MSR algorithm for normal agent i at an
+// update time k: sample x-hat_j[k - tau_ij[k]] of every neighbour in G0[k]
+// that transmitted, trim, and fix the weights a_ij[k] until the next update.
+void ExactEngine::SampleAndTrim(int i, const Digraph& graph) {
+  std::vector<int> received;
+  std::vector<int64_t> times;
+  int missed = 0;
+  for (int j : graph.in_neighbours(i)) {
+    const int m = scenario_.MaliciousIndex(j);
+    if (m >= 0 && scenario_.malicious[m].OmitsAt(k_)) {
+      ++missed;
+      continue;
+    }
+    received.push_back(j);
+    times.push_back(k_ - Delay(j, i, k_));
+  }
+  // Relative positions x-hat_j[k - tau_ij] - x-hat_i[k]: numerators over the
+  // common denominator D > 0 order exactly as the rationals do.
+  std::vector<BigInt> relative(received.size());
+  for (size_t q = 0; q < received.size(); ++q) {
+    relative[q] = SlotValue(Slot(received[q], times[q])) - SlotValue(Slot(i, k_));
+  }
+  const int trim = scenario_.algorithm == Algorithm::kDpMsr ? std::max(0, scenario_.f - missed) : 0;
+  const std::vector<bool> drop = IgnoredByDpMsr<BigInt>(relative, trim);
+  held_[i].clear();
+  ignored_[i].clear();
+  missed_[i] = missed;
+  for (size_t q = 0; q < received.size(); ++q) {
+    if (drop[q]) {
+      ignored_[i].push_back(received[q]);
+    } else {
+      held_[i].push_back({received[q], times[q], Rational(0)});
+    }
+  }
+  for (HeldSample& h : held_[i]) {
+    switch (scenario_.weights) {
+      case WeightPolicy::kKept:
+        h.weight = Rational(1, static_cast<long>(held_[i].size()) + 1);
+        break;
+      case WeightPolicy::kDegree:
+        h.weight = Rational(1, graph.in_degree(i) + 1);
+        break;
+      case WeightPolicy::kExplicit:
+        h.weight = scenario_.edge_weights[scenario_.graph.EdgeIndex(h.neighbour, i)];
+        break;
+    }
+  }
+}
+
+void ExactEngine::Step() {
+  const Scenario& s = scenario_;
+  const Digraph& graph = GraphAt(s, k_);
+  const Rational& T = s.T;
+  const Rational& alpha = s.alpha;
+  const Rational half_t2 = T * T / 2;
+  std::vector<LinearForm> x_next(n_), v_next(n_);
+  for (int i = 0; i < n_; ++i) {
+    const int m = s.MaliciousIndex(i);
+    if (m >= 0) {
+      // A malicious agent moves to the position its strategy chooses; its
+      // input u follows from eqn: SecondOrderDynamicsDicrete, exactly:
+      // u = (x[k+1] - x[k] - T v[k]) * 2 / T^2, v[k+1] = v[k] + T u.
+      const auto& positions = s.malicious[m].positions;
+      const Rational target = positions[static_cast<size_t>(k_) % positions.size()] - s.delta[i];
+      const LinearForm u = (1 / half_t2) * (Constant(target) - X(i, k_) - T * V(i));
+      x_next[i] = Constant(target);
+      v_next[i] = V(i) + T * u;
+      updated_[i] = false;
+      continue;
+    }
+    updated_[i] = s.updates[i].IsUpdateTime(k_);
+    if (updated_[i]) SampleAndTrim(i, graph);
+    // Control law eqn: DelayControl1 (eq3 when every delay is zero), over the
+    // neighbours kept at the last update: u_i = sum_j a_ij (x_j - x_i) - alpha v_i.
+    LinearForm u = (-alpha) * V(i);
+    for (const HeldSample& h : held_[i]) u = u + h.weight * (X(h.neighbour, h.time) - X(i, k_));
+    // eqn: SecondOrderDynamicsDicrete.
+    x_next[i] = X(i, k_) + T * V(i) + half_t2 * u;
+    v_next[i] = V(i) + T * u;
+  }
+  // New common denominator D * M, M the lcm of every denominator in this step.
+  BigInt scale = 1;
+  for (const auto* forms : {&x_next, &v_next}) {
+    for (const LinearForm& form : *forms) {
+      scale = Lcm(scale, denominator(form.constant));
+      for (const Term& t : form.terms) scale = Lcm(scale, denominator(t.coefficient));
+    }
+  }
+  const BigInt new_denominator = denominator_ * scale;
+  auto evaluate = [&](const LinearForm& form) {
+    // numerator = constant * D * M + sum (coefficient * M) * slot numerator.
+    BigInt out = numerator(form.constant) * (new_denominator / denominator(form.constant));
+    for (const Term& t : form.terms) {
+      const BigInt c = numerator(t.coefficient) * (scale / denominator(t.coefficient));
+      mpz_addmul(out.backend().data(), c.backend().data(), SlotValue(t.slot).backend().data());
+    }
+    return out;
+  };
+  std::vector<BigInt> new_x(n_), new_v(n_);
+  for (int i = 0; i < n_; ++i) {
+    new_x[i] = evaluate(x_next[i]);
+    new_v[i] = evaluate(v_next[i]);
+  }
+  // Keep x-hat[k+1-tau .. k] on the new denominator; x-hat[k-tau] leaves.
+  for (int64_t t = k_ - s.tau + 1; t <= k_; ++t) {
+    for (BigInt& value : ring_[Mod(t, ring_size_)]) value *= scale;
+  }
+  ring_[Mod(k_ + 1, ring_size_)] = std::move(new_x);
+  velocity_ = std::move(new_v);
+  denominator_ = new_denominator;
+  ++k_;
+  if (k_ % kReduceInterval == 0) ReduceCommonFactor();
+}
+
+void ExactEngine::ReduceCommonFactor() {
+  BigInt g = denominator_;
+  auto fold = [&](const BigInt& value) {
+    if (g == 1) return;
+    mpz_gcd(g.backend().data(), g.backend().data(), value.backend().data());
+  };
+  for (const auto& row : ring_) {
+    for (const BigInt& value : row) fold(value);
+  }
+  for (const BigInt& value : velocity_) fold(value);
+  if (g == 1) return;
+  for (auto& row : ring_) {
+    for (BigInt& value : row) mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
+  }
+  for (BigInt& value : velocity_) mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
+  mpz_divexact(denominator_.backend().data(), denominator_.backend().data(), g.backend().data());
+}
+
+}  // namespace dpmsr

@@ -1,0 +1,115 @@
+// The exact reference engine: DP-MSR and the conventional law on
+// double-integrator agents, in rationals, step by step as the paper states
+// them. Every value it produces is exact.
+//
+//   dynamics          eqn: SecondOrderDynamicsDicrete
+//   control law       eq3 (synchronous), eqn: DelayControl1 (delays)
+//   trimming          Section `dp-msr`, step 2 (reference/trimming.h)
+//   asynchrony        Section `Subsec: AsynchFormulation`: a normal agent
+//                     samples and trims only at its update times and holds
+//                     the sampled positions and weights until the next one;
+//                     its own current position and velocity are always used
+//   omissive faults   Section "Further Results": missing m_i values, trim
+//                     f - m_i on each side
+//   time-varying G0   Corollary `Cor: Time-varying`
+//
+// Representation (why it is fast): all positions x-hat[k-tau..k] and
+// velocities v[k] are kept as integers over one common denominator D. A
+// step combines them with small rational coefficients (T, alpha, a_ij), so
+// the new values are integers over D*M, M the lcm of the coefficients'
+// denominators: no gcd per operation, which is what makes plain rational
+// code slow. Every few steps the common factor of D and all numerators is
+// divided out.
+#ifndef DPMSR_REFERENCE_EXACT_ENGINE_H_
+#define DPMSR_REFERENCE_EXACT_ENGINE_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "model/rational.h"
+#include "model/scenario.h"
+
+namespace dpmsr {
+
+// A neighbour position a normal agent uses: x-hat_j[time] with weight a_ij.
+struct HeldSample {
+  int neighbour = 0;
+  int64_t time = 0;
+  Rational weight;
+};
+
+class ExactEngine {
+ public:
+  // Validates the scenario (throws InputError) and sets the state at k = 0
+  // from x0, v0, delta and the history z[0].
+  explicit ExactEngine(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  int64_t k() const { return k_; }
+
+  // Advances from k to k + 1.
+  void Step();
+
+  // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
+  Rational position(int i) const;
+  Rational velocity(int i) const;
+  // x-hat_i[time] for time in [k - tau, k] (times before 0 come from z[0]).
+  Rational position_hat(int i, int64_t time) const;
+
+  // What normal agent i used in the last step (from k-1 to k): the kept
+  // neighbours with their sampling times and weights. Empty for malicious
+  // agents and before the first step.
+  const std::vector<HeldSample>& used(int i) const { return held_[i]; }
+  // Whether agent i sampled and trimmed at time k-1 (an update time).
+  bool updated_last_step(int i) const { return updated_[i]; }
+  // The neighbours agent i ignored at its last update (ascending), and the
+  // number of values it missed then (omissive faults).
+  const std::vector<int>& ignored(int i) const { return ignored_[i]; }
+  int missed(int i) const { return missed_[i]; }
+
+  // Bits of the common denominator (a measure of the size of the state).
+  size_t denominator_bits() const;
+
+ private:
+  // A linear form in the state: constant + sum of coefficient * slot, where
+  // a slot is a position x-hat_j[t] or a velocity v_j at the current time.
+  struct Term {
+    int slot;
+    Rational coefficient;
+  };
+  struct LinearForm {
+    Rational constant;
+    std::vector<Term> terms;
+  };
+  friend LinearForm operator+(LinearForm a, const LinearForm& b);
+  friend LinearForm operator-(LinearForm a, const LinearForm& b);
+  friend LinearForm operator*(const Rational& c, LinearForm a);
+
+  LinearForm X(int j, int64_t time) const;  // x-hat_j[time]
+  LinearForm V(int j) const;                // v_j[k]
+  LinearForm Constant(const Rational& c) const;
+  int Slot(int j, int64_t time) const;
+  const BigInt& SlotValue(int slot) const;
+
+  void SampleAndTrim(int i, const Digraph& graph);
+  int64_t Delay(int j, int i, int64_t k) const;
+  void ReduceCommonFactor();
+
+  Scenario scenario_;
+  int n_ = 0;
+  int64_t k_ = 0;
+  int64_t ring_size_ = 1;  // tau + 1
+  BigInt denominator_;
+  // ring_[t mod (tau+1)][j]: numerator of x-hat_j[t] for t in [k-tau, k].
+  std::vector<std::vector<BigInt>> ring_;
+  std::vector<BigInt> velocity_;  // numerators of v[k]
+  std::vector<int> delay_index_;  // per graph edge: index into delays or -1
+  std::vector<std::vector<HeldSample>> held_;
+  std::vector<bool> updated_;
+  std::vector<std::vector<int>> ignored_;
+  std::vector<int> missed_;
+};
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_REFERENCE_EXACT_ENGINE_H_

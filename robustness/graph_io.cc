@@ -1,0 +1,313 @@
+#include "robustness/graph_io.h"
+
+#include <charconv>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+#include "model/scenario_json.h"
+
+namespace dpmsr {
+namespace {
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' ||
+                        s.back() == '\n')) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+std::vector<std::string_view> Lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  while (!text.empty()) {
+    size_t end = text.find('\n');
+    lines.push_back(text.substr(0, end));
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
+  }
+  return lines;
+}
+
+Digraph Build(int n, std::vector<Edge> edges, const std::string& field) {
+  try {
+    return Digraph(n, std::move(edges));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(field, e.what());
+  }
+}
+
+// Decodes nauty's N(n) and the following bit vector of `bits` bits.
+struct Decoded {
+  int n = 0;
+  std::vector<bool> bits;
+};
+
+Decoded Decode(std::string_view s, const std::string& field, bool square) {
+  for (char c : s) {
+    if (c < 63 || c > 126) {
+      throw InputError(field, fmt::format("byte {} is outside the printable "
+                                          "range 63..126",
+                                          static_cast<int>(
+                                              static_cast<unsigned char>(c))));
+    }
+  }
+  if (s.empty()) throw InputError(field, "empty graph");
+  int64_t n = 0;
+  size_t pos = 0;
+  auto value = [&](size_t count) {
+    if (s.size() < pos + count) throw InputError(field, "truncated size field");
+    int64_t v = 0;
+    for (size_t k = 0; k < count; ++k) v = (v << 6) | (s[pos + k] - 63);
+    pos += count;
+    return v;
+  };
+  if (s[0] != 126) {
+    n = value(1);
+  } else if (s.size() > 1 && s[1] != 126) {
+    pos = 1;
+    n = value(3);
+  } else {
+    pos = 2;
+    n = value(6);
+  }
+  if (n < 1) throw InputError(field, "a graph needs at least one agent");
+  if (n > 100000) throw InputError(field, fmt::format("{} agents is too many", n));
+  int64_t nbits = square ? n * n : n * (n - 1) / 2;
+  int64_t nbytes = (nbits + 5) / 6;
+  if (static_cast<int64_t>(s.size() - pos) != nbytes) {
+    throw InputError(field, fmt::format("{} agents need {} data bytes, got {}",
+                                        n, nbytes, s.size() - pos));
+  }
+  Decoded d;
+  d.n = static_cast<int>(n);
+  d.bits.resize(nbits);
+  for (int64_t k = 0; k < nbits; ++k) {
+    int byte = s[pos + k / 6] - 63;
+    d.bits[k] = (byte >> (5 - k % 6)) & 1;
+  }
+  return d;
+}
+
+std::string EncodeN(int n) {
+  std::string out;
+  if (n < 63) {
+    out.push_back(static_cast<char>(n + 63));
+  } else if (n < 258048) {
+    out.push_back(126);
+    for (int shift : {12, 6, 0}) out.push_back(static_cast<char>(((n >> shift) & 63) + 63));
+  } else {
+    out.append(2, static_cast<char>(126));
+    for (int shift : {30, 24, 18, 12, 6, 0}) {
+      out.push_back(static_cast<char>(((int64_t{n} >> shift) & 63) + 63));
+    }
+  }
+  return out;
+}
+
+std::string EncodeBits(const std::vector<bool>& bits) {
+  std::string out;
+  for (size_t k = 0; k < bits.size(); k += 6) {
+    int byte = 0;
+    for (size_t b = 0; b < 6; ++b) {
+      byte = (byte << 1) | (k + b < bits.size() && bits[k + b]);
+    }
+    out.push_back(static_cast<char>(byte + 63));
+  }
+  return out;
+}
+
+}  // namespace
+
+GraphFormat ParseGraphFormat(std::string_view name) {
+  if (name == "scenario") return GraphFormat::kScenario;
+  if (name == "edgelist") return GraphFormat::kEdgeList;
+  if (name == "graph6") return GraphFormat::kGraph6;
+  if (name == "digraph6") return GraphFormat::kDigraph6;
+  throw InputError("format", fmt::format("unknown format '{}' (expected "
+                                         "scenario, edgelist, graph6 or "
+                                         "digraph6)",
+                                         name));
+}
+
+Digraph ParseGraph6(std::string_view line, std::string_view source) {
+  std::string field = fmt::format("graph6 ({})", source);
+  line = Trim(line);
+  if (line.starts_with(">>graph6<<")) line.remove_prefix(10);
+  if (line.starts_with(":") || line.starts_with(";")) {
+    throw InputError(field, "sparse6 is not supported; use graph6");
+  }
+  if (line.starts_with("&")) {
+    throw InputError(field, "this is digraph6; use --format digraph6");
+  }
+  Decoded d = Decode(line, field, /*square=*/false);
+  std::vector<Edge> edges;
+  int64_t k = 0;
+  for (int j = 1; j < d.n; ++j) {
+    for (int i = 0; i < j; ++i, ++k) {
+      if (d.bits[k]) {
+        edges.push_back({i, j});
+        edges.push_back({j, i});
+      }
+    }
+  }
+  return Build(d.n, std::move(edges), field);
+}
+
+Digraph ParseDigraph6(std::string_view line, std::string_view source) {
+  std::string field = fmt::format("digraph6 ({})", source);
+  line = Trim(line);
+  if (line.starts_with(">>digraph6<<")) line.remove_prefix(12);
+  if (!line.starts_with("&")) {
+    throw InputError(field, "a digraph6 graph starts with '&'");
+  }
+  line.remove_prefix(1);
+  Decoded d = Decode(line, field, /*square=*/true);
+  std::vector<Edge> edges;
+  for (int i = 0; i < d.n; ++i) {
+    for (int j = 0; j < d.n; ++j) {
+      if (d.bits[int64_t{i} * d.n + j]) {
+        if (i == j) {
+          throw InputError(field, fmt::format("agent {} has a self-loop", i + 1));
+        }
+        edges.push_back({i, j});
+      }
+    }
+  }
+  return Build(d.n, std::move(edges), field);
+}
+
+Digraph ParseEdgeList(std::string_view text, std::string_view source) {
+  std::vector<Edge> edges;
+  int declared = -1, largest = 0, lineno = 0;
+  for (std::string_view raw : Lines(text)) {
+    ++lineno;
+    std::string field = fmt::format("edgelist ({} line {})", source, lineno);
+    std::string_view line = raw.substr(0, raw.find('#'));
+    line = Trim(line);
+    if (line.empty()) continue;
+    std::vector<std::string_view> words;
+    while (!line.empty()) {
+      size_t end = line.find_first_of(" \t");
+      words.push_back(line.substr(0, end));
+      line = end == std::string_view::npos ? std::string_view{}
+                                           : Trim(line.substr(end));
+    }
+    auto number = [&](std::string_view w) {
+      long long v = 0;
+      auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+      if (ec != std::errc() || p != w.data() + w.size() || v < 1 ||
+          v > 1000000) {
+        throw InputError(field, fmt::format("'{}' is not an agent number "
+                                            "1..1000000",
+                                            w));
+      }
+      return static_cast<int>(v);
+    };
+    if (words[0] == "agents") {
+      if (words.size() != 2) throw InputError(field, "expected 'agents N'");
+      if (declared >= 0 || !edges.empty()) {
+        throw InputError(field, "'agents N' must come once, before the edges");
+      }
+      declared = number(words[1]);
+      continue;
+    }
+    if (words.size() != 2) {
+      throw InputError(field, fmt::format("expected two agents 'j i', got {} "
+                                          "words",
+                                          words.size()));
+    }
+    int j = number(words[0]), i = number(words[1]);
+    if (declared >= 0 && (j > declared || i > declared)) {
+      throw InputError(field, fmt::format("unknown agent {} (agents {})",
+                                          std::max(i, j), declared));
+    }
+    largest = std::max({largest, i, j});
+    edges.push_back({j - 1, i - 1});
+  }
+  int n = declared >= 0 ? declared : largest;
+  if (n < 1) {
+    throw InputError(fmt::format("edgelist ({})", source),
+                     "no agents: give edges or 'agents N'");
+  }
+  return Build(n, std::move(edges), fmt::format("edgelist ({})", source));
+}
+
+std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
+                                std::string_view source) {
+  std::vector<Digraph> graphs;
+  switch (format) {
+    case GraphFormat::kScenario:
+      graphs.push_back(ParseScenario(text, source).graph);
+      break;
+    case GraphFormat::kEdgeList:
+      graphs.push_back(ParseEdgeList(text, source));
+      break;
+    case GraphFormat::kGraph6:
+    case GraphFormat::kDigraph6: {
+      int lineno = 0;
+      for (std::string_view line : Lines(text)) {
+        ++lineno;
+        if (Trim(line).empty()) continue;
+        std::string where = fmt::format("{} line {}", source, lineno);
+        graphs.push_back(format == GraphFormat::kGraph6
+                             ? ParseGraph6(line, where)
+                             : ParseDigraph6(line, where));
+      }
+      if (graphs.empty()) {
+        throw InputError(fmt::format("{} ({})", format == GraphFormat::kGraph6
+                                                    ? "graph6"
+                                                    : "digraph6",
+                                     source),
+                         "no graph in the input");
+      }
+      break;
+    }
+  }
+  return graphs;
+}
+
+std::string ToGraph6(const Digraph& g) {
+  const int n = g.num_agents();
+  std::vector<bool> bits;
+  for (int j = 1; j < n; ++j) {
+    for (int i = 0; i < j; ++i) {
+      bool a = g.HasEdge(i, j), b = g.HasEdge(j, i);
+      if (a != b) {
+        throw std::invalid_argument(fmt::format(
+            "graph6 needs an undirected graph, but only one of edges [{},{}] "
+            "and [{},{}] is present",
+            i + 1, j + 1, j + 1, i + 1));
+      }
+      bits.push_back(a);
+    }
+  }
+  return EncodeN(n) + EncodeBits(bits);
+}
+
+std::string ToDigraph6(const Digraph& g) {
+  const int n = g.num_agents();
+  std::vector<bool> bits(static_cast<size_t>(n) * n, false);
+  for (const Edge& e : g.edges()) bits[static_cast<size_t>(e.from) * n + e.to] = true;
+  return "&" + EncodeN(n) + EncodeBits(bits);
+}
+
+std::string ToEdgeList(const Digraph& g) {
+  std::string out = fmt::format("agents {}\n", g.num_agents());
+  for (const Edge& e : g.edges()) out += fmt::format("{} {}\n", e.from + 1, e.to + 1);
+  return out;
+}
+
+std::string ToDot(const Digraph& g) {
+  std::string out = "digraph G {\n";
+  for (int v = 0; v < g.num_agents(); ++v) out += fmt::format("  {};\n", v + 1);
+  for (const Edge& e : g.edges()) {
+    out += fmt::format("  {} -> {};\n", e.from + 1, e.to + 1);
+  }
+  out += "}\n";
+  return out;
+}
+
+}  // namespace dpmsr

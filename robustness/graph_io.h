@@ -1,0 +1,46 @@
+// Reading and writing graphs: the scenario JSON format (model/), plain edge
+// lists, nauty's graph6 and digraph6, and DOT output.
+//
+// Edge lists: one edge "j i" per line, agents 1-based, meaning agent i
+// receives agent j (the paper's (j,i)); '#' starts a comment; an optional
+// line "agents N" fixes the number of agents (otherwise the largest agent
+// named). graph6 (undirected, read as the symmetric digraph) and digraph6
+// (arc u->v read as Edge{u, v}: v receives u) hold one graph per line, with
+// an optional >>graph6<< / >>digraph6<< header; blank lines are skipped.
+//
+// Every reader throws InputError naming the format and the line at fault.
+#ifndef DPMSR_ROBUSTNESS_GRAPH_IO_H_
+#define DPMSR_ROBUSTNESS_GRAPH_IO_H_
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/digraph.h"
+
+namespace dpmsr {
+
+enum class GraphFormat { kScenario, kEdgeList, kGraph6, kDigraph6 };
+
+// "scenario", "edgelist", "graph6", "digraph6"; throws InputError("format").
+GraphFormat ParseGraphFormat(std::string_view name);
+
+// All graphs in `text` (one for scenario and edge lists, one per line for
+// graph6 / digraph6). `source` names the input in messages.
+std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
+                                std::string_view source);
+
+Digraph ParseEdgeList(std::string_view text, std::string_view source);
+Digraph ParseGraph6(std::string_view line, std::string_view source);
+Digraph ParseDigraph6(std::string_view line, std::string_view source);
+
+// graph6 requires a symmetric graph (throws std::invalid_argument otherwise).
+std::string ToGraph6(const Digraph& g);
+std::string ToDigraph6(const Digraph& g);
+std::string ToEdgeList(const Digraph& g);
+// "digraph G { 1 -> 2; ... }" with agents 1-based.
+std::string ToDot(const Digraph& g);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_ROBUSTNESS_GRAPH_IO_H_

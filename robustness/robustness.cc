@@ -1,0 +1,504 @@
+#include "robustness/robustness.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <utility>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "model/input_error.h"
+#include "robustness/bitset.h"
+
+namespace dpmsr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Deadline = std::optional<Clock::time_point>;
+
+struct TimedOut {};
+
+bool Passed(const Deadline& d) { return d && Clock::now() >= *d; }
+
+// The outcome of one search for admissible pairs of cost < bound.
+struct SearchResult {
+  bool complete = true;               // every pair was considered
+  std::optional<RobustnessPair> best;  // cheapest pair found with cost < bound
+};
+
+RobustnessPair MakePair(const Digraph& g, int r, std::vector<int> s1,
+                        std::vector<int> s2) {
+  RobustnessPair p;
+  p.r = r;
+  p.x1 = ReachableSet(g, s1, r);
+  p.x2 = ReachableSet(g, s2, r);
+  p.s1 = std::move(s1);
+  p.s2 = std::move(s2);
+  return p;
+}
+
+// ---------------------------------------------------------------------------
+// Exhaustive baseline: tabulate, for every subset S, whether X^r_S != S and
+// |X^r_S|, then enumerate every unordered pair of disjoint nonempty subsets
+// once (S1 holds the lowest agent of S1 u S2).
+SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
+                              bool first_only, const Deadline& deadline) {
+  const int n = g.num_agents();
+  const uint32_t full = (uint32_t{1} << n) - 1;
+  std::vector<uint32_t> in(n, 0);
+  for (int v = 0; v < n; ++v) {
+    for (int u : g.in_neighbours(v)) in[v] |= uint32_t{1} << u;
+  }
+  constexpr uint8_t kInadmissible = 0xff;
+  std::vector<uint8_t> cost(size_t{full} + 1, kInadmissible);
+  for (uint32_t set = 1; set <= full; ++set) {
+    int x = 0;
+    bool has_t = false;
+    for (uint32_t rest = set; rest; rest &= rest - 1) {
+      int v = std::countr_zero(rest);
+      int outside = g.in_degree(v) - std::popcount(in[v] & set);
+      if (outside >= r) {
+        ++x;
+      } else {
+        has_t = true;
+      }
+    }
+    if (has_t) cost[set] = static_cast<uint8_t>(x);
+  }
+  SearchResult result;
+  int best = bound;
+  uint32_t best1 = 0, best2 = 0;
+  for (uint32_t s1 = 1; s1 <= full; ++s1) {
+    if ((s1 & 0xff) == 0 && Passed(deadline)) {
+      result.complete = false;
+      break;
+    }
+    if (cost[s1] == kInadmissible || cost[s1] >= best) continue;
+    uint32_t low = s1 & (~s1 + 1);
+    uint32_t cand = full & ~s1 & ~((low << 1) - 1);
+    for (uint32_t s2 = cand; s2; s2 = (s2 - 1) & cand) {
+      if (cost[s2] != kInadmissible && cost[s1] + cost[s2] < best) {
+        best = cost[s1] + cost[s2];
+        best1 = s1;
+        best2 = s2;
+        if (first_only) break;
+      }
+    }
+    if (first_only && best1) break;
+  }
+  if (best1) {
+    auto agents = [n](uint32_t set) {
+      std::vector<int> a;
+      for (int v = 0; v < n; ++v) {
+        if ((set >> v) & 1) a.push_back(v);
+      }
+      return a;
+    };
+    result.best = MakePair(g, r, agents(best1), agents(best2));
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------------------
+// Branch and bound. Every agent has a domain, a subset of {in S1, in S2, in
+// neither}, stored as three "value removed" bitsets. An admissible pair has
+// a node t1 in S1 \ X1 and t2 in S2 \ X2 ("T-nodes"); every unordered pair is
+// enumerated once with anchors a = min(S1 \ X1) < b = min(S2 \ X2), so nodes
+// below a are no T-node and nodes below b are no T-node of S2. Propagation
+// (all rules remove only values that no pair of cost < bound_ obeying the
+// anchors can use):
+//  * a node surely in S1 with >= r in-neighbours surely outside S1 is in X1;
+//    the count of such nodes is a lower bound on the cost;
+//  * a T-node (an anchor, or when the cost bound is tight any S1 node not
+//    yet in X1) with exactly r-1 in-neighbours surely outside S1 pulls all
+//    its other in-neighbours into S1;
+//  * when tight, a node that could not be a T-node of S1 cannot be in S1:
+//    this is the k-core-like peeling of the r-robustness case;
+//  * a node below a that is surely in S1 must end in X1.
+template <int W>
+class BranchAndBound {
+ public:
+  using B = internal::Bits<W>;
+
+  BranchAndBound(const Digraph& g, int r, const Deadline& deadline)
+      : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline),
+        all_(internal::FirstBits<W>(n_)), in_(n_) {
+    for (int v = 0; v < n_; ++v) {
+      for (int u : g.in_neighbours(v)) in_[v].Set(u);
+    }
+  }
+
+  SearchResult Run(int bound, bool first_only) {
+    bound_ = bound;
+    first_only_ = first_only;
+    SearchResult result;
+    try {
+      for (int a = 0; a < n_ && !Done(); ++a) {
+        for (int b = a + 1; b < n_ && !Done(); ++b) {
+          if (Passed(deadline_)) throw TimedOut{};
+          below_a_ = internal::FirstBits<W>(a);
+          below_b_ = internal::FirstBits<W>(b);
+          State s;
+          s.no2.Set(a);
+          s.no0.Set(a);
+          s.must1.Set(a);
+          s.no1.Set(b);
+          s.no0.Set(b);
+          s.must2.Set(b);
+          Info info;
+          if (Propagate(s, info)) Search(s, info);
+        }
+      }
+    } catch (const TimedOut&) {
+      result.complete = false;
+    }
+    if (found_) {
+      result.best = MakePair(g_, r_, Agents(best1_), Agents(best2_));
+    }
+    return result;
+  }
+
+ private:
+  struct State {
+    B no1, no2, no0;   // value removed from the domain
+    B must1, must2;    // anchors: must be T-nodes
+    friend bool operator==(const State&, const State&) = default;
+  };
+  // What the last propagation derived.
+  struct Info {
+    B in1, in2;  // surely in S1 / S2
+    B x1, x2;    // surely in X1 / X2
+    bool tight = false;
+  };
+
+  bool Done() const { return first_only_ && found_; }
+
+  std::vector<int> Agents(const B& b) const {
+    std::vector<int> a;
+    b.ForEach([&](int v) { a.push_back(v); });
+    return a;
+  }
+
+  // One side of the propagation; `in`, `out` = surely in / outside the set,
+  // `below` = nodes that may not be T-nodes of it, `must` = its anchor.
+  // Adds forced values to pull (must be in the set) and ban (must not).
+  bool PropagateSide(const B& in, const B& out, const B& x, const B& below,
+                     const B& must, const B& maybe, bool tight, B& pull,
+                     B& ban) const {
+    bool ok = true;
+    AndNot(in, x).ForEach([&](int v) {
+      if (!ok) return;
+      if (below.Test(v)) {
+        // Must end in X: needs one more unit of cost and r outside.
+        if (tight || CountAnd(in_[v], AndNot(all_, in)) < r_) ok = false;
+        return;
+      }
+      if ((tight || must.Test(v)) && CountAnd(in_[v], out) == r_ - 1) {
+        pull = pull | AndNot(in_[v], in);
+      }
+    });
+    if (!ok) return false;
+    if (tight) {
+      AndNot(maybe, in).ForEach([&](int v) {
+        if (below.Test(v) || CountAnd(in_[v], out) >= r_) ban.Set(v);
+      });
+    }
+    return true;
+  }
+
+  bool Propagate(State& s, Info& info) const {
+    for (;;) {
+      if ((s.no1 & s.no2 & s.no0).Any()) return false;
+      info.in1 = s.no2 & s.no0;
+      info.in2 = s.no1 & s.no0;
+      info.x1 = B{};
+      info.x2 = B{};
+      int lb = 0;
+      info.in1.ForEach([&](int v) {
+        if (CountAnd(in_[v], s.no1) >= r_) info.x1.Set(v), ++lb;
+      });
+      info.in2.ForEach([&](int v) {
+        if (CountAnd(in_[v], s.no2) >= r_) info.x2.Set(v), ++lb;
+      });
+      if (lb >= bound_) return false;
+      if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
+      info.tight = lb == bound_ - 1;
+      B pull1, pull2, ban1, ban2;
+      if (!PropagateSide(info.in1, s.no1, info.x1, below_a_, s.must1,
+                         AndNot(all_, s.no1), info.tight, pull1, ban1) ||
+          !PropagateSide(info.in2, s.no2, info.x2, below_b_, s.must2,
+                         AndNot(all_, s.no2), info.tight, pull2, ban2)) {
+        return false;
+      }
+      State t = s;
+      t.no0 = t.no0 | pull1 | pull2;
+      t.no2 = t.no2 | pull1 | ban2;
+      t.no1 = t.no1 | pull2 | ban1;
+      if (t == s) return true;
+      s = t;
+    }
+  }
+
+  // Records the pair (in1, in2) with all undecided nodes in neither set if
+  // it is admissible and cheaper than bound_.
+  void TryCompletion(const Info& info) {
+    B out1 = AndNot(all_, info.in1), out2 = AndNot(all_, info.in2);
+    int cost = 0;
+    bool t1 = false, t2 = false;
+    info.in1.ForEach([&](int v) {
+      if (CountAnd(in_[v], out1) >= r_) ++cost; else t1 = true;
+    });
+    info.in2.ForEach([&](int v) {
+      if (CountAnd(in_[v], out2) >= r_) ++cost; else t2 = true;
+    });
+    if (t1 && t2 && cost < bound_) {
+      bound_ = cost;
+      best1_ = info.in1;
+      best2_ = info.in2;
+      found_ = true;
+    }
+  }
+
+  void Search(const State& s, const Info& info) {
+    if ((++nodes_ & 1023) == 0 && Passed(deadline_)) throw TimedOut{};
+    TryCompletion(info);
+    if (Done()) return;
+    B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
+    if (!undecided.Any()) return;
+    // Branch on an undecided in-neighbour of the T-node closest to its limit
+    // of r-1 outside in-neighbours.
+    int u = -1, side = 0, best_gap = r_ + 1;
+    auto consider = [&](const B& in, const B& x, const B& out, const B& must,
+                        int which) {
+      AndNot(in, x).ForEach([&](int v) {
+        if (!info.tight && !must.Test(v)) return;
+        int gap = r_ - 1 - CountAnd(in_[v], out);
+        if (gap >= best_gap) return;
+        int c = (in_[v] & undecided).First();
+        if (c >= 0) u = c, side = which, best_gap = gap;
+      });
+    };
+    consider(info.in1, info.x1, s.no1, s.must1, 1);
+    consider(info.in2, info.x2, s.no2, s.must2, 2);
+    if (u < 0) u = undecided.First();
+    const int order[3][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}};
+    for (int val : order[side]) {
+      State c = s;
+      if ((val == 1 && s.no1.Test(u)) || (val == 2 && s.no2.Test(u)) ||
+          (val == 0 && s.no0.Test(u))) {
+        continue;
+      }
+      if (val != 1) c.no1.Set(u);
+      if (val != 2) c.no2.Set(u);
+      if (val != 0) c.no0.Set(u);
+      Info ci;
+      if (Propagate(c, ci)) Search(c, ci);
+      if (Done()) return;
+    }
+  }
+
+  const Digraph& g_;
+  const int n_;
+  const int r_;
+  const Deadline deadline_;
+  const B all_;
+  std::vector<B> in_;
+  int bound_ = 0;
+  bool first_only_ = false;
+  bool found_ = false;
+  B best1_, best2_;
+  B below_a_, below_b_;
+  uint64_t nodes_ = 0;
+};
+
+void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
+  int limit = a == RobustnessAlgorithm::kExhaustive ? kMaxExhaustive
+                                                    : kMaxBranchAndBound;
+  if (g.num_agents() > limit) {
+    throw InputError(
+        "graph", fmt::format("{} agents is too large for the {} algorithm "
+                             "(at most {})",
+                             g.num_agents(), AlgorithmName(a), limit));
+  }
+}
+
+SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
+                    const RobustnessOptions& o) {
+  if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
+    return ExhaustiveSearch(g, r, bound, first_only, o.deadline);
+  }
+  int n = g.num_agents();
+  if (n <= 64) return BranchAndBound<1>(g, r, o.deadline).Run(bound, first_only);
+  if (n <= 128) return BranchAndBound<2>(g, r, o.deadline).Run(bound, first_only);
+  return BranchAndBound<4>(g, r, o.deadline).Run(bound, first_only);
+}
+
+int MaxProfileR(int n) { return (n + 1) / 2; }
+
+}  // namespace
+
+std::string_view AlgorithmName(RobustnessAlgorithm a) {
+  return a == RobustnessAlgorithm::kExhaustive ? "exhaustive" : "bnb";
+}
+
+RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name) {
+  if (name == "exhaustive") return RobustnessAlgorithm::kExhaustive;
+  if (name == "bnb") return RobustnessAlgorithm::kBranchAndBound;
+  throw InputError("algorithm",
+                   fmt::format("unknown algorithm '{}' (expected exhaustive "
+                               "or bnb)",
+                               name));
+}
+
+std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s,
+                              int r) {
+  std::vector<char> inside(g.num_agents(), 0);
+  for (int v : s) inside[v] = 1;
+  std::vector<int> x;
+  for (int v : s) {
+    int outside = 0;
+    for (int u : g.in_neighbours(v)) outside += !inside[u];
+    if (outside >= r) x.push_back(v);
+  }
+  std::sort(x.begin(), x.end());
+  return x;
+}
+
+std::string CheckCertificate(const Digraph& g, int r, int s,
+                             const RobustnessPair& p) {
+  const int n = g.num_agents();
+  if (p.r != r) return fmt::format("certificate is for r = {}, not {}", p.r, r);
+  std::vector<int> owner(n, 0);
+  for (int side = 1; side <= 2; ++side) {
+    const std::vector<int>& set = side == 1 ? p.s1 : p.s2;
+    if (set.empty()) return fmt::format("S{} is empty", side);
+    for (int v : set) {
+      if (v < 0 || v >= n) {
+        return fmt::format("S{} names agent {} outside 1..{}", side, v + 1, n);
+      }
+      if (owner[v]) {
+        return fmt::format("agent {} is listed twice in S1 u S2", v + 1);
+      }
+      owner[v] = side;
+    }
+  }
+  auto x1 = ReachableSet(g, p.s1, r), x2 = ReachableSet(g, p.s2, r);
+  if (x1 != p.x1) return fmt::format("X^{}_S1 is {}, not {}", r, x1, p.x1);
+  if (x2 != p.x2) return fmt::format("X^{}_S2 is {}, not {}", r, x2, p.x2);
+  if (x1.size() == p.s1.size()) return "X^r_S1 = S1";
+  if (x2.size() == p.s2.size()) return "X^r_S2 = S2";
+  if (static_cast<int>(x1.size() + x2.size()) >= s) {
+    return fmt::format("|X^r_S1| + |X^r_S2| = {} >= s = {}",
+                       x1.size() + x2.size(), s);
+  }
+  return "";
+}
+
+RobustnessDecision DecideRobustness(const Digraph& g, int r, int s,
+                                    const RobustnessOptions& o) {
+  if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
+  if (s < 1 || s > g.num_agents()) {
+    throw InputError("s", fmt::format("must be in 1..{} (the number of "
+                                      "agents), got {}",
+                                      g.num_agents(), s));
+  }
+  CheckSize(g, o.algorithm);
+  SearchResult res = Search(g, r, s, /*first_only=*/true, o);
+  RobustnessDecision d;
+  if (res.best) {
+    d.verdict = Verdict::kNotRobust;
+    d.certificate = std::move(res.best);
+  } else {
+    d.verdict = res.complete ? Verdict::kRobust : Verdict::kUndecided;
+  }
+  return d;
+}
+
+MinCostResult MinAdmissibleCost(const Digraph& g, int r,
+                                const RobustnessOptions& o) {
+  if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
+  CheckSize(g, o.algorithm);
+  const int n = g.num_agents();
+  SearchResult res = Search(g, r, n, /*first_only=*/false, o);
+  MinCostResult m;
+  m.upper = res.best ? res.best->cost() : n;
+  m.lower = res.complete ? m.upper : 0;
+  m.witness = std::move(res.best);
+  return m;
+}
+
+bool RobustnessProfile::complete() const { return s_lower == s_upper; }
+
+RobustnessProfile ComputeProfile(const Digraph& g,
+                                 const RobustnessOptions& o) {
+  CheckSize(g, o.algorithm);
+  const int n = g.num_agents();
+  const int rmax = MaxProfileR(n);
+  RobustnessProfile p;
+  p.num_agents = n;
+  p.s_lower.assign(rmax, 0);
+  p.s_upper.assign(rmax, n);
+  p.witness.assign(rmax, std::nullopt);
+  for (int r = 1; r <= rmax; ++r) {
+    const int i = r - 1;
+    if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
+      // The baseline computes every r on its own.
+      MinCostResult m = MinAdmissibleCost(g, r, o);
+      p.s_lower[i] = m.lower;
+      p.s_upper[i] = m.upper;
+      p.witness[i] = std::move(m.witness);
+      continue;
+    }
+    // m_r <= m_{r-1}: an admissible pair for r-1 is admissible for r and
+    // costs no more, so only pairs cheaper than m_{r-1} are searched.
+    std::optional<RobustnessPair> prev;
+    int bound = n;
+    if (i > 0) {
+      bound = p.s_upper[i - 1];
+      if (p.witness[i - 1]) {
+        prev = MakePair(g, r, p.witness[i - 1]->s1, p.witness[i - 1]->s2);
+        bound = std::min(bound, prev->cost());
+      }
+    }
+    SearchResult res;
+    if (bound > 0) res = Search(g, r, bound, /*first_only=*/false, o);
+    if (res.best) {
+      p.witness[i] = std::move(res.best);
+      p.s_upper[i] = p.witness[i]->cost();
+    } else {
+      p.witness[i] = std::move(prev);
+      p.s_upper[i] = bound;
+    }
+    p.s_lower[i] = res.complete ? p.s_upper[i] : 0;
+  }
+  // r-robust iff s_max(r) >= 1; refuting r refutes every larger r.
+  p.max_r_lower = 0;
+  while (p.max_r_lower < rmax && p.s_lower[p.max_r_lower] >= 1) ++p.max_r_lower;
+  p.max_r_upper = 0;
+  while (p.max_r_upper < rmax && p.s_upper[p.max_r_upper] >= 1) ++p.max_r_upper;
+  return p;
+}
+
+MaxRResult MaxRobustness(const Digraph& g, const RobustnessOptions& o) {
+  CheckSize(g, o.algorithm);
+  const int rmax = MaxProfileR(g.num_agents());
+  MaxRResult m;
+  for (int r = 1; r <= rmax; ++r) {
+    RobustnessDecision d = DecideRobustness(g, r, 1, o);
+    if (d.verdict == Verdict::kNotRobust) {
+      m.lower = m.upper = r - 1;
+      m.witness = std::move(d.certificate);
+      return m;
+    }
+    if (d.verdict == Verdict::kUndecided) {
+      m.lower = r - 1;
+      m.upper = rmax;
+      return m;
+    }
+  }
+  m.lower = m.upper = rmax;
+  return m;
+}
+
+}  // namespace dpmsr

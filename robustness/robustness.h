@@ -1,0 +1,123 @@
+// Exact (r,s)-robustness of digraphs, Definition `(def:robustgraph)` of
+// Dibaji & Ishii (2017).
+//
+// For a set S of agents, X^r_S is the set of agents of S with at least r
+// in-neighbours outside S. G is (r,s)-robust iff for every pair of nonempty
+// disjoint S1, S2 (not necessarily covering V) X^r_S1 = S1, or X^r_S2 = S2,
+// or |X^r_S1| + |X^r_S2| >= s.
+//
+// Call a pair *admissible* for r when X^r_S1 != S1 and X^r_S2 != S2, and let
+// its cost be |X^r_S1| + |X^r_S2|. Then G is (r,s)-robust iff every
+// admissible pair costs at least s, so everything here reduces to
+//   m_r = min cost over admissible pairs (n when there is none),
+// and G is (r,s)-robust iff s <= m_r. The profile stores m_r (capped at n,
+// which it can only reach when no admissible pair exists, since a pair costs
+// at most n - 2).
+//
+// Two independent exact algorithms compute m_r and must agree:
+//  * kExhaustive: the enumeration of LeBlanc & Koutsoukos over all pairs of
+//    disjoint nonempty subsets (about 3^n / 2 pairs), n <= kMaxExhaustive;
+//  * kBranchAndBound: a constraint-propagating branch and bound (see
+//    robustness.cc and docs/robustness.md), n <= kMaxBranchAndBound.
+#ifndef DPMSR_ROBUSTNESS_ROBUSTNESS_H_
+#define DPMSR_ROBUSTNESS_ROBUSTNESS_H_
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/digraph.h"
+
+namespace dpmsr {
+
+enum class RobustnessAlgorithm { kExhaustive, kBranchAndBound };
+
+inline constexpr int kMaxExhaustive = 20;
+inline constexpr int kMaxBranchAndBound = 256;
+
+// "exhaustive" / "bnb"; ParseRobustnessAlgorithm throws InputError("algorithm")
+// for any other name.
+std::string_view AlgorithmName(RobustnessAlgorithm a);
+RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name);
+
+// A pair (S1, S2) with its X^r sets, agents 0-based and ascending. As a
+// certificate against (r,s)-robustness it claims: S1, S2 nonempty and
+// disjoint, X^r_S1 != S1, X^r_S2 != S2 and |X^r_S1| + |X^r_S2| < s.
+struct RobustnessPair {
+  int r = 0;
+  std::vector<int> s1, s2, x1, x2;
+  int cost() const { return static_cast<int>(x1.size() + x2.size()); }
+};
+
+// X^r_S for S given as agent list (any order, no duplicates); ascending.
+std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s,
+                              int r);
+
+// The independent checker: empty string iff `pair` proves that g is not
+// (r,s)-robust (it recomputes X^r_S1 and X^r_S2 from scratch and compares
+// them with the stored ones), else a message saying what is wrong.
+std::string CheckCertificate(const Digraph& g, int r, int s,
+                             const RobustnessPair& pair);
+
+struct RobustnessOptions {
+  RobustnessAlgorithm algorithm = RobustnessAlgorithm::kBranchAndBound;
+  // No deadline when empty. When it passes, the answer is undecided (never
+  // guessed) and carries the bounds proven so far.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+};
+
+enum class Verdict { kRobust, kNotRobust, kUndecided };
+
+struct RobustnessDecision {
+  Verdict verdict = Verdict::kUndecided;
+  std::optional<RobustnessPair> certificate;  // set iff kNotRobust
+};
+
+// Is g (r,s)-robust? Requires 1 <= r and 1 <= s <= n (throws InputError
+// naming "r" or "s" with the value otherwise) and n within the limit of the
+// algorithm (throws InputError("graph")).
+RobustnessDecision DecideRobustness(const Digraph& g, int r, int s,
+                                    const RobustnessOptions& options = {});
+
+// m_r as defined above, with the time limit: `lower <= m_r <= upper`, exact
+// iff lower == upper. `witness` is a cheapest admissible pair found (its
+// cost is `upper`), absent when upper == n.
+struct MinCostResult {
+  int lower = 0;
+  int upper = 0;
+  std::optional<RobustnessPair> witness;
+  bool exact() const { return lower == upper; }
+};
+MinCostResult MinAdmissibleCost(const Digraph& g, int r,
+                                const RobustnessOptions& options = {});
+
+// The robustness profile: for r = 1..ceil(n/2), s_max[r-1] = the largest s
+// with g (r,s)-robust (0 if not r-robust, n if (r,n)-robust), and max_r =
+// the largest r with g r-robust (0 if none). With a deadline the entries
+// are intervals: s_lower[i] <= s_max <= s_upper[i].
+struct RobustnessProfile {
+  int num_agents = 0;
+  std::vector<int> s_lower, s_upper;
+  std::vector<std::optional<RobustnessPair>> witness;  // cost == s_upper
+  int max_r_lower = 0, max_r_upper = 0;
+  bool complete() const;
+};
+RobustnessProfile ComputeProfile(const Digraph& g,
+                                 const RobustnessOptions& options = {});
+
+// The largest r with g r-robust, deciding every threshold r = 1, 2, ... up to
+// the first that fails, without computing the s parts of the profile.
+// {lower, upper} bounds; equal unless the deadline passed.
+struct MaxRResult {
+  int lower = 0;
+  int upper = 0;
+  std::optional<RobustnessPair> witness;  // for r = upper + 1 when found
+};
+MaxRResult MaxRobustness(const Digraph& g,
+                         const RobustnessOptions& options = {});
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_ROBUSTNESS_ROBUSTNESS_H_

@@ -1,0 +1,1 @@
+# Unit tests of the model: rationals, digraphs, scenario format, validation.
