@@ -195,7 +195,7 @@ class BranchAndBound {
         return;
       }
       if ((tight || must.Test(v)) && CountAnd(in_[v], out) == r_ - 1) {
-        pull = pull | AndNot(in_[v], in);
+        pull = pull | AndNot(in_[v], in | out);
       }
     });
     if (!ok) return false;
