@@ -20,6 +20,13 @@ BigInt Pow10(int e) {
   return result;
 }
 
+// Base 10 always: BigInt's string constructor would read "0606" as octal.
+BigInt Decimal(std::string_view digits) {
+  BigInt out;
+  mpz_set_str(out.backend().data(), std::string(digits).c_str(), 10);
+  return out;
+}
+
 bool IsDigits(std::string_view s) {
   if (s.empty()) return false;
   for (char c : s) {
@@ -50,9 +57,9 @@ Rational ParseRational(std::string_view text) {
   if (size_t slash = body.find('/'); slash != std::string_view::npos) {
     std::string_view p = body.substr(0, slash), q = body.substr(slash + 1);
     if (!IsDigits(p) || !IsDigits(q)) Reject(text, "expected p/q with integers p and q > 0");
-    const BigInt den{std::string(q)};
+    const BigInt den = Decimal(q);
     if (den == 0) Reject(text, "the denominator is zero");
-    Rational value(BigInt{std::string(p)}, den);
+    Rational value(Decimal(p), den);
     return negative ? Rational(-value) : value;
   }
   std::string_view mantissa = body, exponent;
@@ -85,7 +92,7 @@ Rational ParseRational(std::string_view text) {
   }
   std::string digits = std::string(int_part) + std::string(frac_part);
   exp10 -= static_cast<int>(frac_part.size());
-  const BigInt num{digits.empty() ? std::string("0") : digits};
+  const BigInt num = Decimal(digits.empty() ? std::string("0") : digits);
   Rational value = exp10 >= 0 ? Rational(BigInt(num * Pow10(exp10)))
                               : Rational(num, Pow10(-exp10));
   return negative ? Rational(-value) : value;
