@@ -196,20 +196,31 @@ void ExactEngine::Step() {
     v_next[i] = V(i) + T * u;
   }
   // New common denominator D * M, M the lcm of every denominator in this step.
+  // (The GMP calls below work on the coefficients in place: copies of small
+  // rationals, not the big numerators, were the main cost of a step.)
   BigInt scale = 1;
+  mpz_ptr m = scale.backend().data();
   for (const auto* forms : {&x_next, &v_next}) {
     for (const LinearForm& form : *forms) {
-      scale = Lcm(scale, denominator(form.constant));
-      for (const Term& t : form.terms) scale = Lcm(scale, denominator(t.coefficient));
+      mpz_lcm(m, m, mpq_denref(form.constant.backend().data()));
+      for (const Term& t : form.terms) mpz_lcm(m, m, mpq_denref(t.coefficient.backend().data()));
     }
   }
   const BigInt new_denominator = denominator_ * scale;
+  BigInt c;
+  mpz_ptr cp = c.backend().data();
   auto evaluate = [&](const LinearForm& form) {
     // numerator = constant * D * M + sum (coefficient * M) * slot numerator.
-    BigInt out = numerator(form.constant) * (new_denominator / denominator(form.constant));
+    BigInt out = 0;
+    mpz_ptr op = out.backend().data();
+    if (form.constant != 0) {
+      mpz_divexact(op, new_denominator.backend().data(), mpq_denref(form.constant.backend().data()));
+      mpz_mul(op, op, mpq_numref(form.constant.backend().data()));
+    }
     for (const Term& t : form.terms) {
-      const BigInt c = numerator(t.coefficient) * (scale / denominator(t.coefficient));
-      mpz_addmul(out.backend().data(), c.backend().data(), SlotValue(t.slot).backend().data());
+      mpz_divexact(cp, m, mpq_denref(t.coefficient.backend().data()));
+      mpz_mul(cp, cp, mpq_numref(t.coefficient.backend().data()));
+      mpz_addmul(op, cp, SlotValue(t.slot).backend().data());
     }
     return out;
   };

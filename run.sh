@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The project's one entry script. On a fresh Debian machine (as root) it
+# installs the Debian packages that are missing, configures and builds, and
+# runs what it is asked:
+#   ./run.sh main    the main job: the paper's example, then the reproduction
+#   ./run.sh test    the whole test suite (ctest: unit, property, reproduce)
+#                    and the unit tests under ASan + UBSan
+#   ./run.sh bench   the benchmarks, results to bench/results/
+# Property budgets: RC_PARAMS="seed=N max_success=M" ./run.sh test overrides
+# the seeded CI budget (see README).
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(build-essential cmake pkg-config git python3 libeigen3-dev libboost-dev
+          libgmp-dev librapidcheck-dev libgtest-dev libbenchmark-dev
+          nlohmann-json3-dev libcli11-dev libfmt-dev nauty gnuplot-nox coinor-cbc)
+JOBS=$(nproc)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "== installing: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {  # build PRESET
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j "$JOBS"
+}
+
+case "${1:-}" in
+  main)
+    install_packages
+    build release
+    mkdir -p results
+    echo "== The paper's synchronous example (Section sect: simulations), exact engine"
+    build/release/cli/dpmsr simulate --example paper-sync-dpmsr --verify-matrices \
+      --csv results/paper-sync-dpmsr.csv
+    echo "== trajectory written to results/paper-sync-dpmsr.csv"
+    ;;
+  test)
+    install_packages
+    build release
+    ctest --preset release -j "$JOBS"
+    echo "== unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    build asan-ubsan
+    ctest --preset asan-ubsan -j "$JOBS"
+    ;;
+  bench)
+    install_packages
+    build release
+    bench/run_benchmarks.sh build/release
+    ;;
+  *)
+    echo "usage: $0 main|test|bench" >&2
+    exit 2
+    ;;
+esac
