@@ -1,5 +1,7 @@
-# Unit tests (ctest label unit).
+# Unit tests (label unit) and the paper's numerical example (label reproduce).
 add_subdirectory(model)
 add_subdirectory(reference)
+add_subdirectory(reproduce)
 add_subdirectory(robustness)
 add_subdirectory(optimized)
+add_subdirectory(cli)
