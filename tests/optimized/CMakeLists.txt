@@ -1,1 +1,4 @@
-# Optimised engine tests (issue 4).
+# Optimised engine tests (issue 4): hand-computed steps and trimming, the
+# paper's examples against the exact engine, non-finite and huge values.
+dpmsr_add_test(NAME fast_engine_test SOURCES fast_engine_test.cc LABEL unit
+               LIBS dpmsr::optimized dpmsr::reference dpmsr::examples fmt::fmt)

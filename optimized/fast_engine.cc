@@ -1,0 +1,303 @@
+#include "optimized/fast_engine.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "model/input_error.h"
+#include "model/scenario_json.h"
+
+namespace dpmsr {
+namespace {
+
+// Below this many agents a step runs on one thread: the fork/join of a
+// parallel region costs more than the work.
+constexpr int kParallelThreshold = 4096;
+
+double Convert(const Rational& value, const std::string& field) {
+  const double out = ToDouble(value);
+  if (!std::isfinite(out)) {
+    throw InputError(field, fmt::format("{} is beyond the range of a double; the fast engine "
+                                        "cannot represent it (use --engine exact)",
+                                        FormatSignificant(value, 6)));
+  }
+  return out;
+}
+
+// x - delta in double, refused when it overflows.
+double Hat(double x, double delta, const std::string& field) {
+  const double out = x - delta;
+  if (!std::isfinite(out)) {
+    throw InputError(field, "position minus delta overflows a double (use --engine exact)");
+  }
+  return out;
+}
+
+}  // namespace
+
+FastEngine::FastEngine(const Scenario& scenario)
+    : scenario_(scenario), n_(scenario.num_agents()) {
+  Validate(scenario_);
+  const Scenario& s = scenario_;
+  const Digraph& g = s.graph;
+  ring_size_ = s.tau + 2;
+  synchronous_ = !s.IsAsynchronous();
+  T_ = Convert(s.T, "T");
+  alpha_ = Convert(s.alpha, "alpha");
+  // T^2/2 and its inverse are rounded once from the exact values.
+  half_t2_ = Convert(s.T * s.T / 2, "T");
+  inv_half_t2_ = Convert(2 / (s.T * s.T), "T");
+
+  delta_.resize(n_);
+  velocity_.resize(n_);
+  velocity_next_.resize(n_);
+  ring_.assign(static_cast<size_t>(ring_size_) * n_, 0.0);
+  for (int j = 0; j < n_; ++j) {
+    const std::string agent = std::to_string(j + 1);
+    delta_[j] = Convert(s.delta[j], "delta[" + agent + "]");
+    velocity_[j] = Convert(s.v0[j], "v0[" + agent + "]");
+    ring_[RingIndex(0) * n_ + j] =
+        Hat(Convert(s.x0[j], "x0[" + agent + "]"), delta_[j], "x0[" + agent + "]");
+    for (int64_t l = 1; l <= s.tau; ++l) {
+      const std::string field = fmt::format("history[{}][{}]", l, agent);
+      ring_[RingIndex(-l) * n_ + j] = Hat(Convert(s.history[l - 1][j], field), delta_[j], field);
+    }
+  }
+  // The one slot before z[0] is never read (sampling times are >= -tau);
+  // it holds x-hat[-tau] so that the ring contains no garbage.
+  for (int j = 0; j < n_; ++j) ring_[RingIndex(-s.tau - 1) * n_ + j] = ring_[RingIndex(-s.tau) * n_ + j];
+
+  malicious_index_.assign(n_, -1);
+  targets_.resize(s.malicious.size());
+  for (size_t m = 0; m < s.malicious.size(); ++m) {
+    const MaliciousAgent& a = s.malicious[m];
+    malicious_index_[a.agent] = static_cast<int>(m);
+    for (size_t q = 0; q < a.positions.size(); ++q) {
+      const std::string field = fmt::format("malicious[{}].positions[{}]", a.agent + 1, q);
+      targets_[m].push_back(Hat(Convert(a.positions[q], field), delta_[a.agent], field));
+    }
+  }
+  omitting_.assign(n_, 0);
+  updated_.assign(n_, 0);
+  missed_.assign(n_, 0);
+  held_sum_.assign(n_, 0.0);
+  held_weight_.assign(n_, 0.0);
+  uniform_weight_.assign(n_, 0.0);
+
+  const int edges = g.num_edges();
+  // Before the first step nothing was kept or ignored (as in ExactEngine).
+  status_.assign(edges, kAbsent);
+  if (!synchronous_) sample_time_.assign(edges, 0);
+  delay_index_.assign(edges, -1);
+  for (size_t d = 0; d < s.delays.size(); ++d) {
+    delay_index_[g.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int>(d);
+  }
+  if (s.weights == WeightPolicy::kExplicit) {
+    edge_weight_.resize(edges);
+    for (int e = 0; e < edges; ++e) {
+      edge_weight_[e] = Convert(s.edge_weights[e], fmt::format("weights of edge {}", EdgeName(g.edges()[e])));
+    }
+  }
+  for (const EdgeSetPiece& piece : s.edge_sets) {
+    std::vector<uint8_t> present(edges, 0);
+    for (const Edge& e : piece.graph.edges()) present[g.EdgeIndex(e.from, e.to)] = 1;
+    present_.push_back(std::move(present));
+  }
+
+  int max_degree = 0;
+  for (int i = 0; i < n_; ++i) max_degree = std::max(max_degree, g.in_degree(i));
+  scratch_.resize(omp_get_max_threads());
+  for (Scratch& sc : scratch_) {
+    sc.value.resize(max_degree);
+    sc.slot.resize(max_degree);
+    sc.upper.resize(max_degree);
+    sc.lower.resize(max_degree);
+    sc.drop.resize(max_degree);
+  }
+}
+
+int64_t FastEngine::RingIndex(int64_t time) const {
+  return ((time % ring_size_) + ring_size_) % ring_size_;
+}
+
+double FastEngine::position_hat(int i, int64_t time) const {
+  assert(time <= k_ && time >= k_ - scenario_.tau - 1 && time >= -scenario_.tau);
+  return ring_[RingIndex(time) * n_ + i];
+}
+
+const std::vector<int>& FastEngine::ignored(int i) const {
+  ignored_scratch_.clear();
+  const Digraph& g = scenario_.graph;
+  const auto neighbours = g.in_neighbours(i);
+  const int first = static_cast<int>(neighbours.data() - g.in_neighbours(0).data());
+  for (size_t q = 0; q < neighbours.size(); ++q) {
+    if (status_[first + q] == kIgnored) ignored_scratch_.push_back(neighbours[q]);
+  }
+  return ignored_scratch_;
+}
+
+std::vector<FastSample> FastEngine::kept(int i) const {
+  std::vector<FastSample> out;
+  if (malicious_index_[i] >= 0 || k_ == 0) return out;
+  const Digraph& g = scenario_.graph;
+  const auto neighbours = g.in_neighbours(i);
+  const int first = static_cast<int>(neighbours.data() - g.in_neighbours(0).data());
+  for (size_t q = 0; q < neighbours.size(); ++q) {
+    const int e = first + static_cast<int>(q);
+    if (status_[e] != kKept) continue;
+    const int64_t time = synchronous_ ? k_ - 1 : sample_time_[e];
+    const double weight = edge_weight_.empty() ? uniform_weight_[i] : edge_weight_[e];
+    out.push_back({neighbours[q], time, weight, position_hat(neighbours[q], time)});
+  }
+  return out;
+}
+
+// Steps 1-2 of (asynchronous) DP-MSR for normal agent i at an update time
+// k, as ExactEngine::SampleAndTrim, plus the held sums of the control law.
+void FastEngine::SampleAndTrim(int i, int thread) {
+  const Scenario& s = scenario_;
+  const Digraph& g = s.graph;
+  Scratch& sc = scratch_[thread];
+  const std::vector<uint8_t>* present = present_now_;
+  const auto neighbours = g.in_neighbours(i);
+  // CSR: agent i's in-neighbours are the contiguous slots [first, first + d)
+  // of the graph's edge arrays, so per-edge state is one flat array.
+  const int first = static_cast<int>(neighbours.data() - g.in_neighbours(0).data());
+  const double own = ring_[RingIndex(k_) * n_ + i];
+  int received = 0, missed = 0, degree_now = 0;
+  for (size_t q = 0; q < neighbours.size(); ++q) {
+    const int e = first + static_cast<int>(q);
+    const int j = neighbours[q];
+    if (present && !(*present)[e]) {
+      status_[e] = kAbsent;
+      continue;
+    }
+    ++degree_now;
+    if (omitting_[j]) {
+      status_[e] = kMissed;
+      ++missed;
+      continue;
+    }
+    const int64_t time = k_ - (delay_index_[e] < 0 ? 0 : s.delays[delay_index_[e]].At(k_));
+    if (!synchronous_) sample_time_[e] = time;
+    sc.value[received] = ring_[RingIndex(time) * n_ + j];
+    sc.slot[received] = e;
+    sc.drop[received] = 0;
+    ++received;
+  }
+  missed_[i] = missed;
+  const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
+  if (trim > 0) {
+    // The relative value x_j - x_i is >= 0 exactly when x_j >= x_i, and
+    // relative values order as the positions do, so the rule compares the
+    // sampled positions with each other and with x_i: no subtraction, hence
+    // no rounding in any trimming decision.
+    int n_upper = 0, n_lower = 0;
+    for (int q = 0; q < received; ++q) {
+      if (sc.value[q] >= own) sc.upper[n_upper++] = q;
+      if (sc.value[q] <= own) sc.lower[n_lower++] = q;
+    }
+    // Selection, not sorting: only which t values are the largest matters,
+    // so nth_element (linear time) partitions them in front. The key breaks
+    // ties by list position = ascending agent number, the rule's tie order,
+    // which makes it a strict total order and the selected set unique.
+    const double* v = sc.value.data();
+    auto mark = [&](int* idx, int count, auto before) {
+      if (count > trim) std::nth_element(idx, idx + trim, idx + count, before);
+      for (int q = 0; q < std::min(trim, count); ++q) sc.drop[idx[q]] = 1;
+    };
+    mark(sc.upper.data(), n_upper, [v](int a, int b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
+    mark(sc.lower.data(), n_lower, [v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
+  }
+  int kept = 0;
+  for (int q = 0; q < received; ++q) {
+    status_[sc.slot[q]] = sc.drop[q] ? kIgnored : kKept;
+    kept += sc.drop[q] ? 0 : 1;
+  }
+  // The sampled positions and weights are fixed until the next update, so
+  // their weighted sum is formed once here rather than at every step.
+  double sum = 0, weight_sum = 0;
+  if (s.weights == WeightPolicy::kExplicit) {
+    for (int q = 0; q < received; ++q) {
+      if (sc.drop[q]) continue;
+      sum += edge_weight_[sc.slot[q]] * sc.value[q];
+      weight_sum += edge_weight_[sc.slot[q]];
+    }
+  } else {
+    const int denominator = 1 + (s.weights == WeightPolicy::kKept ? kept : degree_now);
+    const double w = 1.0 / denominator;
+    for (int q = 0; q < received; ++q) {
+      if (!sc.drop[q]) sum += sc.value[q];
+    }
+    uniform_weight_[i] = w;
+    sum *= w;
+    weight_sum = kept * w;
+  }
+  held_sum_[i] = sum;
+  held_weight_[i] = weight_sum;
+}
+
+void FastEngine::Step() {
+  const Scenario& s = scenario_;
+  for (size_t m = 0; m < s.malicious.size(); ++m) omitting_[s.malicious[m].agent] = s.malicious[m].OmitsAt(k_);
+  present_now_ = nullptr;
+  if (!present_.empty()) {
+    const Digraph* now = &GraphAt(s, k_);
+    for (size_t p = 0; p < present_.size(); ++p) {
+      if (&s.edge_sets[p].graph == now) present_now_ = &present_[p];
+    }
+  }
+  const double* x_now = ring_.data() + RingIndex(k_) * n_;
+  // x-hat[k+1] overwrites the slot of x-hat[k-tau-1], which no step reads.
+  double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n_ >= kParallelThreshold)
+  for (int i = 0; i < n_; ++i) {
+    const double x = x_now[i];
+    const double v = velocity_[i];
+    double xn, vn;
+    const int m = malicious_index_[i];
+    if (m >= 0) {
+      // As ExactEngine: the strategy's next position, u from the dynamics.
+      const auto& targets = targets_[m];
+      xn = targets[static_cast<size_t>(k_) % targets.size()];
+      const double u = inv_half_t2_ * (xn - x - T_ * v);
+      vn = v + T_ * u;
+      updated_[i] = 0;
+    } else {
+      updated_[i] = s.updates[i].IsUpdateTime(k_);
+      if (updated_[i]) SampleAndTrim(i, omp_get_thread_num());
+      // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
+      const double u = held_sum_[i] - held_weight_[i] * x - alpha_ * v;
+      xn = x + T_ * v + half_t2_ * u;
+      vn = v + T_ * u;
+    }
+    // One flag per thread rather than a branch that throws inside the loop:
+    // exceptions may not leave an OpenMP region.
+    bad |= !std::isfinite(xn) | !std::isfinite(vn);
+    x_next[i] = xn;
+    velocity_next_[i] = vn;
+  }
+  if (bad) ThrowOverflow();
+  velocity_.swap(velocity_next_);
+  ++k_;
+}
+
+void FastEngine::ThrowOverflow() const {
+  const double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
+  for (int i = 0; i < n_; ++i) {
+    if (!std::isfinite(x_next[i]) || !std::isfinite(velocity_next_[i])) {
+      throw std::overflow_error(fmt::format(
+          "fast engine: the state of {} agent {} at k = {} is not a finite double (x = {}, v = {}); "
+          "values this large need the exact engine (--engine exact)",
+          malicious_index_[i] >= 0 ? "malicious" : "normal", i + 1, k_ + 1, x_next[i],
+          velocity_next_[i]));
+    }
+  }
+}
+
+}  // namespace dpmsr

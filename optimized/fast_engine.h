@@ -1,0 +1,140 @@
+// The optimised double engine: the same DP-MSR and conventional law as the
+// exact reference engine (reference/exact_engine.h), with the same public
+// entry points, on IEEE double. It follows the exact engine's semantics step
+// for step: dynamics `eqn: SecondOrderDynamicsDicrete`, control law `eq3` /
+// `eqn: DelayControl1`, trimming of step 2 (reference/trimming.h, including
+// the tie rule), asynchronous updates with held samples, per-edge delays,
+// omissive faults (trim f - m_i), time-varying G0[k], malicious positions.
+//
+// What differs is arithmetic and layout:
+//   * Inputs are converted with ToDouble (model/rational.h). A value that
+//     is not a dyadic rational with a 53-bit mantissa (0.3, 1/3, 1e300) is
+//     then not exact; optimized/forward_error.h bounds the consequences.
+//   * State is structure-of-arrays: one array per quantity, indexed by agent.
+//   * Positions live in a ring of the last tau + 2 steps (tau + 1 for
+//     delayed sampling, one more so that the samples used by the last step
+//     stay readable through kept()).
+//   * In-neighbours are read straight from the scenario graph's CSR arrays;
+//     per-edge state (trim status, sampling time) is one array over the CSR
+//     slots.
+//   * Steps run in parallel across agents (OpenMP) with per-thread scratch
+//     allocated once: the step loop allocates nothing.
+//
+// Non-finite values. Every value a step reads is finite, so no comparison
+// ever sees a NaN: the constructor refuses (InputError naming the field) any
+// input that does not convert to a finite double, and Step() refuses (throws
+// std::overflow_error naming the agent and time) when a new position or
+// velocity would be +-inf or NaN, e.g. because an untrimmed malicious value
+// near the top of the double range overflows a sum. Huge finite values
+// (1e300) are ordinary values: they are trimmed like any other. After Step()
+// throws, the engine may only be destroyed.
+#ifndef DPMSR_OPTIMIZED_FAST_ENGINE_H_
+#define DPMSR_OPTIMIZED_FAST_ENGINE_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "model/scenario.h"
+
+namespace dpmsr {
+
+// A neighbour position a normal agent used in the last step: x-hat_j[time]
+// (its value as the engine read it) with weight a_ij.
+struct FastSample {
+  int neighbour = 0;
+  int64_t time = 0;
+  double weight = 0;
+  double value = 0;
+};
+
+class FastEngine {
+ public:
+  // Validates the scenario (throws InputError), converts it to double
+  // (throws InputError for a value that is not a finite double) and sets
+  // the state at k = 0 from x0, v0, delta and the history z[0].
+  explicit FastEngine(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  int64_t k() const { return k_; }
+
+  // Advances from k to k + 1. Throws std::overflow_error when a new state
+  // value is not finite (see the file comment).
+  void Step();
+
+  // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
+  double position(int i) const { return position_hat(i, k_) + delta_[i]; }
+  double velocity(int i) const { return velocity_[i]; }
+  // x-hat_i[time] for time in [k - tau - 1, k] and time >= -tau (times
+  // before 0 come from z[0]).
+  double position_hat(int i, int64_t time) const;
+
+  // Whether agent i sampled and trimmed at time k-1 (an update time).
+  bool updated_last_step(int i) const { return updated_[i] != 0; }
+  // The neighbours agent i ignored at its last update, ascending. The
+  // reference stays valid until the next call of ignored() on this engine.
+  const std::vector<int>& ignored(int i) const;
+  // The number of values agent i missed at its last update (omissions).
+  int missed(int i) const { return missed_[i]; }
+  // What normal agent i used in the last step: the kept neighbours,
+  // ascending, with sampling times, weights and the values read. Empty for
+  // malicious agents and before the first step (as ExactEngine::used).
+  std::vector<FastSample> kept(int i) const;
+
+ private:
+  // Per CSR slot of the scenario graph: what agent i did with that
+  // neighbour at its last update.
+  enum SlotStatus : uint8_t { kKept, kIgnored, kMissed, kAbsent };
+
+  int64_t RingIndex(int64_t time) const;
+  // Steps 1-2 and the held sums for normal agent i at an update time k.
+  void SampleAndTrim(int i, int thread);
+  // Throws std::overflow_error for the first agent whose new state is not
+  // finite.
+  void ThrowOverflow() const;
+
+  Scenario scenario_;
+  int n_ = 0;
+  int64_t k_ = 0;
+  int64_t ring_size_ = 2;  // tau + 2
+  bool synchronous_ = true;
+  double T_ = 0, alpha_ = 0, half_t2_ = 0, inv_half_t2_ = 0;
+
+  // Structure of arrays, indexed by agent.
+  std::vector<double> ring_;  // ring_[RingIndex(t) * n + i] = x-hat_i[t]
+  std::vector<double> velocity_, velocity_next_;
+  std::vector<double> delta_;
+  // The held part of u_i (fixed at each update, Section
+  // `Subsec: AsynchFormulation`): u_i = held_sum_i - held_weight_i x_i - alpha v_i
+  // with held_sum_i = sum_kept a_ij x-hat_j[t_j] and held_weight_i = sum_kept a_ij.
+  std::vector<double> held_sum_, held_weight_;
+  std::vector<double> uniform_weight_;  // a_ij of agent i for kKept, kDegree
+  std::vector<int> missed_;
+  std::vector<int> malicious_index_;    // index into scenario.malicious or -1
+  std::vector<uint8_t> updated_;
+  std::vector<uint8_t> omitting_;       // agent omits its transmission now
+
+  // Per CSR slot of scenario.graph (edges() order).
+  std::vector<uint8_t> status_;
+  std::vector<int64_t> sample_time_;     // asynchronous only
+  std::vector<int> delay_index_;         // into scenario.delays, or -1
+  std::vector<double> edge_weight_;      // kExplicit only
+  // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
+  std::vector<std::vector<uint8_t>> present_;
+  const std::vector<uint8_t>* present_now_ = nullptr;  // G0[k]; null: G0[k] = G
+  // Malicious targets x-hat_m[k+1], converted once: targets_[m][q].
+  std::vector<std::vector<double>> targets_;
+
+  // Per-thread scratch of size max in-degree, allocated in the constructor.
+  struct Scratch {
+    std::vector<double> value;
+    std::vector<int> slot;
+    std::vector<int> upper, lower;
+    std::vector<uint8_t> drop;
+  };
+  std::vector<Scratch> scratch_;
+  mutable std::vector<int> ignored_scratch_;
+};
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_OPTIMIZED_FAST_ENGINE_H_
