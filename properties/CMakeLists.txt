@@ -9,5 +9,10 @@ dpmsr_add_test(NAME matrix_forms_property SOURCES matrix_forms_property.cc LABEL
                LIBS dpmsr::reference dpmsr::generators
                RC_PARAMS "seed=20261212 max_success=1000")
 
+# The safety half of Theorems NecSufSynch and DelaySuf.
+dpmsr_add_test(NAME safety_property SOURCES safety_property.cc LABEL property
+               LIBS dpmsr::reference dpmsr::generators
+               RC_PARAMS "seed=20261212 max_success=1000")
+
 add_subdirectory(robustness)
 add_subdirectory(optimized)

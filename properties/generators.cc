@@ -92,7 +92,7 @@ rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
     for (int m = 0; m < n_malicious; ++m) {
       MaliciousAgent a;
       a.agent = agents[m];
-      a.positions = Draw(genDyadic(12, 2), *rc::gen::inRange(1, 4));
+      a.positions = Draw(genDyadic(64, 2), *rc::gen::inRange(1, 4));  // often far outside
       if (shape.asynchronous && *rc::gen::inRange(0, 3) == 0) {
         for (int64_t k = 0; k < s.steps; ++k) {
           if (*rc::gen::inRange(0, 3) == 0) a.omit_times.push_back(k);
