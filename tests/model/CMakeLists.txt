@@ -1,1 +1,7 @@
 # Unit tests of the model: rationals, digraphs, scenario format, validation.
+dpmsr_add_test(NAME rational_test SOURCES rational_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
+dpmsr_add_test(NAME digraph_test SOURCES digraph_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
+dpmsr_add_test(NAME scenario_json_test SOURCES scenario_json_test.cc LABEL unit
+               LIBS dpmsr::model GTest::gmock)
+target_compile_definitions(scenario_json_test PRIVATE
+                           DPMSR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

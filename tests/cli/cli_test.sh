@@ -1,0 +1,169 @@
+#!/bin/sh
+# Usage: cli_test.sh DPMSR_BINARY EXAMPLES_DIR
+#
+# Each check runs dpmsr, then tests its exit status and output. Every
+# failed check is reported; the script exits 1 if any failed.
+dpmsr=$1
+examples=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# run ARGS...: runs dpmsr, leaving the status in $status and the output in
+# $work/out and $work/err.
+run() {
+  "$dpmsr" "$@" >"$work/out" 2>"$work/err"
+  status=$?
+}
+
+# expect_error NAME STATUS TEXT...: the last run exited with STATUS and its
+# stderr contains every TEXT (fixed strings).
+expect_error() {
+  name=$1
+  want=$2
+  shift 2
+  if [ "$status" -ne "$want" ]; then
+    fail "$name: exit status $status, expected $want; stderr: $(cat "$work/err")"
+  fi
+  for text in "$@"; do
+    if ! grep -qF -- "$text" "$work/err"; then
+      fail "$name: stderr lacks \"$text\"; stderr: $(cat "$work/err")"
+    fi
+  done
+}
+
+# A valid scenario with T = 1/2, whose condition eqn:alpha_T allows
+# 9/4 <= alpha <= 15/4; alpha is substituted below.
+scenario() {
+  cat <<JSON
+{"agents": 3, "edges": [[1,2],[2,3],[3,1],[2,1]],
+ "T": "1/2", "alpha": "$1", "f": 0,
+ "x0": ["0","1","2"], "v0": ["0","0","0"], "steps": 5}
+JSON
+}
+
+# --- missing file
+run simulate "$work/no-such-file.json"
+expect_error "missing file" 2 "error: $work/no-such-file.json: cannot open the scenario file"
+
+# --- malformed JSON
+printf '{"agents": 3,' >"$work/malformed.json"
+run simulate "$work/malformed.json"
+expect_error "malformed JSON" 2 "error: $work/malformed.json: invalid JSON"
+
+# --- unknown key in a file: named in the message
+scenario 3 | sed 's/"f": 0/"f": 0, "stpes": 4/' >"$work/unknown-key.json"
+run simulate "$work/unknown-key.json"
+expect_error "unknown key" 2 "error: stpes: unknown key"
+
+# --- unknown --example
+run simulate --example no-such-example
+expect_error "unknown --example" 2 "error: --example: unknown example \"no-such-example\"" \
+  "paper-sync-dpmsr"
+
+# --- --decimal 0
+run simulate --example paper-sync-dpmsr --decimal 0 --csv -
+expect_error "--decimal 0" 2 "error: --decimal: must be >= 1, got 0"
+if [ -s "$work/out" ]; then fail "--decimal 0: wrote a CSV anyway"; fi
+
+# --- options CLI11 itself refuses: non-zero exit, the option named
+run simulate --example paper-sync-dpmsr --decimal abc
+if [ "$status" -eq 0 ]; then fail "--decimal abc: exit status 0"; fi
+if ! grep -qF -- "--decimal" "$work/err"; then fail "--decimal abc: stderr lacks --decimal"; fi
+run simulate --example paper-sync-dpmsr --engine double
+if [ "$status" -eq 0 ]; then fail "--engine double: exit status 0"; fi
+if ! grep -qF -- "--engine" "$work/err"; then fail "--engine double: stderr lacks --engine"; fi
+
+# --- --steps overrides the scenario and is validated like it
+run simulate --example paper-sync-dpmsr --steps -3
+expect_error "--steps -3" 2 "error: steps: must be >= 0, got -3"
+
+# --- neither a file nor --example
+run simulate
+expect_error "no scenario" 2 "error: scenario:"
+
+# --- condition eqn:alpha_T: alpha = 4 gives alpha T = 2 > 15/8
+scenario 4 >"$work/alpha.json"
+run simulate "$work/alpha.json"
+expect_error "alpha_T violated" 2 "error: alpha: condition eqn:alpha_T fails" \
+  "--allow-alpha-T-violation"
+run simulate "$work/alpha.json" --allow-alpha-T-violation
+expect_error "alpha_T violated, overridden" 0
+# The boundary alpha = 15/4 (alpha T = 15/8 = 2 - T^2/2) is allowed.
+scenario 15/4 >"$work/boundary.json"
+run simulate "$work/boundary.json"
+expect_error "alpha_T boundary" 0
+
+# --- a validation error from a file read on standard input
+scenario 3 | sed 's/"f": 0/"f": -1/' >"$work/f.json"
+"$dpmsr" simulate - <"$work/f.json" >"$work/out" 2>"$work/err"
+status=$?
+expect_error "f < 0 on stdin" 2 "error: f: must be >= 0, got -1"
+
+# --- CSV of the paper's synchronous example: exact fractions by default
+run simulate --example paper-sync-dpmsr --csv -
+expect_error "paper-sync-dpmsr" 0 "safety interval"
+csv=$work/out
+if [ "$(head -n 1 "$csv")" != "k,agent,x,v" ]; then
+  fail "CSV header is \"$(head -n 1 "$csv")\", expected k,agent,x,v"
+fi
+rows=$(($(wc -l <"$csv") - 1))
+if [ "$rows" -ne 2005 ]; then fail "CSV has $rows data rows, expected 401 * 5 = 2005"; fi
+# Row r (0-based, after the header) is k = r / 5, agent r % 5 + 1; four
+# fields each.
+bad=$(awk -F, 'NR > 1 {
+  r = NR - 2
+  if (NF != 4 || $1 != int(r / 5) || $2 != r % 5 + 1) { print NR ": " $0; exit }
+}' "$csv")
+if [ -n "$bad" ]; then fail "CSV row out of order or malformed: $bad"; fi
+# k = 0 is the initial state: x0 = (10, 4, 2.5, 1, 8), v0 = (0, -6, -5, 1, 4).
+for row in "0,1,10,0" "0,2,4,-6" "0,3,5/2,-5" "0,4,1,1" "0,5,8,4"; do
+  if ! grep -qx -- "$row" "$csv"; then fail "CSV lacks the row $row"; fi
+done
+# Agent 1 is malicious and stays at 10: x_1[k] = 10 and v_1[k] = 0 for every k.
+if [ "$(grep -c '^[0-9]*,1,10,0$' "$csv")" -ne 401 ]; then
+  fail "agent 1 is not at 10 with v = 0 in all 401 rows"
+fi
+# Exact values: integers or p/q, no decimal point or exponent.
+if grep -v '^k,' "$csv" | grep -q '[.eE]'; then
+  fail "CSV values are not exact fractions: $(grep -v '^k,' "$csv" | grep '[.eE]' | head -n 1)"
+fi
+if ! grep -q '^[0-9]*,[2-5],-\{0,1\}[0-9]*/[0-9]*,' "$csv"; then
+  fail "no fractional position of a normal agent in the CSV"
+fi
+
+# --- --decimal 8 and --steps
+run simulate --example paper-sync-dpmsr --csv - --decimal 8 --steps 3
+expect_error "--decimal 8 --steps 3" 0
+if [ "$(wc -l <"$work/out")" -ne 21 ]; then
+  fail "--steps 3: $(wc -l <"$work/out") lines, expected 1 + 4 * 5 = 21"
+fi
+for row in "0,1,10.000000,0.0000000" "0,3,2.5000000,-5.0000000" "0,2,4.0000000,-6.0000000" \
+           "3,1,10.000000,0.0000000"; do
+  if ! grep -qx -- "$row" "$work/out"; then fail "--decimal 8: lacks the row $row"; fi
+done
+
+# --- --csv FILE writes the same rows as --csv -
+run simulate --example paper-sync-dpmsr --csv "$work/file.csv" --steps 2
+expect_error "--csv FILE" 0
+"$dpmsr" simulate --example paper-sync-dpmsr --csv - --steps 2 2>/dev/null >"$work/stdout.csv"
+if ! cmp -s "$work/file.csv" "$work/stdout.csv"; then fail "--csv FILE differs from --csv -"; fi
+
+# --- the examples directory matches the embedded examples
+run simulate "$examples/paper-sync-dpmsr.json" --csv - --steps 5
+cp "$work/out" "$work/from-file.csv"
+run simulate --example paper-sync-dpmsr --csv - --steps 5
+if ! cmp -s "$work/out" "$work/from-file.csv"; then
+  fail "examples/paper-sync-dpmsr.json and --example paper-sync-dpmsr differ"
+fi
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"
