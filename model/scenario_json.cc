@@ -33,6 +33,7 @@ class ExactDomBuilder {
   bool string(json::string_t& s) { return Put(json(s)); }
   bool binary(json::binary_t&) { return Put(json(nullptr)); }
   bool start_object(std::size_t) {
+    names_.push_back(NextName());
     Put(json::object());
     stack_.push_back(last_);
     keys_.emplace_back();
@@ -40,7 +41,8 @@ class ExactDomBuilder {
   }
   bool key(json::string_t& k) {
     if (!keys_.back().insert(k).second) {
-      throw InputError(Path() + k, "the key appears twice in one object");
+      const std::string path = Path();
+      throw InputError(path.empty() ? k : path + "." + k, "the key appears twice in one object");
     }
     pending_key_ = k;
     return true;
@@ -48,9 +50,11 @@ class ExactDomBuilder {
   bool end_object() {
     stack_.pop_back();
     keys_.pop_back();
+    names_.pop_back();
     return true;
   }
   bool start_array(std::size_t) {
+    names_.push_back(NextName());
     Put(json::array());
     stack_.push_back(last_);
     keys_.emplace_back();
@@ -79,13 +83,28 @@ class ExactDomBuilder {
     }
     return true;
   }
-  std::string Path() const { return stack_.size() <= 1 ? "" : "(nested) "; }
+  // The name of a container about to start: its key, or [index] in a list.
+  std::string NextName() const {
+    if (stack_.empty()) return "";
+    if (stack_.back()->is_array()) return fmt::format("[{}]", stack_.back()->size());
+    return pending_key_;
+  }
+  // The open containers as a field name, e.g. malicious.1 or delays[0].
+  std::string Path() const {
+    std::string out;
+    for (const std::string& name : names_) {
+      if (!out.empty() && !name.empty() && name.front() != '[') out += ".";
+      out += name;
+    }
+    return out;
+  }
 
   std::string_view source_;
   json root_;
   json* last_ = nullptr;
   std::vector<json*> stack_;
   std::vector<std::set<std::string>> keys_;
+  std::vector<std::string> names_;  // parallel to stack_
   std::string pending_key_;
 };
 
