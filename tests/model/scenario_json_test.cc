@@ -465,17 +465,21 @@ TEST(ParseErrorTest, DuplicateKeyTopLevel) {
 }
 
 TEST(ParseErrorTest, DuplicateKeyNested) {
+  // The field is the full path of the repeated key.
   json j = Base();
   j.erase("malicious");
   std::string text = j.dump();
   text.insert(1, R"("malicious": {"1": {"positions": ["10"], "positions": ["9"]}}, )");
-  try {
-    ParseScenario(text, "test.json");
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.field(), HasSubstr("positions"));
-    EXPECT_THAT(e.what(), HasSubstr("twice"));
-  }
+  EXPECT_PARSE_ERROR(text, "malicious.1.positions", "twice");
+  text = j.dump();
+  text.insert(1, R"("malicious": {"1": {"positions": ["10"]}, "1": {"positions": ["9"]}}, )");
+  EXPECT_PARSE_ERROR(text, "malicious.1", "twice");
+  text = j.dump();
+  text.insert(1, R"("delays": [{"edge": [4,2], "delay": 0}, {"edge": [4,2], "edge": [1,2]}], )");
+  EXPECT_PARSE_ERROR(text, "delays[1].edge", "twice");
+  text = j.dump();
+  text.insert(1, R"("history": [[{"a": 1, "a": 2}]], )");
+  EXPECT_PARSE_ERROR(text, "history[0][0].a", "twice");
 }
 
 TEST(ParseErrorTest, UnknownKeyTopLevel) {
