@@ -106,16 +106,19 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 // a node t1 in S1 \ X1 and t2 in S2 \ X2 ("T-nodes"); every unordered pair is
 // enumerated once with anchors a = min(S1 \ X1) < b = min(S2 \ X2), so nodes
 // below a are no T-node and nodes below b are no T-node of S2. Propagation
-// (all rules remove only values that no pair of cost < bound_ obeying the
-// anchors can use):
-//  * a node surely in S1 with >= r in-neighbours surely outside S1 is in X1;
-//    the count of such nodes is a lower bound on the cost;
-//  * a T-node (an anchor, or when the cost bound is tight any S1 node not
-//    yet in X1) with exactly r-1 in-neighbours surely outside S1 pulls all
-//    its other in-neighbours into S1;
-//  * when tight, a node that could not be a T-node of S1 cannot be in S1:
-//    this is the k-core-like peeling of the r-robustness case;
-//  * a node below a that is surely in S1 must end in X1.
+// removes only values that no pair of cost < bound_ obeying the anchors uses,
+// except the dominance rule, which keeps at least one cheapest pair:
+//  * a node surely in S1 with >= r in-neighbours surely outside S1 (or below
+//    a) is in X1; the cost is a sum over nodes, so these plus, for each
+//    undecided node, the cheapest value of its domain bound the cost below;
+//  * when that bound leaves no unit of cost (tight), every node takes a
+//    cheapest value: the k-core-like peeling of the r-robustness case;
+//  * a T-node (an anchor, or when tight any S1 node not in X1) with exactly
+//    r-1 in-neighbours surely outside S1 pulls its other in-neighbours in;
+//  * dominance: a node in neither set with < r in-neighbours outside S1
+//    could join S1 as a T-node at no cost, so "neither" is removed for it.
+// Nodes are renumbered by decreasing in-degree; leaves and every search node
+// (completed with all undecided nodes in neither set) update the incumbent.
 template <int W>
 class BranchAndBound {
  public:
@@ -123,9 +126,17 @@ class BranchAndBound {
 
   BranchAndBound(const Digraph& g, int r, const Deadline& deadline)
       : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline),
-        all_(internal::FirstBits<W>(n_)), in_(n_) {
-    for (int v = 0; v < n_; ++v) {
-      for (int u : g.in_neighbours(v)) in_[v].Set(u);
+        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_) {
+    // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
+    // the first anchors need many in-neighbours inside and propagate most.
+    for (int v = 0; v < n_; ++v) agent_[v] = v;
+    std::stable_sort(agent_.begin(), agent_.end(), [&](int u, int v) {
+      return g.in_degree(u) > g.in_degree(v);
+    });
+    std::vector<int> node(n_);
+    for (int k = 0; k < n_; ++k) node[agent_[k]] = k;
+    for (int k = 0; k < n_; ++k) {
+      for (int u : g.in_neighbours(agent_[k])) in_[k].Set(node[u]);
     }
   }
 
@@ -176,35 +187,33 @@ class BranchAndBound {
 
   std::vector<int> Agents(const B& b) const {
     std::vector<int> a;
-    b.ForEach([&](int v) { a.push_back(v); });
+    b.ForEach([&](int k) { a.push_back(agent_[k]); });
+    std::sort(a.begin(), a.end());
     return a;
   }
 
-  // One side of the propagation; `in`, `out` = surely in / outside the set,
-  // `below` = nodes that may not be T-nodes of it, `must` = its anchor.
-  // Adds forced values to pull (must be in the set) and ban (must not).
-  bool PropagateSide(const B& in, const B& out, const B& x, const B& below,
-                     const B& must, const B& maybe, bool tight, B& pull,
-                     B& ban) const {
+  // One side of the propagation. in / no = surely in the set / value
+  // removed; below = nodes that may not be T-nodes of it. Sets x (surely in
+  // X: >= r in-neighbours surely outside, or below and in the set); returns
+  // false when a node below is surely in the set yet surely a T-node.
+  bool SideX(const B& in, const B& no, const B& below, B& x) const {
     bool ok = true;
-    AndNot(in, x).ForEach([&](int v) {
-      if (!ok) return;
-      if (below.Test(v)) {
-        // Must end in X: needs one more unit of cost and r outside.
-        if (tight || CountAnd(in_[v], AndNot(all_, in)) < r_) ok = false;
-        return;
-      }
-      if ((tight || must.Test(v)) && CountAnd(in_[v], out) == r_ - 1) {
-        pull = pull | AndNot(in_[v], in | out);
-      }
+    x = in & below;
+    AndNot(in, below).ForEach([&](int v) {
+      if (CountAnd(in_[v], no) >= r_) x.Set(v);
     });
-    if (!ok) return false;
-    if (tight) {
-      AndNot(maybe, in).ForEach([&](int v) {
-        if (below.Test(v) || CountAnd(in_[v], out) >= r_) ban.Set(v);
-      });
-    }
-    return true;
+    (in & below).ForEach([&](int v) {
+      if (CountAnd(in_[v], AndNot(all_, in)) < r_) ok = false;
+    });
+    return ok;
+  }
+
+  // Cost of putting undecided node v in the set: 1 if it would surely be in
+  // X, kNever if the value is not in its domain.
+  static constexpr int kNever = 1 << 20;
+  int SideCost(int v, const B& no, const B& below) const {
+    if (no.Test(v)) return kNever;
+    return below.Test(v) || CountAnd(in_[v], no) >= r_;
   }
 
   bool Propagate(State& s, Info& info) const {
@@ -212,29 +221,62 @@ class BranchAndBound {
       if ((s.no1 & s.no2 & s.no0).Any()) return false;
       info.in1 = s.no2 & s.no0;
       info.in2 = s.no1 & s.no0;
-      info.x1 = B{};
-      info.x2 = B{};
-      int lb = 0;
-      info.in1.ForEach([&](int v) {
-        if (CountAnd(in_[v], s.no1) >= r_) info.x1.Set(v), ++lb;
-      });
-      info.in2.ForEach([&](int v) {
-        if (CountAnd(in_[v], s.no2) >= r_) info.x2.Set(v), ++lb;
-      });
-      if (lb >= bound_) return false;
-      if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
-      info.tight = lb == bound_ - 1;
-      B pull1, pull2, ban1, ban2;
-      if (!PropagateSide(info.in1, s.no1, info.x1, below_a_, s.must1,
-                         AndNot(all_, s.no1), info.tight, pull1, ban1) ||
-          !PropagateSide(info.in2, s.no2, info.x2, below_b_, s.must2,
-                         AndNot(all_, s.no2), info.tight, pull2, ban2)) {
+      if (!SideX(info.in1, s.no1, below_a_, info.x1) ||
+          !SideX(info.in2, s.no2, below_b_, info.x2)) {
         return false;
       }
+      if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
       State t = s;
-      t.no0 = t.no0 | pull1 | pull2;
-      t.no2 = t.no2 | pull1 | ban2;
-      t.no1 = t.no1 | pull2 | ban1;
+      // Dominance: a node in neither set with fewer than r in-neighbours
+      // outside S1 could join S1 as a T-node without raising the cost (it
+      // only lowers outside counts in S1 and changes nothing for S2), so
+      // some cheapest pair puts no such node in neither set.
+      AndNot(all_, s.no0).ForEach([&](int v) {
+        if (CountAnd(in_[v], AndNot(all_, info.in1)) < r_ ||
+            CountAnd(in_[v], AndNot(all_, info.in2)) < r_) {
+          t.no0.Set(v);
+        }
+      });
+      // Lower bound: the cost is the sum over nodes of "in X"; a decided
+      // node adds its X status, an undecided one at least the cheapest of
+      // its values (0 for neither, 1 for a side where it is surely in X).
+      B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
+      int lb = info.x1.Count() + info.x2.Count();
+      bool ok = true;
+      undecided.ForEach([&](int v) {
+        int c0 = t.no0.Test(v) ? kNever : 0;
+        int m = std::min({c0, SideCost(v, s.no1, below_a_),
+                          SideCost(v, s.no2, below_b_)});
+        if (m == kNever) ok = false;
+        lb += m;
+      });
+      if (!ok || lb >= bound_) return false;
+      info.tight = lb == bound_ - 1;
+      if (info.tight) {
+        // No unit of cost is left: every node takes a cheapest value and
+        // every decided node not in X stays a T-node.
+        undecided.ForEach([&](int v) {
+          int c0 = t.no0.Test(v) ? kNever : 0;
+          int c1 = SideCost(v, s.no1, below_a_), c2 = SideCost(v, s.no2, below_b_);
+          int m = std::min({c0, c1, c2});
+          if (c1 > m) t.no1.Set(v);
+          if (c2 > m) t.no2.Set(v);
+        });
+      }
+      // A T-node with r-1 in-neighbours surely outside its set pulls its
+      // other in-neighbours in.
+      auto pull = [&](const B& in, const B& x, const B& no, const B& must,
+                      B& into_no_other) {
+        AndNot(in, x).ForEach([&](int v) {
+          if ((info.tight || must.Test(v)) && CountAnd(in_[v], no) == r_ - 1) {
+            B p = AndNot(in_[v], in | no);
+            t.no0 = t.no0 | p;
+            into_no_other = into_no_other | p;
+          }
+        });
+      };
+      pull(info.in1, info.x1, s.no1, s.must1, t.no2);
+      pull(info.in2, info.x2, s.no2, s.must2, t.no1);
       if (t == s) return true;
       s = t;
     }
@@ -303,7 +345,8 @@ class BranchAndBound {
   const int r_;
   const Deadline deadline_;
   const B all_;
-  std::vector<B> in_;
+  std::vector<B> in_;      // in-neighbours, internal numbering
+  std::vector<int> agent_;  // internal node -> agent
   int bound_ = 0;
   bool first_only_ = false;
   bool found_ = false;
