@@ -987,6 +987,10 @@ TEST(ValidateTest, MaliciousAgentsNotDistinct) {
     EXPECT_EQ(e.field(), "malicious.1");
     EXPECT_THAT(e.what(), HasSubstr("distinct"));
   }
+  // From a file: "01" and "1" are different keys naming the same agent.
+  json j = Base();
+  j["malicious"]["01"] = {{"positions", json::array({"9"})}};
+  EXPECT_VALIDATE_ERROR(j, "malicious.1", "distinct");
 }
 
 TEST(ValidateTest, UpdatesForAMaliciousAgent) {
