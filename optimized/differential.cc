@@ -83,14 +83,23 @@ class Comparison {
   }
 
   // Whether neighbour j's status at agent i's update at time k is within a
-  // near tie (see differential.h). `received` are the neighbours i received.
+  // near tie (see differential.h): some comparison that decides it (r_j with
+  // 0, or r_j with r_l) has an exact margin within the error bounds of its
+  // two values, and at least one of those values differs from the exact one
+  // in the fast engine (two exact values compare exactly, so exact ties,
+  // such as equal initial positions, must agree). `received` are the
+  // neighbours i received.
   bool NearTie(int i, int64_t k, int j, const std::vector<int>& received,
                const std::vector<double>& err, double own_error) const {
-    auto r = [&](int l) { return Rational(X(l, k - DelayOf(s_, l, i, k)) - X(i, k)); };
-    const Rational rj = r(j);
-    if (Abs(rj) <= UpperSum(err[j], own_error)) return true;
+    auto time = [&](int l) { return k - DelayOf(s_, l, i, k); };
+    auto inexact = [&](int l, int64_t t) { return FromDouble(fast_.position_hat(l, t)) != X(l, t); };
+    const Rational& own = X(i, k);
+    const Rational& xj = X(j, time(j));
+    const bool j_inexact = inexact(j, time(j));
+    if ((j_inexact || inexact(i, k)) && Abs(Rational(xj - own)) <= UpperSum(err[j], own_error)) return true;
     for (int l : received) {
-      if (l != j && Abs(Rational(rj - r(l))) <= UpperSum(err[j], err[l])) return true;
+      if (l == j || !(j_inexact || inexact(l, time(l)))) continue;
+      if (Abs(Rational(xj - X(l, time(l)))) <= UpperSum(err[j], err[l])) return true;
     }
     return false;
   }

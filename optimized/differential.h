@@ -7,8 +7,10 @@
 // competing values is within the bound: for a neighbour j whose status
 // differs, either |r_j| <= err_j + E (r_j = x-hat_j[t_j] - x-hat_i[k], so its
 // sign is uncertain) or |r_j - r_l| <= err_j + err_l for another received
-// neighbour l (their order is uncertain), err the bound on each value read.
-// Then j's status follows from the signs and pairwise orders alone, so a
+// neighbour l (their order is uncertain), err the bound on each value read,
+// and the fast engine's value of j or of its competitor is not exact (two
+// exact values compare exactly: exact ties must agree). Otherwise, since
+// j's status follows from those signs and pairwise orders alone, a
 // disagreement without such a near tie is a bug. A near-tie disagreement
 // ends the comparison of that scenario (the states then follow different
 // trimmed graphs) and is reported as such.
