@@ -4,8 +4,15 @@
 add_library(dpmsr_robustness
   constructions.cc
   graph_io.cc
+  milp.cc
   robustness.cc
 )
 add_library(dpmsr::robustness ALIAS dpmsr_robustness)
 target_include_directories(dpmsr_robustness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dpmsr_robustness PUBLIC dpmsr::model fmt::fmt)
+
+# The `dpmsr robustness` subcommand, linked into the dpmsr binary by cli/.
+add_library(dpmsr_robustness_cli ${PROJECT_SOURCE_DIR}/cli/robustness_command.cc)
+target_include_directories(dpmsr_robustness_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dpmsr_robustness_cli PUBLIC dpmsr::robustness CLI11::CLI11
+                      nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,226 @@
+#include "cli/robustness_command.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "model/input_error.h"
+#include "robustness/graph_io.h"
+#include "robustness/milp.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+struct CliOptions {
+  std::string path;
+  std::optional<int> r, s;
+  bool profile = false;
+  std::string format = "scenario";
+  bool certificate = false;
+  std::string algorithm = "bnb";
+  std::optional<double> time_limit;
+  bool json = false;
+  std::string export_lp;
+};
+
+std::string ReadInput(const std::string& path) {
+  if (path == "-") {
+    return std::string(std::istreambuf_iterator<char>(std::cin), {});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("FILE", fmt::format("cannot read '{}'", path));
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<int> OneBased(const std::vector<int>& a) {
+  std::vector<int> b;
+  for (int v : a) b.push_back(v + 1);
+  return b;
+}
+
+nlohmann::json PairJson(const RobustnessPair& p) {
+  return {{"r", p.r},           {"S1", OneBased(p.s1)}, {"S2", OneBased(p.s2)},
+          {"X1", OneBased(p.x1)}, {"X2", OneBased(p.x2)}};
+}
+
+std::string PairText(const RobustnessPair& p) {
+  return fmt::format("S1 = {{{}}}, S2 = {{{}}}, X^{}_S1 = {{{}}}, X^{}_S2 = {{{}}}",
+                     fmt::join(OneBased(p.s1), ","), fmt::join(OneBased(p.s2), ","),
+                     p.r, fmt::join(OneBased(p.x1), ","), p.r,
+                     fmt::join(OneBased(p.x2), ","));
+}
+
+RobustnessOptions MakeOptions(const CliOptions& o) {
+  RobustnessOptions ro;
+  ro.algorithm = ParseRobustnessAlgorithm(o.algorithm);
+  if (o.time_limit) {
+    ro.deadline = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(*o.time_limit));
+  }
+  return ro;
+}
+
+std::string Undecided(const CliOptions& o) {
+  return fmt::format("undecided within {} s", *o.time_limit);
+}
+
+void Decide(const CliOptions& o, const Digraph& g, int index) {
+  auto start = std::chrono::steady_clock::now();
+  RobustnessDecision d = DecideRobustness(g, *o.r, o.s.value_or(1), MakeOptions(o));
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int s = o.s.value_or(1);
+  std::string status = d.verdict == Verdict::kRobust      ? "robust"
+                       : d.verdict == Verdict::kNotRobust ? "not robust"
+                                                          : Undecided(o);
+  if (o.json) {
+    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()},
+                        {"r", *o.r}, {"s", s}, {"status", status},
+                        {"seconds", seconds}};
+    j["robust"] = d.verdict == Verdict::kUndecided
+                      ? nlohmann::json(nullptr)
+                      : nlohmann::json(d.verdict == Verdict::kRobust);
+    if (o.certificate && d.certificate) j["certificate"] = PairJson(*d.certificate);
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  fmt::print("graph {}: {} agents, {} edges: ({},{})-robust: {} ({:.3f} s)\n",
+             index, g.num_agents(), g.num_edges(), *o.r, s,
+             d.verdict == Verdict::kRobust      ? "yes"
+             : d.verdict == Verdict::kNotRobust ? "no"
+                                                : status,
+             seconds);
+  if (o.certificate && d.certificate) {
+    fmt::print("  certificate: {}\n", PairText(*d.certificate));
+  }
+}
+
+void Profile(const CliOptions& o, const Digraph& g, int index) {
+  auto start = std::chrono::steady_clock::now();
+  RobustnessProfile p = ComputeProfile(g, MakeOptions(o));
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int rmax = static_cast<int>(p.s_upper.size());
+  if (o.json) {
+    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()}};
+    if (p.complete()) {
+      j["max_r"] = p.max_r_upper;
+      nlohmann::json prof = nlohmann::json::object();
+      for (int r = 1; r <= rmax; ++r) prof[std::to_string(r)] = p.s_upper[r - 1];
+      j["profile"] = prof;
+    } else {
+      j["status"] = Undecided(o);
+      j["max_r_bounds"] = {p.max_r_lower, p.max_r_upper};
+      nlohmann::json prof = nlohmann::json::object();
+      for (int r = 1; r <= rmax; ++r) {
+        prof[std::to_string(r)] = {p.s_lower[r - 1], p.s_upper[r - 1]};
+      }
+      j["profile_bounds"] = prof;
+    }
+    j["seconds"] = seconds;
+    if (o.certificate) {
+      nlohmann::json certs = nlohmann::json::object();
+      for (int r = 1; r <= rmax; ++r) {
+        if (p.witness[r - 1]) certs[std::to_string(r)] = PairJson(*p.witness[r - 1]);
+      }
+      j["certificates"] = certs;
+    }
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::string prof;
+  for (int r = 1; r <= rmax; ++r) {
+    int lo = p.s_lower[r - 1], hi = p.s_upper[r - 1];
+    prof += lo == hi ? fmt::format(" {}:{}", r, hi) : fmt::format(" {}:{}..{}", r, lo, hi);
+  }
+  if (p.complete()) {
+    fmt::print("graph {}: {} agents, {} edges, max r {}, largest s per r{} ({:.3f} s)\n",
+               index, g.num_agents(), g.num_edges(), p.max_r_upper, prof, seconds);
+  } else {
+    fmt::print("graph {}: {} agents, {} edges: {}; proven: max r in {}..{}, "
+               "largest s per r{} ({:.3f} s)\n",
+               index, g.num_agents(), g.num_edges(), Undecided(o), p.max_r_lower,
+               p.max_r_upper, prof, seconds);
+  }
+  if (o.certificate) {
+    for (int r = 1; r <= rmax; ++r) {
+      if (p.witness[r - 1]) {
+        fmt::print("  r = {}: not ({},{})-robust: {}\n", r, r, p.s_upper[r - 1] + 1,
+                   PairText(*p.witness[r - 1]));
+      }
+    }
+  }
+}
+
+void Run(const CliOptions& o) {
+  if (o.path.empty()) throw InputError("FILE", "give a graph file, or - for stdin");
+  if (o.r && o.profile) throw InputError("--profile", "give either --r (and --s) or --profile");
+  if (o.s && !o.r) throw InputError("--s", "needs --r");
+  if (o.r && *o.r <= 0) throw InputError("--r", fmt::format("must be >= 1, got {}", *o.r));
+  if (o.s && *o.s <= 0) throw InputError("--s", fmt::format("must be >= 1, got {}", *o.s));
+  if (o.time_limit && !(*o.time_limit > 0)) {
+    throw InputError("--time-limit", fmt::format("must be > 0, got {}", *o.time_limit));
+  }
+  ParseRobustnessAlgorithm(o.algorithm);
+  GraphFormat format = ParseGraphFormat(o.format);
+  std::vector<Digraph> graphs = ReadGraphs(ReadInput(o.path), format, o.path);
+  for (const Digraph& g : graphs) {
+    if (o.s && *o.s > g.num_agents()) {
+      throw InputError("--s", fmt::format("must be <= n = {}, got {}", g.num_agents(), *o.s));
+    }
+  }
+  if (!o.export_lp.empty()) {
+    if (graphs.size() != 1) {
+      throw InputError("--export-lp", fmt::format("needs exactly one graph, got {}", graphs.size()));
+    }
+    std::ofstream out(o.export_lp);
+    out << (o.r ? MinCostLp(graphs[0], *o.r) : MaxRobustnessLp(graphs[0]));
+    if (!out) throw InputError("--export-lp", fmt::format("cannot write '{}'", o.export_lp));
+    return;
+  }
+  int index = 0;
+  for (const Digraph& g : graphs) {
+    ++index;
+    if (o.r) {
+      Decide(o, g, index);
+    } else {
+      Profile(o, g, index);
+    }
+  }
+}
+
+}  // namespace
+
+void AddRobustnessCommand(CLI::App& app) {
+  auto o = std::make_shared<CliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "robustness", "Exact (r,s)-robustness: decide, profile, certify");
+  cmd->add_option("FILE", o->path, "graph file, or - for standard input");
+  cmd->add_option("--r", o->r, "decide (r,s)-robustness for this r (>= 1)");
+  cmd->add_option("--s", o->s, "with --r: the s to decide (1..n, default 1)");
+  cmd->add_flag("--profile", o->profile,
+                "largest s for each r = 1..ceil(n/2) and the largest r (default)");
+  cmd->add_option("--format", o->format, "scenario (default), edgelist, graph6, digraph6");
+  cmd->add_flag("--certificate", o->certificate,
+                "print a violating pair (S1, S2) with X^r_S1, X^r_S2");
+  cmd->add_option("--algorithm", o->algorithm,
+                  fmt::format("bnb (default, n <= {}) or exhaustive (n <= {})",
+                              kMaxBranchAndBound, kMaxExhaustive));
+  cmd->add_option("--time-limit", o->time_limit,
+                  "seconds per graph; then 'undecided within N s' and proven bounds");
+  cmd->add_flag("--json", o->json, "one JSON line per graph");
+  cmd->add_option("--export-lp", o->export_lp,
+                  "write the Usevitch-Panagou MILP (LP format) instead: the (r,s) "
+                  "programme with --r, else the largest-r programme");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace dpmsr

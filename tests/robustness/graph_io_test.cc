@@ -1,0 +1,140 @@
+// Graph formats against hand-decoded strings (nauty's format description)
+// and round trips; constructions against their definitions.
+#include "robustness/graph_io.h"
+
+#include <gtest/gtest.h>
+
+#include "model/input_error.h"
+#include "robustness/constructions.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+// "Bw": 'B' - 63 = 3 agents, 'w' - 63 = 56 = 111000b: x01 = x02 = x12 = 1.
+TEST(Graph6, DecodesK3) {
+  Digraph g = ParseGraph6("Bw", "test");
+  EXPECT_EQ(g.num_agents(), 3);
+  EXPECT_EQ(g.num_edges(), 6);
+  EXPECT_EQ(ToGraph6(g), "Bw");
+  EXPECT_EQ(ParseGraph6(">>graph6<<Bw\r", "test").num_edges(), 6);
+}
+
+// "Bg": 'g' - 63 = 40 = 101000b: x01 = 1, x02 = 0, x12 = 1: the path 1-2-3.
+TEST(Graph6, DecodesPath) {
+  Digraph g = ParseGraph6("Bg", "test");
+  EXPECT_TRUE(g.HasEdge(0, 1) && g.HasEdge(1, 0) && g.HasEdge(1, 2));
+  EXPECT_FALSE(g.HasEdge(0, 2));
+}
+
+// "&BG?" (from nauty-directg, `nauty-showg -a` prints row 0 as 001): 'G' -
+// 63 = 8 = 001000b: only x(0,2), the arc 1 -> 3, so agent 3 receives 1.
+TEST(Digraph6, DecodesArcDirection) {
+  Digraph g = ParseDigraph6("&BG?", "test");
+  ASSERT_EQ(g.num_edges(), 1);
+  EXPECT_EQ(g.edges()[0], (Edge{0, 2}));
+  EXPECT_EQ(ToDigraph6(g), "&BG?");
+}
+
+TEST(Formats, RoundTrips) {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    Digraph d = ErdosRenyiDigraph(static_cast<int>(seed * 4), 0.3, seed);
+    EXPECT_EQ(ParseDigraph6(ToDigraph6(d), "t").edges(), d.edges());
+    EXPECT_EQ(ParseEdgeList(ToEdgeList(d), "t").edges(), d.edges());
+    Digraph u = d.Symmetrized();
+    EXPECT_EQ(ParseGraph6(ToGraph6(u), "t").edges(), u.edges());
+  }
+  // 63 or more agents use the 4-byte size field.
+  Digraph big = CirculantGraph(70, 3);
+  EXPECT_EQ(ToGraph6(big)[0], '~');
+  EXPECT_EQ(ParseGraph6(ToGraph6(big), "t").edges(), big.edges());
+  EXPECT_THROW(ToGraph6(Digraph(2, {{0, 1}})), std::invalid_argument);
+}
+
+TEST(Formats, EdgeListDetails) {
+  Digraph g = ParseEdgeList("# comment\nagents 4\n1 2 # trailing\n\n3 1\n", "t");
+  EXPECT_EQ(g.num_agents(), 4);
+  EXPECT_TRUE(g.HasEdge(0, 1) && g.HasEdge(2, 0));
+  EXPECT_EQ(ParseEdgeList("2 5\n", "t").num_agents(), 5);
+  EXPECT_THROW(ParseEdgeList("1 2 3\n", "t"), InputError);
+  EXPECT_THROW(ParseEdgeList("1 x\n", "t"), InputError);
+  EXPECT_THROW(ParseEdgeList("1 1\n", "t"), InputError);       // self-loop
+  EXPECT_THROW(ParseEdgeList("1 2\n1 2\n", "t"), InputError);  // duplicate
+  EXPECT_THROW(ParseEdgeList("", "t"), InputError);
+  EXPECT_THROW(ParseEdgeList("agents 2\n1 3\n", "t"), InputError);
+}
+
+TEST(Formats, MalformedNautyStrings) {
+  EXPECT_THROW(ParseGraph6("B", "t"), InputError);       // no data byte
+  EXPECT_THROW(ParseGraph6("Bww", "t"), InputError);     // one too many
+  EXPECT_THROW(ParseGraph6("B\x20", "t"), InputError);   // byte below 63
+  EXPECT_THROW(ParseGraph6(":Bw", "t"), InputError);     // sparse6
+  EXPECT_THROW(ParseGraph6("?", "t"), InputError);       // zero agents
+  EXPECT_THROW(ParseDigraph6("BG?", "t"), InputError);   // no '&'
+  EXPECT_THROW(ParseDigraph6("&B~?", "t"), InputError);  // self-loops
+  EXPECT_THROW(ReadGraphs("\n\n", GraphFormat::kGraph6, "t"), InputError);
+  EXPECT_EQ(ReadGraphs("Bw\n\nBg\n", GraphFormat::kGraph6, "t").size(), 2u);
+}
+
+TEST(Formats, Dot) {
+  EXPECT_EQ(ToDot(Digraph(2, {{0, 1}})), "digraph G {\n  1;\n  2;\n  1 -> 2;\n}\n");
+}
+
+// The statement of Fig. 1: N1={2,4}, N2={1,4}, N3={2,4,5},
+// N4={1,2}, N5={1,2,4}.
+TEST(Constructions, Fig1) {
+  Digraph g = Fig1Graph();
+  const std::vector<std::vector<int>> n = {{2, 4}, {1, 4}, {2, 4, 5}, {1, 2}, {1, 2, 4}};
+  ASSERT_EQ(g.num_agents(), 5);
+  for (int i = 0; i < 5; ++i) {
+    std::vector<int> got;
+    for (int j : g.in_neighbours(i)) got.push_back(j + 1);
+    EXPECT_EQ(got, n[i]) << i + 1;
+  }
+}
+
+// In-degrees by the text: G1 4f-1, G2 (f-1) + 2f, G3 (f-1) + f + f, G4
+// (f-1) + 4f + f.
+TEST(Constructions, PropositionDegrees) {
+  for (int f = 1; f <= 3; ++f) {
+    Digraph g = PropositionGraph(f, LiteralPropositionWiring(f));
+    ASSERT_EQ(g.num_agents(), 7 * f);
+    for (int i = 0; i < 7 * f; ++i) {
+      int expected = i < 4 * f ? 4 * f - 1 : i < 5 * f ? 3 * f - 1
+                                          : i < 6 * f ? 3 * f - 1 : 6 * f - 1;
+      EXPECT_EQ(g.in_degree(i), expected) << f << " " << i;
+    }
+  }
+  PropositionWiring bad = LiteralPropositionWiring(2);
+  bad.g2_from_g1[0][1] = bad.g2_from_g1[0][0];
+  EXPECT_THROW(PropositionGraph(2, bad), std::invalid_argument);
+}
+
+TEST(Constructions, RandomFamilies) {
+  Digraph k = KInDigraph(30, 4, 7);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(k.in_degree(i), 4);
+  EXPECT_EQ(KInDigraph(30, 4, 7).edges(), k.edges());
+  EXPECT_NE(KInDigraph(30, 4, 8).edges(), k.edges());
+  EXPECT_EQ(ErdosRenyiDigraph(10, 1.0, 1).num_edges(), 90);
+  EXPECT_EQ(ErdosRenyiDigraph(10, 0.0, 1).num_edges(), 0);
+  Digraph c = CirculantGraph(9, 2);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(c.in_degree(i), 4);
+  EXPECT_THROW(CirculantGraph(4, 2), std::invalid_argument);
+}
+
+// LeBlanc: growing an r-robust graph by agents with r in-edges keeps it
+// r-robust; K_{2r-1} is r-robust (Lemma (v)).
+TEST(Constructions, PreferentialAttachmentIsRRobust) {
+  for (int r = 1; r <= 3; ++r) {
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+      Digraph g = PreferentialAttachmentGraph(14, r, seed);
+      RobustnessOptions ex;
+      ex.algorithm = RobustnessAlgorithm::kExhaustive;
+      EXPECT_EQ(DecideRobustness(g, r, 1, ex).verdict, Verdict::kRobust)
+          << r << " " << seed;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dpmsr
