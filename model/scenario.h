@@ -72,6 +72,9 @@ struct EdgeSetPiece {
   Digraph graph;
 };
 
+// Scenario::steps when the file gives none (the CLI's --steps may supply it).
+inline constexpr int64_t kStepsNotGiven = INT64_MIN;
+
 struct Scenario {
   Digraph graph;  // the underlying graph G (every G0[k] is a subgraph)
   Rational T;
@@ -89,7 +92,7 @@ struct Scenario {
   std::vector<UpdateSchedule> updates;    // one per agent
   std::vector<EdgeDelay> delays;          // ascending by edge
   int64_t tau = 0;
-  int64_t steps = 0;
+  int64_t steps = kStepsNotGiven;
   // Empty: G0[k] = G for all k. Else pieces ascending by `from`, the first
   // from 0; with edge_set_period > 0, G0[k] = piece at k mod period.
   std::vector<EdgeSetPiece> edge_sets;

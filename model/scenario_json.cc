@@ -63,8 +63,12 @@ class ExactDomBuilder {
   bool end_array() { return end_object(); }
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) {
+    const std::string what = ex.what();
     throw InputError(std::string(source_),
-                     fmt::format("invalid JSON near byte {}: {}", position, ex.what()));
+                     fmt::format("invalid JSON near byte {}: {}{}", position, what,
+                                 what.find("overflow") != std::string::npos
+                                     ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
+                                     : ""));
   }
 
   json Take() { return std::move(root_); }
@@ -186,7 +190,7 @@ std::vector<int64_t> ReadTimes(const json& v, const std::string& field) {
 // An agent number 1..n, given as a JSON integer or as an object key.
 int ReadAgentKey(const std::string& key, const std::string& field, int n) {
   int64_t value = -1;
-  if (!key.empty() && key.size() < 10 &&
+  if (!key.empty() && key.size() < 10 && key[0] != '0' &&
       std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     value = std::stoll(key);
   }
@@ -343,7 +347,8 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   s.delta = root.contains("delta") ? ReadRationals(root["delta"], "delta")
                                    : std::vector<Rational>(n, Rational(0));
   s.tau = root.contains("tau") ? ReadInt(root["tau"], "tau", INT64_MIN, INT64_MAX) : 0;
-  s.steps = root.contains("steps") ? ReadInt(root["steps"], "steps", INT64_MIN, INT64_MAX) : -1;
+  s.steps = root.contains("steps") ? ReadInt(root["steps"], "steps", INT64_MIN + 1, INT64_MAX)
+                                  : kStepsNotGiven;
   if (root.contains("history")) {
     const json& h = ExpectArray(root["history"], "history");
     for (size_t l = 0; l < h.size(); ++l) {
@@ -469,7 +474,7 @@ void Validate(const Scenario& s) {
   if (s.f < 0) throw InputError("f", fmt::format("must be >= 0, got {}", s.f));
   if (s.tau < 0) throw InputError("tau", fmt::format("must be >= 0, got {}", s.tau));
   if (s.steps < 0) {
-    throw InputError("steps", s.steps == -1 ? "missing: give \"steps\" in the scenario or --steps"
+    throw InputError("steps", s.steps == kStepsNotGiven ? "missing: give \"steps\" in the scenario or --steps"
                                             : fmt::format("must be >= 0, got {}", s.steps));
   }
   for (const auto& [name, values] :
@@ -573,7 +578,9 @@ void Validate(const Scenario& s) {
     delay_of_edge[s.graph.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int64_t>(d);
   }
   for (int i = 0; i < n; ++i) {
-    if (s.IsMalicious(i)) continue;
+    // An agent updating at every step holds nothing: its effective delays
+    // are the tau_ij[k] already checked against tau above.
+    if (s.IsMalicious(i) || s.updates[i].kind == UpdateSchedule::Kind::kEveryStep) continue;
     int64_t oldest_sample = 0;
     int oldest_from = -1;
     for (int64_t k = 0; k < s.steps; ++k) {
@@ -685,7 +692,13 @@ std::string ToJson(const Scenario& s) {
     if (s.edge_set_period > 0) out["edge_set_period"] = s.edge_set_period;
   }
   if (s.allow_alpha_T_violation) out["allow_alpha_T_violation"] = true;
-  return out.dump(1);
+  // One key per line, each value on one line: readable as a counterexample
+  // and diffable.
+  std::string text = "{";
+  for (auto it = out.begin(); it != out.end(); ++it) {
+    text += (it == out.begin() ? "" : ",") + std::string("\n ") + json(it.key()).dump() + ": " + it.value().dump();
+  }
+  return text + "\n}";
 }
 
 }  // namespace dpmsr

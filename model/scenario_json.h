@@ -15,7 +15,7 @@ namespace dpmsr {
 
 // Reads the structure of a scenario: JSON syntax, known keys, value types,
 // exact numbers, the graph (unknown agents, self-loops, duplicate edges).
-// A missing "steps" leaves steps = -1 for the caller to supply. Throws
+// A missing "steps" leaves steps = kStepsNotGiven for the caller to supply. Throws
 // InputError naming the field (`source` prefixes JSON syntax errors).
 // Does not check cross-field conditions: call Validate for those.
 Scenario ParseScenario(std::string_view text, std::string_view source);

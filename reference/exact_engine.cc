@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include <gmp.h>
+#include <fmt/format.h>
 
 #include "model/scenario_json.h"
 #include "reference/trimming.h"
@@ -106,6 +107,10 @@ int64_t ExactEngine::Delay(int j, int i, int64_t k) const {
 }
 
 Rational ExactEngine::position_hat(int i, int64_t time) const {
+  if (i < 0 || i >= n_ || time > k_ || time < k_ - scenario_.tau) {
+    throw std::out_of_range(fmt::format("position_hat({}, {}): need agent in 0..{} and time in [{}, {}]",
+                                        i, time, n_ - 1, k_ - scenario_.tau, k_));
+  }
   return Rational(SlotValue(Slot(i, time)), denominator_);
 }
 

@@ -53,7 +53,8 @@ class ExactEngine {
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
   Rational position(int i) const;
   Rational velocity(int i) const;
-  // x-hat_i[time] for time in [k - tau, k] (times before 0 come from z[0]).
+  // x-hat_i[time] for time in [k - tau, k] (times before 0 come from z[0]);
+  // throws std::out_of_range outside that window.
   Rational position_hat(int i, int64_t time) const;
 
   // What normal agent i used in the last step (from k-1 to k): the kept
