@@ -1,5 +1,7 @@
 #include "cli/simulate_command.h"
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -7,9 +9,11 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <unistd.h>
 
 #include "cli/embedded_examples.h"
 #include "model/scenario_json.h"
+#include "optimized/fast_engine.h"
 #include "reference/exact_engine.h"
 #include "reference/matrix_forms.h"
 #include "reference/safety_interval.h"
@@ -53,6 +57,84 @@ class Formatter {
 
 std::string Approx(const Rational& value) { return FormatSignificant(value, 10); }
 
+// --engine fast: the double engine (optimized/fast_engine.h). CSV values
+// carry 17 significant digits (--decimal N: N), formatted as the exact
+// engine's --decimal so that the two CSVs can be compared line by line; the
+// safety check compares in double. When stderr is a terminal, a progress
+// line (steps done, rate, ETA) is refreshed about once a second.
+int RunFast(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv, const Interval& safe,
+            bool asynchronous) {
+  if (o.verify_matrices) throw InputError("--verify-matrices", "needs --engine exact");
+  const int digits = o.decimal.value_or(17);
+  const int n = scenario.num_agents();
+  FastEngine engine(scenario);
+  const double safe_lo = ToDouble(safe.lo), safe_hi = ToDouble(safe.hi);
+  bool inside = true;
+  int64_t first_exit = -1;
+  int first_exit_agent = -1;
+  auto observe = [&] {
+    for (int i = 0; i < n && inside; ++i) {
+      const double x = engine.position_hat(i, engine.k());
+      if (!scenario.IsMalicious(i) && !(safe_lo <= x && x <= safe_hi)) {
+        inside = false;
+        first_exit = engine.k();
+        first_exit_agent = i;
+      }
+    }
+    if (csv) {
+      for (int i = 0; i < n; ++i) {
+        fmt::print(*csv, "{},{},{},{}\n", engine.k(), i + 1, FormatSignificant(FromDouble(engine.position(i)), digits),
+                   FormatSignificant(FromDouble(engine.velocity(i)), digits));
+      }
+    }
+  };
+  const bool progress = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+  if (csv) fmt::print(*csv, "k,agent,x,v\n");
+  observe();
+  while (engine.k() < scenario.steps) {
+    engine.Step();
+    observe();
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - last_report >= std::chrono::seconds(1)) {
+      last_report = now;
+      const double seconds = std::chrono::duration<double>(now - start).count();
+      const double rate = engine.k() / seconds;
+      fmt::print(std::cerr, "\rstep {}/{}  {:.3g} agent-steps/s  ETA {:.0f} s   ", engine.k(), scenario.steps,
+                 rate * n, (scenario.steps - engine.k()) / rate);
+    }
+  }
+  if (progress && last_report != start) fmt::print(std::cerr, "\n");
+  if (csv) csv->flush();
+
+  double lo = INFINITY, hi = -INFINITY, max_speed = 0;
+  for (int i = 0; i < n; ++i) {
+    if (scenario.IsMalicious(i)) continue;
+    lo = std::min(lo, engine.position_hat(i, engine.k()));
+    hi = std::max(hi, engine.position_hat(i, engine.k()));
+    max_speed = std::max(max_speed, std::abs(engine.velocity(i)));
+  }
+  fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {}, {}, {} malicious, {} steps, fast double engine\n", n,
+             scenario.graph.num_edges(), scenario.f,
+             asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
+             scenario.malicious.size(), scenario.steps);
+  fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
+             asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
+             FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
+  if (inside) {
+    fmt::print(std::cerr, "normal agents inside the safety interval (in double) at every step k = 0..{}: yes\n",
+               scenario.steps);
+  } else {
+    fmt::print(std::cerr, "normal agents inside the safety interval (in double) at every step: NO (agent {} left it at k = {})\n",
+               first_exit_agent + 1, first_exit);
+  }
+  fmt::print(std::cerr, "final spread of normal positions at k = {}: {:.10g}\n", scenario.steps, hi - lo);
+  fmt::print(std::cerr, "final normal positions in [{:.10g}, {:.10g}]\n", lo, hi);
+  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {:.10g}\n", scenario.steps, max_speed);
+  return 0;
+}
+
 int RunSimulate(const SimulateOptions& o) {
   Scenario scenario = LoadScenario(o);
   if (o.steps) scenario.steps = *o.steps;
@@ -75,6 +157,7 @@ int RunSimulate(const SimulateOptions& o) {
   const Formatter format(o.decimal);
   const bool asynchronous = scenario.IsAsynchronous() || scenario.tau > 0;
   const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
+  if (o.engine == "fast") return RunFast(o, scenario, csv, safe, asynchronous);
   const int n = scenario.num_agents();
 
   ExactEngine engine(scenario);
@@ -151,7 +234,8 @@ void AddSimulateCommand(CLI::App& app) {
   auto* example = cmd->add_option("--example", options->example,
                                   "Run an embedded example (examples/NAME.json) instead of a file");
   path->excludes(example);
-  cmd->add_option("--engine", options->engine, "Engine: exact")->check(CLI::IsMember({"exact"}));
+  cmd->add_option("--engine", options->engine, "Engine: exact (rationals) or fast (double)")
+      ->check(CLI::IsMember({"exact", "fast"}));
   cmd->add_option("--steps", options->steps, "Number of steps K (overrides the scenario's)");
   cmd->add_option("--csv", options->csv, "Write k,agent,x,v rows to FILE, or - for stdout");
   cmd->add_option("--decimal", options->decimal, "Print N significant digits instead of exact fractions");
