@@ -12,4 +12,5 @@ add_library(dpmsr::examples ALIAS dpmsr_examples)
 target_include_directories(dpmsr_examples PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_executable(dpmsr main.cc simulate_command.cc)
-target_link_libraries(dpmsr PRIVATE dpmsr::reference dpmsr::optimized dpmsr::examples CLI11::CLI11 fmt::fmt)
+target_link_libraries(dpmsr PRIVATE dpmsr::reference dpmsr::optimized dpmsr::examples dpmsr_robustness_cli
+                      CLI11::CLI11 fmt::fmt)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
 #include "model/input_error.h"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
   app.require_subcommand(1);
   dpmsr::AddSimulateCommand(app);
+  dpmsr::AddRobustnessCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
