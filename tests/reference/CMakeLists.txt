@@ -4,3 +4,4 @@ dpmsr_add_test(NAME exact_engine_test SOURCES exact_engine_test.cc LABEL unit LI
 add_test(NAME python_cross_check
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python_cross_check.sh $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_cross_check PROPERTIES LABELS unit)
+dpmsr_add_test(NAME matrix_forms_test SOURCES matrix_forms_test.cc LABEL unit LIBS dpmsr::reference)
