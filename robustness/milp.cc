@@ -87,7 +87,9 @@ std::string MinCostLp(const Digraph& g, int r) {
 
 std::optional<double> ParseCbcSolution(const std::string& text) {
   std::string first = text.substr(0, text.find('\n'));
-  if (first.starts_with("Infeasible")) return std::nullopt;
+  if (first.starts_with("Infeasible") || first.starts_with("Integer infeasible")) {
+    return std::nullopt;
+  }
   const std::string key = "objective value";
   size_t at = first.find(key);
   if (!first.starts_with("Optimal") || at == std::string::npos) {

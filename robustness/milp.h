@@ -30,7 +30,8 @@ std::string MaxRobustnessLp(const Digraph& g);
 std::string MinCostLp(const Digraph& g, int r);
 
 // Optimal objective value from a CBC solution file (`cbc f.lp solve solu
-// out`): the value, or nullopt when CBC reports the problem infeasible.
+// out`): the value, or nullopt when CBC reports the problem infeasible
+// ("Infeasible" or "Integer infeasible").
 // Throws std::runtime_error for any other status (e.g. stopped on time).
 std::optional<double> ParseCbcSolution(const std::string& text);
 

@@ -9,3 +9,8 @@ dpmsr_add_test(NAME robustness_cli_test SOURCES robustness_cli_test.cc
                LABEL unit LIBS dpmsr_robustness_cli)
 dpmsr_add_test(NAME robustness_graph_io_test SOURCES graph_io_test.cc
                LABEL unit LIBS dpmsr::robustness)
+# Needs the cbc binary (Debian package coinor-cbc) on PATH.
+dpmsr_add_test(NAME robustness_milp_test SOURCES milp_test.cc
+               LABEL unit LIBS dpmsr::robustness TIMEOUT 300)
+dpmsr_add_test(NAME robustness_paper_claims_test SOURCES paper_claims_test.cc
+               LABEL unit LIBS dpmsr::robustness TIMEOUT 300)

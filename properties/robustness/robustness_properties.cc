@@ -1,0 +1,201 @@
+// Lemma `lemma:robust graphs` and the agreement of the two exact algorithms
+// as RapidCheck properties over seeded random digraphs (n <= 10) and random
+// undirected graphs. Connectivity and spanning trees are computed here by
+// plain search, independently of the robustness code.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "robustness/constructions.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+struct Sample {
+  Digraph g;
+  RobustnessProfile exhaustive;
+};
+
+// A random digraph on 1..max_n agents with a random density, symmetric when
+// `undirected`, and its exhaustive profile.
+rc::Gen<Sample> GenSample(int max_n, bool undirected) {
+  return rc::gen::map(
+      rc::gen::tuple(rc::gen::inRange(1, max_n + 1), rc::gen::inRange(0, 101),
+                     rc::gen::arbitrary<uint64_t>()),
+      [undirected](const std::tuple<int, int, uint64_t>& t) {
+        auto [n, percent, seed] = t;
+        Digraph g = ErdosRenyiDigraph(n, percent / 100.0, seed);
+        if (undirected) g = g.Symmetrized();
+        RobustnessOptions ex;
+        ex.algorithm = RobustnessAlgorithm::kExhaustive;
+        return Sample{g, ComputeProfile(g, ex)};
+      });
+}
+
+// Agents reachable from `root` along edges, skipping `removed`.
+std::vector<char> Reach(const Digraph& g, int root, const std::vector<char>& removed) {
+  const int n = g.num_agents();
+  std::vector<std::vector<int>> out(n);
+  for (const Edge& e : g.edges()) out[e.from].push_back(e.to);
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack = {root};
+  seen[root] = 1;
+  while (!stack.empty()) {
+    int v = stack.back();
+    stack.pop_back();
+    for (int w : out[v]) {
+      if (!removed[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
+    }
+  }
+  return seen;
+}
+
+// Some remaining agent reaches every remaining agent.
+bool HasSpanningTree(const Digraph& g, const std::vector<char>& removed) {
+  const int n = g.num_agents();
+  for (int root = 0; root < n; ++root) {
+    if (removed[root]) continue;
+    std::vector<char> seen = Reach(g, root, removed);
+    bool all = true;
+    for (int v = 0; v < n; ++v) all &= removed[v] || seen[v];
+    if (all) return true;
+  }
+  return std::count(removed.begin(), removed.end(), 0) == 0;
+}
+
+// Calls f(removed) for every set of exactly k removed agents.
+template <typename F>
+void ForEachRemoval(int n, int k, F&& f) {
+  std::vector<char> removed(n, 0);
+  std::fill(removed.end() - std::min(k, n), removed.end(), 1);
+  do {
+    f(removed);
+  } while (std::next_permutation(removed.begin(), removed.end()));
+}
+
+// Vertex connectivity of an undirected graph: the least k such that some
+// removal of k agents disconnects it (n - 1 for complete graphs).
+int VertexConnectivity(const Digraph& g) {
+  const int n = g.num_agents();
+  for (int k = 0; k < n - 1; ++k) {
+    bool cut = false;
+    ForEachRemoval(n, k, [&](const std::vector<char>& removed) {
+      if (cut) return;
+      int root = static_cast<int>(std::find(removed.begin(), removed.end(), 0) -
+                                  removed.begin());
+      std::vector<char> seen = Reach(g, root, removed);
+      for (int v = 0; v < n; ++v) cut |= !removed[v] && !seen[v];
+    });
+    if (cut) return k;
+  }
+  return n - 1;
+}
+
+RC_GTEST_PROP(RobustnessProperties, BranchAndBoundAgreesWithExhaustive, ()) {
+  Sample s = *GenSample(13, false);
+  RobustnessProfile b = ComputeProfile(s.g);
+  RC_ASSERT(b.complete());
+  RC_ASSERT(b.s_upper == s.exhaustive.s_upper);
+  for (size_t i = 0; i < b.s_upper.size(); ++i) {
+    if (b.witness[i]) {
+      RC_ASSERT(CheckCertificate(s.g, static_cast<int>(i) + 1, b.s_upper[i] + 1,
+                                 *b.witness[i]) == "");
+    }
+  }
+}
+
+// Deciding (r,s) directly agrees with the profile computed separately.
+RC_GTEST_PROP(RobustnessProperties, DecisionMatchesProfile, ()) {
+  Sample s = *GenSample(10, false);
+  const int n = s.g.num_agents();
+  int r = *rc::gen::inRange(1, (n + 1) / 2 + 1);
+  int sv = *rc::gen::inRange(1, n + 1);
+  RobustnessDecision d = DecideRobustness(s.g, r, sv);
+  RC_ASSERT((d.verdict == Verdict::kRobust) == (sv <= s.exhaustive.s_upper[r - 1]));
+  if (d.certificate) RC_ASSERT(CheckCertificate(s.g, r, sv, *d.certificate) == "");
+}
+
+// Lemma (i): (r,s) implies (r',s') for r' <= r, s' <= s.
+RC_GTEST_PROP(RobustnessProperties, LemmaIMonotone, ()) {
+  Sample s = *GenSample(10, false);
+  const auto& p = s.exhaustive.s_upper;
+  for (size_t i = 1; i < p.size(); ++i) RC_ASSERT(p[i] <= p[i - 1]);
+}
+
+// Lemma (ii): (r,s) implies (r-1,s+1) (s+1 capped at n).
+RC_GTEST_PROP(RobustnessProperties, LemmaIITradeRForS, ()) {
+  Sample s = *GenSample(10, false);
+  const int n = s.g.num_agents();
+  const auto& p = s.exhaustive.s_upper;
+  for (size_t i = 1; i < p.size(); ++i) {
+    if (p[i] >= 1) RC_ASSERT(p[i - 1] >= std::min(n, p[i] + 1));
+  }
+}
+
+// Lemma (iii) for undirected graphs: r-robust implies r-connected.
+RC_GTEST_PROP(RobustnessProperties, LemmaIIIUndirectedConnectivity, ()) {
+  Sample s = *GenSample(9, true);
+  const int n = s.g.num_agents();
+  RC_PRE(n >= 2);
+  RC_ASSERT(VertexConnectivity(s.g) >= s.exhaustive.max_r_upper);
+}
+
+// Lemma (iii) for digraphs, read as: removing any r-1 agents of an r-robust
+// digraph leaves a directed spanning tree (strong connectivity does not
+// follow; see docs/robustness.md). With r = 1 this is Lemma (iv).
+RC_GTEST_PROP(RobustnessProperties, LemmaIIIandIVSpanningTrees, ()) {
+  Sample s = *GenSample(9, false);
+  const int n = s.g.num_agents();
+  const int r = s.exhaustive.max_r_upper;
+  RC_PRE(r >= 1);
+  for (int k = 0; k < std::min(r, n); ++k) {
+    ForEachRemoval(n, k, [&](const std::vector<char>& removed) {
+      RC_ASSERT(HasSpanningTree(s.g, removed));
+    });
+  }
+}
+
+// Lemma (iv) converse direction used by the paper: 1-robust iff a directed
+// spanning tree.
+RC_GTEST_PROP(RobustnessProperties, OneRobustIffSpanningTree, ()) {
+  Sample s = *GenSample(10, false);
+  std::vector<char> none(s.g.num_agents(), 0);
+  RC_ASSERT((s.exhaustive.s_upper[0] >= 1) == HasSpanningTree(s.g, none));
+}
+
+// Lemma (v): no graph on n >= 2 agents is (ceil(n/2)+1)-robust.
+RC_GTEST_PROP(RobustnessProperties, LemmaVBound, ()) {
+  Sample s = *GenSample(10, false);
+  const int n = s.g.num_agents();
+  RC_PRE(n >= 2);
+  RobustnessOptions ex;
+  ex.algorithm = RobustnessAlgorithm::kExhaustive;
+  RC_ASSERT(DecideRobustness(s.g, (n + 1) / 2 + 1, 1, ex).verdict == Verdict::kNotRobust);
+}
+
+// "A graph is (r,s)-robust if it is (r+s-1)-robust."
+RC_GTEST_PROP(RobustnessProperties, RPlusSMinusOneRobustImpliesRS, ()) {
+  Sample s = *GenSample(10, false);
+  const int n = s.g.num_agents();
+  const auto& p = s.exhaustive.s_upper;
+  for (int r = 1; r <= (n + 1) / 2; ++r) {
+    for (int sv = 1; r + sv - 1 <= (n + 1) / 2; ++sv) {
+      if (p[r + sv - 2] >= 1) RC_ASSERT(p[r - 1] >= sv);
+    }
+  }
+}
+
+// LeBlanc's growth keeps r-robustness.
+RC_GTEST_PROP(RobustnessProperties, PreferentialAttachmentIsRRobust, ()) {
+  int r = *rc::gen::inRange(1, 5);
+  int n = *rc::gen::inRange(2 * r - 1, 2 * r + 12);
+  uint64_t seed = *rc::gen::arbitrary<uint64_t>();
+  Digraph g = PreferentialAttachmentGraph(n, r, seed);
+  RC_ASSERT(DecideRobustness(g, r, 1).verdict == Verdict::kRobust);
+}
+
+}  // namespace
+}  // namespace dpmsr

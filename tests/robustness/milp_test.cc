@@ -1,0 +1,59 @@
+// The exported Usevitch-Panagou programmes, solved by CBC (Debian package
+// coinor-cbc), give the profile the exhaustive baseline computes.
+#include "robustness/milp.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "robustness/constructions.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+// Objective of `lp` solved by cbc; nullopt if infeasible.
+std::optional<double> SolveWithCbc(const std::string& lp) {
+  std::string dir = testing::TempDir();
+  std::string lp_path = dir + "robustness_milp_test.lp";
+  std::string sol_path = dir + "robustness_milp_test.sol";
+  std::ofstream(lp_path) << lp;
+  std::remove(sol_path.c_str());
+  std::string cmd = "cbc " + lp_path + " solve solu " + sol_path + " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "is Debian's coinor-cbc installed?";
+  std::ifstream in(sol_path);
+  return ParseCbcSolution(std::string(std::istreambuf_iterator<char>(in), {}));
+}
+
+TEST(Milp, CbcAgreesWithTheExhaustiveProfile) {
+  RobustnessOptions ex;
+  ex.algorithm = RobustnessAlgorithm::kExhaustive;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    int n = 4 + static_cast<int>(seed % 6);
+    Digraph g = ErdosRenyiDigraph(n, 0.25 + 0.05 * static_cast<double>(seed % 10), seed);
+    RobustnessProfile p = ComputeProfile(g, ex);
+    std::optional<double> max_r = SolveWithCbc(MaxRobustnessLp(g));
+    ASSERT_TRUE(max_r.has_value());
+    EXPECT_EQ(std::lround(*max_r), p.max_r_upper) << seed;
+    for (int r = 1; r <= (n + 1) / 2; ++r) {
+      std::optional<double> m = SolveWithCbc(MinCostLp(g, r));
+      int s = m ? std::min(n, static_cast<int>(std::lround(*m))) : n;
+      EXPECT_EQ(s, p.s_upper[r - 1]) << "seed " << seed << " r " << r;
+    }
+  }
+  EXPECT_FALSE(SolveWithCbc(MinCostLp(CompleteGraph(5), 2)).has_value());
+}
+
+TEST(Milp, ParsesCbcStatus) {
+  EXPECT_EQ(ParseCbcSolution("Optimal - objective value 3.00000000\n      0 t 3 0\n"), 3.0);
+  EXPECT_FALSE(ParseCbcSolution("Infeasible - objective value 0.0\n").has_value());
+  EXPECT_FALSE(ParseCbcSolution("Integer infeasible - objective value 0.0\n").has_value());
+  EXPECT_THROW(ParseCbcSolution("Stopped on time - objective value 4\n"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dpmsr
