@@ -142,6 +142,23 @@ int64_t ReadInt(const json& v, const std::string& field, int64_t lo, int64_t hi)
   return value;
 }
 
+bool ReadBool(const json& v, const std::string& field) {
+  if (!v.is_boolean()) throw InputError(field, fmt::format("expected true or false, got {}", Describe(v)));
+  return v.get<bool>();
+}
+
+// One of the named string values of an enumeration.
+template <typename E>
+E ReadChoice(const json& v, const std::string& field,
+             std::initializer_list<std::pair<const char*, E>> choices) {
+  std::string names;
+  for (const auto& [name, value] : choices) {
+    if (v.is_string() && v.get<std::string>() == name) return value;
+    names += fmt::format("{}\"{}\"", names.empty() ? "" : " or ", name);
+  }
+  throw InputError(field, fmt::format("expected {}, got {}", names, Describe(v)));
+}
+
 const json& ExpectArray(const json& v, const std::string& field) {
   if (!v.is_array()) throw InputError(field, fmt::format("expected a list, got {}", Describe(v)));
   return v;
@@ -279,35 +296,18 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   }
   Scenario s;
   const int n = static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000));
-  bool undirected = false;
-  if (root.contains("undirected")) {
-    if (!root["undirected"].is_boolean()) throw InputError("undirected", "expected true or false");
-    undirected = root["undirected"].get<bool>();
-  }
+  const bool undirected = root.contains("undirected") && ReadBool(root["undirected"], "undirected");
   s.graph = ReadGraph(root["edges"], "edges", n, undirected);
   s.T = ReadRational(root["T"], "T");
   s.alpha = ReadRational(root["alpha"], "alpha");
   s.f = static_cast<int>(ReadInt(root["f"], "f", INT32_MIN, INT32_MAX));
   if (root.contains("model")) {
-    const json& m = root["model"];
-    if (m == "f-total") {
-      s.model = MaliciousModel::kFTotal;
-    } else if (m == "f-local") {
-      s.model = MaliciousModel::kFLocal;
-    } else {
-      throw InputError("model", fmt::format("expected \"f-total\" or \"f-local\", got {}", Describe(m)));
-    }
+    s.model = ReadChoice<MaliciousModel>(root["model"], "model",
+                                         {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
   }
   if (root.contains("algorithm")) {
-    const json& a = root["algorithm"];
-    if (a == "dp-msr") {
-      s.algorithm = Algorithm::kDpMsr;
-    } else if (a == "conventional") {
-      s.algorithm = Algorithm::kConventional;
-    } else {
-      throw InputError("algorithm",
-                       fmt::format("expected \"dp-msr\" or \"conventional\", got {}", Describe(a)));
-    }
+    s.algorithm = ReadChoice<Algorithm>(root["algorithm"], "algorithm",
+                                        {{"dp-msr", Algorithm::kDpMsr}, {"conventional", Algorithm::kConventional}});
   }
   if (root.contains("weights")) {
     const json& w = root["weights"];
@@ -434,12 +434,8 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   if (root.contains("edge_set_period")) {
     s.edge_set_period = ReadInt(root["edge_set_period"], "edge_set_period", 1, INT64_MAX);
   }
-  if (root.contains("allow_alpha_T_violation")) {
-    if (!root["allow_alpha_T_violation"].is_boolean()) {
-      throw InputError("allow_alpha_T_violation", "expected true or false");
-    }
-    s.allow_alpha_T_violation = root["allow_alpha_T_violation"].get<bool>();
-  }
+  s.allow_alpha_T_violation =
+      root.contains("allow_alpha_T_violation") && ReadBool(root["allow_alpha_T_violation"], "allow_alpha_T_violation");
   return s;
 }
 

@@ -331,7 +331,7 @@ TEST(ParseScenarioTest, Defaults) {
   EXPECT_THAT(s.delays, IsEmpty());
   ASSERT_EQ(s.updates.size(), 5u);
   for (const UpdateSchedule& u : s.updates) EXPECT_EQ(u.kind, UpdateSchedule::Kind::kEveryStep);
-  EXPECT_EQ(s.steps, -1);  // missing: the caller supplies it (--steps)
+  EXPECT_EQ(s.steps, kStepsNotGiven);  // missing: the caller supplies it (--steps)
   EXPECT_FALSE(s.allow_alpha_T_violation);
   EXPECT_FALSE(s.IsAsynchronous());
 }
@@ -934,6 +934,8 @@ TEST(ValidateTest, StepsMissingOrNegative) {
   EXPECT_VALIDATE_ERROR(j, "steps", "missing");
   j["steps"] = -5;
   EXPECT_VALIDATE_ERROR(j, "steps", "must be >= 0, got -5");
+  j["steps"] = -1;  // written explicitly: out of range, not "missing"
+  EXPECT_VALIDATE_ERROR(j, "steps", "must be >= 0, got -1");
   j["steps"] = 0;
   EXPECT_VALID(j);
 }
@@ -987,10 +989,11 @@ TEST(ValidateTest, MaliciousAgentsNotDistinct) {
     EXPECT_EQ(e.field(), "malicious.1");
     EXPECT_THAT(e.what(), HasSubstr("distinct"));
   }
-  // From a file: "01" and "1" are different keys naming the same agent.
+  // From a file, a key with a leading zero ("01", which would name agent 1
+  // a second time) is not an agent number.
   json j = Base();
   j["malicious"]["01"] = {{"positions", json::array({"9"})}};
-  EXPECT_VALIDATE_ERROR(j, "malicious.1", "distinct");
+  EXPECT_PARSE_ERROR(j, "malicious.01", "not an agent number");
 }
 
 TEST(ValidateTest, UpdatesForAMaliciousAgent) {
