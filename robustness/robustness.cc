@@ -263,6 +263,38 @@ class BranchAndBound {
           if (c2 > m) t.no2.Set(v);
         });
       }
+      // A T-node v of S1 with gap g_v = r-1-(in-neighbours surely outside
+      // S1) needs all but g_v of its undecided in-neighbours U_v in S1, and
+      // a T-node w of S2 likewise; those two groups are disjoint, so
+      // (|U_v| - g_v) + (|U_w| - g_w) <= |U_v u U_w|, and on equality every
+      // node of U_v u U_w is used: U_v \ U_w in S1, U_w \ U_v in S2.
+      {
+        B m1 = info.tight ? AndNot(info.in1, info.x1) : s.must1;
+        B m2 = info.tight ? AndNot(info.in2, info.x2) : s.must2;
+        bool feasible = true;
+        m1.ForEach([&](int v) {
+          if (!feasible) return;
+          B uv = AndNot(in_[v] & undecided, s.no1);
+          int need_v = uv.Count() - (r_ - 1 - CountAnd(in_[v], s.no1));
+          if (need_v <= 0) return;
+          m2.ForEach([&](int w) {
+            if (!feasible) return;
+            B uw = AndNot(in_[w] & undecided, s.no2);
+            int need_w = uw.Count() - (r_ - 1 - CountAnd(in_[w], s.no2));
+            if (need_w <= 0) return;
+            int room = (uv | uw).Count();
+            if (need_v + need_w > room) {
+              feasible = false;
+            } else if (need_v + need_w == room) {
+              B only_v = AndNot(uv, uw), only_w = AndNot(uw, uv);
+              t.no0 = t.no0 | uv | uw;
+              t.no2 = t.no2 | only_v;
+              t.no1 = t.no1 | only_w;
+            }
+          });
+        });
+        if (!feasible) return false;
+      }
       // A T-node with r-1 in-neighbours surely outside its set pulls its
       // other in-neighbours in.
       auto pull = [&](const B& in, const B& x, const B& no, const B& must,

@@ -1,0 +1,225 @@
+// Exact (r,s)-robustness benchmarks (issue 3). Each case is one seeded graph;
+// counters: n, decided (1 when the answer is exact within the time limit),
+// value (the largest r, or the sum of the profile). Families:
+//   Profile16/{plain,exhaustive,bnb}/seed  n = 16, 20 seeds of mixed
+//                                     density; plain = untabulated brute force
+//   Profile25/p/seed                  n = 25, p in {0.3, 0.5, 0.8}, 60 s cap
+//   MaxR/{exhaustive,bnb,cbc}/n/seed  largest r of ER(n, 0.5): the plot
+//   Profile40/p/seed, KIn100/k/seed   (only with DPMSR_ROBUSTNESS_FULL=1:
+//                                      they can take hours)
+// CBC solves the exported Usevitch-Panagou MILP (robustness/milp.h).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "robustness/constructions.h"
+#include "robustness/milp.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+RobustnessOptions Options(RobustnessAlgorithm a, double limit_seconds) {
+  RobustnessOptions o;
+  o.algorithm = a;
+  o.deadline = std::chrono::steady_clock::now() +
+               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                   std::chrono::duration<double>(limit_seconds));
+  return o;
+}
+
+void RunProfile(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
+                double limit) {
+  bool complete = true;
+  int sum = 0;
+  for (auto _ : state) {
+    RobustnessProfile p = ComputeProfile(g, Options(a, limit));
+    complete = p.complete();
+    sum = 0;
+    for (int s : p.s_upper) sum += s;
+  }
+  state.counters["n"] = g.num_agents();
+  state.counters["decided"] = complete;
+  state.counters["value"] = sum;
+}
+
+void RunMaxR(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
+             double limit) {
+  MaxRResult m;
+  for (auto _ : state) m = MaxRobustness(g, Options(a, limit));
+  state.counters["n"] = g.num_agents();
+  state.counters["decided"] = m.lower == m.upper;
+  state.counters["value"] = m.upper;
+}
+
+// CBC on the largest-r programme, `limit` seconds.
+void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
+  const std::string lp = "/tmp/dpmsr_robustness_bench.lp";
+  const std::string sol = "/tmp/dpmsr_robustness_bench.sol";
+  std::ofstream(lp) << MaxRobustnessLp(g);
+  bool decided = false;
+  double value = -1;
+  for (auto _ : state) {
+    std::remove(sol.c_str());
+    std::string cmd = "cbc " + lp + " sec " + std::to_string(limit) + " solve solu " +
+                      sol + " > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) {
+      state.SkipWithError("cbc failed (is coinor-cbc installed?)");
+      return;
+    }
+    std::ifstream in(sol);
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    try {
+      std::optional<double> v = ParseCbcSolution(text);
+      decided = v.has_value();
+      value = v.value_or(-1);
+    } catch (const std::runtime_error&) {
+      decided = false;
+    }
+  }
+  state.counters["n"] = g.num_agents();
+  state.counters["decided"] = decided;
+  state.counters["value"] = value;
+}
+
+// The plain brute force the issue measures ("about 6 s for one 16-node
+// profile"): for every r, every unordered pair of disjoint nonempty subsets,
+// X^r computed from scratch, no tables and no pruning. Returns the sum of
+// the profile, to compare with the other algorithms.
+int PlainBruteForceProfileSum(const Digraph& g) {
+  const int n = g.num_agents();
+  const uint32_t full = (uint32_t{1} << n) - 1;
+  std::vector<uint32_t> in(n, 0);
+  for (int v = 0; v < n; ++v) {
+    for (int u : g.in_neighbours(v)) in[v] |= uint32_t{1} << u;
+  }
+  // |X^r_S| and whether X^r_S != S.
+  auto x = [&](uint32_t set, int r, bool& has_t) {
+    int count = 0;
+    has_t = false;
+    for (uint32_t rest = set; rest; rest &= rest - 1) {
+      int v = __builtin_ctz(rest);
+      if (__builtin_popcount(in[v] & ~set) >= r) ++count; else has_t = true;
+    }
+    return count;
+  };
+  int sum = 0;
+  for (int r = 1; r <= (n + 1) / 2; ++r) {
+    int best = n;
+    for (uint32_t s1 = 1; s1 <= full; ++s1) {
+      bool t1;
+      int x1 = x(s1, r, t1);
+      uint32_t low = s1 & (~s1 + 1);
+      uint32_t cand = full & ~s1 & ~((low << 1) - 1);
+      for (uint32_t s2 = cand; s2; s2 = (s2 - 1) & cand) {
+        bool t2;
+        int x2 = x(s2, r, t2);
+        if (t1 && t2 && x1 + x2 < best) best = x1 + x2;
+      }
+    }
+    sum += best;
+  }
+  return sum;
+}
+
+double MixedDensity(int seed) {
+  const double kP[] = {0.2, 0.35, 0.5, 0.65, 0.8};
+  return kP[seed % 5];
+}
+
+void Register() {
+  using benchmark::RegisterBenchmark;
+  const bool full = std::getenv("DPMSR_ROBUSTNESS_FULL") != nullptr;
+  for (int seed = 1; seed <= 20; ++seed) {
+    Digraph g = ErdosRenyiDigraph(16, MixedDensity(seed), seed);
+    RegisterBenchmark(("Profile16/plain/" + std::to_string(seed)).c_str(),
+                      [g](benchmark::State& s) {
+                        int sum = 0;
+                        for (auto _ : s) sum = PlainBruteForceProfileSum(g);
+                        s.counters["n"] = g.num_agents();
+                        s.counters["decided"] = 1;
+                        s.counters["value"] = sum;
+                      })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
+    for (auto a : {RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound}) {
+      RegisterBenchmark(("Profile16/" + std::string(AlgorithmName(a)) + "/" +
+                         std::to_string(seed)).c_str(),
+                        [g, a](benchmark::State& s) { RunProfile(s, g, a, 600); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+  for (double p : {0.3, 0.5, 0.8}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      Digraph g = ErdosRenyiDigraph(25, p, seed);
+      RegisterBenchmark(("Profile25/" + std::to_string(p).substr(0, 3) + "/" +
+                         std::to_string(seed)).c_str(),
+                        [g](benchmark::State& s) {
+                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, 60);
+                        })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
+    }
+  }
+  for (int n = 10; n <= (full ? 40 : 30); n += 2) {
+    for (int seed = 1; seed <= 3; ++seed) {
+      Digraph g = ErdosRenyiDigraph(n, 0.5, seed);
+      std::string tail = "/" + std::to_string(n) + "/" + std::to_string(seed);
+      if (n <= 20) {
+        RegisterBenchmark(("MaxR/exhaustive" + tail).c_str(), [g](benchmark::State& s) {
+          RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600);
+        })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      }
+      RegisterBenchmark(("MaxR/bnb" + tail).c_str(), [g](benchmark::State& s) {
+        RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, 600);
+      })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      if (n <= 30) {
+        RegisterBenchmark(("MaxR/cbc" + tail).c_str(), [g](benchmark::State& s) {
+          RunCbc(s, g, 120);
+        })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      }
+    }
+  }
+  if (!full) return;
+  for (double p : {0.3, 0.5, 0.8}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      Digraph g = ErdosRenyiDigraph(40, p, seed);
+      RegisterBenchmark(("Profile40/" + std::to_string(p).substr(0, 3) + "/" +
+                         std::to_string(seed)).c_str(),
+                        [g](benchmark::State& s) {
+                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, 600);
+                        })
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    }
+  }
+  for (int k = 6; k <= 10; ++k) {
+    for (int seed = 1; seed <= 5; ++seed) {
+      Digraph g = KInDigraph(100, k, seed);
+      RegisterBenchmark(("KIn100/" + std::to_string(k) + "/" + std::to_string(seed)).c_str(),
+                        [g](benchmark::State& s) {
+                          RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, 120);
+                        })
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dpmsr
+
+int main(int argc, char** argv) {
+  dpmsr::Register();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
