@@ -208,12 +208,39 @@ class BranchAndBound {
     return ok;
   }
 
-  // Cost of putting undecided node v in the set: 1 if it would surely be in
-  // X, kNever if the value is not in its domain.
+  // The undecided in-neighbours U_v of v that may still join v's set (`no`
+  // = value removed for that set) and how many of them must join for v to
+  // be a T-node: need = |U_v| - (r-1 - in-neighbours surely outside).
+  struct Need {
+    B u;
+    int need = 0;
+  };
+  Need NeedOf(int v, const B& undecided, const B& no) const {
+    Need n;
+    n.u = AndNot(in_[v] & undecided, no);
+    n.need = n.u.Count() - (r_ - 1 - CountAnd(in_[v], no));
+    return n;
+  }
+  // Can v (needing nv in its set) and the other side's anchor (needing
+  // `partner` in its set) both be T-nodes? The two groups are disjoint
+  // subsets of U_v u U_partner, v itself excluded.
+  static bool Compatible(const Need& nv, const Need& partner, int v) {
+    if (nv.need <= 0 || partner.need <= 0) return true;
+    B room = nv.u | partner.u;
+    room.Reset(v);
+    return nv.need + partner.need <= room.Count();
+  }
+
+  // Cost of putting undecided node v in a set: 1 if it would surely be in
+  // X there (>= r in-neighbours surely outside, below the anchor, or unable
+  // to be a T-node next to the other side's anchor), kNever if the value is
+  // not in its domain.
   static constexpr int kNever = 1 << 20;
-  int SideCost(int v, const B& no, const B& below) const {
+  int SideCost(int v, const B& no, const B& below, const B& undecided,
+               const Need& partner) const {
     if (no.Test(v)) return kNever;
-    return below.Test(v) || CountAnd(in_[v], no) >= r_;
+    if (below.Test(v) || CountAnd(in_[v], no) >= r_) return 1;
+    return !Compatible(NeedOf(v, undecided, no), partner, v);
   }
 
   bool Propagate(State& s, Info& info) const {
@@ -226,6 +253,19 @@ class BranchAndBound {
         return false;
       }
       if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
+      B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
+      const Need need_a = NeedOf(s.must1.First(), undecided, s.no1);
+      const Need need_b = NeedOf(s.must2.First(), undecided, s.no2);
+      // A decided node that cannot be a T-node next to the other anchor
+      // will be in X.
+      AndNot(info.in1, info.x1 | s.must1).ForEach([&](int v) {
+        if (!Compatible(NeedOf(v, undecided, s.no1), need_b, v)) info.x1.Set(v);
+      });
+      AndNot(info.in2, info.x2 | s.must2).ForEach([&](int v) {
+        if (!Compatible(NeedOf(v, undecided, s.no2), need_a, v)) info.x2.Set(v);
+      });
+      auto cost1 = [&](int v) { return SideCost(v, s.no1, below_a_, undecided, need_b); };
+      auto cost2 = [&](int v) { return SideCost(v, s.no2, below_b_, undecided, need_a); };
       State t = s;
       // Dominance: a node in neither set with fewer than r in-neighbours
       // outside S1 could join S1 as a T-node without raising the cost (it
@@ -240,13 +280,11 @@ class BranchAndBound {
       // Lower bound: the cost is the sum over nodes of "in X"; a decided
       // node adds its X status, an undecided one at least the cheapest of
       // its values (0 for neither, 1 for a side where it is surely in X).
-      B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
       int lb = info.x1.Count() + info.x2.Count();
       bool ok = true;
       undecided.ForEach([&](int v) {
         int c0 = t.no0.Test(v) ? kNever : 0;
-        int m = std::min({c0, SideCost(v, s.no1, below_a_),
-                          SideCost(v, s.no2, below_b_)});
+        int m = std::min({c0, cost1(v), cost2(v)});
         if (m == kNever) ok = false;
         lb += m;
       });
@@ -257,7 +295,7 @@ class BranchAndBound {
         // every decided node not in X stays a T-node.
         undecided.ForEach([&](int v) {
           int c0 = t.no0.Test(v) ? kNever : 0;
-          int c1 = SideCost(v, s.no1, below_a_), c2 = SideCost(v, s.no2, below_b_);
+          int c1 = cost1(v), c2 = cost2(v);
           int m = std::min({c0, c1, c2});
           if (c1 > m) t.no1.Set(v);
           if (c2 > m) t.no2.Set(v);
