@@ -18,6 +18,10 @@ namespace {
 // parallel region costs more than the work.
 constexpr int kParallelThreshold = 4096;
 
+// Neighbourhoods up to this size are trimmed by counting ranks (O(d^2),
+// branch-free); larger ones by nth_element (O(d)). Both select the same set.
+constexpr int kRankLimit = 24;
+
 double Convert(const Rational& value, const std::string& field) {
   const double out = ToDouble(value);
   if (!std::isfinite(out)) {
@@ -39,8 +43,7 @@ double Hat(double x, double delta, const std::string& field) {
 
 }  // namespace
 
-FastEngine::FastEngine(const Scenario& scenario)
-    : scenario_(scenario), n_(scenario.num_agents()) {
+FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
   Validate(scenario_);
   const Scenario& s = scenario_;
   const Digraph& g = s.graph;
@@ -76,6 +79,7 @@ FastEngine::FastEngine(const Scenario& scenario)
   for (size_t m = 0; m < s.malicious.size(); ++m) {
     const MaliciousAgent& a = s.malicious[m];
     malicious_index_[a.agent] = static_cast<int>(m);
+    any_omissions_ = any_omissions_ || !a.omit_times.empty();
     for (size_t q = 0; q < a.positions.size(); ++q) {
       const std::string field = fmt::format("malicious[{}].positions[{}]", a.agent + 1, q);
       targets_[m].push_back(Hat(Convert(a.positions[q], field), delta_[a.agent], field));
@@ -92,7 +96,9 @@ FastEngine::FastEngine(const Scenario& scenario)
   // Before the first step nothing was kept or ignored (as in ExactEngine).
   status_.assign(edges, kAbsent);
   if (!synchronous_) sample_time_.assign(edges, 0);
-  delay_index_.assign(edges, -1);
+  // Per-edge arrays exist only when the scenario uses them: at a million
+  // agents every byte per edge is 10 MB.
+  if (!s.delays.empty()) delay_index_.assign(edges, -1);
   for (size_t d = 0; d < s.delays.size(); ++d) {
     delay_index_[g.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int>(d);
   }
@@ -110,6 +116,8 @@ FastEngine::FastEngine(const Scenario& scenario)
 
   int max_degree = 0;
   for (int i = 0; i < n_; ++i) max_degree = std::max(max_degree, g.in_degree(i));
+  inverse_.resize(max_degree + 2);
+  for (int m = 1; m <= max_degree + 1; ++m) inverse_[m] = 1.0 / m;
   scratch_.resize(omp_get_max_threads());
   for (Scratch& sc : scratch_) {
     sc.value.resize(max_degree);
@@ -158,81 +166,142 @@ std::vector<FastSample> FastEngine::kept(int i) const {
 
 // Steps 1-2 of (asynchronous) DP-MSR for normal agent i at an update time
 // k, as ExactEngine::SampleAndTrim, plus the held sums of the control law.
+//
+// Every array is read through a local pointer: the per-edge status and the
+// drop flags are bytes, and a store through a byte pointer may alias
+// anything, so member vectors would be reloaded after every such store.
 void FastEngine::SampleAndTrim(int i, int thread) {
   const Scenario& s = scenario_;
   const Digraph& g = s.graph;
   Scratch& sc = scratch_[thread];
-  const std::vector<uint8_t>* present = present_now_;
+  double* const value = sc.value.data();
+  int* const slot = sc.slot.data();
+  uint8_t* const drop = sc.drop.data();
+  uint8_t* const status = status_.data();
+  const double* const ring = ring_.data();
+  const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
+  const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
+  const int* const delay_index = delay_index_.empty() ? nullptr : delay_index_.data();
+  int64_t* const sample_time = synchronous_ ? nullptr : sample_time_.data();
+  const int64_t n = n_, k = k_, ring_size = ring_size_;
+
   const auto neighbours = g.in_neighbours(i);
+  const int* const nb = neighbours.data();
+  const int d = static_cast<int>(neighbours.size());
   // CSR: agent i's in-neighbours are the contiguous slots [first, first + d)
   // of the graph's edge arrays, so per-edge state is one flat array.
-  const int first = static_cast<int>(neighbours.data() - g.in_neighbours(0).data());
-  const double own = ring_[RingIndex(k_) * n_ + i];
+  const int first = static_cast<int>(nb - g.in_neighbours(0).data());
+  // Ring rows by subtraction rather than modulo: the slot of time k - d,
+  // 0 <= d <= tau, is row_now - d wrapped once. Integer division per edge
+  // would cost more than the whole gather.
+  const int64_t row_now = RingIndex(k);
+  const double own = ring[row_now * n + i];
   int received = 0, missed = 0, degree_now = 0;
-  for (size_t q = 0; q < neighbours.size(); ++q) {
-    const int e = first + static_cast<int>(q);
-    const int j = neighbours[q];
-    if (present && !(*present)[e]) {
-      status_[e] = kAbsent;
+  for (int q = 0; q < d; ++q) {
+    const int e = first + q;
+    const int j = nb[q];
+    if (present && !present[e]) {
+      status[e] = kAbsent;
       continue;
     }
     ++degree_now;
-    if (omitting_[j]) {
-      status_[e] = kMissed;
+    if (omitting && omitting[j]) {
+      status[e] = kMissed;
       ++missed;
       continue;
     }
-    const int64_t time = k_ - (delay_index_[e] < 0 ? 0 : s.delays[delay_index_[e]].At(k_));
-    if (!synchronous_) sample_time_[e] = time;
-    sc.value[received] = ring_[RingIndex(time) * n_ + j];
-    sc.slot[received] = e;
-    sc.drop[received] = 0;
+    const int64_t delay = delay_index && delay_index[e] >= 0 ? s.delays[delay_index[e]].At(k) : 0;
+    if (sample_time) sample_time[e] = k - delay;
+    const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
+    value[received] = ring[row * n + j];
+    slot[received] = e;
+    drop[received] = 0;
     ++received;
   }
   missed_[i] = missed;
   const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
-  if (trim > 0) {
-    // The relative value x_j - x_i is >= 0 exactly when x_j >= x_i, and
-    // relative values order as the positions do, so the rule compares the
-    // sampled positions with each other and with x_i: no subtraction, hence
-    // no rounding in any trimming decision.
+  // The relative value x_j - x_i is >= 0 exactly when x_j >= x_i, and
+  // relative values order as the positions do, so the rule compares the
+  // sampled positions with each other and with x_i: no subtraction, hence
+  // no rounding in any trimming decision. The rule drops the first `trim`
+  // entries of the upper side in the strict total order "larger value
+  // first, then smaller list position (= agent number)", and likewise for
+  // the lower side.
+  const double* const v = value;
+  if (trim > 0 && received <= kRankLimit) {
+    // Small neighbourhoods: rank by counting, per side. The side lists are
+    // built by branch-free compaction (store, then advance by the
+    // predicate), so they keep list order. An entry is among the first t of
+    // its side's order iff fewer than t entries of the side precede it.
+    // O(d_side^2) comparisons with no data-dependent branch: on random data
+    // the branches of a selection algorithm mispredict about half the time,
+    // which costs more than the comparisons themselves at d ~ 10.
+    int* const upper = sc.upper.data();
+    int* const lower = sc.lower.data();
     int n_upper = 0, n_lower = 0;
     for (int q = 0; q < received; ++q) {
-      if (sc.value[q] >= own) sc.upper[n_upper++] = q;
-      if (sc.value[q] <= own) sc.lower[n_lower++] = q;
+      upper[n_upper] = q;
+      n_upper += v[q] >= own;
+      lower[n_lower] = q;
+      n_lower += v[q] <= own;
     }
-    // Selection, not sorting: only which t values are the largest matters,
-    // so nth_element (linear time) partitions them in front. The key breaks
-    // ties by list position = ascending agent number, the rule's tie order,
-    // which makes it a strict total order and the selected set unique.
-    const double* v = sc.value.data();
+    auto rank_side = [&](const int* side, int count, double sign) {
+      // sign * v turns the lower side's "smaller first" into "larger
+      // first"; negation is exact.
+      for (int a = 0; a < count; ++a) {
+        const double wa = sign * v[side[a]];
+        int ahead = 0;
+        for (int b = 0; b < a; ++b) ahead += sign * v[side[b]] >= wa;
+        for (int b = a + 1; b < count; ++b) ahead += sign * v[side[b]] > wa;
+        drop[side[a]] |= ahead < trim;
+      }
+    };
+    rank_side(upper, n_upper, 1.0);
+    rank_side(lower, n_lower, -1.0);
+  } else if (trim > 0) {
+    // Large neighbourhoods: selection, not sorting. nth_element (linear
+    // time) partitions the first t entries of each side's order in front.
+    int* const upper = sc.upper.data();
+    int* const lower = sc.lower.data();
+    int n_upper = 0, n_lower = 0;
+    for (int q = 0; q < received; ++q) {
+      if (v[q] >= own) upper[n_upper++] = q;
+      if (v[q] <= own) lower[n_lower++] = q;
+    }
     auto mark = [&](int* idx, int count, auto before) {
       if (count > trim) std::nth_element(idx, idx + trim, idx + count, before);
-      for (int q = 0; q < std::min(trim, count); ++q) sc.drop[idx[q]] = 1;
+      for (int q = 0; q < std::min(trim, count); ++q) drop[idx[q]] = 1;
     };
-    mark(sc.upper.data(), n_upper, [v](int a, int b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
-    mark(sc.lower.data(), n_lower, [v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
-  }
-  int kept = 0;
-  for (int q = 0; q < received; ++q) {
-    status_[sc.slot[q]] = sc.drop[q] ? kIgnored : kKept;
-    kept += sc.drop[q] ? 0 : 1;
+    mark(upper, n_upper, [v](int a, int b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
+    mark(lower, n_lower, [v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
   }
   // The sampled positions and weights are fixed until the next update, so
   // their weighted sum is formed once here rather than at every step.
+  int kept = 0;
   double sum = 0, weight_sum = 0;
   if (s.weights == WeightPolicy::kExplicit) {
+    const double* const weight = edge_weight_.data();
     for (int q = 0; q < received; ++q) {
-      if (sc.drop[q]) continue;
-      sum += edge_weight_[sc.slot[q]] * sc.value[q];
-      weight_sum += edge_weight_[sc.slot[q]];
+      status[slot[q]] = drop[q] ? kIgnored : kKept;
+      if (drop[q]) continue;
+      ++kept;
+      sum += weight[slot[q]] * v[q];
+      weight_sum += weight[slot[q]];
     }
   } else {
-    const int denominator = 1 + (s.weights == WeightPolicy::kKept ? kept : degree_now);
-    const double w = 1.0 / denominator;
+    // Arithmetic instead of branches on drop[q] (which is random on random
+    // data): kKept = 0 and kIgnored = 1, and v * 0 = +-0 leaves the sum
+    // unchanged, so the kept values are summed in list order as before.
+    static_assert(kKept == 0 && kIgnored == 1);
     for (int q = 0; q < received; ++q) {
-      if (!sc.drop[q]) sum += sc.value[q];
+      status[slot[q]] = drop[q];
+      kept += 1 - drop[q];
+      sum += v[q] * static_cast<double>(1 - drop[q]);
     }
+    // 1/(1 + m) from a table made once: a division per agent is slower
+    // than the rest of the arithmetic, and the table holds the same
+    // correctly rounded quotients.
+    const double w = inverse_[1 + (s.weights == WeightPolicy::kKept ? kept : degree_now)];
     uniform_weight_[i] = w;
     sum *= w;
     weight_sum = kept * w;
@@ -269,7 +338,9 @@ void FastEngine::Step() {
       vn = v + T_ * u;
       updated_[i] = 0;
     } else {
-      updated_[i] = s.updates[i].IsUpdateTime(k_);
+      // Synchronous: every normal agent updates at every step, and the
+      // schedule (48 bytes per agent) need not be streamed through cache.
+      updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
       if (updated_[i]) SampleAndTrim(i, omp_get_thread_num());
       // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
       const double u = held_sum_[i] - held_weight_[i] * x - alpha_ * v;

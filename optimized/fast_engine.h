@@ -51,8 +51,10 @@ class FastEngine {
  public:
   // Validates the scenario (throws InputError), converts it to double
   // (throws InputError for a value that is not a finite double) and sets
-  // the state at k = 0 from x0, v0, delta and the history z[0].
-  explicit FastEngine(const Scenario& scenario);
+  // the state at k = 0 from x0, v0, delta and the history z[0]. Taken by
+  // value: callers with a large scenario can move it in rather than hold
+  // two copies of the graph.
+  explicit FastEngine(Scenario scenario);
 
   const Scenario& scenario() const { return scenario_; }
   int64_t k() const { return k_; }
@@ -108,15 +110,17 @@ class FastEngine {
   // with held_sum_i = sum_kept a_ij x-hat_j[t_j] and held_weight_i = sum_kept a_ij.
   std::vector<double> held_sum_, held_weight_;
   std::vector<double> uniform_weight_;  // a_ij of agent i for kKept, kDegree
+  std::vector<double> inverse_;         // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
   std::vector<int> malicious_index_;    // index into scenario.malicious or -1
   std::vector<uint8_t> updated_;
   std::vector<uint8_t> omitting_;       // agent omits its transmission now
+  bool any_omissions_ = false;          // some malicious agent omits at some time
 
   // Per CSR slot of scenario.graph (edges() order).
   std::vector<uint8_t> status_;
   std::vector<int64_t> sample_time_;     // asynchronous only
-  std::vector<int> delay_index_;         // into scenario.delays, or -1
+  std::vector<int> delay_index_;         // into scenario.delays, or -1; empty: no delays
   std::vector<double> edge_weight_;      // kExplicit only
   // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
   std::vector<std::vector<uint8_t>> present_;

@@ -1,0 +1,189 @@
+// Benchmarks of the fast engine (issue 4, item 5), all reporting agent-steps
+// per second as the counter `agent_steps_per_s`:
+//   BM_FastEngine/n/async   the engine at n = 10^3..10^6, in-degree 10, f = 2,
+//                           synchronous and asynchronous (tau = 5), with the
+//                           counter `roofline_ratio` = its throughput over
+//                           the roofline kernel's, measured in the same run
+//   BM_Roofline/n           gather the same neighbour positions through the
+//                           same CSR arrays and sum them: the memory-bound
+//                           floor of any step
+//   BM_Naive/n              a plainly written per-agent std::sort version
+//   BM_SmallRun/engine      exact, naive and fast engines on one small
+//                           scenario (n = 1000, 8 steps from k = 0)
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include "bench/optimized/bench_scenarios.h"
+#include "optimized/fast_engine.h"
+#include "reference/exact_engine.h"
+#include "reference/trimming.h"
+
+namespace dpmsr {
+namespace {
+
+constexpr int kInDegree = 10;
+constexpr uint64_t kSeed = 1;
+
+// One pass of the roofline kernel: out_i = sum_{j in N_i} x_j over the CSR
+// arrays of the graph, parallel as the engine.
+void GatherSum(const Digraph& g, const double* x, double* out) {
+  const int n = g.num_agents();
+#pragma omp parallel for schedule(static) if (n >= 4096)
+  for (int i = 0; i < n; ++i) {
+    double sum = 0;
+    for (int j : g.in_neighbours(i)) sum += x[j];
+    out[i] = sum;
+  }
+}
+
+// The naive baseline, written plainly: serial, fresh vectors for every agent
+// at every step, the reference trimming rule (two stable sorts), synchronous
+// DP-MSR with the kept-neighbour weights. Handles the benchmark scenarios
+// only (no malicious agents, delays or schedules).
+class NaiveEngine {
+ public:
+  explicit NaiveEngine(const Scenario& s) : s_(s) {
+    for (const Rational& x : s.x0) x_.push_back(ToDouble(x));
+    for (const Rational& v : s.v0) v_.push_back(ToDouble(v));
+  }
+  void Step() {
+    const double T = ToDouble(s_.T), alpha = ToDouble(s_.alpha);
+    std::vector<double> x_next(x_.size()), v_next(x_.size());
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      std::vector<double> relative;
+      for (int j : s_.graph.in_neighbours(i)) relative.push_back(x_[j] - x_[i]);
+      const std::vector<bool> drop = IgnoredByDpMsr<double>(relative, s_.f);
+      double sum = 0;
+      int kept = 0;
+      for (size_t q = 0; q < relative.size(); ++q) {
+        if (!drop[q]) {
+          sum += relative[q];
+          ++kept;
+        }
+      }
+      const double u = sum / (kept + 1) - alpha * v_[i];
+      x_next[i] = x_[i] + T * v_[i] + T * T / 2 * u;
+      v_next[i] = v_[i] + T * u;
+    }
+    x_.swap(x_next);
+    v_.swap(v_next);
+  }
+  double position(int i) const { return x_[i]; }
+
+ private:
+  const Scenario& s_;
+  std::vector<double> x_, v_;
+};
+
+void SetRate(benchmark::State& state, int n) {
+  state.counters["agent_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+// The roofline kernel's agent-steps per second on `engine`'s graph and
+// positions, timed over at least 0.3 s.
+double RooflineRate(const FastEngine& engine) {
+  const Digraph& g = engine.scenario().graph;
+  const int n = g.num_agents();
+  std::vector<double> x(n), out(n);
+  for (int i = 0; i < n; ++i) x[i] = engine.position_hat(i, engine.k());
+  int64_t passes = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double seconds = 0;
+  while (seconds < 0.3) {
+    GatherSum(g, x.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    ++passes;
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return static_cast<double>(n) * passes / seconds;
+}
+
+void BM_FastEngine(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool asynchronous = state.range(1) != 0;
+  FastEngine engine(BenchScenario(n, kInDegree, asynchronous, kSeed));
+  const double roofline = RooflineRate(engine);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) engine.Step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  benchmark::DoNotOptimize(engine.position(0));
+  SetRate(state, n);
+  state.counters["roofline_ratio"] = static_cast<double>(n) * state.iterations() / seconds / roofline;
+  state.counters["threads"] = omp_get_max_threads();
+}
+BENCHMARK(BM_FastEngine)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
+    ->ArgNames({"n", "async"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_Roofline(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Scenario s = BenchScenario(n, kInDegree, false, kSeed);
+  std::vector<double> x(n), out(n);
+  for (int i = 0; i < n; ++i) x[i] = ToDouble(s.x0[i]);
+  for (auto _ : state) {
+    GatherSum(s.graph, x.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  SetRate(state, n);
+}
+BENCHMARK(BM_Roofline)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->ArgName("n")
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Naive(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Scenario s = BenchScenario(n, kInDegree, false, kSeed);
+  // The baseline must compute the same thing: check it against the fast
+  // engine for a few steps before timing it.
+  {
+    NaiveEngine naive(s);
+    FastEngine fast(s);
+    for (int k = 0; k < 3; ++k) {
+      naive.Step();
+      fast.Step();
+    }
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(naive.position(i) - fast.position(i)) > 1e-9 * (1 + std::abs(fast.position(i)))) {
+        state.SkipWithError("naive baseline disagrees with the fast engine");
+        return;
+      }
+    }
+  }
+  NaiveEngine naive(s);
+  for (auto _ : state) naive.Step();
+  SetRate(state, n);
+}
+BENCHMARK(BM_Naive)->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("n")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The three engines on one small scenario, 8 steps from k = 0 per iteration
+// (the exact engine's numbers grow with every step, so each iteration starts
+// afresh).
+constexpr int kSmallN = 1000;
+constexpr int kSmallSteps = 8;
+
+template <typename Engine>
+void BM_SmallRun(benchmark::State& state) {
+  const Scenario s = BenchScenario(kSmallN, kInDegree, false, kSeed);
+  for (auto _ : state) {
+    Engine engine(s);
+    for (int k = 0; k < kSmallSteps; ++k) engine.Step();
+    benchmark::DoNotOptimize(engine.position(0));
+  }
+  state.counters["agent_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(kSmallN) * kSmallSteps * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SmallRun<ExactEngine>)->Name("BM_SmallRun/exact")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallRun<NaiveEngine>)->Name("BM_SmallRun/naive")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallRun<FastEngine>)->Name("BM_SmallRun/fast")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace dpmsr
+
+BENCHMARK_MAIN();
