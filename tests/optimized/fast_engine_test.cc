@@ -156,6 +156,30 @@ TEST(FastEngineTest, AsynchronousScenarioAgreesWithExactEngine) {
   EXPECT_EQ(r.steps_compared, 60);
 }
 
+// Neighbourhoods above the rank-counting limit (24) take the nth_element
+// path; below it the counting path. Complete graphs with tied integer
+// positions, f = 4 and two malicious agents, against the exact engine.
+TEST(FastEngineTest, LargeNeighbourhoodsAgreeWithExactEngine) {
+  for (int n : {20, 30}) {
+    SCOPED_TRACE(n);
+    std::string edges, x0, v0;
+    for (int i = 1; i <= n; ++i) {
+      for (int j = 1; j <= n; ++j) {
+        if (i != j) edges += fmt::format("{}[{},{}]", edges.empty() ? "" : ",", j, i);
+      }
+      x0 += fmt::format("{}{}", i > 1 ? "," : "", (i * 7) % 11 - 5);
+      v0 += fmt::format("{}{}", i > 1 ? "," : "", i % 3 - 1);
+    }
+    const Scenario s = Parse(fmt::format(
+        R"({{"agents": {}, "edges": [{}], "T": "1/4", "alpha": 5, "f": 4, "x0": [{}], "v0": [{}],
+            "malicious": {{"3": {{"positions": [40, -40]}}, "8": {{"positions": [0]}}}}, "steps": 15}})",
+        n, edges, x0, v0));
+    const DifferentialResult r = RunDifferential(s);
+    EXPECT_EQ(r.outcome, DifferentialResult::Outcome::kAgree) << r.message;
+    EXPECT_EQ(r.steps_compared, 15);
+  }
+}
+
 TEST(FastEngineTest, RefusesValuesBeyondDouble) {
   try {
     FastEngine e(Parse(R"({"agents": 2, "edges": [[1,2]], "T": "1/4", "alpha": 5, "f": 0,
