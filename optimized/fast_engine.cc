@@ -18,6 +18,10 @@ namespace {
 // parallel region costs more than the work.
 constexpr int kParallelThreshold = 4096;
 
+// How many agents ahead Step() prefetches neighbour positions: enough to
+// cover a memory latency (~100 ns) with a step's per-agent work (~50 ns).
+constexpr int kPrefetchAgents = 8;
+
 // Neighbourhoods up to this size are trimmed by counting ranks (O(d^2),
 // branch-free); larger ones by nth_element (O(d)). Both select the same set.
 constexpr int kRankLimit = 24;
@@ -326,6 +330,18 @@ void FastEngine::Step() {
   int bad = 0;
 #pragma omp parallel for schedule(static) reduction(| : bad) if (n_ >= kParallelThreshold)
   for (int i = 0; i < n_; ++i) {
+    // Prefetch the current positions of the neighbours of the agent
+    // kPrefetchAgents ahead. Neighbours are random, so at large n every
+    // gather misses the cache; the trimming work between two agents' gathers
+    // is long enough that the processor would not issue the next agent's
+    // loads early by itself, and the misses would be paid one agent at a
+    // time. (Delayed samples read older rows; their prefetch is only a
+    // hint.)
+    if (i + kPrefetchAgents < n_) {
+      const auto ahead = s.graph.in_neighbours(i + kPrefetchAgents);
+      const int* const first_ahead = ahead.data();
+      for (size_t q = 0; q < ahead.size(); ++q) __builtin_prefetch(x_now + first_ahead[q]);
+    }
     const double x = x_now[i];
     const double v = velocity_[i];
     double xn, vn;
