@@ -2,7 +2,9 @@
 // profile on every graph nauty-geng produces for n <= 8 (undirected graph6,
 // read as symmetric digraphs) and on the 9608 digraphs of
 // `nauty-geng 5 | nauty-directg`; every witness must pass the independent
-// certificate checker. The graph counts are OEIS A000088 / A000273 sums.
+// certificate checker; the Lemma's inequalities between profile entries are
+// checked on every graph too. Graph counts: OEIS A000088 and A000273.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -57,6 +59,19 @@ int CheckAll(const std::string& command, GraphFormat format) {
         if (!p->witness[i]) continue;
         EXPECT_EQ(p->witness[i]->cost(), p->s_upper[i]);
         EXPECT_EQ(CheckCertificate(g, r, p->s_upper[i] + 1, *p->witness[i]), "");
+      }
+    }
+    // Lemma `lemma:robust graphs` on every graph: (i) s_max non-increasing
+    // in r, (ii) (r,s) => (r-1,s+1), and (r+s-1)-robust => (r,s)-robust.
+    const std::vector<int>& p = a.s_upper;
+    const int n = g.num_agents();
+    for (size_t i = 1; i < p.size(); ++i) {
+      EXPECT_LE(p[i], p[i - 1]) << "Lemma (i), graph " << index;
+      if (p[i] >= 1) EXPECT_GE(p[i - 1], std::min(n, p[i] + 1)) << "Lemma (ii)";
+    }
+    for (int r = 1; r <= static_cast<int>(p.size()); ++r) {
+      for (int s = 1; r + s - 1 <= static_cast<int>(p.size()); ++s) {
+        if (p[r + s - 2] >= 1) EXPECT_GE(p[r - 1], s) << "(r+s-1) => (r,s)";
       }
     }
     if (testing::Test::HasFailure()) break;

@@ -133,6 +133,26 @@ TEST(PaperClaims, PropositionGraph) {
               "")
         << f;
   }
+  // f = 2, every wiring up to the symmetry of G1 (complete): the first G2
+  // agent takes G1 agents 0..3, the second overlaps it in k = 0..4 agents,
+  // the G3 agents take any 2 of the 8 (3920 wirings).
+  std::vector<std::vector<int>> pairs;
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) pairs.push_back({i, j});
+  }
+  for (int k = 0; k <= 4; ++k) {
+    std::vector<int> second;
+    for (int i = 0; i < k; ++i) second.push_back(i);
+    for (int i = 0; i < 4 - k; ++i) second.push_back(4 + i);
+    for (const auto& c : pairs) {
+      for (const auto& d : pairs) {
+        PropositionWiring w{{{0, 1, 2, 3}, second}, {c, d}};
+        Digraph g = PropositionGraph(2, w);
+        EXPECT_EQ(Decide(g, 4, 1, RobustnessAlgorithm::kBranchAndBound), Verdict::kRobust);
+        EXPECT_EQ(CheckCertificate(g, 3, 3, PropositionCertificate(2)), "");
+      }
+    }
+  }
   // f = 1, all 24 wirings: G2's agent picks 2 of the 4 agents of G1, G3's 1.
   for (int m = 0; m < 16; ++m) {
     if (__builtin_popcount(m) != 2) continue;
