@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Summarizes robustness_bench JSON output: per family (the benchmark name
 without its last component, the seed) the number of graphs, how many were
-decided within the time limit, median and maximum wall time; for Profile16
+decided within the time limit, median and maximum wall time, median CPU
+time (the wall/CPU gap shows load from other jobs); for Profile16
 the per-seed speed-up of bnb over exhaustive. Usage: summarize.py FILE..."""
 import collections
 import json
@@ -24,17 +25,18 @@ for path in sys.argv[1:]:
 print(f"machine: {context['host_name']}, {context['num_cpus']} CPUs at "
       f"{context['mhz_per_cpu']} MHz; date {context['date']}")
 print()
-print("| family | graphs | decided | median s | max s |")
-print("|---|---|---|---|---|")
+print("| family | graphs | decided | median s | max s | median cpu s |")
+print("|---|---|---|---|---|---|")
 families = collections.defaultdict(list)
 for b in rows:
     families[b["name"].rsplit("/", 1)[0]].append(b)
 for fam in sorted(families):
     bs = families[fam]
     secs = [b["real_time"] / 1000.0 for b in bs]  # unit ms
+    cpu = [b["cpu_time"] / 1000.0 for b in bs]
     decided = sum(int(b["decided"]) for b in bs)
     print(f"| {fam} | {len(bs)} | {decided} | {statistics.median(secs):.4g} | "
-          f"{max(secs):.4g} |")
+          f"{max(secs):.4g} | {statistics.median(cpu):.4g} |")
 
 def by_seed(prefix):
     return {b["name"].rsplit("/", 1)[1]: b for b in rows if b["name"].startswith(prefix)}
