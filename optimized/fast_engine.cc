@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -102,9 +103,18 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   if (!synchronous_) sample_time_.assign(edges, 0);
   // Per-edge arrays exist only when the scenario uses them: at a million
   // agents every byte per edge is 10 MB.
-  if (!s.delays.empty()) delay_index_.assign(edges, -1);
+  // A constant delay (the common case) is stored in the per-edge array
+  // itself, so reading it costs no indirection into scenario.delays (two
+  // dependent cache misses per delayed edge at a million agents, and a
+  // modulo in EdgeDelay::At).
+  if (!s.delays.empty()) edge_delay_.assign(edges, 0);
   for (size_t d = 0; d < s.delays.size(); ++d) {
-    delay_index_[g.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int>(d);
+    const EdgeDelay& delay = s.delays[d];
+    if (delay.delays.size() == 1 && delay.delays[0] > std::numeric_limits<int>::max()) {
+      throw InputError("delays", "a delay beyond 2^31 steps is not supported by the fast engine");
+    }
+    edge_delay_[g.EdgeIndex(delay.edge.from, delay.edge.to)] =
+        delay.delays.size() == 1 ? static_cast<int>(delay.delays[0]) : -1 - static_cast<int>(d);
   }
   if (s.weights == WeightPolicy::kExplicit) {
     edge_weight_.resize(edges);
@@ -185,7 +195,7 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   const double* const ring = ring_.data();
   const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
   const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
-  const int* const delay_index = delay_index_.empty() ? nullptr : delay_index_.data();
+  const int* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
   int64_t* const sample_time = synchronous_ ? nullptr : sample_time_.data();
   const int64_t n = n_, k = k_, ring_size = ring_size_;
 
@@ -214,7 +224,7 @@ void FastEngine::SampleAndTrim(int i, int thread) {
       ++missed;
       continue;
     }
-    const int64_t delay = delay_index && delay_index[e] >= 0 ? s.delays[delay_index[e]].At(k) : 0;
+    const int64_t delay = !edge_delay ? 0 : edge_delay[e] >= 0 ? edge_delay[e] : s.delays[-1 - edge_delay[e]].At(k);
     if (sample_time) sample_time[e] = k - delay;
     const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
     value[received] = ring[row * n + j];

@@ -120,7 +120,9 @@ class FastEngine {
   // Per CSR slot of scenario.graph (edges() order).
   std::vector<uint8_t> status_;
   std::vector<int64_t> sample_time_;     // asynchronous only
-  std::vector<int> delay_index_;         // into scenario.delays, or -1; empty: no delays
+  // tau_ij: >= 0 a constant delay; -1 - d: scenario.delays[d] (a cycling
+  // list); empty: no delays at all.
+  std::vector<int> edge_delay_;
   std::vector<double> edge_weight_;      // kExplicit only
   // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
   std::vector<std::vector<uint8_t>> present_;
