@@ -211,7 +211,22 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   const int64_t row_now = RingIndex(k);
   const double own = ring[row_now * n + i];
   int received = 0, missed = 0, degree_now = 0;
-  for (int q = 0; q < d; ++q) {
+  if (!present && !omitting && !edge_delay) {
+    // The common case (the whole of synchronous DP-MSR on a fixed graph):
+    // every neighbour is received, at time k. A loop with nothing but the
+    // gather lets the loads of all neighbours be in flight together.
+    const double* const x_now = ring + row_now * n;
+    for (int q = 0; q < d; ++q) {
+      value[q] = x_now[nb[q]];
+      slot[q] = first + q;
+      drop[q] = 0;
+    }
+    if (sample_time) {
+      for (int q = 0; q < d; ++q) sample_time[first + q] = k;
+    }
+    received = degree_now = d;
+  }
+  for (int q = received; q < d; ++q) {
     const int e = first + q;
     const int j = nb[q];
     if (present && !present[e]) {
