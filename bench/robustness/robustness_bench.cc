@@ -6,7 +6,9 @@
 //   Profile25/p/seed                  n = 25, p in {0.3, 0.5, 0.8}, 60 s cap
 //   MaxR/{exhaustive,bnb,cbc}/n/seed  largest r of ER(n, 0.5): the plot
 //   Profile40/p/seed, KIn100/k/seed   (only with DPMSR_ROBUSTNESS_FULL=1:
-//                                      they can take hours)
+//                                      they can take hours; caps 600 s and
+//                                      120 s per graph, or
+//                                      DPMSR_ROBUSTNESS_LIMIT seconds)
 // CBC solves the exported Usevitch-Panagou MILP (robustness/milp.h).
 #include <benchmark/benchmark.h>
 
@@ -69,8 +71,10 @@ void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
     std::remove(sol.c_str());
     std::string cmd = "cbc " + lp + " sec " + std::to_string(limit) + " solve solu " +
                       sol + " > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
-      state.SkipWithError("cbc failed (is coinor-cbc installed?)");
+    if (int status = std::system(cmd.c_str()); status != 0) {
+      // CBC 2.10.8 aborts on some of these programmes (an assertion in
+      // CbcModel::reducedCostFix); a missing cbc also lands here.
+      state.SkipWithError(("cbc exited with status " + std::to_string(status)).c_str());
       return;
     }
     std::ifstream in(sol);
@@ -190,13 +194,15 @@ void Register() {
     }
   }
   if (!full) return;
+  const char* cap = std::getenv("DPMSR_ROBUSTNESS_LIMIT");
+  const double limit40 = cap ? std::atof(cap) : 600, limit100 = cap ? std::atof(cap) : 120;
   for (double p : {0.3, 0.5, 0.8}) {
     for (int seed = 1; seed <= 10; ++seed) {
       Digraph g = ErdosRenyiDigraph(40, p, seed);
       RegisterBenchmark(("Profile40/" + std::to_string(p).substr(0, 3) + "/" +
                          std::to_string(seed)).c_str(),
-                        [g](benchmark::State& s) {
-                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, 600);
+                        [g, limit40](benchmark::State& s) {
+                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, limit40);
                         })
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }
@@ -205,8 +211,8 @@ void Register() {
     for (int seed = 1; seed <= 5; ++seed) {
       Digraph g = KInDigraph(100, k, seed);
       RegisterBenchmark(("KIn100/" + std::to_string(k) + "/" + std::to_string(seed)).c_str(),
-                        [g](benchmark::State& s) {
-                          RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, 120);
+                        [g, limit100](benchmark::State& s) {
+                          RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, limit100);
                         })
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }
