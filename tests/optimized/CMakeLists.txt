@@ -2,3 +2,4 @@
 # paper's examples against the exact engine, non-finite and huge values.
 dpmsr_add_test(NAME fast_engine_test SOURCES fast_engine_test.cc LABEL unit
                LIBS dpmsr::optimized dpmsr::reference dpmsr::examples fmt::fmt)
+dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::optimized)

@@ -1,0 +1,131 @@
+#include "optimized/graph_generator.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+
+namespace dpmsr {
+namespace {
+
+constexpr int64_t kMaxIndex = std::numeric_limits<int>::max();
+
+// splitmix64: tiny, seedable and well mixed, so that a generated graph is a
+// function of its spec on every platform.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(uint64_t seed) : state_(seed) {}
+  uint64_t Next() {
+    uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, bound) up to a modulo bias below bound / 2^64.
+  uint64_t Below(uint64_t bound) { return Next() % bound; }
+
+ private:
+  uint64_t state_;
+};
+
+int64_t ReadInteger(const nlohmann::json& spec, const char* key) {
+  const nlohmann::json& value = spec.at(key);
+  if (!value.is_number_integer()) {
+    throw InputError(std::string("graph.") + key, fmt::format("must be an integer, got {}", value.dump()));
+  }
+  return value.get<int64_t>();
+}
+
+}  // namespace
+
+GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec) {
+  if (!spec.is_object()) throw InputError("graph", "must be an object {\"generator\": ..., \"agents\": ..., ...}");
+  for (const auto& [key, value] : spec.items()) {
+    if (key != "generator" && key != "agents" && key != "k" && key != "seed") {
+      throw InputError("graph", fmt::format("unknown key \"{}\" (known: generator, agents, k, seed)", key));
+    }
+  }
+  for (const char* key : {"generator", "agents", "k"}) {
+    if (!spec.contains(key)) throw InputError(std::string("graph.") + key, "is required");
+  }
+  if (!spec["generator"].is_string()) throw InputError("graph.generator", "must be a string");
+  GraphGeneratorSpec out;
+  out.generator = spec["generator"].get<std::string>();
+  out.agents = ReadInteger(spec, "agents");
+  out.k = ReadInteger(spec, "k");
+  if (spec.contains("seed")) out.seed = ReadInteger(spec, "seed");
+  return out;
+}
+
+int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges) { return 13 * edges + 400 * agents; }
+
+int64_t PhysicalMemoryBytes() {
+  return static_cast<int64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<int64_t>(sysconf(_SC_PAGE_SIZE));
+}
+
+Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
+  if (spec.generator != "k-in") {
+    throw InputError("graph.generator", fmt::format("unknown generator \"{}\" (known: k-in)", spec.generator));
+  }
+  if (spec.agents < 2 || spec.agents > kMaxIndex) {
+    throw InputError("graph.agents", fmt::format("must be in 2..{}, got {}", kMaxIndex, spec.agents));
+  }
+  if (spec.k < 0 || spec.k >= spec.agents) {
+    throw InputError("graph.k", fmt::format("must be in 0..agents-1 = 0..{} (an agent cannot receive itself), got {}",
+                                            spec.agents - 1, spec.k));
+  }
+  if (spec.seed < 0) throw InputError("graph.seed", fmt::format("must be >= 0, got {}", spec.seed));
+  if (spec.k > 0 && spec.agents > kMaxIndex / spec.k) {
+    throw InputError("graph", fmt::format("agents * k = {} edges exceeds the limit of {} edges", spec.agents * spec.k,
+                                          kMaxIndex));
+  }
+  const int64_t edges = spec.agents * spec.k;
+  const int64_t need = EstimatedSimulationBytes(spec.agents, edges);
+  const int64_t have = PhysicalMemoryBytes();
+  if (have > 0 && need > have) {
+    throw InputError("graph.agents", fmt::format("{} agents with k = {} need about {:.1f} GB to simulate, more than "
+                                                 "this machine's {:.1f} GB of memory",
+                                                 spec.agents, spec.k, need / 1e9, have / 1e9));
+  }
+  const int n = static_cast<int>(spec.agents);
+  const int k = static_cast<int>(spec.k);
+  SplitMix64 rng(static_cast<uint64_t>(spec.seed));
+  std::vector<Edge> list;
+  list.reserve(static_cast<size_t>(edges));
+  // Rejection sampling of distinct others, with a marker per agent for the
+  // O(1) "already picked" test. For k > (n-1)/2 it samples the n-1-k agents
+  // left out instead, so that the expected number of draws per agent stays
+  // below 2 (n-1) whatever k is.
+  const bool complement = 2 * k > n - 1;
+  const int draws = complement ? n - 1 - k : k;
+  std::vector<int> marker(n, -1);
+  std::vector<int> picks;
+  for (int i = 0; i < n; ++i) {
+    picks.clear();
+    marker[i] = i;
+    while (static_cast<int>(picks.size()) < draws) {
+      const int j = static_cast<int>(rng.Below(static_cast<uint64_t>(n)));
+      if (marker[j] != i) {
+        marker[j] = i;
+        picks.push_back(j);
+      }
+    }
+    if (complement) {
+      for (int j = 0; j < n; ++j) {
+        if (marker[j] != i) list.push_back({j, i});
+      }
+    } else {
+      // Sorted, the edges arrive in the Digraph's (to, from) order.
+      std::sort(picks.begin(), picks.end());
+      for (int j : picks) list.push_back({j, i});
+    }
+  }
+  return Digraph(n, std::move(list));
+}
+
+}  // namespace dpmsr

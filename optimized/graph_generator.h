@@ -1,0 +1,48 @@
+// Generated graphs for runs too large to list edge by edge (issue 4, item
+// 4), e.g. {"generator": "k-in", "agents": 1000000, "k": 10, "seed": 1}.
+//
+//   "k-in"  every agent receives k distinct other agents, chosen uniformly
+//           at random (splitmix64 seeded with `seed`), so in-degrees are
+//           exactly k and out-degrees are random.
+//
+// The same (generator, agents, k, seed) gives the same graph on every
+// platform. Memory is linear in the edges: 12 bytes per edge in the Digraph
+// (generation reserves exactly that, nothing is copied).
+#ifndef DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
+#define DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "model/digraph.h"
+
+namespace dpmsr {
+
+struct GraphGeneratorSpec {
+  std::string generator;
+  int64_t agents = 0;
+  int64_t k = 0;
+  int64_t seed = 0;
+};
+
+// Reads {"generator": ..., "agents": N, "k": K, "seed": S} (seed defaults to
+// 0). Throws InputError naming the field ("graph.generator", "graph.agents",
+// "graph.k", "graph.seed", or "graph" for unknown keys and wrong types).
+GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec);
+
+// Generates the graph. Throws InputError for an unknown generator, agents
+// < 2 or above 2^31 - 1, k < 0 or k >= agents, agents * k above 2^31 - 1
+// edges, a negative seed, and a graph whose simulation would not fit in
+// this machine's physical memory (estimated as 13 bytes per edge plus 400
+// bytes per agent for the scenario and the fast engine).
+Digraph GenerateGraph(const GraphGeneratorSpec& spec);
+
+// Bytes the estimate above gives, and the machine's physical memory.
+int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges);
+int64_t PhysicalMemoryBytes();
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
