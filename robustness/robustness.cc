@@ -605,8 +605,15 @@ MaxRResult MaxRobustness(const Digraph& g, const RobustnessOptions& o) {
       return m;
     }
     if (d.verdict == Verdict::kUndecided) {
+      // An agent v with in-degree d < r >= 2 refutes r: S1 = {v} keeps v a
+      // T-node and in S2 = V \ {v} every agent has at most one in-neighbour
+      // (v) outside, so both X sets are empty.
+      int min_degree = g.in_degree(0);
+      for (int v = 1; v < g.num_agents(); ++v) {
+        min_degree = std::min(min_degree, g.in_degree(v));
+      }
       m.lower = r - 1;
-      m.upper = rmax;
+      m.upper = std::max(m.lower, std::min(rmax, std::max(1, min_degree)));
       return m;
     }
   }

@@ -109,7 +109,8 @@ RobustnessProfile ComputeProfile(const Digraph& g,
 
 // The largest r with g r-robust, deciding every threshold r = 1, 2, ... up to
 // the first that fails, without computing the s parts of the profile.
-// {lower, upper} bounds; equal unless the deadline passed.
+// {lower, upper} bounds; equal unless the deadline passed, when upper is
+// also capped by max(1, minimum in-degree).
 struct MaxRResult {
   int lower = 0;
   int upper = 0;

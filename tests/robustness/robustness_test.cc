@@ -130,6 +130,15 @@ TEST(Deadline, PassedDeadlineIsUndecided) {
     EXPECT_LE(p.s_lower[i], p.s_upper[i]);
   }
   EXPECT_EQ(DecideRobustness(g, 3, 2, o).verdict, Verdict::kUndecided);
+  // The largest r is then bounded by the minimum in-degree (4 here, with
+  // ceil(n/2) = 20): an agent with fewer than r in-neighbours refutes r.
+  MaxRResult m = MaxRobustness(KInDigraph(40, 4, 1), o);
+  EXPECT_EQ(m.lower, 0);
+  EXPECT_EQ(m.upper, 4);
+  Digraph k4 = KInDigraph(12, 4, 3);
+  for (int r = 5; r <= 6; ++r) {
+    EXPECT_EQ(DecideRobustness(k4, r, 1).verdict, Verdict::kNotRobust) << r;
+  }
 }
 
 }  // namespace
