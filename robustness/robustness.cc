@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -309,27 +310,28 @@ class BranchAndBound {
       {
         B m1 = info.tight ? AndNot(info.in1, info.x1) : s.must1;
         B m2 = info.tight ? AndNot(info.in2, info.x2) : s.must2;
+        std::vector<Need> needs2;
+        m2.ForEach([&](int w) {
+          Need nw = NeedOf(w, undecided, s.no2);
+          if (nw.need > 0) needs2.push_back(nw);
+        });
         bool feasible = true;
         m1.ForEach([&](int v) {
           if (!feasible) return;
-          B uv = AndNot(in_[v] & undecided, s.no1);
-          int need_v = uv.Count() - (r_ - 1 - CountAnd(in_[v], s.no1));
-          if (need_v <= 0) return;
-          m2.ForEach([&](int w) {
-            if (!feasible) return;
-            B uw = AndNot(in_[w] & undecided, s.no2);
-            int need_w = uw.Count() - (r_ - 1 - CountAnd(in_[w], s.no2));
-            if (need_w <= 0) return;
-            int room = (uv | uw).Count();
-            if (need_v + need_w > room) {
+          Need nv = NeedOf(v, undecided, s.no1);
+          if (nv.need <= 0) return;
+          for (const Need& nw : needs2) {
+            int room = (nv.u | nw.u).Count();
+            if (nv.need + nw.need > room) {
               feasible = false;
-            } else if (need_v + need_w == room) {
-              B only_v = AndNot(uv, uw), only_w = AndNot(uw, uv);
-              t.no0 = t.no0 | uv | uw;
-              t.no2 = t.no2 | only_v;
-              t.no1 = t.no1 | only_w;
+              return;
             }
-          });
+            if (nv.need + nw.need == room) {
+              t.no0 = t.no0 | nv.u | nw.u;
+              t.no2 = t.no2 | AndNot(nv.u, nw.u);
+              t.no1 = t.no1 | AndNot(nw.u, nv.u);
+            }
+          }
         });
         if (!feasible) return false;
       }
