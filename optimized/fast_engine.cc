@@ -353,7 +353,10 @@ void FastEngine::Step() {
   // x-hat[k+1] overwrites the slot of x-hat[k-tau-1], which no step reads.
   double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n_ >= kParallelThreshold)
+  // num_threads: never more threads than scratch buffers, even if the caller
+  // raised the OpenMP thread count after construction.
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n_ >= kParallelThreshold) \
+    num_threads(static_cast<int>(scratch_.size()))
   for (int i = 0; i < n_; ++i) {
     // Prefetch the current positions of the neighbours of the agent
     // kPrefetchAgents ahead. Neighbours are random, so at large n every

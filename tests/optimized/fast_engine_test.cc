@@ -11,12 +11,14 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "cli/embedded_examples.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "optimized/differential.h"
 #include "optimized/forward_error.h"
+#include "optimized/graph_generator.h"
 #include "reference/exact_engine.h"
 
 namespace dpmsr {
@@ -178,6 +180,73 @@ TEST(FastEngineTest, LargeNeighbourhoodsAgreeWithExactEngine) {
     EXPECT_EQ(r.outcome, DifferentialResult::Outcome::kAgree) << r.message;
     EXPECT_EQ(r.steps_compared, 15);
   }
+}
+
+// A scenario above the parallel threshold (4096 agents): a k-in graph, f = 2,
+// two malicious agents (one omitting), schedules and cycling delays.
+Scenario LargeScenario() {
+  Scenario s;
+  const int n = 5000;
+  s.graph = GenerateGraph({"k-in", n, 6, 3});
+  s.T = Rational(1, 4);
+  s.alpha = 5;
+  s.f = 2;
+  for (int i = 0; i < n; ++i) {
+    s.x0.push_back((i * 37) % 101 - 50);
+    s.v0.push_back(i % 5 - 2);
+  }
+  s.delta.assign(n, Rational(0));
+  s.updates.assign(n, UpdateSchedule{});
+  for (int i = 0; i < n; i += 3) {  // not the malicious agents 10 and 20
+    s.updates[i].kind = UpdateSchedule::Kind::kPeriodic;
+    s.updates[i].period = 2;
+    s.updates[i].offset = i % 2;
+  }
+  for (size_t e = 0; e < s.graph.edges().size(); e += 7) s.delays.push_back({s.graph.edges()[e], {1, 2}});
+  s.tau = 3;  // hold 1 + delay 2
+  s.history.assign(s.tau, s.x0);
+  MaliciousAgent a, b;
+  a.agent = 10;
+  a.positions = {Rational(100), Rational(-100)};
+  b.agent = 20;
+  b.positions = {Rational(7)};
+  b.omit_times = {1, 3};
+  s.malicious = {a, b};
+  s.steps = 6;
+  return s;
+}
+
+// Results do not depend on the number of threads (every sum runs in list
+// order), and a thread count raised after construction is capped at the
+// scratch buffers made for it.
+TEST(FastEngineTest, ThreadCountDoesNotChangeResults) {
+  const Scenario s = LargeScenario();
+  const int default_threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  FastEngine one(s);
+  FastEngine raised(s);
+  omp_set_num_threads(2);
+  FastEngine two(s);
+  omp_set_num_threads(4);
+  for (int k = 0; k < s.steps; ++k) {
+    one.Step();
+    two.Step();
+    raised.Step();
+  }
+  omp_set_num_threads(default_threads);
+  for (int i = 0; i < s.num_agents(); ++i) {
+    ASSERT_EQ(one.position(i), two.position(i)) << i;
+    ASSERT_EQ(one.velocity(i), two.velocity(i)) << i;
+    ASSERT_EQ(one.position(i), raised.position(i)) << i;
+    const std::vector<int> ignored = one.ignored(i);
+    ASSERT_EQ(ignored, two.ignored(i)) << i;
+  }
+}
+
+TEST(FastEngineTest, ParallelScenarioAgreesWithExactEngine) {
+  const DifferentialResult r = RunDifferential(LargeScenario());
+  EXPECT_EQ(r.outcome, DifferentialResult::Outcome::kAgree) << r.message;
+  EXPECT_EQ(r.steps_compared, 6);
 }
 
 TEST(FastEngineTest, RefusesValuesBeyondDouble) {
