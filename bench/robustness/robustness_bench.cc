@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "robustness/constructions.h"
 #include "robustness/milp.h"
 #include "robustness/robustness.h"
@@ -62,8 +64,8 @@ void RunMaxR(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
 
 // CBC on the largest-r programme, `limit` seconds.
 void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
-  const std::string lp = "/tmp/dpmsr_robustness_bench.lp";
-  const std::string sol = "/tmp/dpmsr_robustness_bench.sol";
+  const std::string base = "/tmp/dpmsr_robustness_bench." + std::to_string(getpid());
+  const std::string lp = base + ".lp", sol = base + ".sol";
   std::ofstream(lp) << MaxRobustnessLp(g);
   bool decided = false;
   double value = -1;

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "robustness/constructions.h"
@@ -18,15 +20,22 @@ namespace {
 
 // Objective of `lp` solved by cbc; nullopt if infeasible.
 std::optional<double> SolveWithCbc(const std::string& lp) {
-  std::string dir = testing::TempDir();
-  std::string lp_path = dir + "robustness_milp_test.lp";
-  std::string sol_path = dir + "robustness_milp_test.sol";
+  // Per-process names: other builds may run this test at the same time.
+  std::string base = testing::TempDir() + "robustness_milp_test." + std::to_string(getpid());
+  std::string lp_path = base + ".lp";
+  std::string sol_path = base + ".sol";
   std::ofstream(lp_path) << lp;
   std::remove(sol_path.c_str());
   std::string cmd = "cbc " + lp_path + " solve solu " + sol_path + " > /dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "is Debian's coinor-cbc installed?";
-  std::ifstream in(sol_path);
-  return ParseCbcSolution(std::string(std::istreambuf_iterator<char>(in), {}));
+  std::string text;
+  {
+    std::ifstream in(sol_path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::remove(lp_path.c_str());
+  std::remove(sol_path.c_str());
+  return ParseCbcSolution(text);
 }
 
 TEST(Milp, CbcAgreesWithTheExhaustiveProfile) {
