@@ -100,7 +100,7 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   const int edges = g.num_edges();
   // Before the first step nothing was kept or ignored (as in ExactEngine).
   status_.assign(edges, kAbsent);
-  if (!synchronous_) sample_time_.assign(edges, 0);
+  if (!synchronous_) last_update_.assign(n_, 0);
   // Per-edge arrays exist only when the scenario uses them: at a million
   // agents every byte per edge is 10 MB.
   // A constant delay (the common case) is stored in the per-edge array
@@ -142,6 +142,12 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   }
 }
 
+int64_t FastEngine::DelayAt(int e, int64_t k) const {
+  if (edge_delay_.empty()) return 0;
+  const int d = edge_delay_[e];
+  return d >= 0 ? d : scenario_.delays[-1 - d].At(k);
+}
+
 int64_t FastEngine::RingIndex(int64_t time) const {
   return ((time % ring_size_) + ring_size_) % ring_size_;
 }
@@ -171,7 +177,7 @@ std::vector<FastSample> FastEngine::kept(int i) const {
   for (size_t q = 0; q < neighbours.size(); ++q) {
     const int e = first + static_cast<int>(q);
     if (status_[e] != kKept) continue;
-    const int64_t time = synchronous_ ? k_ - 1 : sample_time_[e];
+    const int64_t time = synchronous_ ? k_ - 1 : last_update_[i] - DelayAt(e, last_update_[i]);
     const double weight = edge_weight_.empty() ? uniform_weight_[i] : edge_weight_[e];
     out.push_back({neighbours[q], time, weight, position_hat(neighbours[q], time)});
   }
@@ -196,7 +202,6 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
   const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
   const int* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
-  int64_t* const sample_time = synchronous_ ? nullptr : sample_time_.data();
   const int64_t n = n_, k = k_, ring_size = ring_size_;
 
   const auto neighbours = g.in_neighbours(i);
@@ -221,9 +226,6 @@ void FastEngine::SampleAndTrim(int i, int thread) {
       slot[q] = first + q;
       drop[q] = 0;
     }
-    if (sample_time) {
-      for (int q = 0; q < d; ++q) sample_time[first + q] = k;
-    }
     received = degree_now = d;
   }
   for (int q = received; q < d; ++q) {
@@ -239,8 +241,7 @@ void FastEngine::SampleAndTrim(int i, int thread) {
       ++missed;
       continue;
     }
-    const int64_t delay = !edge_delay ? 0 : edge_delay[e] >= 0 ? edge_delay[e] : s.delays[-1 - edge_delay[e]].At(k);
-    if (sample_time) sample_time[e] = k - delay;
+    const int64_t delay = edge_delay ? DelayAt(e, k) : 0;
     const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
     value[received] = ring[row * n + j];
     slot[received] = e;
@@ -248,6 +249,9 @@ void FastEngine::SampleAndTrim(int i, int thread) {
     ++received;
   }
   missed_[i] = missed;
+  // The sampling times need no per-edge store: kept() recomputes them from
+  // the update time and the delays.
+  if (!synchronous_) last_update_[i] = k;
   const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
   // The relative value x_j - x_i is >= 0 exactly when x_j >= x_i, and
   // relative values order as the positions do, so the rule compares the

@@ -15,8 +15,8 @@
 //     delayed sampling, one more so that the samples used by the last step
 //     stay readable through kept()).
 //   * In-neighbours are read straight from the scenario graph's CSR arrays;
-//     per-edge state (trim status, sampling time) is one array over the CSR
-//     slots.
+//     per-edge state (trim status, constant delay) is one array over the
+//     CSR slots.
 //   * Steps run in parallel across agents (OpenMP) with per-thread scratch
 //     allocated once: the step loop allocates nothing.
 //
@@ -88,6 +88,8 @@ class FastEngine {
   enum SlotStatus : uint8_t { kKept, kIgnored, kMissed, kAbsent };
 
   int64_t RingIndex(int64_t time) const;
+  // tau_ij[k] of CSR slot e.
+  int64_t DelayAt(int e, int64_t k) const;
   // Steps 1-2 and the held sums for normal agent i at an update time k.
   void SampleAndTrim(int i, int thread);
   // Throws std::overflow_error for the first agent whose new state is not
@@ -112,6 +114,7 @@ class FastEngine {
   std::vector<double> uniform_weight_;  // a_ij of agent i for kKept, kDegree
   std::vector<double> inverse_;         // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
+  std::vector<int64_t> last_update_;    // asynchronous only: agent's last update time
   std::vector<int> malicious_index_;    // index into scenario.malicious or -1
   std::vector<uint8_t> updated_;
   std::vector<uint8_t> omitting_;       // agent omits its transmission now
@@ -119,7 +122,6 @@ class FastEngine {
 
   // Per CSR slot of scenario.graph (edges() order).
   std::vector<uint8_t> status_;
-  std::vector<int64_t> sample_time_;     // asynchronous only
   // tau_ij: >= 0 a constant delay; -1 - d: scenario.delays[d] (a cycling
   // list); empty: no delays at all.
   std::vector<int> edge_delay_;
