@@ -116,6 +116,10 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 //    cheapest value: the k-core-like peeling of the r-robustness case;
 //  * a T-node (an anchor, or when tight any S1 node not in X1) with exactly
 //    r-1 in-neighbours surely outside S1 pulls its other in-neighbours in;
+//  * disjoint supports: T-nodes v of S1 and w of S2 need disjoint groups of
+//    their undecided in-neighbours inside their sets, which must fit in
+//    U_v u U_w; a node that cannot be a T-node next to the other side's
+//    anchor is in X (decided) or costs 1 on that side (undecided);
 //  * dominance: a node in neither set with < r in-neighbours outside S1
 //    could join S1 as a T-node at no cost, so "neither" is removed for it.
 // Nodes are renumbered by decreasing in-degree; leaves and every search node
