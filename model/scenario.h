@@ -86,7 +86,8 @@ struct Scenario {
   std::vector<Rational> edge_weights;  // kExplicit: one per graph.edges()
   std::vector<Rational> x0, v0, delta;  // physical positions x, not x-hat
   // history[l-1] = x[-l] for l = 1..tau (physical positions); together with
-  // x0 it forms z[0]. Defaults to x0 repeated.
+  // x0 it forms z[0]. Empty means x0 repeated (nothing is materialised, so a
+  // large scenario costs no tau * n rationals); read it via HistoryPosition.
   std::vector<std::vector<Rational>> history;
   std::vector<MaliciousAgent> malicious;  // ascending by agent
   std::vector<UpdateSchedule> updates;    // one per agent
@@ -101,6 +102,10 @@ struct Scenario {
   bool allow_alpha_T_violation = false;
 
   int num_agents() const { return graph.num_agents(); }
+  // x_j[-l] for l = 1..tau: history[l-1][j], or x0[j] when history is empty.
+  const Rational& HistoryPosition(int64_t l, int j) const {
+    return history.empty() ? x0[j] : history[l - 1][j];
+  }
   // Index into `malicious`, or -1 for a normal agent.
   int MaliciousIndex(int agent) const;
   bool IsMalicious(int agent) const { return MaliciousIndex(agent) >= 0; }

@@ -354,8 +354,6 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
     for (size_t l = 0; l < h.size(); ++l) {
       s.history.push_back(ReadRationals(h[l], fmt::format("history[{}]", l)));
     }
-  } else if (s.tau > 0) {
-    s.history.assign(static_cast<size_t>(s.tau), s.x0);
   }
   if (root.contains("malicious")) {
     const json& m = ExpectObject(root["malicious"], "malicious");
@@ -480,7 +478,7 @@ void Validate(const Scenario& s) {
                                          values->size(), n));
     }
   }
-  if (static_cast<int64_t>(s.history.size()) != s.tau) {
+  if (!s.history.empty() && static_cast<int64_t>(s.history.size()) != s.tau) {
     throw InputError("history", fmt::format("has {} rows, expected tau = {} rows (x[-1] .. x[-tau])",
                                             s.history.size(), s.tau));
   }

@@ -72,7 +72,7 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
         Hat(Convert(s.x0[j], "x0[" + agent + "]"), delta_[j], "x0[" + agent + "]");
     for (int64_t l = 1; l <= s.tau; ++l) {
       const std::string field = fmt::format("history[{}][{}]", l, agent);
-      ring_[RingIndex(-l) * n_ + j] = Hat(Convert(s.history[l - 1][j], field), delta_[j], field);
+      ring_[RingIndex(-l) * n_ + j] = Hat(Convert(s.HistoryPosition(l, j), field), delta_[j], field);
     }
   }
   // The one slot before z[0] is never read (sampling times are >= -tau);

@@ -54,7 +54,7 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
   gamma_ = K * kUnitRoundoff / (1 - K * kUnitRoundoff) * kSlack;
 
   auto exact_hat = [&](int j, int64_t t) {
-    return (t == 0 ? s.x0[j] : s.history[-t - 1][j]) - s.delta[j];
+    return (t == 0 ? s.x0[j] : s.HistoryPosition(-t, j)) - s.delta[j];
   };
   malicious_error_.assign(s.num_agents(), 0.0);
   for (const MaliciousAgent& a : s.malicious) {

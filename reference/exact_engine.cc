@@ -62,7 +62,7 @@ ExactEngine::ExactEngine(const Scenario& scenario)
   for (int j = 0; j < n_; ++j) {
     hat[0][j] = scenario_.x0[j] - scenario_.delta[j];
     for (int64_t l = 1; l <= scenario_.tau; ++l) {
-      hat[l][j] = scenario_.history[l - 1][j] - scenario_.delta[j];
+      hat[l][j] = scenario_.HistoryPosition(l, j) - scenario_.delta[j];
     }
   }
   denominator_ = 1;

@@ -36,7 +36,7 @@ Interval DelaySafetyInterval(const Scenario& s) {
   for (int i = 0; i < s.num_agents(); ++i) {
     if (s.IsMalicious(i)) continue;
     positions.push_back(s.x0[i] - s.delta[i]);
-    for (const auto& row : s.history) positions.push_back(row[i] - s.delta[i]);
+    for (int64_t l = 1; l <= s.tau; ++l) positions.push_back(s.HistoryPosition(l, i) - s.delta[i]);
   }
   return Widen(s, positions);
 }

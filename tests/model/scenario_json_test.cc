@@ -199,9 +199,12 @@ TEST(ParseScenarioTest, IssueExampleEveryField) {
   EXPECT_EQ(s.x0, Qs({Q(10), Q(4), Q(5, 2), Q(1), Q(8)}));
   EXPECT_EQ(s.v0, Qs({Q(0), Q(-6), Q(-5), Q(1), Q(4)}));
   EXPECT_EQ(s.delta, Qs({Q(0), Q(0), Q(0), Q(0), Q(0)}));
-  // No "history": z[0] is x0 repeated for the tau = 14 steps before 0.
-  ASSERT_EQ(s.history.size(), 14u);
-  for (const auto& row : s.history) EXPECT_EQ(row, s.x0);
+  // No "history": z[0] is x0 repeated for the tau = 14 steps before 0,
+  // without materialising the rows.
+  EXPECT_THAT(s.history, IsEmpty());
+  for (int64_t l = 1; l <= 14; ++l) {
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(s.HistoryPosition(l, j), s.x0[j]);
+  }
   ASSERT_EQ(s.malicious.size(), 1u);
   EXPECT_EQ(s.malicious[0].agent, 0);
   EXPECT_EQ(s.malicious[0].strategy, MaliciousAgent::Strategy::kPositions);
