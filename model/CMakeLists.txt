@@ -2,6 +2,7 @@
 # JSON format, validation.
 add_library(dpmsr_model
   digraph.cc
+  graph_generator.cc
   rational.cc
   scenario.cc
   scenario_json.cc

@@ -1,5 +1,8 @@
 #include "model/scenario_json.h"
 
+#include "model/graph_generator.h"
+#include "model/splitmix64.h"
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -192,6 +195,42 @@ std::vector<Rational> ReadRationals(const json& v, const std::string& field) {
   return out;
 }
 
+// Resolution of the "uniform" value generator: values are lo + (hi - lo) m /
+// 2^20 with m uniform in 0..2^20, exact rationals (dyadic when lo and hi are,
+// so both engines start from identical states).
+constexpr int kUniformBits = 20;
+
+// x0, v0 or delta: a list of n numbers, or a generator
+// {"generator": "constant", "value": c} or
+// {"generator": "uniform", "lo": a, "hi": b, "seed": s} (seed >= 0).
+std::vector<Rational> ReadValues(const json& v, const std::string& field, int n) {
+  if (!v.is_object()) return ReadRationals(v, field);
+  const std::string kind = v.contains("generator") && v["generator"].is_string()
+                               ? v["generator"].get<std::string>() : "";
+  if (kind == "constant") {
+    RejectUnknownKeys(v, field, {"generator", "value"});
+    if (!v.contains("value")) throw InputError(field + ".value", "missing (required)");
+    return std::vector<Rational>(n, ReadRational(v["value"], field + ".value"));
+  }
+  if (kind == "uniform") {
+    RejectUnknownKeys(v, field, {"generator", "lo", "hi", "seed"});
+    for (const char* key : {"lo", "hi"}) {
+      if (!v.contains(key)) throw InputError(field + "." + key, "missing (required)");
+    }
+    const Rational lo = ReadRational(v["lo"], field + ".lo");
+    const Rational hi = ReadRational(v["hi"], field + ".hi");
+    if (hi < lo) throw InputError(field + ".hi", fmt::format("{} is below lo = {}", FormatExact(hi), FormatExact(lo)));
+    const int64_t seed = v.contains("seed") ? ReadInt(v["seed"], field + ".seed", 0, INT64_MAX) : 0;
+    SplitMix64 rng(static_cast<uint64_t>(seed));
+    const Rational step = (hi - lo) / Rational(BigInt(1) << kUniformBits);
+    std::vector<Rational> out(n);
+    for (Rational& x : out) x = lo + step * Rational(rng.Below((uint64_t{1} << kUniformBits) + 1));
+    return out;
+  }
+  throw InputError(field + ".generator", fmt::format(
+      "expected a list of numbers or a generator \"constant\" or \"uniform\", got {}", Describe(v)));
+}
+
 std::vector<int64_t> ReadTimes(const json& v, const std::string& field) {
   std::vector<int64_t> out;
   ExpectArray(v, field);
@@ -287,17 +326,28 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   const json root = builder.Take();
   ExpectObject(root, std::string(source));
   RejectUnknownKeys(root, "",
-                    {"description", "agents", "edges", "undirected", "T", "alpha", "f", "model",
+                    {"description", "graph", "agents", "edges", "undirected", "T", "alpha", "f", "model",
                      "algorithm", "weights", "x0", "v0", "delta", "history", "malicious",
                      "updates", "delays", "tau", "steps", "edge_sets", "edge_set_period",
                      "allow_alpha_T_violation"});
+  const bool generated = root.contains("graph");
+  if (generated && (root.contains("agents") || root.contains("edges"))) {
+    throw InputError("graph", "give either a generated \"graph\" or \"agents\" and \"edges\", not both");
+  }
   for (const char* required : {"agents", "edges", "T", "alpha", "f", "x0", "v0"}) {
+    if (generated && (std::string(required) == "agents" || std::string(required) == "edges")) continue;
     if (!root.contains(required)) throw InputError(required, "missing (required)");
   }
   Scenario s;
-  const int n = static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000));
   const bool undirected = root.contains("undirected") && ReadBool(root["undirected"], "undirected");
-  s.graph = ReadGraph(root["edges"], "edges", n, undirected);
+  if (generated) {
+    s.graph = GenerateGraph(ParseGraphGenerator(root["graph"]));
+    if (undirected) s.graph = s.graph.Symmetrized();
+  } else {
+    s.graph = ReadGraph(root["edges"], "edges",
+                        static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000)), undirected);
+  }
+  const int n = s.graph.num_agents();
   s.T = ReadRational(root["T"], "T");
   s.alpha = ReadRational(root["alpha"], "alpha");
   s.f = static_cast<int>(ReadInt(root["f"], "f", INT32_MIN, INT32_MAX));
@@ -342,9 +392,9 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
           "expected \"kept\", \"degree\" or a list of {{\"edge\", \"weight\"}}, got {}", Describe(w)));
     }
   }
-  s.x0 = ReadRationals(root["x0"], "x0");
-  s.v0 = ReadRationals(root["v0"], "v0");
-  s.delta = root.contains("delta") ? ReadRationals(root["delta"], "delta")
+  s.x0 = ReadValues(root["x0"], "x0", n);
+  s.v0 = ReadValues(root["v0"], "v0", n);
+  s.delta = root.contains("delta") ? ReadValues(root["delta"], "delta", n)
                                    : std::vector<Rational>(n, Rational(0));
   s.tau = root.contains("tau") ? ReadInt(root["tau"], "tau", INT64_MIN, INT64_MAX) : 0;
   s.steps = root.contains("steps") ? ReadInt(root["steps"], "steps", INT64_MIN + 1, INT64_MAX)

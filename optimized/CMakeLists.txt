@@ -5,7 +5,6 @@ add_library(dpmsr_optimized
   fast_engine.cc
   forward_error.cc
   differential.cc
-  graph_generator.cc
 )
 add_library(dpmsr::optimized ALIAS dpmsr_optimized)
 # dpmsr::reference only for the differential check against the exact engine.

@@ -1,5 +1,5 @@
 // Benchmark scenarios for the fast engine (issue 4, item 5): random k-in
-// graphs (optimized/graph_generator.h), DP-MSR with f = 2, dyadic gains
+// graphs (model/graph_generator.h), DP-MSR with f = 2, dyadic gains
 // T = 1/4, alpha = 5, integer initial positions in [-1000, 1000], v0 = 0,
 // no malicious agents (the trimming runs all the same).
 #ifndef DPMSR_BENCH_OPTIMIZED_BENCH_SCENARIOS_H_
@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "model/scenario.h"
-#include "optimized/graph_generator.h"
+#include "model/graph_generator.h"
 
 namespace dpmsr {
 

@@ -5,3 +5,4 @@ dpmsr_add_test(NAME scenario_json_test SOURCES scenario_json_test.cc LABEL unit
                LIBS dpmsr::model GTest::gmock)
 target_compile_definitions(scenario_json_test PRIVATE
                            DPMSR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)

@@ -1240,5 +1240,65 @@ TEST(LoadScenarioFileTest, MissingFile) {
   }
 }
 
+// Generated graphs and initial states (for runs too large to list).
+json Generated() {
+  return json::parse(R"({"graph": {"generator": "k-in", "agents": 50, "k": 4, "seed": 3},
+    "T": "1/4", "alpha": 5, "f": 1,
+    "x0": {"generator": "uniform", "lo": -2, "hi": 6, "seed": 9},
+    "v0": {"generator": "constant", "value": "1/2"}, "steps": 3})");
+}
+
+TEST(GeneratedScenarioTest, GraphAndValuesFromGenerators) {
+  const Scenario s = Parse(Generated());
+  ASSERT_EQ(s.num_agents(), 50);
+  EXPECT_EQ(s.graph.num_edges(), 200);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(s.graph.in_degree(i), 4);
+  // x0: lo + (hi - lo) m / 2^20 = -2 + m / 2^17, m in 0..2^20.
+  ASSERT_EQ(s.x0.size(), 50u);
+  bool spread = false;
+  for (const Rational& x : s.x0) {
+    EXPECT_GE(x, Q(-2));
+    EXPECT_LE(x, Q(6));
+    const Rational m = (x + 2) * Q(131072);
+    EXPECT_EQ(denominator(m), 1) << FormatExact(x);
+    spread = spread || x != s.x0[0];
+  }
+  EXPECT_TRUE(spread);
+  EXPECT_EQ(s.v0, std::vector<Rational>(50, Q(1, 2)));
+  EXPECT_NO_THROW(Validate(s));
+  // The same spec gives the same scenario; another seed another one.
+  EXPECT_EQ(ToJson(Parse(Generated())), ToJson(s));
+  json other = Generated();
+  other["x0"]["seed"] = 10;
+  EXPECT_NE(Parse(other).x0, s.x0);
+}
+
+TEST(GeneratedScenarioTest, Errors) {
+  json j = Generated();
+  j["agents"] = 50;
+  EXPECT_PARSE_ERROR(j, "graph", "not both");
+  j = Generated();
+  j["graph"]["k"] = 50;
+  EXPECT_PARSE_ERROR(j, "graph.k", "cannot receive itself");
+  j = Generated();
+  j["graph"]["generator"] = "small-world";
+  EXPECT_PARSE_ERROR(j, "graph.generator", "unknown generator");
+  j = Generated();
+  j["graph"]["seed"] = -1;
+  EXPECT_PARSE_ERROR(j, "graph.seed", ">= 0");
+  j = Generated();
+  j["x0"]["hi"] = -3;
+  EXPECT_PARSE_ERROR(j, "x0.hi", "below lo");
+  j = Generated();
+  j["x0"]["generator"] = "gauss";
+  EXPECT_PARSE_ERROR(j, "x0.generator", "constant");
+  j = Generated();
+  j["v0"].erase("value");
+  EXPECT_PARSE_ERROR(j, "v0.value", "missing");
+  j = Generated();
+  j["x0"]["mean"] = 0;
+  EXPECT_PARSE_ERROR(j, "x0.mean", "unknown key");
+}
+
 }  // namespace
 }  // namespace dpmsr

@@ -3,4 +3,3 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 dpmsr_add_test(NAME fast_engine_test SOURCES fast_engine_test.cc LABEL unit
                LIBS dpmsr::optimized dpmsr::reference dpmsr::examples fmt::fmt OpenMP::OpenMP_CXX)
-dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::optimized)

@@ -18,7 +18,7 @@
 #include "model/scenario_json.h"
 #include "optimized/differential.h"
 #include "optimized/forward_error.h"
-#include "optimized/graph_generator.h"
+#include "model/graph_generator.h"
 #include "reference/exact_engine.h"
 
 namespace dpmsr {

@@ -1,6 +1,6 @@
-// Unit tests of the generated graphs (optimized/graph_generator.h): shape,
+// Unit tests of the generated graphs (model/graph_generator.h): shape,
 // determinism, and a clear error for every bad option.
-#include "optimized/graph_generator.h"
+#include "model/graph_generator.h"
 
 #include <string>
 

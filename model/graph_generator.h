@@ -8,8 +8,8 @@
 // The same (generator, agents, k, seed) gives the same graph on every
 // platform. Memory is linear in the edges: 12 bytes per edge in the Digraph
 // (generation reserves exactly that, nothing is copied).
-#ifndef DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
-#define DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
+#ifndef DPMSR_MODEL_GRAPH_GENERATOR_H_
+#define DPMSR_MODEL_GRAPH_GENERATOR_H_
 
 #include <cstdint>
 #include <string>
@@ -45,4 +45,4 @@ int64_t PhysicalMemoryBytes();
 
 }  // namespace dpmsr
 
-#endif  // DPMSR_OPTIMIZED_GRAPH_GENERATOR_H_
+#endif  // DPMSR_MODEL_GRAPH_GENERATOR_H_

@@ -1,4 +1,4 @@
-#include "optimized/graph_generator.h"
+#include "model/graph_generator.h"
 
 #include <unistd.h>
 
@@ -9,29 +9,12 @@
 #include <fmt/format.h>
 
 #include "model/input_error.h"
+#include "model/splitmix64.h"
 
 namespace dpmsr {
 namespace {
 
 constexpr int64_t kMaxIndex = std::numeric_limits<int>::max();
-
-// splitmix64: tiny, seedable and well mixed, so that a generated graph is a
-// function of its spec on every platform.
-class SplitMix64 {
- public:
-  explicit SplitMix64(uint64_t seed) : state_(seed) {}
-  uint64_t Next() {
-    uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, bound) up to a modulo bias below bound / 2^64.
-  uint64_t Below(uint64_t bound) { return Next() % bound; }
-
- private:
-  uint64_t state_;
-};
 
 int64_t ReadInteger(const nlohmann::json& spec, const char* key) {
   const nlohmann::json& value = spec.at(key);
