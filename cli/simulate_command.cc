@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -44,38 +45,51 @@ Scenario LoadScenario(const SimulateOptions& o) {
   return LoadScenarioFile(o.scenario_path);
 }
 
-class Formatter {
- public:
-  explicit Formatter(std::optional<int> digits) : digits_(digits) {}
-  std::string operator()(const Rational& value) const {
-    return digits_ ? FormatSignificant(value, *digits_) : FormatExact(value);
-  }
-
- private:
-  std::optional<int> digits_;
-};
-
 std::string Approx(const Rational& value) { return FormatSignificant(value, 10); }
 
-// --engine fast: the double engine (optimized/fast_engine.h). CSV values
-// carry 17 significant digits (--decimal N: N), formatted as the exact
-// engine's --decimal so that the two CSVs can be compared line by line; the
-// safety check compares in double. When stderr is a terminal, a progress
-// line (steps done, rate, ETA) is refreshed about once a second.
-int RunFast(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv, const Interval& safe,
-            bool asynchronous) {
-  if (o.verify_matrices) throw InputError("--verify-matrices", "needs --engine exact");
-  const int digits = o.decimal.value_or(17);
+// The value types of the two engines, seen by the one run loop below: the
+// exact engine's rationals are printed exactly (or with --decimal N digits)
+// and compared exactly; the fast engine's doubles are printed with 17
+// significant digits in the same format as the exact engine's --decimal
+// (so the two CSVs compare line by line) and compared in double.
+std::string Format(const Rational& value, std::optional<int> digits) {
+  return digits ? FormatSignificant(value, *digits) : FormatExact(value);
+}
+std::string Format(double value, std::optional<int> digits) {
+  return FormatSignificant(FromDouble(value), digits.value_or(17));
+}
+bool Inside(const Interval& safe, const Rational& x) { return safe.Contains(x); }
+bool Inside(const Interval& safe, double x) { return ToDouble(safe.lo) <= x && x <= ToDouble(safe.hi); }
+Rational Exact(const Rational& x) { return x; }
+Rational Exact(double x) { return FromDouble(x); }
+
+// Runs `scenario` on Engine (ExactEngine or FastEngine), writes the CSV and
+// the summary. When stderr is a terminal, a progress line (steps done, rate,
+// ETA) is refreshed about once a second.
+template <typename Engine>
+void Run(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv) {
+  constexpr bool kExact = std::is_same_v<Engine, ExactEngine>;
+  const bool asynchronous = scenario.IsAsynchronous() || scenario.tau > 0;
+  const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
   const int n = scenario.num_agents();
-  FastEngine engine(scenario);
-  const double safe_lo = ToDouble(safe.lo), safe_hi = ToDouble(safe.hi);
+  Engine engine(scenario);
+  std::optional<MatrixFormVerifier> verifier;
+  if (o.verify_matrices) {
+    if constexpr (kExact) {
+      verifier.emplace(scenario);
+    } else {
+      throw InputError("--verify-matrices", "needs --engine exact");
+    }
+  }
   bool inside = true;
   int64_t first_exit = -1;
   int first_exit_agent = -1;
   auto observe = [&] {
+    if constexpr (kExact) {
+      if (verifier) verifier->Observe(engine);
+    }
     for (int i = 0; i < n && inside; ++i) {
-      const double x = engine.position_hat(i, engine.k());
-      if (!scenario.IsMalicious(i) && !(safe_lo <= x && x <= safe_hi)) {
+      if (!scenario.IsMalicious(i) && !Inside(safe, engine.position_hat(i, engine.k()))) {
         inside = false;
         first_exit = engine.k();
         first_exit_agent = i;
@@ -83,8 +97,8 @@ int RunFast(const SimulateOptions& o, const Scenario& scenario, std::ostream* cs
     }
     if (csv) {
       for (int i = 0; i < n; ++i) {
-        fmt::print(*csv, "{},{},{},{}\n", engine.k(), i + 1, FormatSignificant(FromDouble(engine.position(i)), digits),
-                   FormatSignificant(FromDouble(engine.velocity(i)), digits));
+        fmt::print(*csv, "{},{},{},{}\n", engine.k(), i + 1, Format(engine.position(i), o.decimal),
+                   Format(engine.velocity(i), o.decimal));
       }
     }
   };
@@ -108,34 +122,59 @@ int RunFast(const SimulateOptions& o, const Scenario& scenario, std::ostream* cs
   if (progress && last_report != start) fmt::print(std::cerr, "\n");
   if (csv) csv->flush();
 
-  double lo = INFINITY, hi = -INFINITY, max_speed = 0;
+  // The summary, in exact arithmetic on the engine's final values.
+  std::optional<Rational> lo, hi, max_speed, lo0, hi0;
+  std::string normal;
   for (int i = 0; i < n; ++i) {
     if (scenario.IsMalicious(i)) continue;
-    lo = std::min(lo, engine.position_hat(i, engine.k()));
-    hi = std::max(hi, engine.position_hat(i, engine.k()));
-    max_speed = std::max(max_speed, std::abs(engine.velocity(i)));
+    const Rational x = Exact(engine.position_hat(i, engine.k()));
+    const Rational v = Exact(engine.velocity(i));
+    const Rational speed = v < 0 ? Rational(-v) : v;
+    const Rational x0 = scenario.x0[i] - scenario.delta[i];
+    if (!lo || x < *lo) lo = x;
+    if (!hi || x > *hi) hi = x;
+    if (!lo0 || x0 < *lo0) lo0 = x0;
+    if (!hi0 || x0 > *hi0) hi0 = x0;
+    if (!max_speed || speed > *max_speed) max_speed = speed;
+    if (normal.size() < 60) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
   }
-  fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {}, {}, {} malicious, {} steps, fast double engine\n", n,
-             scenario.graph.num_edges(), scenario.f,
+  const Rational spread = *hi - *lo;
+  const Rational initial_spread = *hi0 - *lo0;
+  fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n",
+             n, scenario.graph.num_edges(), scenario.f,
+             scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
+             scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
              asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
-             scenario.malicious.size(), scenario.steps);
+             scenario.malicious.size(), scenario.steps, kExact ? "exact" : "fast double");
   fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
              asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
              FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
+  const char* compared = kExact ? "" : " (compared in double)";
   if (inside) {
-    fmt::print(std::cerr, "normal agents inside the safety interval (in double) at every step k = 0..{}: yes\n",
+    fmt::print(std::cerr, "normal agents inside the safety interval{} at every step k = 0..{}: yes\n", compared,
                scenario.steps);
   } else {
-    fmt::print(std::cerr, "normal agents inside the safety interval (in double) at every step: NO (agent {} left it at k = {})\n",
-               first_exit_agent + 1, first_exit);
+    fmt::print(std::cerr, "normal agents inside the safety interval{} at every step: NO (agent {} left it at k = {})\n",
+               compared, first_exit_agent + 1, first_exit);
   }
-  fmt::print(std::cerr, "final spread of normal positions at k = {}: {:.10g}\n", scenario.steps, hi - lo);
-  fmt::print(std::cerr, "final normal positions in [{:.10g}, {:.10g}]\n", lo, hi);
-  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {:.10g}\n", scenario.steps, max_speed);
-  return 0;
+  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps, Approx(spread),
+             kExact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
+  fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(*lo), Approx(*hi));
+  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps, Approx(*max_speed));
+  // Agreement is judged as a final spread below 1/1000 of the initial one;
+  // the theorems promise only the limit, so this reports what the run
+  // shows, not a proof.
+  const bool agreed = initial_spread > 0 ? spread * 1000 <= initial_spread : spread == 0;
+  fmt::print(std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", normal,
+             agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
+             Approx(spread), Approx(initial_spread),
+             agreed ? (inside ? ", inside the safety interval" : ", but left the safety interval") : "");
+  if constexpr (kExact) {
+    if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
+  }
 }
 
-int RunSimulate(const SimulateOptions& o) {
+void RunSimulate(const SimulateOptions& o) {
   Scenario scenario = LoadScenario(o);
   if (o.steps) scenario.steps = *o.steps;
   if (o.allow_alpha_t_violation) scenario.allow_alpha_T_violation = true;
@@ -154,75 +193,11 @@ int RunSimulate(const SimulateOptions& o) {
     if (!csv_file) throw InputError("--csv", fmt::format("cannot write \"{}\"", o.csv));
     csv = &csv_file;
   }
-  const Formatter format(o.decimal);
-  const bool asynchronous = scenario.IsAsynchronous() || scenario.tau > 0;
-  const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
-  if (o.engine == "fast") return RunFast(o, scenario, csv, safe, asynchronous);
-  const int n = scenario.num_agents();
-
-  ExactEngine engine(scenario);
-  std::optional<MatrixFormVerifier> verifier;
-  if (o.verify_matrices) verifier.emplace(scenario);
-  bool inside = true;
-  int64_t first_exit = -1;
-  int first_exit_agent = -1;
-  auto observe = [&] {
-    if (verifier) verifier->Observe(engine);
-    for (int i = 0; i < n; ++i) {
-      if (!scenario.IsMalicious(i) && !safe.Contains(engine.position_hat(i, engine.k())) && inside) {
-        inside = false;
-        first_exit = engine.k();
-        first_exit_agent = i;
-      }
-    }
-    if (csv) {
-      for (int i = 0; i < n; ++i) {
-        fmt::print(*csv, "{},{},{},{}\n", engine.k(), i + 1, format(engine.position(i)),
-                   format(engine.velocity(i)));
-      }
-    }
-  };
-  if (csv) fmt::print(*csv, "k,agent,x,v\n");
-  observe();
-  while (engine.k() < scenario.steps) {
-    engine.Step();
-    observe();
-  }
-  if (csv) csv->flush();
-
-  std::optional<Rational> lo, hi, max_speed;
-  for (int i = 0; i < n; ++i) {
-    if (scenario.IsMalicious(i)) continue;
-    const Rational x = engine.position_hat(i, engine.k());
-    const Rational v = engine.velocity(i);
-    const Rational speed = v < 0 ? Rational(-v) : v;
-    if (!lo || x < *lo) lo = x;
-    if (!hi || x > *hi) hi = x;
-    if (!max_speed || speed > *max_speed) max_speed = speed;
-  }
-  const Rational spread = *hi - *lo;
-  fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps\n",
-             n, scenario.graph.num_edges(), scenario.f,
-             scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
-             scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
-             asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
-             scenario.malicious.size(), scenario.steps);
-  fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
-             asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
-             FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
-  if (inside) {
-    fmt::print(std::cerr, "normal agents inside the safety interval at every step k = 0..{}: yes\n",
-               scenario.steps);
+  if (o.engine == "fast") {
+    Run<FastEngine>(o, scenario, csv);
   } else {
-    fmt::print(std::cerr, "normal agents inside the safety interval at every step: NO (agent {} left it at k = {})\n",
-               first_exit_agent + 1, first_exit);
+    Run<ExactEngine>(o, scenario, csv);
   }
-  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}  ({} bits exact)\n",
-             scenario.steps, Approx(spread), BitLength(spread));
-  fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(*lo), Approx(*hi));
-  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps, Approx(*max_speed));
-  if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
-  return 0;
 }
 
 }  // namespace
