@@ -1,6 +1,7 @@
 #include "optimized/fast_engine.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -22,10 +23,6 @@ constexpr int kParallelThreshold = 4096;
 // How many agents ahead Step() prefetches neighbour positions: enough to
 // cover a memory latency (~100 ns) with a step's per-agent work (~50 ns).
 constexpr int kPrefetchAgents = 8;
-
-// Neighbourhoods up to this size are trimmed by counting ranks (O(d^2),
-// branch-free); larger ones by nth_element (O(d)). Both select the same set.
-constexpr int kRankLimit = 24;
 
 double Convert(const Rational& value, const std::string& field) {
   const double out = ToDouble(value);
@@ -261,39 +258,63 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   // first, then smaller list position (= agent number)", and likewise for
   // the lower side.
   const double* const v = value;
-  if (trim > 0 && received <= kRankLimit) {
-    // Small neighbourhoods: rank by counting, per side. The side lists are
-    // built by branch-free compaction (store, then advance by the
-    // predicate), so they keep list order. An entry is among the first t of
-    // its side's order iff fewer than t entries of the side precede it.
-    // O(d_side^2) comparisons with no data-dependent branch: on random data
-    // the branches of a selection algorithm mispredict about half the time,
-    // which costs more than the comparisons themselves at d ~ 10.
-    int* const upper = sc.upper.data();
-    int* const lower = sc.lower.data();
-    int n_upper = 0, n_lower = 0;
+  if (trim > 0 && trim <= 2) {
+    // Trims of 1 and 2 (every f <= 2, the case that matters in practice):
+    // one pass finds each side's t-th value of the order, a second marks
+    // the entries in front of it. O(d) with no data-dependent branch (on
+    // random data a selection algorithm's branches mispredict about half the
+    // time; the rank counting this replaces cost O(d^2)).
+    //
+    // Pass 1: the two largest of the values >= x_i and the two smallest of
+    // those <= x_i, with multiplicity, by min/max. x_i itself is the
+    // sentinel (each side is padded with x_i twice): a side with fewer than t
+    // entries then has threshold x_i, and every entry of the side is >= (resp.
+    // <=) x_i, so all of them go, as the rule says.
+    double up1 = own, up2 = own, lo1 = own, lo2 = own;
     for (int q = 0; q < received; ++q) {
-      upper[n_upper] = q;
-      n_upper += v[q] >= own;
-      lower[n_lower] = q;
-      n_lower += v[q] <= own;
+      const double w = std::max(v[q], own);
+      up2 = std::max(up2, std::min(up1, w));
+      up1 = std::max(up1, w);
+      const double z = std::min(v[q], own);
+      lo2 = std::min(lo2, std::max(lo1, z));
+      lo1 = std::min(lo1, z);
     }
-    auto rank_side = [&](const int* side, int count, double sign) {
-      // sign * v turns the lower side's "smaller first" into "larger
-      // first"; negation is exact.
-      for (int a = 0; a < count; ++a) {
-        const double wa = sign * v[side[a]];
-        int ahead = 0;
-        for (int b = 0; b < a; ++b) ahead += sign * v[side[b]] >= wa;
-        for (int b = a + 1; b < count; ++b) ahead += sign * v[side[b]] > wa;
-        drop[side[a]] |= ahead < trim;
+    // The t-th value of a side is its threshold: the side drops every entry
+    // beyond it (larger, resp. smaller) and as many entries equal to it as
+    // the t drops leave, in list order (the tie rule: smaller agent number
+    // first). With t = 2 one entry is beyond the threshold iff the two
+    // largest differ. The thresholds are >= x_i (resp. <= x_i), so an entry
+    // beyond or at a threshold is on that side.
+    const double up_thr = trim == 1 ? up1 : up2;
+    const double lo_thr = trim == 1 ? lo1 : lo2;
+    int up_ties = trim - (trim == 2 && up1 > up2);
+    int lo_ties = trim - (trim == 2 && lo1 < lo2);
+    // Pass 2 drops every entry at or beyond a threshold and counts those at
+    // it; the two rules are independent, so an entry equal to x_i that both
+    // select is dropped once and nobody is dropped in its place. Bitwise |
+    // on 0/1 integers rather than ||, which the compiler turns into a branch.
+    int up_at = 0, lo_at = 0;
+    for (int q = 0; q < received; ++q) {
+      drop[q] = static_cast<uint8_t>((v[q] >= up_thr) | (v[q] <= lo_thr));
+      up_at += v[q] == up_thr;
+      lo_at += v[q] == lo_thr;
+    }
+    // More entries at a threshold than drops left (equal positions): only
+    // the first ones in list order go. Rare on continuous data, so the
+    // branch is predictable there.
+    if (up_at > up_ties || lo_at > lo_ties) {
+      for (int q = 0; q < received; ++q) {
+        const int up_tie = v[q] == up_thr, lo_tie = v[q] == lo_thr;
+        const int up = (v[q] > up_thr) | (up_tie & (up_ties > 0));
+        const int lo = (v[q] < lo_thr) | (lo_tie & (lo_ties > 0));
+        up_ties -= up_tie;
+        lo_ties -= lo_tie;
+        drop[q] = static_cast<uint8_t>(up | lo);
       }
-    };
-    rank_side(upper, n_upper, 1.0);
-    rank_side(lower, n_lower, -1.0);
+    }
   } else if (trim > 0) {
-    // Large neighbourhoods: selection, not sorting. nth_element (linear
-    // time) partitions the first t entries of each side's order in front.
+    // Larger trims: selection, not sorting. nth_element (linear time)
+    // partitions the first t entries of each side's order in front.
     int* const upper = sc.upper.data();
     int* const lower = sc.lower.data();
     int n_upper = 0, n_lower = 0;
@@ -322,14 +343,17 @@ void FastEngine::SampleAndTrim(int i, int thread) {
       weight_sum += weight[slot[q]];
     }
   } else {
-    // Arithmetic instead of branches on drop[q] (which is random on random
-    // data): kKept = 0 and kIgnored = 1, and v * 0 = +-0 leaves the sum
-    // unchanged, so the kept values are summed in list order as before.
+    // A mask instead of a branch on drop[q] (which is random on random
+    // data): kKept = 0 and kIgnored = 1, and adding +0 leaves the sum
+    // unchanged (it starts at +0 and so is never -0), so the kept values
+    // are summed in list order.
     static_assert(kKept == 0 && kIgnored == 1);
     for (int q = 0; q < received; ++q) {
       status[slot[q]] = drop[q];
       kept += 1 - drop[q];
-      sum += v[q] * static_cast<double>(1 - drop[q]);
+      // drop[q] - 1 is all ones for a kept value and 0 for a dropped one:
+      // the compiler turns `drop[q] ? 0.0 : v[q]` into a branch.
+      sum += std::bit_cast<double>(std::bit_cast<uint64_t>(v[q]) & (uint64_t{drop[q]} - 1));
     }
     // 1/(1 + m) from a table made once: a division per agent is slower
     // than the rest of the arithmetic, and the table holds the same
