@@ -59,7 +59,6 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
 
   delta_.resize(n_);
   velocity_.resize(n_);
-  velocity_next_.resize(n_);
   ring_.assign(static_cast<size_t>(ring_size_) * n_, 0.0);
   for (int j = 0; j < n_; ++j) {
     const std::string agent = std::to_string(j + 1);
@@ -92,7 +91,6 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   missed_.assign(n_, 0);
   held_sum_.assign(n_, 0.0);
   held_weight_.assign(n_, 0.0);
-  uniform_weight_.assign(n_, 0.0);
 
   const int edges = g.num_edges();
   // Before the first step nothing was kept or ignored (as in ExactEngine).
@@ -100,19 +98,23 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   if (!synchronous_) last_update_.assign(n_, 0);
   // Per-edge arrays exist only when the scenario uses them: at a million
   // agents every byte per edge is 10 MB.
-  // A constant delay (the common case) is stored in the per-edge array
-  // itself, so reading it costs no indirection into scenario.delays (two
-  // dependent cache misses per delayed edge at a million agents, and a
-  // modulo in EdgeDelay::At).
+  // A constant delay below kDelayEscape (the common case) is stored in the
+  // per-edge byte itself, so reading it costs no indirection into
+  // scenario.delays (two dependent cache misses per delayed edge at a
+  // million agents, and a modulo in EdgeDelay::At); a byte rather than an
+  // int saves 3 bytes per edge. Other delays escape to delay_escapes_.
   if (!s.delays.empty()) edge_delay_.assign(edges, 0);
   for (size_t d = 0; d < s.delays.size(); ++d) {
     const EdgeDelay& delay = s.delays[d];
-    if (delay.delays.size() == 1 && delay.delays[0] > std::numeric_limits<int>::max()) {
-      throw InputError("delays", "a delay beyond 2^31 steps is not supported by the fast engine");
+    const int e = g.EdgeIndex(delay.edge.from, delay.edge.to);
+    if (delay.delays.size() == 1 && delay.delays[0] < kDelayEscape) {
+      edge_delay_[e] = static_cast<uint8_t>(delay.delays[0]);
+    } else {
+      edge_delay_[e] = kDelayEscape;
+      delay_escapes_.push_back({e, static_cast<int>(d)});
     }
-    edge_delay_[g.EdgeIndex(delay.edge.from, delay.edge.to)] =
-        delay.delays.size() == 1 ? static_cast<int>(delay.delays[0]) : -1 - static_cast<int>(d);
   }
+  std::sort(delay_escapes_.begin(), delay_escapes_.end());
   if (s.weights == WeightPolicy::kExplicit) {
     edge_weight_.resize(edges);
     for (int e = 0; e < edges; ++e) {
@@ -142,7 +144,9 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
 int64_t FastEngine::DelayAt(int e, int64_t k) const {
   if (edge_delay_.empty()) return 0;
   const int d = edge_delay_[e];
-  return d >= 0 ? d : scenario_.delays[-1 - d].At(k);
+  if (d != kDelayEscape) return d;
+  const auto it = std::lower_bound(delay_escapes_.begin(), delay_escapes_.end(), std::pair{e, 0});
+  return scenario_.delays[it->second].At(k);
 }
 
 int64_t FastEngine::RingIndex(int64_t time) const {
@@ -171,11 +175,19 @@ std::vector<FastSample> FastEngine::kept(int i) const {
   const Digraph& g = scenario_.graph;
   const auto neighbours = g.in_neighbours(i);
   const int first = static_cast<int>(neighbours.data() - g.in_neighbours(0).data());
+  // The uniform weight 1/(1 + m) is not stored (8 bytes per agent): m is
+  // the number of kept (kKept) or of present (kDegree) neighbours at the
+  // last update, which the statuses record.
+  int m = 0;
+  for (size_t q = 0; q < neighbours.size(); ++q) {
+    const uint8_t status = status_[first + q];
+    m += scenario_.weights == WeightPolicy::kKept ? status == kKept : status != kAbsent;
+  }
   for (size_t q = 0; q < neighbours.size(); ++q) {
     const int e = first + static_cast<int>(q);
     if (status_[e] != kKept) continue;
     const int64_t time = synchronous_ ? k_ - 1 : last_update_[i] - DelayAt(e, last_update_[i]);
-    const double weight = edge_weight_.empty() ? uniform_weight_[i] : edge_weight_[e];
+    const double weight = edge_weight_.empty() ? inverse_[1 + m] : edge_weight_[e];
     out.push_back({neighbours[q], time, weight, position_hat(neighbours[q], time)});
   }
   return out;
@@ -198,7 +210,7 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   const double* const ring = ring_.data();
   const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
   const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
-  const int* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
+  const uint8_t* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
   const int64_t n = n_, k = k_, ring_size = ring_size_;
 
   const auto neighbours = g.in_neighbours(i);
@@ -359,7 +371,6 @@ void FastEngine::SampleAndTrim(int i, int thread) {
     // than the rest of the arithmetic, and the table holds the same
     // correctly rounded quotients.
     const double w = inverse_[1 + (s.weights == WeightPolicy::kKept ? kept : degree_now)];
-    uniform_weight_[i] = w;
     sum *= w;
     weight_sum = kept * w;
   }
@@ -423,22 +434,22 @@ void FastEngine::Step() {
     // exceptions may not leave an OpenMP region.
     bad |= !std::isfinite(xn) | !std::isfinite(vn);
     x_next[i] = xn;
-    velocity_next_[i] = vn;
+    // In place: a step reads only the agent's own velocity.
+    velocity_[i] = vn;
   }
   if (bad) ThrowOverflow();
-  velocity_.swap(velocity_next_);
   ++k_;
 }
 
 void FastEngine::ThrowOverflow() const {
   const double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
   for (int i = 0; i < n_; ++i) {
-    if (!std::isfinite(x_next[i]) || !std::isfinite(velocity_next_[i])) {
+    if (!std::isfinite(x_next[i]) || !std::isfinite(velocity_[i])) {
       throw std::overflow_error(fmt::format(
           "fast engine: the state of {} agent {} at k = {} is not a finite double (x = {}, v = {}); "
           "values this large need the exact engine (--engine exact)",
           malicious_index_[i] >= 0 ? "malicious" : "normal", i + 1, k_ + 1, x_next[i],
-          velocity_next_[i]));
+          velocity_[i]));
     }
   }
 }

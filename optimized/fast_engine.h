@@ -32,6 +32,7 @@
 #define DPMSR_OPTIMIZED_FAST_ENGINE_H_
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "model/scenario.h"
@@ -105,13 +106,12 @@ class FastEngine {
 
   // Structure of arrays, indexed by agent.
   std::vector<double> ring_;  // ring_[RingIndex(t) * n + i] = x-hat_i[t]
-  std::vector<double> velocity_, velocity_next_;
+  std::vector<double> velocity_;
   std::vector<double> delta_;
   // The held part of u_i (fixed at each update, Section
   // `Subsec: AsynchFormulation`): u_i = held_sum_i - held_weight_i x_i - alpha v_i
   // with held_sum_i = sum_kept a_ij x-hat_j[t_j] and held_weight_i = sum_kept a_ij.
   std::vector<double> held_sum_, held_weight_;
-  std::vector<double> uniform_weight_;  // a_ij of agent i for kKept, kDegree
   std::vector<double> inverse_;         // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
   std::vector<int64_t> last_update_;    // asynchronous only: agent's last update time
@@ -122,9 +122,12 @@ class FastEngine {
 
   // Per CSR slot of scenario.graph (edges() order).
   std::vector<uint8_t> status_;
-  // tau_ij: >= 0 a constant delay; -1 - d: scenario.delays[d] (a cycling
-  // list); empty: no delays at all.
-  std::vector<int> edge_delay_;
+  // tau_ij: below kDelayEscape a constant delay; kDelayEscape: the delay is
+  // scenario.delays[d] (a cycling list or a long delay) for the pair
+  // (e, d) in delay_escapes_ (sorted); empty: no delays at all.
+  static constexpr int kDelayEscape = 255;
+  std::vector<uint8_t> edge_delay_;
+  std::vector<std::pair<int, int>> delay_escapes_;
   std::vector<double> edge_weight_;      // kExplicit only
   // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
   std::vector<std::vector<uint8_t>> present_;

@@ -17,6 +17,9 @@ namespace dpmsr {
 // only, and one edge in ten has a constant delay of 1..3, so a held sample
 // is at most 1 + 3 = 4 <= tau steps old. The schedule is periodic, so the
 // validation over `steps` = 10 covers every later step a benchmark runs.
+// The history z[0] is left empty (x0 repeated, Scenario::HistoryPosition):
+// materialised, it would be tau * n rationals, most of the asynchronous
+// scenario's memory at a million agents.
 inline Scenario BenchScenario(int n, int k, bool asynchronous, uint64_t seed) {
   Scenario s;
   s.graph = GenerateGraph({"k-in", n, k, static_cast<int64_t>(seed)});
@@ -46,7 +49,6 @@ inline Scenario BenchScenario(int n, int k, bool asynchronous, uint64_t seed) {
     for (const Edge& e : s.graph.edges()) {
       if (below(10) == 0) s.delays.push_back({e, {static_cast<int64_t>(1 + below(3))}});
     }
-    s.history.assign(s.tau, s.x0);
   }
   return s;
 }

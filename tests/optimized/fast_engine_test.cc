@@ -158,8 +158,8 @@ TEST(FastEngineTest, AsynchronousScenarioAgreesWithExactEngine) {
   EXPECT_EQ(r.steps_compared, 60);
 }
 
-// Neighbourhoods above the rank-counting limit (24) take the nth_element
-// path; below it the counting path. Complete graphs with tied integer
+// Trims above 2 take the nth_element path (f <= 2, which the differential
+// properties draw, the threshold path). Complete graphs with tied integer
 // positions, f = 4 and two malicious agents, against the exact engine.
 TEST(FastEngineTest, LargeNeighbourhoodsAgreeWithExactEngine) {
   for (int n : {20, 30}) {
