@@ -233,7 +233,6 @@ void FastEngine::SampleAndTrim(int i, int thread) {
     for (int q = 0; q < d; ++q) {
       value[q] = x_now[nb[q]];
       slot[q] = first + q;
-      drop[q] = 0;
     }
     received = degree_now = d;
   }
@@ -254,7 +253,6 @@ void FastEngine::SampleAndTrim(int i, int thread) {
     const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
     value[received] = ring[row * n + j];
     slot[received] = e;
-    drop[received] = 0;
     ++received;
   }
   missed_[i] = missed;
@@ -270,18 +268,25 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   // first, then smaller list position (= agent number)", and likewise for
   // the lower side.
   const double* const v = value;
-  if (trim > 0 && trim <= 2) {
-    // Trims of 1 and 2 (every f <= 2, the case that matters in practice):
-    // one pass finds each side's t-th value of the order, a second marks
-    // the entries in front of it. O(d) with no data-dependent branch (on
-    // random data a selection algorithm's branches mispredict about half the
-    // time; the rank counting this replaces cost O(d^2)).
-    //
-    // Pass 1: the two largest of the values >= x_i and the two smallest of
-    // those <= x_i, with multiplicity, by min/max. x_i itself is the
-    // sentinel (each side is padded with x_i twice): a side with fewer than t
-    // entries then has threshold x_i, and every entry of the side is >= (resp.
-    // <=) x_i, so all of them go, as the rule says.
+  // Trims of 0, 1 and 2 (every f <= 2, the case that matters in practice)
+  // are decided by two thresholds per agent, in O(d) with no data-dependent
+  // branch (on random data a selection algorithm's branches mispredict
+  // about half the time; the rank counting this replaces cost O(d^2)).
+  // The t-th value of a side is its threshold: the side drops every entry
+  // beyond it (larger, resp. smaller) and as many entries equal to it as the
+  // t drops leave, in list order (the tie rule: smaller agent number first).
+  // With trim 0 the thresholds are infinite and nothing is at or beyond
+  // them.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double up_thr = kInf, lo_thr = -kInf;
+  int up_ties = 0, lo_ties = 0;
+  const bool by_threshold = trim <= 2;
+  if (trim == 1 || trim == 2) {
+    // The two largest of the values >= x_i and the two smallest of those
+    // <= x_i, with multiplicity, by min/max. x_i itself is the sentinel
+    // (each side is padded with x_i twice): a side with fewer than t entries
+    // then has threshold x_i, and every entry of the side is >= (resp. <=)
+    // x_i, so all of them go, as the rule says.
     double up1 = own, up2 = own, lo1 = own, lo2 = own;
     for (int q = 0; q < received; ++q) {
       const double w = std::max(v[q], own);
@@ -291,46 +296,21 @@ void FastEngine::SampleAndTrim(int i, int thread) {
       lo2 = std::min(lo2, std::max(lo1, z));
       lo1 = std::min(lo1, z);
     }
-    // The t-th value of a side is its threshold: the side drops every entry
-    // beyond it (larger, resp. smaller) and as many entries equal to it as
-    // the t drops leave, in list order (the tie rule: smaller agent number
-    // first). With t = 2 one entry is beyond the threshold iff the two
-    // largest differ. The thresholds are >= x_i (resp. <= x_i), so an entry
-    // beyond or at a threshold is on that side.
-    const double up_thr = trim == 1 ? up1 : up2;
-    const double lo_thr = trim == 1 ? lo1 : lo2;
-    int up_ties = trim - (trim == 2 && up1 > up2);
-    int lo_ties = trim - (trim == 2 && lo1 < lo2);
-    // Pass 2 drops every entry at or beyond a threshold and counts those at
-    // it; the two rules are independent, so an entry equal to x_i that both
-    // select is dropped once and nobody is dropped in its place. Bitwise |
-    // on 0/1 integers rather than ||, which the compiler turns into a branch.
-    int up_at = 0, lo_at = 0;
-    for (int q = 0; q < received; ++q) {
-      drop[q] = static_cast<uint8_t>((v[q] >= up_thr) | (v[q] <= lo_thr));
-      up_at += v[q] == up_thr;
-      lo_at += v[q] == lo_thr;
-    }
-    // More entries at a threshold than drops left (equal positions): only
-    // the first ones in list order go. Rare on continuous data, so the
-    // branch is predictable there.
-    if (up_at > up_ties || lo_at > lo_ties) {
-      for (int q = 0; q < received; ++q) {
-        const int up_tie = v[q] == up_thr, lo_tie = v[q] == lo_thr;
-        const int up = (v[q] > up_thr) | (up_tie & (up_ties > 0));
-        const int lo = (v[q] < lo_thr) | (lo_tie & (lo_ties > 0));
-        up_ties -= up_tie;
-        lo_ties -= lo_tie;
-        drop[q] = static_cast<uint8_t>(up | lo);
-      }
-    }
-  } else if (trim > 0) {
+    // With t = 2 one entry is beyond the threshold iff the two largest
+    // differ. The thresholds are >= x_i (resp. <= x_i), so an entry beyond
+    // or at a threshold is on that side.
+    up_thr = trim == 1 ? up1 : up2;
+    lo_thr = trim == 1 ? lo1 : lo2;
+    up_ties = trim - (trim == 2 && up1 > up2);
+    lo_ties = trim - (trim == 2 && lo1 < lo2);
+  } else if (trim > 2) {
     // Larger trims: selection, not sorting. nth_element (linear time)
     // partitions the first t entries of each side's order in front.
     int* const upper = sc.upper.data();
     int* const lower = sc.lower.data();
     int n_upper = 0, n_lower = 0;
     for (int q = 0; q < received; ++q) {
+      drop[q] = 0;
       if (v[q] >= own) upper[n_upper++] = q;
       if (v[q] <= own) lower[n_lower++] = q;
     }
@@ -343,29 +323,75 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   }
   // The sampled positions and weights are fixed until the next update, so
   // their weighted sum is formed once here rather than at every step.
+  //
+  // Kept values are summed in list order through a mask instead of a
+  // branch on the drop flag (which is random on random data): drop - 1 is
+  // all ones for a kept value and 0 for a dropped one, and adding +0 leaves
+  // the sum unchanged (it starts at +0 and so is never -0). The compiler
+  // turns `drop ? 0.0 : v` into a branch. kKept = 0 and kIgnored = 1, so the
+  // flag is the status.
+  static_assert(kKept == 0 && kIgnored == 1);
+  auto masked = [](double x, uint8_t dropped) {
+    return std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (uint64_t{dropped} - 1));
+  };
   int kept = 0;
-  double sum = 0, weight_sum = 0;
+  double sum = 0;
+  bool decided = false;
+  if (by_threshold) {
+    // One pass marks every entry at or beyond a threshold, stores the
+    // statuses, sums the kept values and counts the entries each side
+    // marked. The two rules are independent, so an entry equal to x_i that
+    // both select is dropped once and nobody is dropped in its place.
+    // Bitwise | on 0/1 integers rather than ||, which becomes a branch.
+    int up_marked = 0, lo_marked = 0;
+    for (int q = 0; q < received; ++q) {
+      const int up = v[q] >= up_thr, lo = v[q] <= lo_thr;
+      const uint8_t dropped = static_cast<uint8_t>(up | lo);
+      drop[q] = dropped;
+      status[slot[q]] = dropped;
+      kept += 1 - dropped;
+      sum += masked(v[q], dropped);
+      up_marked += up;
+      lo_marked += lo;
+    }
+    // A side with t or more entries marks at least t, exactly t unless more
+    // entries sit at its threshold than drops are left (equal positions);
+    // a smaller side marks all of its fewer than t. So more than t marks
+    // mean that only the first tied entries in list order go. Rare on
+    // continuous data, so the branch is predictable there.
+    decided = up_marked <= trim && lo_marked <= trim;
+    if (!decided) {
+      for (int q = 0; q < received; ++q) {
+        const int up_tie = v[q] == up_thr, lo_tie = v[q] == lo_thr;
+        const int up = (v[q] > up_thr) | (up_tie & (up_ties > 0));
+        const int lo = (v[q] < lo_thr) | (lo_tie & (lo_ties > 0));
+        up_ties -= up_tie;
+        lo_ties -= lo_tie;
+        drop[q] = static_cast<uint8_t>(up | lo);
+      }
+    }
+  }
+  double weight_sum = 0;
   if (s.weights == WeightPolicy::kExplicit) {
+    kept = 0;
+    sum = 0;
     const double* const weight = edge_weight_.data();
     for (int q = 0; q < received; ++q) {
-      status[slot[q]] = drop[q] ? kIgnored : kKept;
+      status[slot[q]] = drop[q];
       if (drop[q]) continue;
       ++kept;
       sum += weight[slot[q]] * v[q];
       weight_sum += weight[slot[q]];
     }
   } else {
-    // A mask instead of a branch on drop[q] (which is random on random
-    // data): kKept = 0 and kIgnored = 1, and adding +0 leaves the sum
-    // unchanged (it starts at +0 and so is never -0), so the kept values
-    // are summed in list order.
-    static_assert(kKept == 0 && kIgnored == 1);
-    for (int q = 0; q < received; ++q) {
-      status[slot[q]] = drop[q];
-      kept += 1 - drop[q];
-      // drop[q] - 1 is all ones for a kept value and 0 for a dropped one:
-      // the compiler turns `drop[q] ? 0.0 : v[q]` into a branch.
-      sum += std::bit_cast<double>(std::bit_cast<uint64_t>(v[q]) & (uint64_t{drop[q]} - 1));
+    if (!decided) {
+      kept = 0;
+      sum = 0;
+      for (int q = 0; q < received; ++q) {
+        status[slot[q]] = drop[q];
+        kept += 1 - drop[q];
+        sum += masked(v[q], drop[q]);
+      }
     }
     // 1/(1 + m) from a table made once: a division per agent is slower
     // than the rest of the arithmetic, and the table holds the same
