@@ -199,7 +199,7 @@ std::vector<FastSample> FastEngine::kept(int i) const {
 // Every array is read through a local pointer: the per-edge status and the
 // drop flags are bytes, and a store through a byte pointer may alias
 // anything, so member vectors would be reloaded after every such store.
-void FastEngine::SampleAndTrim(int i, int thread) {
+void FastEngine::SampleAndTrim(int i, int thread, int64_t row_now) {
   const Scenario& s = scenario_;
   const Digraph& g = s.graph;
   Scratch& sc = scratch_[thread];
@@ -220,9 +220,9 @@ void FastEngine::SampleAndTrim(int i, int thread) {
   // of the graph's edge arrays, so per-edge state is one flat array.
   const int first = static_cast<int>(nb - g.in_neighbours(0).data());
   // Ring rows by subtraction rather than modulo: the slot of time k - d,
-  // 0 <= d <= tau, is row_now - d wrapped once. Integer division per edge
-  // would cost more than the whole gather.
-  const int64_t row_now = RingIndex(k);
+  // 0 <= d <= tau, is row_now - d wrapped once (row_now, the slot of k, is
+  // computed once per step). Integer division per edge would cost more
+  // than the whole gather.
   const double own = ring[row_now * n + i];
   int received = 0, missed = 0, degree_now = 0;
   if (!present && !omitting && !edge_delay) {
@@ -414,7 +414,8 @@ void FastEngine::Step() {
       if (&s.edge_sets[p].graph == now) present_now_ = &present_[p];
     }
   }
-  const double* x_now = ring_.data() + RingIndex(k_) * n_;
+  const int64_t row_now = RingIndex(k_);
+  const double* x_now = ring_.data() + row_now * n_;
   // x-hat[k+1] overwrites the slot of x-hat[k-tau-1], which no step reads.
   double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
   int bad = 0;
@@ -450,7 +451,7 @@ void FastEngine::Step() {
       // Synchronous: every normal agent updates at every step, and the
       // schedule (48 bytes per agent) need not be streamed through cache.
       updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
-      if (updated_[i]) SampleAndTrim(i, omp_get_thread_num());
+      if (updated_[i]) SampleAndTrim(i, omp_get_thread_num(), row_now);
       // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
       const double u = held_sum_[i] - held_weight_[i] * x - alpha_ * v;
       xn = x + T_ * v + half_t2_ * u;

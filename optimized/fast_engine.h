@@ -91,8 +91,9 @@ class FastEngine {
   int64_t RingIndex(int64_t time) const;
   // tau_ij[k] of CSR slot e.
   int64_t DelayAt(int e, int64_t k) const;
-  // Steps 1-2 and the held sums for normal agent i at an update time k.
-  void SampleAndTrim(int i, int thread);
+  // Steps 1-2 and the held sums for normal agent i at an update time k;
+  // row_now = RingIndex(k).
+  void SampleAndTrim(int i, int thread, int64_t row_now);
   // Throws std::overflow_error for the first agent whose new state is not
   // finite.
   void ThrowOverflow() const;
