@@ -199,7 +199,12 @@ std::vector<FastSample> FastEngine::kept(int i) const {
 // Every array is read through a local pointer: the per-edge status and the
 // drop flags are bytes, and a store through a byte pointer may alias
 // anything, so member vectors would be reloaded after every such store.
-void FastEngine::SampleAndTrim(int i, int thread, int64_t row_now) {
+//
+// Forced inline into Step()'s loop (the compiler keeps it out of line): the
+// call's per-agent setup (a dozen member and scenario loads) can then be
+// hoisted and the held sums forwarded to the state update; measured about
+// 8% less time per agent-step at n = 10^5 and 10^6.
+[[gnu::always_inline]] inline void FastEngine::SampleAndTrim(int i, int thread, int64_t row_now) {
   const Scenario& s = scenario_;
   const Digraph& g = s.graph;
   Scratch& sc = scratch_[thread];
