@@ -67,12 +67,16 @@ Rational Exact(double x) { return FromDouble(x); }
 // the summary. When stderr is a terminal, a progress line (steps done, rate,
 // ETA) is refreshed about once a second.
 template <typename Engine>
-void Run(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv) {
+void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
   constexpr bool kExact = std::is_same_v<Engine, ExactEngine>;
+  // The engine takes the scenario over, so a large generated network is not
+  // held twice; everything below reads the engine's copy.
+  Engine engine(std::move(moved_scenario));
+  const Scenario& scenario = engine.scenario();
   const bool asynchronous = scenario.IsAsynchronous() || scenario.tau > 0;
   const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
   const int n = scenario.num_agents();
-  Engine engine(scenario);
+
   std::optional<MatrixFormVerifier> verifier;
   if (o.verify_matrices) {
     if constexpr (kExact) {
@@ -125,6 +129,7 @@ void Run(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv) 
   // The summary, in exact arithmetic on the engine's final values.
   std::optional<Rational> lo, hi, max_speed, lo0, hi0;
   std::string normal;
+  int normal_count = 0;
   for (int i = 0; i < n; ++i) {
     if (scenario.IsMalicious(i)) continue;
     const Rational x = Exact(engine.position_hat(i, engine.k()));
@@ -136,8 +141,10 @@ void Run(const SimulateOptions& o, const Scenario& scenario, std::ostream* csv) 
     if (!lo0 || x0 < *lo0) lo0 = x0;
     if (!hi0 || x0 > *hi0) hi0 = x0;
     if (!max_speed || speed > *max_speed) max_speed = speed;
-    if (normal.size() < 60) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
+    ++normal_count;
+    if (normal_count <= 8) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
   }
+  if (normal_count > 8) normal += fmt::format(", ... ({} normal agents)", normal_count);
   const Rational spread = *hi - *lo;
   const Rational initial_spread = *hi0 - *lo0;
   fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n",
@@ -194,9 +201,9 @@ void RunSimulate(const SimulateOptions& o) {
     csv = &csv_file;
   }
   if (o.engine == "fast") {
-    Run<FastEngine>(o, scenario, csv);
+    Run<FastEngine>(o, std::move(scenario), csv);
   } else {
-    Run<ExactEngine>(o, scenario, csv);
+    Run<ExactEngine>(o, std::move(scenario), csv);
   }
 }
 

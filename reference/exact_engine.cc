@@ -43,14 +43,14 @@ ExactEngine::LinearForm operator-(ExactEngine::LinearForm a, const ExactEngine::
   return a + Rational(-1) * b;
 }
 
-ExactEngine::ExactEngine(const Scenario& scenario)
-    : scenario_(scenario),
-      n_(scenario.num_agents()),
-      ring_size_(scenario.tau + 1),
-      held_(scenario.num_agents()),
-      updated_(scenario.num_agents(), false),
-      ignored_(scenario.num_agents()),
-      missed_(scenario.num_agents(), 0) {
+ExactEngine::ExactEngine(Scenario scenario)
+    : scenario_(std::move(scenario)),
+      n_(scenario_.num_agents()),
+      ring_size_(scenario_.tau + 1),
+      held_(n_),
+      updated_(n_, false),
+      ignored_(n_),
+      missed_(n_, 0) {
   Validate(scenario_);
   delay_index_.assign(scenario_.graph.num_edges(), -1);
   for (size_t d = 0; d < scenario_.delays.size(); ++d) {

@@ -41,8 +41,9 @@ struct HeldSample {
 class ExactEngine {
  public:
   // Validates the scenario (throws InputError) and sets the state at k = 0
-  // from x0, v0, delta and the history z[0].
-  explicit ExactEngine(const Scenario& scenario);
+  // from x0, v0, delta and the history z[0]. The engine keeps its own copy
+  // (pass an rvalue to move a large scenario in).
+  explicit ExactEngine(Scenario scenario);
 
   const Scenario& scenario() const { return scenario_; }
   int64_t k() const { return k_; }
