@@ -1,6 +1,6 @@
 // A rigorous running bound on how far the fast engine's state is from the
 // exact engine's, as long as both take the same trimming decisions. The
-// derivation is in docs/benchmarks-optimized.md ("Forward error bound");
+// derivation is in docs/fast-engine.md ("Forward error bound");
 // in short:
 //
 // With the trimming decisions fixed, one step of a normal agent is linear:
