@@ -118,8 +118,6 @@ Rational ExactEngine::position(int i) const { return position_hat(i, k_) + scena
 
 Rational ExactEngine::velocity(int i) const { return Rational(velocity_[i], denominator_); }
 
-size_t ExactEngine::denominator_bits() const { return msb(denominator_) + 1; }
-
 // Steps 1-2 of the (asynchronous) DP-MSR algorithm for normal agent i at an
 // update time k: sample x-hat_j[k - tau_ij[k]] of every neighbour in G0[k]
 // that transmitted, trim, and fix the weights a_ij[k] until the next update.

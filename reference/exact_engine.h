@@ -69,9 +69,6 @@ class ExactEngine {
   const std::vector<int>& ignored(int i) const { return ignored_[i]; }
   int missed(int i) const { return missed_[i]; }
 
-  // Bits of the common denominator (a measure of the size of the state).
-  size_t denominator_bits() const;
-
  private:
   // A linear form in the state: constant + sum of coefficient * slot, where
   // a slot is a position x-hat_j[t] or a velocity v_j at the current time.
