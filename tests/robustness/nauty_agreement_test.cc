@@ -67,11 +67,15 @@ int CheckAll(const std::string& command, GraphFormat format) {
     const int n = g.num_agents();
     for (size_t i = 1; i < p.size(); ++i) {
       EXPECT_LE(p[i], p[i - 1]) << "Lemma (i), graph " << index;
-      if (p[i] >= 1) EXPECT_GE(p[i - 1], std::min(n, p[i] + 1)) << "Lemma (ii)";
+      if (p[i] >= 1) {
+        EXPECT_GE(p[i - 1], std::min(n, p[i] + 1)) << "Lemma (ii)";
+      }
     }
     for (int r = 1; r <= static_cast<int>(p.size()); ++r) {
       for (int s = 1; r + s - 1 <= static_cast<int>(p.size()); ++s) {
-        if (p[r + s - 2] >= 1) EXPECT_GE(p[r - 1], s) << "(r+s-1) => (r,s)";
+        if (p[r + s - 2] >= 1) {
+          EXPECT_GE(p[r - 1], s) << "(r+s-1) => (r,s)";
+        }
       }
     }
     if (testing::Test::HasFailure()) break;

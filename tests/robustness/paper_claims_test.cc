@@ -23,7 +23,9 @@ Verdict Decide(const Digraph& g, int r, int s, RobustnessAlgorithm a) {
   RobustnessOptions o;
   o.algorithm = a;
   RobustnessDecision d = DecideRobustness(g, r, s, o);
-  if (d.certificate) EXPECT_EQ(CheckCertificate(g, r, s, *d.certificate), "");
+  if (d.certificate) {
+    EXPECT_EQ(CheckCertificate(g, r, s, *d.certificate), "");
+  }
   return d.verdict;
 }
 
