@@ -22,10 +22,11 @@ bool MaliciousAgent::OmitsAt(int64_t k) const {
 }
 
 int Scenario::MaliciousIndex(int agent) const {
-  for (size_t m = 0; m < malicious.size(); ++m) {
-    if (malicious[m].agent == agent) return static_cast<int>(m);
-  }
-  return -1;
+  // `malicious` is ascending by agent (its contract), so a binary search:
+  // this is asked per agent and per neighbour in the engines' step loops.
+  auto it = std::lower_bound(malicious.begin(), malicious.end(), agent,
+                             [](const MaliciousAgent& m, int a) { return m.agent < a; });
+  return it != malicious.end() && it->agent == agent ? static_cast<int>(it - malicious.begin()) : -1;
 }
 
 bool Scenario::IsAsynchronous() const {
