@@ -26,7 +26,7 @@ struct CliOptions {
   bool profile = false;
   std::string format = "scenario";
   bool certificate = false;
-  std::string algorithm = "bnb";
+  std::string algorithm = "portfolio";
   std::optional<double> time_limit;
   bool json = false;
   std::string export_lp;
@@ -212,8 +212,10 @@ void AddRobustnessCommand(CLI::App& app) {
   cmd->add_flag("--certificate", o->certificate,
                 "print a violating pair (S1, S2) with X^r_S1, X^r_S2");
   cmd->add_option("--algorithm", o->algorithm,
-                  fmt::format("bnb (default, n <= {}) or exhaustive (n <= {})",
-                              kMaxBranchAndBound, kMaxExhaustive));
+                  fmt::format("portfolio (default: bnb and sat side by side, "
+                              "n <= {}), bnb (n <= {}), sat (n <= {}) or "
+                              "exhaustive (n <= {})",
+                              kMaxSat, kMaxBranchAndBound, kMaxSat, kMaxExhaustive));
   cmd->add_option("--time-limit", o->time_limit,
                   "seconds per graph; then 'undecided within N s' and proven bounds");
   cmd->add_flag("--json", o->json, "one JSON line per graph");

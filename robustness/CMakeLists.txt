@@ -1,15 +1,21 @@
 # (r,s)-robustness library (issue 3): exact decision, profile and
 # certificates (robustness.h), graph formats (graph_io.h), constructions
-# (constructions.h), the Usevitch-Panagou MILP exporter (milp.h).
+# (constructions.h), the Usevitch-Panagou MILP exporter (milp.h). The SAT
+# algorithm links Debian's static CaDiCaL (libcadical-dev).
+find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
+find_library(CADICAL_LIBRARY cadical REQUIRED)
 add_library(dpmsr_robustness
   constructions.cc
   graph_io.cc
   milp.cc
   robustness.cc
+  sat_search.cc
 )
 add_library(dpmsr::robustness ALIAS dpmsr_robustness)
 target_include_directories(dpmsr_robustness PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dpmsr_robustness PUBLIC dpmsr::model fmt::fmt)
+target_include_directories(dpmsr_robustness PRIVATE ${CADICAL_INCLUDE_DIR})
+target_link_libraries(dpmsr_robustness PUBLIC dpmsr::model fmt::fmt
+                      PRIVATE ${CADICAL_LIBRARY})
 
 # The `dpmsr robustness` subcommand, linked into the dpmsr binary by cli/.
 add_library(dpmsr_robustness_cli ${PROJECT_SOURCE_DIR}/cli/robustness_command.cc)

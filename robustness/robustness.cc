@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <exception>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -11,6 +13,8 @@
 
 #include "model/input_error.h"
 #include "robustness/bitset.h"
+#include "robustness/sat_search.h"
+#include "robustness/search_control.h"
 
 namespace dpmsr {
 namespace {
@@ -129,8 +133,12 @@ class BranchAndBound {
  public:
   using B = internal::Bits<W>;
 
-  BranchAndBound(const Digraph& g, int r, const Deadline& deadline)
-      : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline),
+  // `control` (may be null) is polled with the deadline: a stop ends the
+  // search as incomplete, a lower shared bound becomes the incumbent bound,
+  // and every incumbent found is offered to it.
+  BranchAndBound(const Digraph& g, int r, const Deadline& deadline,
+                 internal::SearchControl* control = nullptr)
+      : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline), control_(control),
         all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_) {
     // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
     // the first anchors need many in-neighbours inside and propagate most.
@@ -152,7 +160,7 @@ class BranchAndBound {
     try {
       for (int a = 0; a < n_ && !Done(); ++a) {
         for (int b = a + 1; b < n_ && !Done(); ++b) {
-          if (Passed(deadline_)) throw TimedOut{};
+          Poll();
           below_a_ = internal::FirstBits<W>(a);
           below_b_ = internal::FirstBits<W>(b);
           State s;
@@ -189,6 +197,14 @@ class BranchAndBound {
   };
 
   bool Done() const { return first_only_ && found_; }
+
+  void Poll() {
+    if (Passed(deadline_)) throw TimedOut{};
+    if (control_) {
+      if (control_->stopped()) throw TimedOut{};
+      bound_ = std::min(bound_, control_->current_bound());
+    }
+  }
 
   std::vector<int> Agents(const B& b) const {
     std::vector<int> a;
@@ -372,6 +388,7 @@ class BranchAndBound {
     });
     if (t1 && t2 && cost < bound_) {
       bound_ = cost;
+      if (control_) control_->Offer(cost);
       best1_ = info.in1;
       best2_ = info.in2;
       found_ = true;
@@ -379,7 +396,7 @@ class BranchAndBound {
   }
 
   void Search(const State& s, const Info& info) {
-    if ((++nodes_ & 1023) == 0 && Passed(deadline_)) throw TimedOut{};
+    if ((++nodes_ & 1023) == 0) Poll();
     TryCompletion(info);
     if (Done()) return;
     B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
@@ -420,6 +437,7 @@ class BranchAndBound {
   const int n_;
   const int r_;
   const Deadline deadline_;
+  internal::SearchControl* const control_;
   const B all_;
   std::vector<B> in_;      // in-neighbours, internal numbering
   std::vector<int> agent_;  // internal node -> agent
@@ -432,8 +450,9 @@ class BranchAndBound {
 };
 
 void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
-  int limit = a == RobustnessAlgorithm::kExhaustive ? kMaxExhaustive
-                                                    : kMaxBranchAndBound;
+  int limit = a == RobustnessAlgorithm::kExhaustive       ? kMaxExhaustive
+              : a == RobustnessAlgorithm::kBranchAndBound ? kMaxBranchAndBound
+                                                          : kMaxSat;
   if (g.num_agents() > limit) {
     throw InputError(
         "graph", fmt::format("{} agents is too large for the {} algorithm "
@@ -442,15 +461,103 @@ void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
   }
 }
 
+SearchResult BranchAndBoundSearch(const Digraph& g, int r, int bound,
+                                  bool first_only, const Deadline& deadline,
+                                  internal::SearchControl* control) {
+  const int n = g.num_agents();
+  if (n <= 64) {
+    return BranchAndBound<1>(g, r, deadline, control).Run(bound, first_only);
+  }
+  if (n <= 128) {
+    return BranchAndBound<2>(g, r, deadline, control).Run(bound, first_only);
+  }
+  return BranchAndBound<4>(g, r, deadline, control).Run(bound, first_only);
+}
+
+SearchResult SatSearchResult(const Digraph& g, int r, int bound,
+                             bool first_only, const Deadline& deadline,
+                             internal::SearchControl* control) {
+  internal::SatOutcome sat =
+      internal::SatSearch(g, r, bound, first_only, deadline, control);
+  SearchResult result;
+  result.complete = sat.complete;
+  if (sat.pair) {
+    result.best = MakePair(g, r, std::move(sat.pair->first),
+                           std::move(sat.pair->second));
+  }
+  return result;
+}
+
+// Keeps the cheaper of two candidate pairs in `into`.
+void KeepCheaper(std::optional<RobustnessPair>& into,
+                 std::optional<RobustnessPair> candidate) {
+  if (candidate && (!into || candidate->cost() < into->cost())) {
+    into = std::move(candidate);
+  }
+}
+
+// The portfolio. The two searches are strong in different places: the
+// branch and bound's cost bounds prove minimal costs and small-graph answers
+// quickly, clause learning proves r-robustness of large sparse graphs and
+// finds cheap pairs in dense ones. So the branch and bound runs alone for
+// options.solo_seconds (most graphs end there, and a thread would cost more
+// than their whole search), then both run side by side on two threads,
+// sharing the incumbent bound; the first to finish stops the other.
+SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
+                             bool first_only, const RobustnessOptions& o) {
+  if (g.num_agents() > kMaxBranchAndBound) {
+    return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+  }
+  Deadline solo = Clock::now() +
+                  std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(o.solo_seconds));
+  if (o.deadline && *o.deadline < *solo) solo = o.deadline;
+  SearchResult result =
+      BranchAndBoundSearch(g, r, bound, first_only, solo, nullptr);
+  if (result.complete || Passed(o.deadline) ||
+      !internal::SatFits(g, r, bound)) {
+    if (!result.complete && !Passed(o.deadline)) {
+      // Too large a formula: the branch and bound alone, to the end.
+      return BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
+    }
+    return result;
+  }
+  if (result.best) bound = result.best->cost();
+  internal::SearchControl control(bound);
+  SearchResult sat;
+  std::exception_ptr sat_error;
+  std::thread sat_thread([&] {
+    try {
+      sat = SatSearchResult(g, r, bound, first_only, o.deadline, &control);
+    } catch (...) {
+      sat_error = std::current_exception();
+    }
+    control.stop = true;
+  });
+  SearchResult bnb =
+      BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control);
+  control.stop = true;
+  sat_thread.join();
+  if (sat_error) std::rethrow_exception(sat_error);
+  result.complete = bnb.complete || sat.complete;
+  KeepCheaper(result.best, std::move(bnb.best));
+  KeepCheaper(result.best, std::move(sat.best));
+  return result;
+}
+
 SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
                     const RobustnessOptions& o) {
-  if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
-    return ExhaustiveSearch(g, r, bound, first_only, o.deadline);
+  switch (o.algorithm) {
+    case RobustnessAlgorithm::kExhaustive:
+      return ExhaustiveSearch(g, r, bound, first_only, o.deadline);
+    case RobustnessAlgorithm::kBranchAndBound:
+      return BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
+    case RobustnessAlgorithm::kSat:
+      return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+    case RobustnessAlgorithm::kPortfolio:
+      return PortfolioSearch(g, r, bound, first_only, o);
   }
-  int n = g.num_agents();
-  if (n <= 64) return BranchAndBound<1>(g, r, o.deadline).Run(bound, first_only);
-  if (n <= 128) return BranchAndBound<2>(g, r, o.deadline).Run(bound, first_only);
-  return BranchAndBound<4>(g, r, o.deadline).Run(bound, first_only);
+  return {};
 }
 
 int MaxProfileR(int n) { return (n + 1) / 2; }
@@ -458,15 +565,23 @@ int MaxProfileR(int n) { return (n + 1) / 2; }
 }  // namespace
 
 std::string_view AlgorithmName(RobustnessAlgorithm a) {
-  return a == RobustnessAlgorithm::kExhaustive ? "exhaustive" : "bnb";
+  switch (a) {
+    case RobustnessAlgorithm::kExhaustive: return "exhaustive";
+    case RobustnessAlgorithm::kBranchAndBound: return "bnb";
+    case RobustnessAlgorithm::kSat: return "sat";
+    case RobustnessAlgorithm::kPortfolio: return "portfolio";
+  }
+  return "";
 }
 
 RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name) {
   if (name == "exhaustive") return RobustnessAlgorithm::kExhaustive;
   if (name == "bnb") return RobustnessAlgorithm::kBranchAndBound;
+  if (name == "sat") return RobustnessAlgorithm::kSat;
+  if (name == "portfolio") return RobustnessAlgorithm::kPortfolio;
   throw InputError("algorithm",
-                   fmt::format("unknown algorithm '{}' (expected exhaustive "
-                               "or bnb)",
+                   fmt::format("unknown algorithm '{}' (expected exhaustive, "
+                               "bnb, sat or portfolio)",
                                name));
 }
 
@@ -559,37 +674,59 @@ RobustnessProfile ComputeProfile(const Digraph& g,
   p.s_lower.assign(rmax, 0);
   p.s_upper.assign(rmax, n);
   p.witness.assign(rmax, std::nullopt);
-  for (int r = 1; r <= rmax; ++r) {
-    const int i = r - 1;
-    if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
-      // The baseline computes every r on its own.
+  if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
+    // The baseline computes every r on its own.
+    for (int r = 1; r <= rmax; ++r) {
       MinCostResult m = MinAdmissibleCost(g, r, o);
-      p.s_lower[i] = m.lower;
-      p.s_upper[i] = m.upper;
-      p.witness[i] = std::move(m.witness);
-      continue;
+      p.s_lower[r - 1] = m.lower;
+      p.s_upper[r - 1] = m.upper;
+      p.witness[r - 1] = std::move(m.witness);
     }
-    // m_r <= m_{r-1}: an admissible pair for r-1 is admissible for r and
-    // costs no more, so only pairs cheaper than m_{r-1} are searched.
-    std::optional<RobustnessPair> prev;
-    int bound = n;
-    if (i > 0) {
-      bound = p.s_upper[i - 1];
-      if (p.witness[i - 1]) {
-        prev = MakePair(g, r, p.witness[i - 1]->s1, p.witness[i - 1]->s2);
-        bound = std::min(bound, prev->cost());
+  } else {
+    // The threshold first: g is r-robust iff m_r >= 1, and the search for a
+    // pair of cost 0 (two disjoint sets in which no agent has r in-neighbours
+    // outside its own set) is the most constrained there is. A pair of cost
+    // 0 for r is one for every larger r (X^{r+1}_S is a subset of X^r_S), so
+    // the first r that fails settles all the larger ones.
+    for (int r = 1; r <= rmax; ++r) {
+      SearchResult res = Search(g, r, 1, /*first_only=*/true, o);
+      if (res.best) {
+        for (int q = r; q <= rmax; ++q) {
+          p.s_lower[q - 1] = p.s_upper[q - 1] = 0;
+          p.witness[q - 1] = MakePair(g, q, res.best->s1, res.best->s2);
+        }
+        break;
       }
+      if (!res.complete) break;
+      p.s_lower[r - 1] = 1;
     }
-    SearchResult res;
-    if (bound > 0) res = Search(g, r, bound, /*first_only=*/false, o);
-    if (res.best) {
-      p.witness[i] = std::move(res.best);
-      p.s_upper[i] = p.witness[i]->cost();
-    } else {
-      p.witness[i] = std::move(prev);
-      p.s_upper[i] = bound;
+    // Then m_r below the threshold by minimization. m_r <= m_{r-1}: an
+    // admissible pair for r-1 is admissible for r and costs no more, so only
+    // pairs cheaper than m_{r-1} are searched.
+    for (int r = 1; r <= rmax && p.s_upper[r - 1] > 0; ++r) {
+      const int i = r - 1;
+      std::optional<RobustnessPair> prev;
+      int bound = n;
+      if (i > 0) {
+        bound = p.s_upper[i - 1];
+        if (p.witness[i - 1]) {
+          prev = MakePair(g, r, p.witness[i - 1]->s1, p.witness[i - 1]->s2);
+          bound = std::min(bound, prev->cost());
+        }
+      }
+      SearchResult res;
+      if (bound > p.s_lower[i]) {
+        res = Search(g, r, bound, /*first_only=*/false, o);
+      }
+      if (res.best) {
+        p.witness[i] = std::move(res.best);
+        p.s_upper[i] = p.witness[i]->cost();
+      } else {
+        p.witness[i] = std::move(prev);
+        p.s_upper[i] = bound;
+      }
+      if (res.complete) p.s_lower[i] = p.s_upper[i];
     }
-    p.s_lower[i] = res.complete ? p.s_upper[i] : 0;
   }
   // r-robust iff s_max(r) >= 1; refuting r refutes every larger r.
   p.max_r_lower = 0;

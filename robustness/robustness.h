@@ -18,7 +18,12 @@
 //  * kExhaustive: the enumeration of LeBlanc & Koutsoukos over all pairs of
 //    disjoint nonempty subsets (about 3^n / 2 pairs), n <= kMaxExhaustive;
 //  * kBranchAndBound: a constraint-propagating branch and bound (see
-//    robustness.cc and docs/robustness.md), n <= kMaxBranchAndBound.
+//    robustness.cc and docs/robustness.md), n <= kMaxBranchAndBound;
+//  * kSat: the same search as a propositional formula decided by the CDCL
+//    solver CaDiCaL (sat_search.h), n <= kMaxSat and a clause budget;
+//  * kPortfolio (the default): the branch and bound alone for a moment,
+//    then both it and the SAT search on two threads, sharing the incumbent;
+//    the first to finish answers (robustness.cc says why).
 #ifndef DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 #define DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 
@@ -32,13 +37,17 @@
 
 namespace dpmsr {
 
-enum class RobustnessAlgorithm { kExhaustive, kBranchAndBound };
+enum class RobustnessAlgorithm { kExhaustive, kBranchAndBound, kSat, kPortfolio };
 
 inline constexpr int kMaxExhaustive = 20;
 inline constexpr int kMaxBranchAndBound = 256;
+inline constexpr int kMaxSat = 4096;
+// The SAT formula for one r may hold at most this many clauses (about 2 GB
+// in the solver); beyond it the search throws InputError("graph").
+inline constexpr long kMaxSatClauses = 20'000'000;
 
-// "exhaustive" / "bnb"; ParseRobustnessAlgorithm throws InputError("algorithm")
-// for any other name.
+// "exhaustive" / "bnb" / "sat" / "portfolio"; ParseRobustnessAlgorithm
+// throws InputError("algorithm") for any other name.
 std::string_view AlgorithmName(RobustnessAlgorithm a);
 RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name);
 
@@ -62,7 +71,10 @@ std::string CheckCertificate(const Digraph& g, int r, int s,
                              const RobustnessPair& pair);
 
 struct RobustnessOptions {
-  RobustnessAlgorithm algorithm = RobustnessAlgorithm::kBranchAndBound;
+  RobustnessAlgorithm algorithm = RobustnessAlgorithm::kPortfolio;
+  // kPortfolio: how long the branch and bound runs alone on each search
+  // before the SAT search joins it (0: from the start).
+  double solo_seconds = 0.02;
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.
   std::optional<std::chrono::steady_clock::time_point> deadline;

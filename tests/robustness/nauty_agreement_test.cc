@@ -1,5 +1,7 @@
-// The exhaustive baseline and the branch and bound must give the same
-// profile on every graph nauty-geng produces for n <= 8 (undirected graph6,
+// The exhaustive baseline, the branch and bound, the SAT search and the
+// portfolio (here with both searches on threads from the start, so their
+// sharing is exercised) must give the same profile on every graph
+// nauty-geng produces for n <= 8 (undirected graph6,
 // read as symmetric digraphs) and on the 9608 digraphs of
 // `nauty-geng 5 | nauty-directg`; every witness must pass the independent
 // certificate checker; the Lemma's inequalities between profile entries are
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,7 +31,7 @@ std::string Run(const std::string& command) {
   return out;
 }
 
-// Compares both algorithms on every graph; returns the number of graphs.
+// Compares the algorithms on every graph; returns the number of graphs.
 int CheckAll(const std::string& command, GraphFormat format) {
   std::string text = Run(command + " 2>/dev/null");
   if (text.empty()) {
@@ -37,18 +40,29 @@ int CheckAll(const std::string& command, GraphFormat format) {
     return 0;
   }
   std::vector<Digraph> graphs = ReadGraphs(text, format, command);
-  RobustnessOptions ex, bnb;
+  RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
-  bnb.algorithm = RobustnessAlgorithm::kBranchAndBound;
+  std::vector<RobustnessOptions> others(3);
+  others[0].algorithm = RobustnessAlgorithm::kBranchAndBound;
+  others[1].algorithm = RobustnessAlgorithm::kSat;
+  others[2].algorithm = RobustnessAlgorithm::kPortfolio;
+  others[2].solo_seconds = 0;
   int index = 0;
   for (const Digraph& g : graphs) {
     ++index;
-    RobustnessProfile a = ComputeProfile(g, ex), b = ComputeProfile(g, bnb);
-    EXPECT_TRUE(a.complete() && b.complete());
-    EXPECT_EQ(a.s_upper, b.s_upper)
-        << command << " graph " << index << ": " << ToEdgeList(g);
-    EXPECT_EQ(a.max_r_upper, b.max_r_upper);
-    for (const RobustnessProfile* p : {&a, &b}) {
+    std::vector<RobustnessProfile> profiles = {ComputeProfile(g, ex)};
+    for (const RobustnessOptions& o : others) {
+      profiles.push_back(ComputeProfile(g, o));
+      const RobustnessProfile& a = profiles.front();
+      const RobustnessProfile& b = profiles.back();
+      EXPECT_TRUE(a.complete() && b.complete());
+      EXPECT_EQ(a.s_upper, b.s_upper)
+          << command << " graph " << index << ", " << AlgorithmName(o.algorithm)
+          << ": " << ToEdgeList(g);
+      EXPECT_EQ(a.max_r_upper, b.max_r_upper);
+    }
+    for (const RobustnessProfile& pr : profiles) {
+      const RobustnessProfile* p = &pr;
       for (size_t i = 0; i < p->s_upper.size(); ++i) {
         int r = static_cast<int>(i) + 1;
         if (p->s_upper[i] == g.num_agents()) {
@@ -63,7 +77,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
     }
     // Lemma `lemma:robust graphs` on every graph: (i) s_max non-increasing
     // in r, (ii) (r,s) => (r-1,s+1), and (r+s-1)-robust => (r,s)-robust.
-    const std::vector<int>& p = a.s_upper;
+    const std::vector<int>& p = profiles.front().s_upper;
     const int n = g.num_agents();
     for (size_t i = 1; i < p.size(); ++i) {
       EXPECT_LE(p[i], p[i - 1]) << "Lemma (i), graph " << index;

@@ -10,8 +10,9 @@
 namespace dpmsr {
 namespace {
 
-const RobustnessAlgorithm kBoth[] = {RobustnessAlgorithm::kExhaustive,
-                                     RobustnessAlgorithm::kBranchAndBound};
+const RobustnessAlgorithm kAll[] = {
+    RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound,
+    RobustnessAlgorithm::kSat, RobustnessAlgorithm::kPortfolio};
 
 RobustnessOptions With(RobustnessAlgorithm a) {
   RobustnessOptions o;
@@ -25,7 +26,7 @@ RobustnessOptions With(RobustnessAlgorithm a) {
 // r = 2: ({1}, {2}) has X = {} twice. Profile {1: 1, 2: 0}, max r 1.
 TEST(Profile, PathByHand) {
   Digraph g(3, {{0, 1}, {1, 2}});
-  for (auto a : kBoth) {
+  for (auto a : kAll) {
     RobustnessProfile p = ComputeProfile(g, With(a));
     ASSERT_TRUE(p.complete());
     EXPECT_EQ(p.s_upper, (std::vector<int>{1, 0})) << AlgorithmName(a);
@@ -39,7 +40,7 @@ TEST(Profile, PathByHand) {
 // Two agents, no edge: ({1}, {2}) has empty X sets: not 1-robust.
 TEST(Profile, TwoIsolatedAgents) {
   Digraph g(2, {});
-  for (auto a : kBoth) {
+  for (auto a : kAll) {
     RobustnessProfile p = ComputeProfile(g, With(a));
     EXPECT_EQ(p.s_upper, std::vector<int>{0});
     EXPECT_EQ(p.max_r_upper, 0);
@@ -49,7 +50,7 @@ TEST(Profile, TwoIsolatedAgents) {
 // One agent: there is no pair of disjoint nonempty sets, so every (r,s).
 TEST(Profile, SingleAgent) {
   Digraph g(1, {});
-  for (auto a : kBoth) {
+  for (auto a : kAll) {
     RobustnessProfile p = ComputeProfile(g, With(a));
     EXPECT_EQ(p.s_upper, std::vector<int>{1});
     EXPECT_EQ(p.max_r_upper, 1);
@@ -65,7 +66,7 @@ TEST(Profile, SingleAgent) {
 TEST(Profile, CompleteGraphs) {
   for (int n = 1; n <= 9; ++n) {
     Digraph g = CompleteGraph(n);
-    for (auto a : kBoth) {
+    for (auto a : kAll) {
       RobustnessProfile p = ComputeProfile(g, With(a));
       EXPECT_EQ(p.s_upper, std::vector<int>((n + 1) / 2, n)) << n;
       EXPECT_EQ(p.max_r_lower, (n + 1) / 2);
@@ -80,7 +81,7 @@ TEST(Profile, CompleteGraphs) {
 
 TEST(Decide, CertificateIsCheckedIndependently) {
   Digraph g(3, {{0, 1}, {1, 2}});
-  for (auto a : kBoth) {
+  for (auto a : kAll) {
     RobustnessDecision d = DecideRobustness(g, 1, 2, With(a));
     ASSERT_EQ(d.verdict, Verdict::kNotRobust);
     EXPECT_EQ(CheckCertificate(g, 1, 2, *d.certificate), "");
@@ -116,7 +117,17 @@ TEST(Decide, RejectsBadParameters) {
   EXPECT_THROW(ParseRobustnessAlgorithm("magic"), InputError);
   RobustnessOptions ex = With(RobustnessAlgorithm::kExhaustive);
   EXPECT_THROW(ComputeProfile(CompleteGraph(kMaxExhaustive + 1), ex), InputError);
-  EXPECT_THROW(ComputeProfile(CompleteGraph(kMaxBranchAndBound + 1)), InputError);
+  EXPECT_THROW(ComputeProfile(CompleteGraph(kMaxBranchAndBound + 1),
+                              With(RobustnessAlgorithm::kBranchAndBound)),
+               InputError);
+  for (auto a : {RobustnessAlgorithm::kSat, RobustnessAlgorithm::kPortfolio}) {
+    EXPECT_THROW(ComputeProfile(Digraph(kMaxSat + 1, {}), With(a)), InputError);
+  }
+  // K_300 at r = 150: 2 * 300 * 299 * 150 = 26.9 million clauses for the
+  // closedness constraints alone, beyond kMaxSatClauses.
+  EXPECT_THROW(DecideRobustness(CompleteGraph(300), 150, 1,
+                                With(RobustnessAlgorithm::kSat)),
+               InputError);
 }
 
 // A deadline already passed gives bounds, never a claimed value.
