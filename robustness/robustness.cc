@@ -476,9 +476,10 @@ SearchResult BranchAndBoundSearch(const Digraph& g, int r, int bound,
 
 SearchResult SatSearchResult(const Digraph& g, int r, int bound,
                              bool first_only, const Deadline& deadline,
-                             internal::SearchControl* control) {
-  internal::SatOutcome sat =
-      internal::SatSearch(g, r, bound, first_only, deadline, control);
+                             internal::SearchControl* control,
+                             bool saturated = false) {
+  internal::SatOutcome sat = internal::SatSearch(g, r, bound, first_only,
+                                                 deadline, control, saturated);
   SearchResult result;
   result.complete = sat.complete;
   if (sat.pair) {
@@ -496,31 +497,42 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
   }
 }
 
-// The portfolio. The two searches are strong in different places: the
-// branch and bound's cost bounds prove minimal costs and small-graph answers
+// The portfolio. The searches are strong in different places: the branch
+// and bound's cost bounds prove minimal costs and small-graph answers
 // quickly, clause learning proves r-robustness of large sparse graphs and
 // finds cheap pairs in dense ones. So the branch and bound runs alone for
 // options.solo_seconds (most graphs end there, and a thread would cost more
-// than their whole search), then both run side by side on two threads,
-// sharing the incumbent bound; the first to finish stops the other.
+// than their whole search), then two searches run side by side on two
+// threads, sharing the incumbent bound; the first to finish stops the
+// other. The second thread is the SAT search; the first is the branch and
+// bound, except for the threshold question (bound 1) on more than
+// options.bnb_partner_max_agents agents (64): there closed sets are large, the branch and bound has never
+// finished a proof that the SAT search did not (100-agent k-in digraphs),
+// and the saturated SAT formula, faster on some of those graphs and slower
+// on others, takes its place.
 SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
                              bool first_only, const RobustnessOptions& o) {
-  if (g.num_agents() > kMaxBranchAndBound) {
+  const int n = g.num_agents();
+  const bool fits_bnb = n <= kMaxBranchAndBound;
+  const bool two_sats = n > o.bnb_partner_max_agents && bound == 1;
+  if (!internal::SatFits(g, r, bound)) {
+    // Too large a formula: the branch and bound alone (beyond its own size
+    // limit the SAT search throws the error that names the formula size).
+    return fits_bnb
+               ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
+               : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+  }
+  if (!fits_bnb && !two_sats) {
     return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
-  Deadline solo = Clock::now() +
-                  std::chrono::duration_cast<Clock::duration>(
-                      std::chrono::duration<double>(o.solo_seconds));
-  if (o.deadline && *o.deadline < *solo) solo = o.deadline;
-  SearchResult result =
-      BranchAndBoundSearch(g, r, bound, first_only, solo, nullptr);
-  if (result.complete || Passed(o.deadline) ||
-      !internal::SatFits(g, r, bound)) {
-    if (!result.complete && !Passed(o.deadline)) {
-      // Too large a formula: the branch and bound alone, to the end.
-      return BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
-    }
-    return result;
+  SearchResult result;
+  if (fits_bnb) {
+    Deadline solo = Clock::now() +
+                    std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(o.solo_seconds));
+    if (o.deadline && *o.deadline < *solo) solo = o.deadline;
+    result = BranchAndBoundSearch(g, r, bound, first_only, solo, nullptr);
+    if (result.complete || Passed(o.deadline)) return result;
   }
   if (result.best) bound = result.best->cost();
   internal::SearchControl control(bound);
@@ -534,13 +546,16 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
     }
     control.stop = true;
   });
-  SearchResult bnb =
-      BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control);
+  SearchResult other =
+      two_sats
+          ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
+                            /*saturated=*/true)
+          : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control);
   control.stop = true;
   sat_thread.join();
   if (sat_error) std::rethrow_exception(sat_error);
-  result.complete = bnb.complete || sat.complete;
-  KeepCheaper(result.best, std::move(bnb.best));
+  result.complete = other.complete || sat.complete;
+  KeepCheaper(result.best, std::move(other.best));
   KeepCheaper(result.best, std::move(sat.best));
   return result;
 }

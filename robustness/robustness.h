@@ -75,6 +75,10 @@ struct RobustnessOptions {
   // kPortfolio: how long the branch and bound runs alone on each search
   // before the SAT search joins it (0: from the start).
   double solo_seconds = 0.02;
+  // kPortfolio: on threshold searches (two disjoint closed sets) of graphs
+  // with more agents than this, the second thread runs the saturated SAT
+  // formula instead of the branch and bound (robustness.cc says why).
+  int bnb_partner_max_agents = 64;
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.
   std::optional<std::chrono::steady_clock::time_point> deadline;

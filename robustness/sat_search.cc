@@ -115,6 +115,10 @@ int XSize(const Digraph& g, const std::vector<char>& in, int r) {
 
 }  // namespace
 
+bool SatFits(const Digraph& g, int r, int bound) {
+  return EstimatedClauses(g, r, bound) <= kMaxSatClauses;
+}
+
 // The formula, for agents v (a_v: v in S1, b_v: v in S2):
 //  * not (a_v and b_v);
 //  * T-node literals t1_v -> a_v, t2_v -> b_v, and t1_v -> at most r-1 of
@@ -124,17 +128,12 @@ int XSize(const Digraph& g, const std::vector<char>& in, int r) {
 //  * cost: y1_v >= a_v and not t1_v (likewise y2_v), and sum y < bound. A
 //    node of X^r_S1 cannot have t1_v, so sum y >= |X^r_S1| + |X^r_S2|, and
 //    any admissible pair satisfies the formula with y = its X sets;
-//  * symmetry: the lowest T-node of the pair is in S1 (swapping S1 and S2
-//    maps any admissible pair to one that obeys this; prefix variables p_v
-//    = "some t1_u with u < v" keep it linear in n).
-// When bound == 1 no node may cost anything: t1_v is a_v itself, no y.
-bool SatFits(const Digraph& g, int r, int bound) {
-  return EstimatedClauses(g, r, bound) <= kMaxSatClauses;
-}
-
+//  * the swap symmetry of S1 and S2 broken (see the two cases below).
+// When bound == 1 no node may cost anything: t1_v is a_v itself, no y, and
+// the pair is two disjoint closed sets.
 SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
                      const std::optional<Clock::time_point>& deadline,
-                     SearchControl* control) {
+                     SearchControl* control, bool saturated) {
   const int n = g.num_agents();
   SatOutcome result;
   if (n < 2 || bound < 1) return result;
@@ -146,6 +145,9 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
                              r, clauses, kMaxSatClauses));
   }
   CaDiCaL::Solver solver;
+  // Stable mode measured 5-10% faster on the closed-pair formulas (options
+  // must be set before the first clause).
+  if (bound == 1) solver.set("stabilizeonly", 1);
   auto a = [](int v) { return 1 + v; };
   auto b = [n](int v) { return 1 + n + v; };
   Cnf cnf(solver, 2 * n);
@@ -178,6 +180,111 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
   }
   cnf.Clause(t1);
   cnf.Clause(t2);
+  StopTerminator terminator(deadline, control);
+  solver.connect_terminator(&terminator);
+  auto model_pair = [&] {
+    std::pair<std::vector<int>, std::vector<int>> pair;
+    for (int v = 0; v < n; ++v) {
+      if (solver.val(a(v)) > 0) pair.first.push_back(v);
+      if (solver.val(b(v)) > 0) pair.second.push_back(v);
+    }
+    return pair;
+  };
+
+  if (bound == 1) {
+    // Two disjoint closed sets, one anchor at a time (cube and conquer):
+    // "some pair has `best` in S1" unsatisfiable means, by the swap
+    // symmetry, that no pair uses `best` at all, so it is excluded for
+    // good and the solver keeps what it learnt. An agent with fewer than
+    // q_v = d_v - r + 1 in-neighbours left cannot be in a closed set
+    // (peeling). Anchors by most out-neighbours left: excluding them peels
+    // most.
+    //
+    // Saturated: an agent v in neither set with q_v in-neighbours in S1 could
+    // join S1 (it is closed there, and the others only gain), so adding such
+    // agents to a pair until none is left gives a pair, with the same
+    // anchor, in which every agent of neither set has fewer than q_v
+    // in-neighbours in S1 and in S2; requiring that keeps every answer, and
+    // the exclusions stay sound (a saturated pair never takes an agent that
+    // is in no pair). Measured: it helps k-in digraphs with k <= 7 and
+    // slows k >= 8, so the portfolio runs it next to the plain formula.
+    if (saturated) {
+      for (int v = 0; v < n; ++v) {
+        const int q = g.in_degree(v) - r + 1;
+        if (q <= 0) {  // v is closed on its own: it joins any set
+          cnf.Clause({a(v), b(v)});
+          continue;
+        }
+        std::vector<int> in1, in2;
+        for (int u : g.in_neighbours(v)) {
+          in1.push_back(a(u));
+          in2.push_back(b(u));
+        }
+        const int neither = cnf.NewVar();
+        cnf.Clause({-neither, -a(v)});
+        cnf.Clause({-neither, -b(v)});
+        cnf.Clause({a(v), b(v), neither});
+        cnf.AtMost(in1, q - 1, neither);
+        cnf.AtMost(in2, q - 1, neither);
+      }
+    }
+    std::vector<std::vector<int>> out(n);
+    for (int v = 0; v < n; ++v) {
+      for (int u : g.in_neighbours(v)) out[u].push_back(v);
+    }
+    std::vector<char> excluded(n, 0);
+    std::vector<int> left(n);  // in-neighbours not excluded
+    for (int v = 0; v < n; ++v) left[v] = g.in_degree(v);
+    std::vector<int> queue;
+    auto exclude = [&](int v) {
+      excluded[v] = 1;
+      cnf.Clause({-a(v)});
+      cnf.Clause({-b(v)});
+      queue.push_back(v);
+      while (!queue.empty()) {
+        int u = queue.back();
+        queue.pop_back();
+        for (int w : out[u]) {
+          if (!excluded[w] && --left[w] < g.in_degree(w) - r + 1) {
+            excluded[w] = 1;
+            cnf.Clause({-a(w)});
+            cnf.Clause({-b(w)});
+            queue.push_back(w);
+          }
+        }
+      }
+    };
+    for (int v = 0; v < n; ++v) {
+      if (!excluded[v] && left[v] < g.in_degree(v) - r + 1) exclude(v);
+    }
+    for (;;) {
+      int best = -1, best_score = -1;
+      for (int v = 0; v < n; ++v) {
+        if (excluded[v]) continue;
+        int score = 0;
+        for (int w : out[v]) score += !excluded[w];
+        if (score > best_score) best = v, best_score = score;
+      }
+      if (best < 0) break;  // every agent excluded: no pair
+      solver.assume(a(best));
+      const int status = solver.solve();
+      if (status == 10) {
+        result.pair = model_pair();
+        break;
+      }
+      if (status != 20) {
+        result.complete = false;
+        break;
+      }
+      exclude(best);
+    }
+    solver.disconnect_terminator();
+    return result;
+  }
+
+  // Costs allowed: the lowest T-node of the pair is in S1 (prefix variables
+  // p_v = "some t1_u with u < v" keep this linear in n), and the cost is
+  // lowered after every model until the formula is unsatisfiable.
   cnf.Clause({-t2[0]});
   int prefix = 0;  // p_v; none for v = 0 (no u < 0)
   for (int v = 1; v < n; ++v) {
@@ -187,14 +294,9 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
     cnf.Clause({-t2[v], p});
     prefix = p;
   }
-  std::vector<int> at_least;  // at_least[j]: sum y >= j + 1 (implied)
-  if (bound > 1) {
-    at_least = cnf.Totalizer(y, bound);
-    cnf.Clause({-at_least[bound - 1]});
-  }
-
-  StopTerminator terminator(deadline, control);
-  solver.connect_terminator(&terminator);
+  // at_least[j]: sum y >= j + 1 (implied)
+  const std::vector<int> at_least = cnf.Totalizer(y, bound);
+  cnf.Clause({-at_least[bound - 1]});
   int current = bound;
   for (;;) {
     if (control && control->current_bound() < current) {
@@ -208,15 +310,10 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
       result.complete = false;
       break;
     }
-    std::vector<char> in1(n), in2(n);
-    std::vector<int> s1, s2;
-    for (int v = 0; v < n; ++v) {
-      in1[v] = solver.val(a(v)) > 0;
-      in2[v] = solver.val(b(v)) > 0;
-      if (in1[v]) s1.push_back(v);
-      if (in2[v]) s2.push_back(v);
-    }
-    result.pair.emplace(std::move(s1), std::move(s2));
+    result.pair = model_pair();
+    std::vector<char> in1(n, 0), in2(n, 0);
+    for (int v : result.pair->first) in1[v] = 1;
+    for (int v : result.pair->second) in2[v] = 1;
     const int cost = XSize(g, in1, r) + XSize(g, in2, r);
     if (control) control->Offer(cost);
     if (first_only || cost == 0) break;

@@ -28,11 +28,13 @@ struct SatOutcome {
 // (the bound is lowered after every model until the formula is
 // unsatisfiable). Complete unless the deadline passes or `control` (may be
 // null) says stop; with a control, found costs are offered to it and its
-// bound is obeyed from the next solver call on.
+// bound is obeyed from the next solver call on. With `saturated` and
+// bound == 1 the formula also says that no agent outside both sets could
+// join one (see sat_search.cc); it changes the speed, never the answer.
 SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
                      const std::optional<std::chrono::steady_clock::time_point>&
                          deadline,
-                     SearchControl* control = nullptr);
+                     SearchControl* control = nullptr, bool saturated = false);
 
 // Whether SatSearch(g, r, bound, ...) stays within kMaxSatClauses (it
 // throws InputError("graph") otherwise).

@@ -1,10 +1,12 @@
 // Exact (r,s)-robustness benchmarks (issue 3). Each case is one seeded graph;
 // counters: n, decided (1 when the answer is exact within the time limit),
 // value (the largest r, or the sum of the profile). Families:
-//   Profile16/{plain,exhaustive,bnb}/seed  n = 16, 20 seeds of mixed
-//                                     density; plain = untabulated brute force
+//   Profile16/{plain,exhaustive,bnb,portfolio}/seed  n = 16, 20 seeds of
+//                                     mixed density; plain = untabulated
+//                                     brute force
 //   Profile25/p/seed                  n = 25, p in {0.3, 0.5, 0.8}, 60 s cap
-//   MaxR/{exhaustive,bnb,cbc}/n/seed  largest r of ER(n, 0.5): the plot
+//   MaxR/{exhaustive,bnb,portfolio,cbc}/n/seed  largest r of ER(n, 0.5):
+//                                     the plot
 //   Profile40/p/seed, KIn100/k/seed   (only with DPMSR_ROBUSTNESS_FULL=1:
 //                                      they can take hours; caps 600 s and
 //                                      120 s per graph, or
@@ -155,7 +157,8 @@ void Register() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1);
-    for (auto a : {RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound}) {
+    for (auto a : {RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound,
+                   RobustnessAlgorithm::kPortfolio}) {
       RegisterBenchmark(("Profile16/" + std::string(AlgorithmName(a)) + "/" +
                          std::to_string(seed)).c_str(),
                         [g, a](benchmark::State& s) { RunProfile(s, g, a, 600); })
@@ -169,7 +172,7 @@ void Register() {
       RegisterBenchmark(("Profile25/" + std::to_string(p).substr(0, 3) + "/" +
                          std::to_string(seed)).c_str(),
                         [g](benchmark::State& s) {
-                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, 60);
+                          RunProfile(s, g, RobustnessAlgorithm::kPortfolio, 60);
                         })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()
@@ -185,9 +188,11 @@ void Register() {
           RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600);
         })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
       }
-      RegisterBenchmark(("MaxR/bnb" + tail).c_str(), [g](benchmark::State& s) {
-        RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, 600);
-      })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      for (auto a : {RobustnessAlgorithm::kBranchAndBound, RobustnessAlgorithm::kPortfolio}) {
+        RegisterBenchmark(("MaxR/" + std::string(AlgorithmName(a)) + tail).c_str(),
+                          [g, a](benchmark::State& s) { RunMaxR(s, g, a, 600); })
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      }
       if (n <= 30) {
         RegisterBenchmark(("MaxR/cbc" + tail).c_str(), [g](benchmark::State& s) {
           RunCbc(s, g, 120);
@@ -204,7 +209,7 @@ void Register() {
       RegisterBenchmark(("Profile40/" + std::to_string(p).substr(0, 3) + "/" +
                          std::to_string(seed)).c_str(),
                         [g, limit40](benchmark::State& s) {
-                          RunProfile(s, g, RobustnessAlgorithm::kBranchAndBound, limit40);
+                          RunProfile(s, g, RobustnessAlgorithm::kPortfolio, limit40);
                         })
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }
@@ -214,7 +219,7 @@ void Register() {
       Digraph g = KInDigraph(100, k, seed);
       RegisterBenchmark(("KIn100/" + std::to_string(k) + "/" + std::to_string(seed)).c_str(),
                         [g, limit100](benchmark::State& s) {
-                          RunMaxR(s, g, RobustnessAlgorithm::kBranchAndBound, limit100);
+                          RunMaxR(s, g, RobustnessAlgorithm::kPortfolio, limit100);
                         })
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }

@@ -3,7 +3,7 @@
 without its last component, the seed) the number of graphs, how many were
 decided within the time limit, median and maximum wall time, median CPU
 time (the wall/CPU gap shows load from other jobs); for Profile16
-the per-seed speed-up of bnb over exhaustive. Usage: summarize.py FILE..."""
+the per-seed speed-ups of bnb and portfolio over plain and exhaustive. Usage: summarize.py FILE..."""
 import collections
 import json
 import re
@@ -42,8 +42,9 @@ def by_seed(prefix):
     return {b["name"].rsplit("/", 1)[1]: b for b in rows if b["name"].startswith(prefix)}
 
 
-bb = by_seed("Profile16/bnb/")
-for other in ("plain", "exhaustive"):
+for fast, other in (("bnb", "plain"), ("bnb", "exhaustive"),
+                    ("portfolio", "plain"), ("portfolio", "exhaustive")):
+    bb = by_seed(f"Profile16/{fast}/")
     ot = by_seed(f"Profile16/{other}/")
     seeds = sorted(set(ot) & set(bb), key=int)
     if not seeds:
@@ -51,7 +52,7 @@ for other in ("plain", "exhaustive"):
     agree = all(ot[s]["value"] == bb[s]["value"] for s in seeds)
     ratios = [ot[s]["real_time"] / bb[s]["real_time"] for s in seeds]
     print()
-    print(f"Profile16: bnb vs {other} on {len(seeds)} graphs (profiles agree: {agree}): "
+    print(f"Profile16: {fast} vs {other} on {len(seeds)} graphs (profiles agree: {agree}): "
           f"speed-up median {statistics.median(ratios):.3g}x, min {min(ratios):.3g}x, "
           f"max {max(ratios):.3g}x; median times "
           f"{statistics.median(ot[s]['real_time'] for s in seeds):.4g} ms vs "
