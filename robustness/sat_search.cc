@@ -145,6 +145,9 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
                              r, clauses, kMaxSatClauses));
   }
   CaDiCaL::Solver solver;
+  // No messages on stdout (CaDiCaL reports, e.g., an exclusion that
+  // falsifies "some agent in S1" as "c found falsified original clause").
+  solver.set("quiet", 1);
   // Stable mode measured 5-10% faster on the closed-pair formulas (options
   // must be set before the first clause).
   if (bound == 1) solver.set("stabilizeonly", 1);
