@@ -1,4 +1,4 @@
-// Lemma `lemma:robust graphs` and the agreement of the two exact algorithms
+// Lemma `lemma:robust graphs` and the agreement of the exact algorithms
 // as RapidCheck properties over seeded random digraphs (n <= 10) and random
 // undirected graphs. Connectivity and spanning trees are computed here by
 // plain search, independently of the robustness code.
@@ -94,15 +94,26 @@ int VertexConnectivity(const Digraph& g) {
   return n - 1;
 }
 
-RC_GTEST_PROP(RobustnessProperties, BranchAndBoundAgreesWithExhaustive, ()) {
+// The branch and bound, the SAT search and the portfolio (both pairings,
+// threads from the start) against the exhaustive profile.
+RC_GTEST_PROP(RobustnessProperties, EveryAlgorithmAgreesWithExhaustive, ()) {
   Sample s = *GenSample(13, false);
-  RobustnessProfile b = ComputeProfile(s.g);
-  RC_ASSERT(b.complete());
-  RC_ASSERT(b.s_upper == s.exhaustive.s_upper);
-  for (size_t i = 0; i < b.s_upper.size(); ++i) {
-    if (b.witness[i]) {
-      RC_ASSERT(CheckCertificate(s.g, static_cast<int>(i) + 1, b.s_upper[i] + 1,
-                                 *b.witness[i]) == "");
+  std::vector<RobustnessOptions> options(4);
+  options[0].algorithm = RobustnessAlgorithm::kBranchAndBound;
+  options[1].algorithm = RobustnessAlgorithm::kSat;
+  options[2].algorithm = RobustnessAlgorithm::kPortfolio;
+  options[2].solo_seconds = 0;
+  options[3] = options[2];
+  options[3].bnb_partner_max_agents = 0;
+  for (const RobustnessOptions& o : options) {
+    RobustnessProfile b = ComputeProfile(s.g, o);
+    RC_ASSERT(b.complete());
+    RC_ASSERT(b.s_upper == s.exhaustive.s_upper);
+    for (size_t i = 0; i < b.s_upper.size(); ++i) {
+      if (b.witness[i]) {
+        RC_ASSERT(CheckCertificate(s.g, static_cast<int>(i) + 1,
+                                   b.s_upper[i] + 1, *b.witness[i]) == "");
+      }
     }
   }
 }
