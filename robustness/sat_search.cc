@@ -101,18 +101,6 @@ long EstimatedClauses(const Digraph& g, int r, int bound) {
   return clauses;
 }
 
-// |X^r_S| for S given by membership.
-int XSize(const Digraph& g, const std::vector<char>& in, int r) {
-  int x = 0;
-  for (int v = 0; v < g.num_agents(); ++v) {
-    if (!in[v]) continue;
-    int outside = 0;
-    for (int u : g.in_neighbours(v)) outside += !in[u];
-    x += outside >= r;
-  }
-  return x;
-}
-
 }  // namespace
 
 bool SatFits(const Digraph& g, int r, int bound) {
@@ -238,28 +226,29 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
     std::vector<char> excluded(n, 0);
     std::vector<int> left(n);  // in-neighbours not excluded
     for (int v = 0; v < n; ++v) left[v] = g.in_degree(v);
+    auto peelable = [&](int v) { return left[v] < g.in_degree(v) - r + 1; };
     std::vector<int> queue;
-    auto exclude = [&](int v) {
+    auto mark = [&](int v) {
       excluded[v] = 1;
       cnf.Clause({-a(v)});
       cnf.Clause({-b(v)});
       queue.push_back(v);
+    };
+    // Excludes the marked agents' out-neighbours that become peelable.
+    auto peel = [&] {
       while (!queue.empty()) {
         int u = queue.back();
         queue.pop_back();
         for (int w : out[u]) {
-          if (!excluded[w] && --left[w] < g.in_degree(w) - r + 1) {
-            excluded[w] = 1;
-            cnf.Clause({-a(w)});
-            cnf.Clause({-b(w)});
-            queue.push_back(w);
-          }
+          --left[w];
+          if (!excluded[w] && peelable(w)) mark(w);
         }
       }
     };
     for (int v = 0; v < n; ++v) {
-      if (!excluded[v] && left[v] < g.in_degree(v) - r + 1) exclude(v);
+      if (peelable(v)) mark(v);
     }
+    peel();
     for (;;) {
       int best = -1, best_score = -1;
       for (int v = 0; v < n; ++v) {
@@ -279,7 +268,8 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
         result.complete = false;
         break;
       }
-      exclude(best);
+      mark(best);
+      peel();
     }
     solver.disconnect_terminator();
     return result;
@@ -314,10 +304,9 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
       break;
     }
     result.pair = model_pair();
-    std::vector<char> in1(n, 0), in2(n, 0);
-    for (int v : result.pair->first) in1[v] = 1;
-    for (int v : result.pair->second) in2[v] = 1;
-    const int cost = XSize(g, in1, r) + XSize(g, in2, r);
+    const int cost =
+        static_cast<int>(ReachableSet(g, result.pair->first, r).size() +
+                         ReachableSet(g, result.pair->second, r).size());
     if (control) control->Offer(cost);
     if (first_only || cost == 0) break;
     current = cost;
