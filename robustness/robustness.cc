@@ -506,10 +506,10 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
 // threads, sharing the incumbent bound; the first to finish stops the
 // other. The second thread is the SAT search; the first is the branch and
 // bound, except for the threshold question (bound 1) on more than
-// options.bnb_partner_max_agents agents (64): there closed sets are large, the branch and bound has never
-// finished a proof that the SAT search did not (100-agent k-in digraphs),
-// and the saturated SAT formula, faster on some of those graphs and slower
-// on others, takes its place.
+// options.bnb_partner_max_agents agents (64): there closed sets are large,
+// the branch and bound has never finished a proof that the SAT search did
+// not (100-agent k-in digraphs), and the saturated SAT formula, faster on
+// some of those graphs and slower on others, takes its place.
 SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
                              bool first_only, const RobustnessOptions& o) {
   const int n = g.num_agents();
