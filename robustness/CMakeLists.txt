@@ -7,6 +7,7 @@ find_library(CADICAL_LIBRARY cadical REQUIRED)
 add_library(dpmsr_robustness
   constructions.cc
   graph_io.cc
+  local_search.cc
   milp.cc
   robustness.cc
   sat_search.cc

@@ -13,6 +13,7 @@
 
 #include "model/input_error.h"
 #include "robustness/bitset.h"
+#include "robustness/local_search.h"
 #include "robustness/sat_search.h"
 #include "robustness/search_control.h"
 
@@ -502,7 +503,10 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
 // quickly, clause learning proves r-robustness of large sparse graphs and
 // finds cheap pairs in dense ones. So the branch and bound runs alone for
 // options.solo_seconds (most graphs end there, and a thread would cost more
-// than their whole search), then two searches run side by side on two
+// than their whole search). A threshold question (bound 1) then gets
+// options.local_search_steps_per_agent moves per agent of the local search, which finds the
+// near-bisection pairs of large graphs in milliseconds where they exist
+// (it cannot prove their absence). Then two searches run side by side on two
 // threads, sharing the incumbent bound; the first to finish stops the
 // other. The second thread is the SAT search; the first is the branch and
 // bound, except for the threshold question (bound 1) on more than
@@ -533,6 +537,16 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
     if (o.deadline && *o.deadline < *solo) solo = o.deadline;
     result = BranchAndBoundSearch(g, r, bound, first_only, solo, nullptr);
     if (result.complete || Passed(o.deadline)) return result;
+  }
+  if (bound == 1 && o.local_search_steps_per_agent > 0) {
+    const int64_t steps = int64_t{o.local_search_steps_per_agent} * n;
+    if (auto pair = internal::LocalSearchClosedPair(g, r, steps, o.deadline)) {
+      result.best = MakePair(g, r, std::move(pair->first),
+                             std::move(pair->second));
+      result.complete = true;  // cost 0: nothing is cheaper
+      return result;
+    }
+    if (Passed(o.deadline)) return result;
   }
   if (result.best) bound = result.best->cost();
   internal::SearchControl control(bound);

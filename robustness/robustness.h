@@ -79,6 +79,10 @@ struct RobustnessOptions {
   // with more agents than this, the second thread runs the saturated SAT
   // formula instead of the branch and bound (robustness.cc says why).
   int bnb_partner_max_agents = 64;
+  // kPortfolio: moves per agent of the local search for two disjoint closed
+  // sets (local_search.h) that runs on threshold searches after the solo
+  // phase, before the exact searches (0: none).
+  int local_search_steps_per_agent = 100;
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.
   std::optional<std::chrono::steady_clock::time_point> deadline;

@@ -1,6 +1,9 @@
 # Robustness tests (issue 3).
 dpmsr_add_test(NAME robustness_test SOURCES robustness_test.cc
                LABEL unit LIBS dpmsr::robustness)
+dpmsr_add_test(NAME robustness_local_search_test
+               SOURCES local_search_test.cc
+               LABEL unit LIBS dpmsr::robustness)
 # Needs nauty-geng and nauty-directg (Debian package nauty) on PATH.
 dpmsr_add_test(NAME robustness_nauty_agreement_test
                SOURCES nauty_agreement_test.cc

@@ -49,6 +49,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
   others[2].solo_seconds = 0;
   others[3] = others[2];  // the large-graph pairing: plain and saturated SAT
   others[3].bnb_partner_max_agents = 0;
+  others[3].local_search_steps_per_agent = 0;  // pairs found by the exact searches
   int index = 0;
   for (const Digraph& g : graphs) {
     ++index;
