@@ -126,7 +126,15 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 //    U_v u U_w; a node that cannot be a T-node next to the other side's
 //    anchor is in X (decided) or costs 1 on that side (undecided);
 //  * dominance: a node in neither set with < r in-neighbours outside S1
-//    could join S1 as a T-node at no cost, so "neither" is removed for it.
+//    could join S1 as a T-node at no cost, so "neither" is removed for it;
+//  * sizes: a node v can be a T-node of a set of size sigma only if
+//    sigma >= tau_v = d_v - r + 2 (d_v - r + 1 in-neighbours inside, v not
+//    among them). The anchor needs a number of its undecided in-neighbours
+//    in its set; those that cannot be T-nodes at the set's size cost 1 more
+//    than the per-node bound counted, and so do decided members with
+//    tau_v > sigma. The sizes obey sigma1 + sigma2 <= the nodes that may be
+//    in a set; the least such extra over all sizes is added to the bound
+//    (dense graphs, where it is what makes supporting an anchor expensive).
 // Nodes are renumbered by decreasing in-degree; leaves and every search node
 // (completed with all undecided nodes in neither set) update the incumbent.
 template <int W>
@@ -140,7 +148,8 @@ class BranchAndBound {
   BranchAndBound(const Digraph& g, int r, const Deadline& deadline,
                  internal::SearchControl* control = nullptr)
       : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline), control_(control),
-        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_) {
+        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_), tau_(n_),
+        base_(n_), side1_(n_), side2_(n_) {
     // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
     // the first anchors need many in-neighbours inside and propagate most.
     for (int v = 0; v < n_; ++v) agent_[v] = v;
@@ -151,6 +160,7 @@ class BranchAndBound {
     for (int k = 0; k < n_; ++k) node[agent_[k]] = k;
     for (int k = 0; k < n_; ++k) {
       for (int u : g.in_neighbours(agent_[k])) in_[k].Set(node[u]);
+      tau_[k] = std::clamp(g.in_degree(agent_[k]) - r + 2, 0, n_);
     }
   }
 
@@ -306,11 +316,15 @@ class BranchAndBound {
       bool ok = true;
       undecided.ForEach([&](int v) {
         int c0 = t.no0.Test(v) ? kNever : 0;
-        int m = std::min({c0, cost1(v), cost2(v)});
+        side1_[v] = cost1(v);
+        side2_[v] = cost2(v);
+        int m = std::min({c0, side1_[v], side2_[v]});
         if (m == kNever) ok = false;
+        base_[v] = m;
         lb += m;
       });
       if (!ok || lb >= bound_) return false;
+      if (lb + SizeBound(s, info, need_a, need_b) >= bound_) return false;
       info.tight = lb == bound_ - 1;
       if (info.tight) {
         // No unit of cost is left: every node takes a cheapest value and
@@ -373,6 +387,64 @@ class BranchAndBound {
       if (t == s) return true;
       s = t;
     }
+  }
+
+  // One set's part of the size bound: cost[sigma] for sigma = 0..hi, the
+  // extra cost a set of size sigma forces beyond the per-node bound (base_,
+  // side_ = the node costs there, filled by Propagate), kNever when the
+  // anchor cannot be a T-node at that size or the size is below the decided
+  // members plus the supporters the anchor needs. Returns hi, the most
+  // nodes the set can hold.
+  int SizeCosts(const B& in, const B& x, const B& no, int anchor,
+                const Need& need, const std::vector<int>& side,
+                std::vector<int>& cost) const {
+    const int hi = n_ - no.Count();
+    // decided[t] / conditional[t]: decided members that are T-nodes only
+    // from size t on / supporters with no extra cost from size t on.
+    std::vector<int> decided(n_ + 2, 0), conditional(n_ + 2, 0);
+    AndNot(in, x).ForEach([&](int v) {
+      if (v != anchor) ++decided[tau_[v]];
+    });
+    int free_supporters = 0;  // already counted at cost 1: no extra
+    need.u.ForEach([&](int u) {
+      if (base_[u] > 0) {
+        ++free_supporters;
+      } else if (side[u] == 0) {
+        ++conditional[tau_[u]];
+      }
+    });
+    const int lo = std::max(in.Count() + std::max(0, need.need), tau_[anchor]);
+    int decided_x = 0;  // members with tau_v > sigma
+    for (int t = 0; t <= n_; ++t) decided_x += decided[t];
+    cost.assign(hi + 1, kNever);
+    int supporters = free_supporters;  // supporters with no extra at sigma
+    for (int sigma = 0; sigma <= hi; ++sigma) {
+      decided_x -= decided[sigma];
+      supporters += conditional[sigma];
+      if (sigma >= lo) {
+        cost[sigma] = decided_x + std::max(0, need.need - supporters);
+      }
+    }
+    return hi;
+  }
+
+  // The size bound (class comment): the least extra cost over the sizes the
+  // two sets can take; kNever when none fit.
+  int SizeBound(const State& s, const Info& info, const Need& need_a,
+                const Need& need_b) const {
+    const int hi1 = SizeCosts(info.in1, info.x1, s.no1, s.must1.First(), need_a,
+                              side1_, size_cost1_);
+    const int hi2 = SizeCosts(info.in2, info.x2, s.no2, s.must2.First(), need_b,
+                              side2_, size_cost2_);
+    const int avail = n_ - (s.no1 & s.no2).Count();
+    int best = kNever;
+    for (int sigma1 = 0; sigma1 <= hi1 && sigma1 <= avail; ++sigma1) {
+      // The second set's cost only falls as it grows, so take it as large
+      // as the first one leaves room for.
+      const int sigma2 = std::min(hi2, avail - sigma1);
+      best = std::min(best, size_cost1_[sigma1] + size_cost2_[sigma2]);
+    }
+    return best;
   }
 
   // Records the pair (in1, in2) with all undecided nodes in neither set if
@@ -442,6 +514,11 @@ class BranchAndBound {
   const B all_;
   std::vector<B> in_;      // in-neighbours, internal numbering
   std::vector<int> agent_;  // internal node -> agent
+  std::vector<int> tau_;    // least size of a set in which it is a T-node
+  // Propagate's scratch: per undecided node its per-node bound and its costs
+  // in S1 and S2; the size bound's cost per size of each set.
+  mutable std::vector<int> base_, side1_, side2_;
+  mutable std::vector<int> size_cost1_, size_cost2_;
   int bound_ = 0;
   bool first_only_ = false;
   bool found_ = false;
