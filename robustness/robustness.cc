@@ -581,12 +581,13 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
 // finds cheap pairs in dense ones. So the branch and bound runs alone for
 // options.solo_seconds (most graphs end there, and a thread would cost more
 // than their whole search). A threshold question (bound 1) then gets
-// options.local_search_steps_per_agent moves per agent of the local search, which finds the
-// near-bisection pairs of large graphs in milliseconds where they exist
-// (it cannot prove their absence). Then two searches run side by side on two
-// threads, sharing the incumbent bound; the first to finish stops the
-// other. The second thread is the SAT search; the first is the branch and
-// bound, except for the threshold question (bound 1) on more than
+// options.local_search_steps_per_agent moves per agent of the local
+// search, which finds the near-bisection pairs of large graphs in
+// milliseconds where they exist (it cannot prove their absence). Then two
+// searches run side by side on two threads, sharing the incumbent bound;
+// the first to finish stops the other. The second thread is the SAT
+// search; the first is the branch and bound, except for the threshold
+// question (bound 1) on more than
 // options.bnb_partner_max_agents agents (64): there closed sets are large,
 // the branch and bound has never finished a proof that the SAT search did
 // not (100-agent k-in digraphs), and the saturated SAT formula, faster on
@@ -623,7 +624,10 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
       result.complete = true;  // cost 0: nothing is cheaper
       return result;
     }
-    if (Passed(o.deadline)) return result;
+    if (Passed(o.deadline)) {
+      result.complete = false;
+      return result;
+    }
   }
   if (result.best) bound = result.best->cost();
   internal::SearchControl control(bound);

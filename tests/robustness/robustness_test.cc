@@ -146,6 +146,12 @@ TEST(Deadline, PassedDeadlineIsUndecided) {
   MaxRResult m = MaxRobustness(KInDigraph(40, 4, 1), o);
   EXPECT_EQ(m.lower, 0);
   EXPECT_EQ(m.upper, 4);
+  // Beyond the branch and bound's 256 agents the portfolio starts with the
+  // local search, which stops at the deadline: still undecided, for a graph
+  // that is not 5-robust (the local search finds a pair without one).
+  Digraph large = KInDigraph(300, 8, 1);
+  EXPECT_EQ(DecideRobustness(large, 5, 1, o).verdict, Verdict::kUndecided);
+  EXPECT_EQ(DecideRobustness(large, 5, 1).verdict, Verdict::kNotRobust);
   Digraph k4 = KInDigraph(12, 4, 3);
   for (int r = 5; r <= 6; ++r) {
     EXPECT_EQ(DecideRobustness(k4, r, 1).verdict, Verdict::kNotRobust) << r;
