@@ -23,8 +23,7 @@ constexpr int64_t kRestartStepsPerAgent = 50;
 std::optional<std::pair<std::vector<int>, std::vector<int>>>
 LocalSearchClosedPair(
     const Digraph& g, int r, int64_t max_steps,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline,
-    const SearchControl* control) {
+    const std::optional<std::chrono::steady_clock::time_point>& deadline) {
   const int n = g.num_agents();
   if (n < 2) return std::nullopt;
   std::vector<std::vector<int>> out(n);
@@ -81,9 +80,8 @@ LocalSearchClosedPair(
     int best = energy;
     for (int64_t since = 0; since < restart_steps && step < max_steps;
          ++since, ++step) {
-      if ((step & 255) == 0 &&
-          ((deadline && std::chrono::steady_clock::now() >= *deadline) ||
-           (control && control->stopped()))) {
+      if ((step & 255) == 0 && deadline &&
+          std::chrono::steady_clock::now() >= *deadline) {
         return std::nullopt;
       }
       if (4 * in_excess <= n) {

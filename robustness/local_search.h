@@ -14,21 +14,19 @@
 #include <vector>
 
 #include "model/digraph.h"
-#include "robustness/search_control.h"
 
 namespace dpmsr::internal {
 
 // Looks for disjoint nonempty S1, S2 in which every agent has at most r-1
 // in-neighbours outside its own set (an admissible pair of cost 0 for r).
 // Returns them as ascending agent lists, or nothing when none was found
-// within max_steps moves, before the deadline, or before `control` (may be
-// null) said stop. Deterministic: the same graph, r and budget give the same
-// answer. Requires r >= 1 and max_steps >= 0.
+// within max_steps moves or before the deadline. Deterministic: the same
+// graph, r and budget give the same answer (unless the deadline cuts it
+// short). Requires r >= 1 and max_steps >= 0.
 std::optional<std::pair<std::vector<int>, std::vector<int>>>
 LocalSearchClosedPair(
     const Digraph& g, int r, int64_t max_steps,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline,
-    const SearchControl* control = nullptr);
+    const std::optional<std::chrono::steady_clock::time_point>& deadline);
 
 }  // namespace dpmsr::internal
 
