@@ -401,7 +401,10 @@ class BranchAndBound {
     const int hi = n_ - no.Count();
     // decided[t] / conditional[t]: decided members that are T-nodes only
     // from size t on / supporters with no extra cost from size t on.
-    std::vector<int> decided(n_ + 2, 0), conditional(n_ + 2, 0);
+    std::vector<int>& decided = size_decided_;
+    std::vector<int>& conditional = size_conditional_;
+    decided.assign(n_ + 1, 0);
+    conditional.assign(n_ + 1, 0);
     AndNot(in, x).ForEach([&](int v) {
       if (v != anchor) ++decided[tau_[v]];
     });
@@ -519,6 +522,7 @@ class BranchAndBound {
   // in S1 and S2; the size bound's cost per size of each set.
   mutable std::vector<int> base_, side1_, side2_;
   mutable std::vector<int> size_cost1_, size_cost2_;
+  mutable std::vector<int> size_decided_, size_conditional_;  // SizeCosts'
   int bound_ = 0;
   bool first_only_ = false;
   bool found_ = false;

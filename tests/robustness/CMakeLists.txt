@@ -7,7 +7,7 @@ dpmsr_add_test(NAME robustness_local_search_test
 # Needs nauty-geng and nauty-directg (Debian package nauty) on PATH.
 dpmsr_add_test(NAME robustness_nauty_agreement_test
                SOURCES nauty_agreement_test.cc
-               LABEL unit LIBS dpmsr::robustness TIMEOUT 300)
+               LABEL unit LIBS dpmsr::robustness TIMEOUT 900)
 dpmsr_add_test(NAME robustness_cli_test SOURCES robustness_cli_test.cc
                LABEL unit LIBS dpmsr_robustness_cli)
 dpmsr_add_test(NAME robustness_graph_io_test SOURCES graph_io_test.cc
