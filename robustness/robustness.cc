@@ -330,11 +330,8 @@ class BranchAndBound {
         // No unit of cost is left: every node takes a cheapest value and
         // every decided node not in X stays a T-node.
         undecided.ForEach([&](int v) {
-          int c0 = t.no0.Test(v) ? kNever : 0;
-          int c1 = cost1(v), c2 = cost2(v);
-          int m = std::min({c0, c1, c2});
-          if (c1 > m) t.no1.Set(v);
-          if (c2 > m) t.no2.Set(v);
+          if (side1_[v] > base_[v]) t.no1.Set(v);
+          if (side2_[v] > base_[v]) t.no2.Set(v);
         });
       }
       // A T-node v of S1 with gap g_v = r-1-(in-neighbours surely outside

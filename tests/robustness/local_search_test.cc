@@ -27,9 +27,9 @@ RobustnessPair AsPair(const Digraph& g, int r,
   return pair;
 }
 
-// Every answer on 300 small random digraphs (100 moves per agent) is a certificate of "not
-// (r,1)-robust" that the exhaustive search agrees with; on graphs that are
-// r-robust there is never an answer.
+// Every answer on 300 small random digraphs (100 moves per agent) is a
+// certificate of "not (r,1)-robust" that the exhaustive search agrees with;
+// on graphs that are r-robust there is never an answer.
 TEST(LocalSearch, AnswersAreClosedPairsOnSmallGraphs) {
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
