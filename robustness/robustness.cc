@@ -111,11 +111,13 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 // neither}, stored as three "value removed" bitsets. An admissible pair has
 // a node t1 in S1 \ X1 and t2 in S2 \ X2 ("T-nodes"); every unordered pair is
 // enumerated once with anchors a = min(S1 \ X1) < b = min(S2 \ X2), so nodes
-// below a are no T-node and nodes below b are no T-node of S2. Propagation
+// below a are no T-node of S1 and nodes below b are no T-node of S2; each
+// side keeps the set of nodes known not to be its T-nodes, which the slack
+// cores below enlarge. Propagation
 // removes only values that no pair of cost < bound_ obeying the anchors uses,
 // except the dominance rule, which keeps at least one cheapest pair:
-//  * a node surely in S1 with >= r in-neighbours surely outside S1 (or below
-//    a) is in X1; the cost is a sum over nodes, so these plus, for each
+//  * a node surely in S1 with >= r in-neighbours surely outside S1 (or known
+//    not to be a T-node of S1) is in X1; the cost is a sum over nodes, so these plus, for each
 //    undecided node, the cheapest value of its domain bound the cost below;
 //  * when that bound leaves no unit of cost (tight), every node takes a
 //    cheapest value: the k-core-like peeling of the r-robustness case;
@@ -134,7 +136,17 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 //    than the per-node bound counted, and so do decided members with
 //    tau_v > sigma. The sizes obey sigma1 + sigma2 <= the nodes that may be
 //    in a set; the least such extra over all sizes is added to the bound
-//    (dense graphs, where it is what makes supporting an anchor expensive).
+//    (dense graphs, where it is what makes supporting an anchor expensive);
+//  * slack cores: a T-node v of S1 has q_v = d_v - r + 1 in-neighbours in
+//    S1 = T1 u X1, and at most |X1| - |x1| of them in X1 beyond the nodes x1
+//    surely in X1. So if |X1| <= c, T1 lies in the c-core: what is left of
+//    the possible T-nodes after repeatedly removing those v with fewer than
+//    q_v in-neighbours among the core and x1 plus min(c - |x1|, the rest of
+//    their in-neighbours that may be in S1). The least c whose core holds
+//    the anchor bounds |X1| below, likewise |X2|; their sum must stay below
+//    bound_, and nodes outside the core at the largest c that sum allows
+//    are no T-nodes of that side (the pairs near a positive threshold,
+//    where one set is small and pays for most of its support).
 // Nodes are renumbered by decreasing in-degree; leaves and every search node
 // (completed with all undecided nodes in neither set) update the incumbent.
 template <int W>
@@ -148,8 +160,8 @@ class BranchAndBound {
   BranchAndBound(const Digraph& g, int r, const Deadline& deadline,
                  internal::SearchControl* control = nullptr)
       : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline), control_(control),
-        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_), tau_(n_),
-        base_(n_), side1_(n_), side2_(n_) {
+        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_), q_(n_),
+        tau_(n_), base_(n_), side1_(n_), side2_(n_) {
     // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
     // the first anchors need many in-neighbours inside and propagate most.
     for (int v = 0; v < n_; ++v) agent_[v] = v;
@@ -160,7 +172,8 @@ class BranchAndBound {
     for (int k = 0; k < n_; ++k) node[agent_[k]] = k;
     for (int k = 0; k < n_; ++k) {
       for (int u : g.in_neighbours(agent_[k])) in_[k].Set(node[u]);
-      tau_[k] = std::clamp(g.in_degree(agent_[k]) - r + 2, 0, n_);
+      q_[k] = g.in_degree(agent_[k]) - r + 1;
+      tau_[k] = std::clamp(q_[k] + 1, 0, n_);
     }
   }
 
@@ -172,9 +185,9 @@ class BranchAndBound {
       for (int a = 0; a < n_ && !Done(); ++a) {
         for (int b = a + 1; b < n_ && !Done(); ++b) {
           Poll();
-          below_a_ = internal::FirstBits<W>(a);
-          below_b_ = internal::FirstBits<W>(b);
           State s;
+          s.not_t1 = internal::FirstBits<W>(a);
+          s.not_t2 = internal::FirstBits<W>(b);
           s.no2.Set(a);
           s.no0.Set(a);
           s.must1.Set(a);
@@ -198,6 +211,7 @@ class BranchAndBound {
   struct State {
     B no1, no2, no0;   // value removed from the domain
     B must1, must2;    // anchors: must be T-nodes
+    B not_t1, not_t2;  // known not to be T-nodes of S1 / S2
     friend bool operator==(const State&, const State&) = default;
   };
   // What the last propagation derived.
@@ -225,16 +239,17 @@ class BranchAndBound {
   }
 
   // One side of the propagation. in / no = surely in the set / value
-  // removed; below = nodes that may not be T-nodes of it. Sets x (surely in
-  // X: >= r in-neighbours surely outside, or below and in the set); returns
-  // false when a node below is surely in the set yet surely a T-node.
-  bool SideX(const B& in, const B& no, const B& below, B& x) const {
+  // removed; not_t = nodes that may not be T-nodes of it. Sets x (surely in
+  // X: >= r in-neighbours surely outside, or in not_t and in the set);
+  // returns false when a node of not_t is surely in the set yet surely a
+  // T-node.
+  bool SideX(const B& in, const B& no, const B& not_t, B& x) const {
     bool ok = true;
-    x = in & below;
-    AndNot(in, below).ForEach([&](int v) {
+    x = in & not_t;
+    AndNot(in, not_t).ForEach([&](int v) {
       if (CountAnd(in_[v], no) >= r_) x.Set(v);
     });
-    (in & below).ForEach([&](int v) {
+    (in & not_t).ForEach([&](int v) {
       if (CountAnd(in_[v], AndNot(all_, in)) < r_) ok = false;
     });
     return ok;
@@ -264,14 +279,14 @@ class BranchAndBound {
   }
 
   // Cost of putting undecided node v in a set: 1 if it would surely be in
-  // X there (>= r in-neighbours surely outside, below the anchor, or unable
-  // to be a T-node next to the other side's anchor), kNever if the value is
-  // not in its domain.
+  // X there (>= r in-neighbours surely outside, known not to be a T-node,
+  // or unable to be a T-node next to the other side's anchor), kNever if
+  // the value is not in its domain.
   static constexpr int kNever = 1 << 20;
-  int SideCost(int v, const B& no, const B& below, const B& undecided,
+  int SideCost(int v, const B& no, const B& not_t, const B& undecided,
                const Need& partner) const {
     if (no.Test(v)) return kNever;
-    if (below.Test(v) || CountAnd(in_[v], no) >= r_) return 1;
+    if (not_t.Test(v) || CountAnd(in_[v], no) >= r_) return 1;
     return !Compatible(NeedOf(v, undecided, no), partner, v);
   }
 
@@ -280,8 +295,8 @@ class BranchAndBound {
       if ((s.no1 & s.no2 & s.no0).Any()) return false;
       info.in1 = s.no2 & s.no0;
       info.in2 = s.no1 & s.no0;
-      if (!SideX(info.in1, s.no1, below_a_, info.x1) ||
-          !SideX(info.in2, s.no2, below_b_, info.x2)) {
+      if (!SideX(info.in1, s.no1, s.not_t1, info.x1) ||
+          !SideX(info.in2, s.no2, s.not_t2, info.x2)) {
         return false;
       }
       if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
@@ -296,8 +311,8 @@ class BranchAndBound {
       AndNot(info.in2, info.x2 | s.must2).ForEach([&](int v) {
         if (!Compatible(NeedOf(v, undecided, s.no2), need_a, v)) info.x2.Set(v);
       });
-      auto cost1 = [&](int v) { return SideCost(v, s.no1, below_a_, undecided, need_b); };
-      auto cost2 = [&](int v) { return SideCost(v, s.no2, below_b_, undecided, need_a); };
+      auto cost1 = [&](int v) { return SideCost(v, s.no1, s.not_t1, undecided, need_b); };
+      auto cost2 = [&](int v) { return SideCost(v, s.no2, s.not_t2, undecided, need_a); };
       State t = s;
       // Dominance: a node in neither set with fewer than r in-neighbours
       // outside S1 could join S1 as a T-node without raising the cost (it
@@ -325,6 +340,9 @@ class BranchAndBound {
       });
       if (!ok || lb >= bound_) return false;
       if (lb + SizeBound(s, info, need_a, need_b) >= bound_) return false;
+      bool cores_shrank = false;
+      if (!SlackCores(s, info, cores_shrank)) return false;
+      if (cores_shrank) continue;  // x and the node costs depend on not_t
       info.tight = lb == bound_ - 1;
       if (info.tight) {
         // No unit of cost is left: every node takes a cheapest value and
@@ -384,6 +402,65 @@ class BranchAndBound {
       if (t == s) return true;
       s = t;
     }
+  }
+
+  // The slack core of one set (class comment): its possible T-nodes (not in
+  // no, not_t or x) that survive peeling when |X| <= c, x = surely in X.
+  // With an anchor, stops as soon as the anchor is peeled.
+  B SlackCore(const B& x, const B& no, const B& not_t, int c,
+              int anchor = -1) const {
+    const B allowed = AndNot(all_, no);
+    const int slack = c - x.Count();
+    B core = AndNot(allowed, not_t | x);
+    for (bool shrank = true; shrank;) {
+      shrank = false;
+      const B before = core;
+      before.ForEach([&](int v) {
+        const B inside = core | x;
+        const int support =
+            CountAnd(in_[v], inside) +
+            std::min(slack, CountAnd(in_[v], AndNot(allowed, inside)));
+        if (support < q_[v]) {
+          core.Reset(v);
+          shrank = true;
+        }
+      });
+      if (anchor >= 0 && !core.Test(anchor)) break;
+    }
+    return core;
+  }
+
+  // The least c in lo..hi whose slack core holds `anchor`; hi + 1 if none.
+  // Upwards from lo, where it usually is (cores only grow with c).
+  int LeastSlack(const B& x, const B& no, const B& not_t, int anchor, int lo,
+                 int hi) const {
+    int c = lo;
+    while (c <= hi && !SlackCore(x, no, not_t, c, anchor).Test(anchor)) ++c;
+    return c;
+  }
+
+  // The slack-core rule: false when no pair of cost < bound_ is left, else
+  // adds the nodes outside each side's core to its not_t (`shrank` tells
+  // whether any was added). |X2| >= c2 leaves S1 at most bound_ - 1 - c2;
+  // S2 is limited by |x1| only, which saves computing the least c1.
+  bool SlackCores(State& s, const Info& info, bool& shrank) const {
+    const int hi2 = bound_ - 1 - info.x1.Count();
+    const int c2 = LeastSlack(info.x2, s.no2, s.not_t2, s.must2.First(),
+                              info.x2.Count(), hi2);
+    if (c2 > hi2) return false;
+    const int hi1 = bound_ - 1 - c2;
+    const B core1 = SlackCore(info.x1, s.no1, s.not_t1, hi1, s.must1.First());
+    if (!core1.Test(s.must1.First())) return false;
+    auto shrink = [&](const B& x, const B& no, B& not_t, const B& core) {
+      const B outside = AndNot(AndNot(all_, no | not_t | x), core);
+      if (outside.Any()) {
+        not_t = not_t | outside;
+        shrank = true;
+      }
+    };
+    shrink(info.x1, s.no1, s.not_t1, core1);
+    shrink(info.x2, s.no2, s.not_t2, SlackCore(info.x2, s.no2, s.not_t2, hi2));
+    return true;
   }
 
   // One set's part of the size bound: cost[sigma] for sigma = 0..hi, the
@@ -514,6 +591,7 @@ class BranchAndBound {
   const B all_;
   std::vector<B> in_;      // in-neighbours, internal numbering
   std::vector<int> agent_;  // internal node -> agent
+  std::vector<int> q_;      // in-neighbours a T-node needs inside its set
   std::vector<int> tau_;    // least size of a set in which it is a T-node
   // Propagate's scratch: per undecided node its per-node bound and its costs
   // in S1 and S2; the size bound's cost per size of each set.
@@ -524,7 +602,6 @@ class BranchAndBound {
   bool first_only_ = false;
   bool found_ = false;
   B best1_, best2_;
-  B below_a_, below_b_;
   uint64_t nodes_ = 0;
 };
 
