@@ -177,26 +177,36 @@ class BranchAndBound {
     }
   }
 
-  SearchResult Run(int bound, bool first_only) {
+  // Searches every anchor pair, or with `shared_pairs` those it takes from
+  // the control's counter (workers on other threads take the rest); then
+  // complete means that it finished every pair it took.
+  SearchResult Run(int bound, bool first_only, bool shared_pairs = false) {
     bound_ = bound;
     first_only_ = first_only;
     SearchResult result;
+    const int pairs = n_ * (n_ - 1) / 2;
+    int next = 0;
     try {
-      for (int a = 0; a < n_ && !Done(); ++a) {
-        for (int b = a + 1; b < n_ && !Done(); ++b) {
-          Poll();
-          State s;
-          s.not_t1 = internal::FirstBits<W>(a);
-          s.not_t2 = internal::FirstBits<W>(b);
-          s.no2.Set(a);
-          s.no0.Set(a);
-          s.must1.Set(a);
-          s.no1.Set(b);
-          s.no0.Set(b);
-          s.must2.Set(b);
-          Info info;
-          if (Propagate(s, info)) Search(s, info);
-        }
+      while (!Done()) {
+        int i = shared_pairs ? control_->next_anchor_pair.fetch_add(
+                                   1, std::memory_order_relaxed)
+                             : next++;
+        if (i >= pairs) break;
+        int a = 0;  // pair i in the order (0, 1), (0, 2), ..., (1, 2), ...
+        while (i >= n_ - 1 - a) i -= n_ - 1 - a++;
+        const int b = a + 1 + i;
+        Poll();
+        State s;
+        s.not_t1 = internal::FirstBits<W>(a);
+        s.not_t2 = internal::FirstBits<W>(b);
+        s.no2.Set(a);
+        s.no0.Set(a);
+        s.must1.Set(a);
+        s.no1.Set(b);
+        s.no0.Set(b);
+        s.must2.Set(b);
+        Info info;
+        if (Propagate(s, info)) Search(s, info);
       }
     } catch (const TimedOut&) {
       result.complete = false;
@@ -619,15 +629,19 @@ void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
 
 SearchResult BranchAndBoundSearch(const Digraph& g, int r, int bound,
                                   bool first_only, const Deadline& deadline,
-                                  internal::SearchControl* control) {
+                                  internal::SearchControl* control,
+                                  bool shared_pairs = false) {
   const int n = g.num_agents();
   if (n <= 64) {
-    return BranchAndBound<1>(g, r, deadline, control).Run(bound, first_only);
+    return BranchAndBound<1>(g, r, deadline, control)
+        .Run(bound, first_only, shared_pairs);
   }
   if (n <= 128) {
-    return BranchAndBound<2>(g, r, deadline, control).Run(bound, first_only);
+    return BranchAndBound<2>(g, r, deadline, control)
+        .Run(bound, first_only, shared_pairs);
   }
-  return BranchAndBound<4>(g, r, deadline, control).Run(bound, first_only);
+  return BranchAndBound<4>(g, r, deadline, control)
+      .Run(bound, first_only, shared_pairs);
 }
 
 SearchResult SatSearchResult(const Digraph& g, int r, int bound,
@@ -709,26 +723,49 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
   }
   if (result.best) bound = result.best->cost();
   internal::SearchControl control(bound);
-  SearchResult sat;
+  // The SAT thread's result and, once it has become one, its branch and
+  // bound worker's. A worker that finishes leaves the other worker its
+  // anchor pair; anything else that finishes ends every search.
+  SearchResult sat, second;
+  std::atomic<bool> second_worker{false};
   std::exception_ptr sat_error;
   std::thread sat_thread([&] {
     try {
-      sat = SatSearchResult(g, r, bound, first_only, o.deadline, &control);
+      Deadline sat_deadline = o.deadline;
+      if (!two_sats) {
+        sat_deadline = Clock::now() +
+                       std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(o.sat_partner_seconds));
+        if (o.deadline && *o.deadline < *sat_deadline) sat_deadline = o.deadline;
+      }
+      sat = SatSearchResult(g, r, bound, first_only, sat_deadline, &control);
+      if (!sat.complete && !two_sats && !control.stopped() &&
+          !Passed(o.deadline)) {
+        second_worker = true;
+        second = BranchAndBoundSearch(g, r, control.current_bound(),
+                                      first_only, o.deadline, &control,
+                                      /*shared_pairs=*/true);
+      }
     } catch (...) {
       sat_error = std::current_exception();
     }
-    control.stop = true;
+    if (!second_worker || (first_only && second.best)) control.stop = true;
   });
   SearchResult other =
       two_sats
           ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
                             /*saturated=*/true)
-          : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control);
-  control.stop = true;
+          : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
+                                 /*shared_pairs=*/true);
+  if (two_sats || !second_worker || (first_only && other.best)) {
+    control.stop = true;
+  }
   sat_thread.join();
   if (sat_error) std::rethrow_exception(sat_error);
-  result.complete = other.complete || sat.complete;
+  result.complete = sat.complete || (other.complete &&
+                                     (!second_worker || second.complete));
   KeepCheaper(result.best, std::move(other.best));
+  KeepCheaper(result.best, std::move(second.best));
   KeepCheaper(result.best, std::move(sat.best));
   return result;
 }

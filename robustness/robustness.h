@@ -75,6 +75,11 @@ struct RobustnessOptions {
   // kPortfolio: how long the branch and bound runs alone on each search
   // before the SAT search joins it (0: from the start).
   double solo_seconds = 0.02;
+  // kPortfolio: how long the SAT search runs beside the branch and bound
+  // before its thread becomes a second branch and bound worker, taking the
+  // anchor pairs not yet searched (not on the threshold searches of large
+  // graphs, where two SAT searches run; robustness.cc says why).
+  double sat_partner_seconds = 1.0;
   // kPortfolio: on threshold searches (two disjoint closed sets) of graphs
   // with more agents than this, the second thread runs the saturated SAT
   // formula instead of the branch and bound (robustness.cc says why).

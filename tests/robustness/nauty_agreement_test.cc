@@ -1,7 +1,8 @@
 // The exhaustive baseline, the branch and bound, the SAT search and the
 // portfolio (here with both searches on threads from the start, so their
-// sharing is exercised, in both of its pairings) must give the same profile on every graph
-// nauty-geng produces for n <= 8 (undirected graph6,
+// sharing is exercised, in both of its pairings, and with two branch and
+// bound workers splitting the anchor pairs) must give the same profile on
+// every graph nauty-geng produces for n <= 8 (undirected graph6,
 // read as symmetric digraphs) and on the 9608 digraphs of
 // `nauty-geng 5 | nauty-directg`; every witness must pass the independent
 // certificate checker; the Lemma's inequalities between profile entries are
@@ -42,7 +43,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
   std::vector<Digraph> graphs = ReadGraphs(text, format, command);
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
-  std::vector<RobustnessOptions> others(4);
+  std::vector<RobustnessOptions> others(5);
   others[0].algorithm = RobustnessAlgorithm::kBranchAndBound;
   others[1].algorithm = RobustnessAlgorithm::kSat;
   others[2].algorithm = RobustnessAlgorithm::kPortfolio;
@@ -50,6 +51,8 @@ int CheckAll(const std::string& command, GraphFormat format) {
   others[3] = others[2];  // the large-graph pairing: plain and saturated SAT
   others[3].bnb_partner_max_agents = 0;
   others[3].local_search_steps_per_agent = 0;  // pairs found by the exact searches
+  others[4] = others[2];  // two branch and bound workers from the start
+  others[4].sat_partner_seconds = 0;
   int index = 0;
   for (const Digraph& g : graphs) {
     ++index;
