@@ -676,14 +676,19 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
 // options.local_search_steps_per_agent moves per agent of the local
 // search, which finds the near-bisection pairs of large graphs in
 // milliseconds where they exist (it cannot prove their absence). Then two
-// searches run side by side on two threads, sharing the incumbent bound;
-// the first to finish stops the other. The second thread is the SAT
-// search; the first is the branch and bound, except for the threshold
-// question (bound 1) on more than
-// options.bnb_partner_max_agents agents (64): there closed sets are large,
-// the branch and bound has never finished a proof that the SAT search did
-// not (100-agent k-in digraphs), and the saturated SAT formula, faster on
-// some of those graphs and slower on others, takes its place.
+// threads search side by side, sharing the incumbent bound. The first is a
+// branch and bound worker, the second the SAT search for
+// options.sat_partner_seconds (1 s): long enough to contribute the cheap
+// pairs it finds early in dense graphs, after which it has not finished a
+// minimisation that the branch and bound did not (40-agent profiles), so
+// its thread becomes a second worker; the workers take anchor pairs from
+// one counter, and the search is over when both have run out or one
+// search has finished the whole question. On the threshold question
+// (bound 1) of graphs with more than options.bnb_partner_max_agents agents
+// (64) closed sets are large, the branch and bound has never finished a
+// proof that the SAT search did not (100-agent k-in digraphs), and the two
+// threads run the plain and the saturated SAT formula, each faster on some
+// of those graphs; the first to finish stops the other.
 SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
                              bool first_only, const RobustnessOptions& o) {
   const int n = g.num_agents();
