@@ -117,8 +117,9 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
 // removes only values that no pair of cost < bound_ obeying the anchors uses,
 // except the dominance rule, which keeps at least one cheapest pair:
 //  * a node surely in S1 with >= r in-neighbours surely outside S1 (or known
-//    not to be a T-node of S1) is in X1; the cost is a sum over nodes, so these plus, for each
-//    undecided node, the cheapest value of its domain bound the cost below;
+//    not to be a T-node of S1) is in X1; the cost is a sum over nodes, so
+//    these plus, for each undecided node, the cheapest value of its domain
+//    bound the cost below;
 //  * when that bound leaves no unit of cost (tight), every node takes a
 //    cheapest value: the k-core-like peeling of the r-robustness case;
 //  * a T-node (an anchor, or when tight any S1 node not in X1) with exactly
@@ -193,7 +194,10 @@ class BranchAndBound {
                              : next++;
         if (i >= pairs) break;
         int a = 0;  // pair i in the order (0, 1), (0, 2), ..., (1, 2), ...
-        while (i >= n_ - 1 - a) i -= n_ - 1 - a++;
+        while (i >= n_ - 1 - a) {
+          i -= n_ - 1 - a;
+          ++a;
+        }
         const int b = a + 1 + i;
         Poll();
         State s;
@@ -659,6 +663,14 @@ SearchResult SatSearchResult(const Digraph& g, int r, int bound,
   return result;
 }
 
+// `seconds` from now, or `deadline` if that comes first.
+Deadline Within(double seconds, const Deadline& deadline) {
+  const Clock::time_point t =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(seconds));
+  return deadline && *deadline < t ? deadline : Deadline(t);
+}
+
 // Keeps the cheaper of two candidate pairs in `into`.
 void KeepCheaper(std::optional<RobustnessPair>& into,
                  std::optional<RobustnessPair> candidate) {
@@ -706,11 +718,8 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
   }
   SearchResult result;
   if (fits_bnb) {
-    Deadline solo = Clock::now() +
-                    std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(o.solo_seconds));
-    if (o.deadline && *o.deadline < *solo) solo = o.deadline;
-    result = BranchAndBoundSearch(g, r, bound, first_only, solo, nullptr);
+    result = BranchAndBoundSearch(g, r, bound, first_only,
+                                  Within(o.solo_seconds, o.deadline), nullptr);
     if (result.complete || Passed(o.deadline)) return result;
   }
   if (bound == 1 && o.local_search_steps_per_agent > 0) {
@@ -736,14 +745,10 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
   std::exception_ptr sat_error;
   std::thread sat_thread([&] {
     try {
-      Deadline sat_deadline = o.deadline;
-      if (!two_sats) {
-        sat_deadline = Clock::now() +
-                       std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(o.sat_partner_seconds));
-        if (o.deadline && *o.deadline < *sat_deadline) sat_deadline = o.deadline;
-      }
-      sat = SatSearchResult(g, r, bound, first_only, sat_deadline, &control);
+      sat = SatSearchResult(
+          g, r, bound, first_only,
+          two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
+          &control);
       if (!sat.complete && !two_sats && !control.stopped() &&
           !Passed(o.deadline)) {
         second_worker = true;
