@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <exception>
 #include <thread>
@@ -162,7 +163,7 @@ class BranchAndBound {
                  internal::SearchControl* control = nullptr)
       : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline), control_(control),
         all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_), q_(n_),
-        tau_(n_), base_(n_), side1_(n_), side2_(n_) {
+        base_(n_), side1_(n_), side2_(n_) {
     // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
     // the first anchors need many in-neighbours inside and propagate most.
     for (int v = 0; v < n_; ++v) agent_[v] = v;
@@ -174,7 +175,6 @@ class BranchAndBound {
     for (int k = 0; k < n_; ++k) {
       for (int u : g.in_neighbours(agent_[k])) in_[k].Set(node[u]);
       q_[k] = g.in_degree(agent_[k]) - r + 1;
-      tau_[k] = std::clamp(q_[k] + 1, 0, n_);
     }
   }
 
@@ -182,6 +182,7 @@ class BranchAndBound {
   // the control's counter (workers on other threads take the rest); then
   // complete means that it finished every pair it took.
   SearchResult Run(int bound, bool first_only, bool shared_pairs = false) {
+    assert(!shared_pairs || control_);
     bound_ = bound;
     first_only_ = first_only;
     SearchResult result;
@@ -477,6 +478,10 @@ class BranchAndBound {
     return true;
   }
 
+  // The least size of a set in which v can be a T-node (q_v in-neighbours
+  // inside, v itself not among them), within 0..n.
+  int Tau(int v) const { return std::clamp(q_[v] + 1, 0, n_); }
+
   // One set's part of the size bound: cost[sigma] for sigma = 0..hi, the
   // extra cost a set of size sigma forces beyond the per-node bound (base_,
   // side_ = the node costs there, filled by Propagate), kNever when the
@@ -494,17 +499,17 @@ class BranchAndBound {
     decided.assign(n_ + 1, 0);
     conditional.assign(n_ + 1, 0);
     AndNot(in, x).ForEach([&](int v) {
-      if (v != anchor) ++decided[tau_[v]];
+      if (v != anchor) ++decided[Tau(v)];
     });
     int free_supporters = 0;  // already counted at cost 1: no extra
     need.u.ForEach([&](int u) {
       if (base_[u] > 0) {
         ++free_supporters;
       } else if (side[u] == 0) {
-        ++conditional[tau_[u]];
+        ++conditional[Tau(u)];
       }
     });
-    const int lo = std::max(in.Count() + std::max(0, need.need), tau_[anchor]);
+    const int lo = std::max(in.Count() + std::max(0, need.need), Tau(anchor));
     int decided_x = 0;  // members with tau_v > sigma
     for (int t = 0; t <= n_; ++t) decided_x += decided[t];
     cost.assign(hi + 1, kNever);
@@ -606,7 +611,6 @@ class BranchAndBound {
   std::vector<B> in_;      // in-neighbours, internal numbering
   std::vector<int> agent_;  // internal node -> agent
   std::vector<int> q_;      // in-neighbours a T-node needs inside its set
-  std::vector<int> tau_;    // least size of a set in which it is a T-node
   // Propagate's scratch: per undecided node its per-node bound and its costs
   // in S1 and S2; the size bound's cost per size of each set.
   mutable std::vector<int> base_, side1_, side2_;
