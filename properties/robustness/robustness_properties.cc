@@ -10,6 +10,7 @@
 
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
+#include "tests/robustness/algorithm_variants.h"
 
 namespace dpmsr {
 namespace {
@@ -94,22 +95,13 @@ int VertexConnectivity(const Digraph& g) {
   return n - 1;
 }
 
-// The branch and bound, the SAT search and the portfolio (both pairings, and
-// two branch and bound workers; threads from the start) against the
+// Every variant of tests/robustness/algorithm_variants.h against the
 // exhaustive profile.
 RC_GTEST_PROP(RobustnessProperties, EveryAlgorithmAgreesWithExhaustive, ()) {
   Sample s = *GenSample(13, false);
-  std::vector<RobustnessOptions> options(5);
-  options[0].algorithm = RobustnessAlgorithm::kBranchAndBound;
-  options[1].algorithm = RobustnessAlgorithm::kSat;
-  options[2].algorithm = RobustnessAlgorithm::kPortfolio;
-  options[2].solo_seconds = 0;
-  options[3] = options[2];
-  options[3].bnb_partner_max_agents = 0;
-  options[4] = options[2];  // two branch and bound workers from the start
-  options[4].sat_partner_seconds = 0;
-  for (const RobustnessOptions& o : options) {
-    RobustnessProfile b = ComputeProfile(s.g, o);
+  for (const test::AlgorithmVariant& o : test::AlgorithmVariants()) {
+    RC_LOG() << o.name << "\n";
+    RobustnessProfile b = ComputeProfile(s.g, o.options);
     RC_ASSERT(b.complete());
     RC_ASSERT(b.s_upper == s.exhaustive.s_upper);
     for (size_t i = 0; i < b.s_upper.size(); ++i) {

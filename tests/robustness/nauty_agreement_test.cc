@@ -1,7 +1,6 @@
-// The exhaustive baseline, the branch and bound, the SAT search and the
-// portfolio (here with both searches on threads from the start, so their
-// sharing is exercised, in both of its pairings, and with two branch and
-// bound workers splitting the anchor pairs) must give the same profile on
+// The exhaustive baseline and every variant of algorithm_variants.h (the
+// branch and bound, the SAT search and the portfolio in each of its
+// pairings, with threads from the start) must give the same profile on
 // every graph nauty-geng produces for n <= 8 (undirected graph6,
 // read as symmetric digraphs) and on the 9608 digraphs of
 // `nauty-geng 5 | nauty-directg`; every witness must pass the independent
@@ -17,6 +16,7 @@
 
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
+#include "tests/robustness/algorithm_variants.h"
 
 namespace dpmsr {
 namespace {
@@ -43,27 +43,19 @@ int CheckAll(const std::string& command, GraphFormat format) {
   std::vector<Digraph> graphs = ReadGraphs(text, format, command);
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
-  std::vector<RobustnessOptions> others(5);
-  others[0].algorithm = RobustnessAlgorithm::kBranchAndBound;
-  others[1].algorithm = RobustnessAlgorithm::kSat;
-  others[2].algorithm = RobustnessAlgorithm::kPortfolio;
-  others[2].solo_seconds = 0;
-  others[3] = others[2];  // the large-graph pairing: plain and saturated SAT
-  others[3].bnb_partner_max_agents = 0;
-  others[3].local_search_steps_per_agent = 0;  // pairs found by the exact searches
-  others[4] = others[2];  // two branch and bound workers from the start
-  others[4].sat_partner_seconds = 0;
+  const std::vector<test::AlgorithmVariant> others =
+      test::AlgorithmVariants();
   int index = 0;
   for (const Digraph& g : graphs) {
     ++index;
     std::vector<RobustnessProfile> profiles = {ComputeProfile(g, ex)};
-    for (const RobustnessOptions& o : others) {
-      profiles.push_back(ComputeProfile(g, o));
+    for (const test::AlgorithmVariant& o : others) {
+      profiles.push_back(ComputeProfile(g, o.options));
       const RobustnessProfile& a = profiles.front();
       const RobustnessProfile& b = profiles.back();
       EXPECT_TRUE(a.complete() && b.complete());
       EXPECT_EQ(a.s_upper, b.s_upper)
-          << command << " graph " << index << ", " << AlgorithmName(o.algorithm)
+          << command << " graph " << index << ", " << o.name
           << ": " << ToEdgeList(g);
       EXPECT_EQ(a.max_r_upper, b.max_r_upper);
     }

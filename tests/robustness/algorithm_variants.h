@@ -1,0 +1,45 @@
+// The configurations of the exact algorithms that the agreement checks
+// (tests/robustness/nauty_agreement_test.cc and
+// properties/robustness/robustness_properties.cc) compare with the
+// exhaustive baseline. The portfolio runs with both searches on threads from
+// the start (solo_seconds = 0), so their sharing is exercised, in each of its
+// pairings.
+#ifndef DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
+#define DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
+
+#include <string>
+#include <vector>
+
+#include "robustness/robustness.h"
+
+namespace dpmsr::test {
+
+struct AlgorithmVariant {
+  std::string name;  // for failure messages
+  RobustnessOptions options;
+};
+
+inline std::vector<AlgorithmVariant> AlgorithmVariants() {
+  std::vector<AlgorithmVariant> v(5);
+  v[0].name = "bnb";
+  v[0].options.algorithm = RobustnessAlgorithm::kBranchAndBound;
+  v[1].name = "sat";
+  v[1].options.algorithm = RobustnessAlgorithm::kSat;
+  v[2].name = "portfolio (bnb + sat)";
+  v[2].options.algorithm = RobustnessAlgorithm::kPortfolio;
+  v[2].options.solo_seconds = 0;
+  // The large-graph pairing, plain and saturated SAT, without the local
+  // search, so that every pair comes from the exact searches.
+  v[3].name = "portfolio (plain + saturated sat)";
+  v[3].options = v[2].options;
+  v[3].options.bnb_partner_max_agents = 0;
+  v[3].options.local_search_steps_per_agent = 0;
+  v[4].name = "portfolio (two bnb workers)";
+  v[4].options = v[2].options;
+  v[4].options.sat_partner_seconds = 0;
+  return v;
+}
+
+}  // namespace dpmsr::test
+
+#endif  // DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
