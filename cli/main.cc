@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "cli/graph_command.h"
 #include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
 #include "model/input_error.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   dpmsr::AddSimulateCommand(app);
   dpmsr::AddRobustnessCommand(app);
+  dpmsr::AddGraphCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

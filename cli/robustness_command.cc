@@ -12,9 +12,11 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/input_file.h"
 #include "model/input_error.h"
 #include "robustness/graph_io.h"
 #include "robustness/milp.h"
+#include "robustness/opb.h"
 #include "robustness/robustness.h"
 
 namespace dpmsr {
@@ -30,16 +32,8 @@ struct CliOptions {
   std::optional<double> time_limit;
   bool json = false;
   std::string export_lp;
+  std::string export_opb;
 };
-
-std::string ReadInput(const std::string& path) {
-  if (path == "-") {
-    return std::string(std::istreambuf_iterator<char>(std::cin), {});
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("FILE", fmt::format("cannot read '{}'", path));
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 std::vector<int> OneBased(const std::vector<int>& a) {
   std::vector<int> b;
@@ -171,19 +165,34 @@ void Run(const CliOptions& o) {
   }
   ParseRobustnessAlgorithm(o.algorithm);
   GraphFormat format = ParseGraphFormat(o.format);
-  std::vector<Digraph> graphs = ReadGraphs(ReadInput(o.path), format, o.path);
+  std::vector<Digraph> graphs = ReadGraphs(ReadInputFile(o.path), format, o.path);
   for (const Digraph& g : graphs) {
     if (o.s && *o.s > g.num_agents()) {
       throw InputError("--s", fmt::format("must be <= n = {}, got {}", g.num_agents(), *o.s));
     }
   }
-  if (!o.export_lp.empty()) {
-    if (graphs.size() != 1) {
-      throw InputError("--export-lp", fmt::format("needs exactly one graph, got {}", graphs.size()));
+  if (!o.export_lp.empty() && !o.export_opb.empty()) {
+    throw InputError("--export-opb", "give either --export-lp or --export-opb");
+  }
+  if (!o.export_opb.empty()) {
+    if (!o.r) throw InputError("--export-opb", "needs --r: the formula asks whether the graph is r-robust");
+    if (o.s && *o.s != 1) {
+      throw InputError("--s", fmt::format("--export-opb asks (r,1)-robustness only, got {}", *o.s));
     }
-    std::ofstream out(o.export_lp);
-    out << (o.r ? MinCostLp(graphs[0], *o.r) : MaxRobustnessLp(graphs[0]));
-    if (!out) throw InputError("--export-lp", fmt::format("cannot write '{}'", o.export_lp));
+  }
+  const std::string& export_path = o.export_lp.empty() ? o.export_opb : o.export_lp;
+  if (!export_path.empty()) {
+    const char* flag = o.export_lp.empty() ? "--export-opb" : "--export-lp";
+    if (graphs.size() != 1) {
+      throw InputError(flag, fmt::format("needs exactly one graph, got {}", graphs.size()));
+    }
+    std::ofstream out(export_path);
+    if (!o.export_opb.empty()) {
+      out << ClosedPairsOpb(graphs[0], *o.r);
+    } else {
+      out << (o.r ? MinCostLp(graphs[0], *o.r) : MaxRobustnessLp(graphs[0]));
+    }
+    if (!out) throw InputError(flag, fmt::format("cannot write '{}'", export_path));
     return;
   }
   int index = 0;
@@ -222,6 +231,9 @@ void AddRobustnessCommand(CLI::App& app) {
   cmd->add_option("--export-lp", o->export_lp,
                   "write the Usevitch-Panagou MILP (LP format) instead: the (r,s) "
                   "programme with --r, else the largest-r programme");
+  cmd->add_option("--export-opb", o->export_opb,
+                  "with --r: write the question 'two disjoint closed sets?' as a "
+                  "pseudo-Boolean problem (OPB) instead; unsatisfiable iff r-robust");
   cmd->callback([o] { Run(*o); });
 }
 

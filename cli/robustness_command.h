@@ -1,6 +1,8 @@
 // `dpmsr robustness FILE|- [--r R [--s S] | --profile] [--format F]
-//  [--certificate] [--algorithm exhaustive|bnb] [--time-limit SEC] [--json]
-//  [--export-lp PATH]`: exact (r,s)-robustness of one or many graphs.
+//  [--certificate] [--algorithm portfolio|bnb|sat|exhaustive]
+//  [--time-limit SEC] [--json] [--export-lp PATH | --export-opb PATH]`:
+// exact (r,s)-robustness of one or many graphs, or the export of one graph's
+// MILP (robustness/milp.h) or closed-pair formula (robustness/opb.h).
 //
 // Without --r it prints the profile (largest s for each r = 1..ceil(n/2),
 // and the largest r). With --json each graph gives one JSON line

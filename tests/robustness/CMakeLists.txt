@@ -17,3 +17,6 @@ dpmsr_add_test(NAME robustness_milp_test SOURCES milp_test.cc
                LABEL unit LIBS dpmsr::robustness TIMEOUT 300)
 dpmsr_add_test(NAME robustness_paper_claims_test SOURCES paper_claims_test.cc
                LABEL unit LIBS dpmsr::robustness TIMEOUT 300)
+# Needs the clasp binary (Debian package clasp) on PATH.
+dpmsr_add_test(NAME robustness_opb_test SOURCES opb_test.cc
+               LABEL unit LIBS dpmsr::robustness TIMEOUT 300)

@@ -1,8 +1,12 @@
-// The `robustness` subcommand in-process: outputs on small graphs whose
-// profiles are known by hand (see robustness_test.cc), JSON shape, and an
-// InputError naming the culprit for every kind of bad input.
+// The `robustness` and `graph` subcommands in-process: outputs on small
+// graphs whose profiles are known by hand (see robustness_test.cc), JSON
+// shape, the exports, constructions and conversions checked against the
+// issue's lists and hand-encoded graph6/digraph6, and an InputError naming
+// the culprit for every kind of bad input.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -10,8 +14,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/graph_command.h"
 #include "cli/robustness_command.h"
 #include "model/input_error.h"
+#include "robustness/graph_io.h"
 
 namespace dpmsr {
 namespace {
@@ -22,11 +28,13 @@ std::string Temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// Runs `robustness args...` and returns its standard output.
-std::string RunCli(std::vector<std::string> args) {
+// Runs `dpmsr command args...` and returns its standard output.
+std::string RunCli(std::vector<std::string> args,
+                   const std::string& command = "robustness") {
   CLI::App app;
   AddRobustnessCommand(app);
-  args.insert(args.begin(), {"dpmsr", "robustness"});
+  AddGraphCommand(app);
+  args.insert(args.begin(), {"dpmsr", command});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   testing::internal::CaptureStdout();
@@ -40,9 +48,10 @@ std::string RunCli(std::vector<std::string> args) {
 }
 
 // Expects an InputError whose message starts with `field`.
-void ExpectError(std::vector<std::string> args, const std::string& field) {
+void ExpectError(std::vector<std::string> args, const std::string& field,
+                 const std::string& command = "robustness") {
   try {
-    RunCli(args);
+    RunCli(args, command);
     ADD_FAILURE() << "no error, expected one about " << field;
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).substr(0, field.size()), field) << e.what();
@@ -129,6 +138,97 @@ TEST(RobustnessCli, BadInput) {
   ExpectError({Temp("big21.txt", big), "--format", "edgelist", "--algorithm", "exhaustive"},
               "graph");
   ExpectError({Temp("bad.json", "{\"graph\": 3}"), "--format", "scenario"}, "");
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The path 1 -> 2 -> 3, r = 1: 3 disjointness rows, closed rows for agents 2
+// and 3 (q = 1; agent 1 has q = 0 and none), 2 nonempty rows, 3 symmetry rows.
+TEST(RobustnessCli, ExportsTheClosedPairFormula) {
+  std::string path = Temp("path-opb.txt", kPath);
+  std::string opb = testing::TempDir() + "path.opb";
+  EXPECT_EQ(RunCli({path, "--format", "edgelist", "--r", "1", "--export-opb", opb}), "");
+  std::string text = ReadFile(opb);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "* #variable= 6 #constraint= 12");
+  ExpectError({path, "--format", "edgelist", "--export-opb", opb}, "--export-opb");
+  ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "2", "--export-opb", opb},
+              "--s");
+  ExpectError({path, "--format", "edgelist", "--r", "1", "--export-opb", opb, "--export-lp",
+               opb}, "--export-opb");
+  ExpectError({path, "--format", "edgelist", "--r", "1", "--export-opb",
+               testing::TempDir() + "no-such-dir/x.opb"}, "--export-opb");
+}
+
+// In-neighbour lists (1-based) of an edge list.
+std::vector<std::vector<int>> InNeighbours(const std::string& edge_list) {
+  Digraph g = ParseEdgeList(edge_list, "output");
+  std::vector<std::vector<int>> in(g.num_agents());
+  for (int v = 0; v < g.num_agents(); ++v) {
+    for (int u : g.in_neighbours(v)) in[v].push_back(u + 1);
+    std::sort(in[v].begin(), in[v].end());
+  }
+  return in;
+}
+
+TEST(GraphCli, WritesConstructions) {
+  // Fig. 1 as the issue lists it: N1={2,4}, N2={1,4}, N3={2,4,5},
+  // N4={1,2}, N5={1,2,4}.
+  EXPECT_EQ(InNeighbours(RunCli({"--construction", "fig1"}, "graph")),
+            (std::vector<std::vector<int>>{{2, 4}, {1, 4}, {2, 4, 5}, {1, 2}, {1, 2, 4}}));
+  // K4: n = 4 is 'C' (63 + 4), the six upper-triangle bits all set are '~'.
+  EXPECT_EQ(RunCli({"--construction", "complete", "--agents", "4", "--to", "graph6"}, "graph"),
+            "C~\n");
+  std::string dot = RunCli({"--construction", "fig1", "--to", "dot"}, "graph");
+  EXPECT_NE(dot.find("  2 -> 1;\n"), std::string::npos);
+  EXPECT_EQ(std::count(dot.begin(), dot.end(), '>'), 12);
+  const std::vector<std::string> kin = {"--construction", "kin", "--agents", "30", "--k", "4"};
+  auto with_seed = [&](const char* seed) {
+    std::vector<std::string> args = kin;
+    args.insert(args.end(), {"--seed", seed});
+    return RunCli(args, "graph");
+  };
+  std::vector<std::vector<int>> in = InNeighbours(with_seed("7"));
+  ASSERT_EQ(in.size(), 30u);
+  for (int v = 0; v < 30; ++v) {
+    EXPECT_EQ(in[v].size(), 4u);
+    EXPECT_EQ(std::count(in[v].begin(), in[v].end(), v + 1), 0);
+  }
+  EXPECT_EQ(with_seed("7"), with_seed("7"));
+  EXPECT_NE(with_seed("7"), with_seed("8"));
+  EXPECT_EQ(RunCli(kin, "graph"), with_seed("1"));
+}
+
+TEST(GraphCli, ConvertsFiles) {
+  // K3 ("Bw") to digraph6: '&', n = 3 is 'B', the adjacency bits 011 101 110
+  // padded to 011101 110000 are 63 + 29 = '\\' and 63 + 48 = 'o'.
+  EXPECT_EQ(RunCli({Temp("k3.g6", "Bw\n"), "--format", "graph6", "--to", "digraph6"}, "graph"),
+            "&B\\o\n");
+  EXPECT_EQ(InNeighbours(RunCli({Temp("path-g.txt", kPath), "--format", "edgelist"}, "graph")),
+            (std::vector<std::vector<int>>{{}, {1}, {2}}));
+}
+
+TEST(GraphCli, BadInput) {
+  ExpectError({}, "--construction", "graph");
+  ExpectError({Temp("p.txt", kPath), "--construction", "fig1"}, "--construction", "graph");
+  ExpectError({"--construction", "nope"}, "--construction", "graph");
+  ExpectError({"--construction", "kin", "--agents", "5", "--k", "5"}, "--k", "graph");
+  ExpectError({"--construction", "kin", "--agents", "5"}, "--k", "graph");
+  ExpectError({"--construction", "kin", "--agents", "5", "--k", "2", "--p", "0.5"}, "--p",
+              "graph");
+  ExpectError({"--construction", "er", "--agents", "5", "--p", "1.5"}, "--p", "graph");
+  ExpectError({"--construction", "complete", "--agents", "0"}, "--agents", "graph");
+  ExpectError({"--construction", "complete", "--agents", "10001"}, "--agents", "graph");
+  ExpectError({"--construction", "circulant", "--agents", "5", "--k", "3"}, "--k", "graph");
+  ExpectError({"--construction", "attachment", "--agents", "3", "--r", "3"}, "--r", "graph");
+  ExpectError({"--construction", "proposition", "--f", "0"}, "--f", "graph");
+  ExpectError({"--construction", "fig1", "--format", "graph6"}, "--format", "graph");
+  ExpectError({"--construction", "fig1", "--to", "graph6"}, "--to", "graph");
+  ExpectError({"--construction", "fig1", "--to", "nope"}, "--to", "graph");
+  ExpectError({Temp("two.g6", "Bw\nBw\n"), "--format", "graph6"}, "--to", "graph");
+  ExpectError({testing::TempDir() + "does-not-exist"}, "FILE", "graph");
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+#include "robustness/opb.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+
+namespace dpmsr {
+
+std::string ClosedPairsOpb(const Digraph& g, int r) {
+  if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
+  const int n = g.num_agents();
+  // The variable number of "agent v in S1" (set 0) or "in S2" (set 1).
+  auto x = [n](int set, int v) { return set * n + v + 1; };
+  std::vector<std::string> rows;
+  for (int v = 0; v < n; ++v) {
+    rows.push_back(fmt::format("-1 x{} -1 x{} >= -1 ;", x(0, v), x(1, v)));
+    const int q = g.in_degree(v) - r + 1;
+    if (q <= 0) continue;  // v has fewer than r in-neighbours: always closed
+    for (int set : {0, 1}) {
+      std::string row;
+      for (int u : g.in_neighbours(v)) row += fmt::format("+1 x{} ", x(set, u));
+      rows.push_back(row + fmt::format("-{} x{} >= 0 ;", q, x(set, v)));
+    }
+  }
+  for (int set : {0, 1}) {
+    std::string row;
+    for (int v = 0; v < n; ++v) row += fmt::format("{}+1 x{}", v ? " " : "", x(set, v));
+    rows.push_back(row + " >= 1 ;");
+  }
+  for (int v = 0; v < n; ++v) {
+    std::string row;
+    for (int u = 0; u < v; ++u) row += fmt::format("+1 x{} ", x(0, u));
+    rows.push_back(row + fmt::format("-1 x{} >= 0 ;", x(1, v)));
+  }
+  std::string opb = fmt::format("* #variable= {} #constraint= {}\n", 2 * n, rows.size());
+  for (const std::string& row : rows) opb += row + "\n";
+  return opb;
+}
+
+std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n,
+                                               int r) {
+  std::istringstream lines(text);
+  std::string line, status;
+  RobustnessPair pair;
+  pair.r = r;
+  while (std::getline(lines, line)) {
+    if (line.starts_with("s ")) status = line.substr(2);
+    if (!line.starts_with("v ")) continue;
+    std::istringstream literals(line.substr(2));
+    std::string lit;
+    while (literals >> lit) {
+      if (lit.starts_with("-") || !lit.starts_with("x")) continue;
+      const int var = std::stoi(lit.substr(1));
+      if (var < 1 || var > 2 * n) {
+        throw std::runtime_error(fmt::format("model names x{}, beyond the {} "
+                                             "variables", var, 2 * n));
+      }
+      (var <= n ? pair.s1 : pair.s2).push_back((var - 1) % n);
+    }
+  }
+  if (status == "UNSATISFIABLE") return std::nullopt;
+  if (status != "SATISFIABLE") {
+    throw std::runtime_error(fmt::format("the PB solver reports '{}'", status));
+  }
+  if (pair.s1.empty() || pair.s2.empty()) {
+    throw std::runtime_error("the model leaves S1 or S2 empty (no 'v' lines?)");
+  }
+  std::sort(pair.s1.begin(), pair.s1.end());
+  std::sort(pair.s2.begin(), pair.s2.end());
+  return pair;
+}
+
+}  // namespace dpmsr

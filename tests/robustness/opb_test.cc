@@ -1,0 +1,107 @@
+// The closed-pair formula (robustness/opb.h): its text on a graph small
+// enough to write by hand, and, solved by clasp (Debian package clasp), the
+// verdict of the exhaustive profile on random digraphs, with every model a
+// pair that the certificate checker accepts.
+#include "robustness/opb.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "model/input_error.h"
+#include "robustness/constructions.h"
+#include "robustness/robustness.h"
+
+namespace dpmsr {
+namespace {
+
+std::string SolveWithClasp(const std::string& opb) {
+  // Per-process names: other builds may run this test at the same time.
+  std::string base = testing::TempDir() + "robustness_opb_test." + std::to_string(getpid());
+  std::string opb_path = base + ".opb", out_path = base + ".out";
+  std::ofstream(opb_path) << opb;
+  // clasp exits with 10 (a model found), 20 (search space exhausted) or 30
+  // (both); the "s" line read below says which answer it is.
+  std::string cmd = "clasp " + opb_path + " > " + out_path + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  EXPECT_TRUE(code == 10 || code == 20 || code == 30)
+      << "is Debian's clasp installed? exit status " << code;
+  std::string text;
+  {
+    std::ifstream in(out_path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::remove(opb_path.c_str());
+  std::remove(out_path.c_str());
+  return text;
+}
+
+// Agent 2 receives agent 1 (the path 1 -> 2), r = 1: q_1 = 0 (no row),
+// q_2 = 1. Its closed sets are {1} and {1,2}, so no two are disjoint: the
+// path is 1-robust and the formula unsatisfiable.
+TEST(Opb, PathFormulaByHand) {
+  Digraph g(2, {{0, 1}});
+  EXPECT_EQ(ClosedPairsOpb(g, 1),
+            "* #variable= 4 #constraint= 8\n"
+            "-1 x1 -1 x3 >= -1 ;\n"
+            "-1 x2 -1 x4 >= -1 ;\n"
+            "+1 x1 -1 x2 >= 0 ;\n"
+            "+1 x3 -1 x4 >= 0 ;\n"
+            "+1 x1 +1 x2 >= 1 ;\n"
+            "+1 x3 +1 x4 >= 1 ;\n"
+            "-1 x3 >= 0 ;\n"
+            "+1 x1 -1 x4 >= 0 ;\n");
+  EXPECT_FALSE(ParseOpbSolution(SolveWithClasp(ClosedPairsOpb(g, 1)), 2, 1).has_value());
+  EXPECT_THROW(ClosedPairsOpb(g, 0), InputError);
+}
+
+TEST(Opb, ClaspAgreesWithTheExhaustiveProfile) {
+  RobustnessOptions ex;
+  ex.algorithm = RobustnessAlgorithm::kExhaustive;
+  int satisfiable = 0, unsatisfiable = 0;
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    const int n = 2 + static_cast<int>(seed % 8);
+    Digraph g = ErdosRenyiDigraph(n, 0.3 + 0.05 * static_cast<double>(seed % 12), seed);
+    RobustnessProfile p = ComputeProfile(g, ex);
+    ASSERT_TRUE(p.complete());
+    // Beyond ceil(n/2) no graph is r-robust (Lemma (v)): satisfiable too.
+    for (int r = 1; r <= (n + 1) / 2 + 1; ++r) {
+      const bool robust = r <= (n + 1) / 2 && p.s_upper[r - 1] >= 1;
+      std::optional<RobustnessPair> pair =
+          ParseOpbSolution(SolveWithClasp(ClosedPairsOpb(g, r)), n, r);
+      EXPECT_EQ(!pair.has_value(), robust) << "seed " << seed << " r " << r;
+      if (pair) {
+        EXPECT_EQ(CheckCertificate(g, r, 1, *pair), "") << "seed " << seed << " r " << r;
+        ++satisfiable;
+      } else {
+        ++unsatisfiable;
+      }
+    }
+  }
+  // Both verdicts occur, so the agreement means something.
+  EXPECT_GT(satisfiable, 10);
+  EXPECT_GT(unsatisfiable, 10);
+}
+
+TEST(Opb, ParsesSolverStatus) {
+  EXPECT_FALSE(ParseOpbSolution("c clasp\ns UNSATISFIABLE\n", 2, 1).has_value());
+  std::optional<RobustnessPair> pair =
+      ParseOpbSolution("v -x1 x2 x3\nv -x4 0\ns SATISFIABLE\n", 2, 1);
+  ASSERT_TRUE(pair.has_value());
+  EXPECT_EQ(pair->s1, std::vector<int>{1});
+  EXPECT_EQ(pair->s2, std::vector<int>{0});
+  EXPECT_EQ(pair->r, 1);
+  EXPECT_THROW(ParseOpbSolution("s UNKNOWN\n", 2, 1), std::runtime_error);
+  EXPECT_THROW(ParseOpbSolution("s SATISFIABLE\n", 2, 1), std::runtime_error);
+  EXPECT_THROW(ParseOpbSolution("v x5\ns SATISFIABLE\n", 2, 1), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dpmsr
