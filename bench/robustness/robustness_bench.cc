@@ -7,11 +7,12 @@
 //   Profile25/p/seed                  n = 25, p in {0.3, 0.5, 0.8}, 60 s cap
 //   MaxR/{exhaustive,bnb,portfolio,cbc}/n/seed  largest r of ER(n, 0.5):
 //                                     the plot
-//   Profile40/p/seed, KIn100/k/seed   (only with DPMSR_ROBUSTNESS_FULL=1:
-//                                      they can take hours; caps 600 s and
-//                                      120 s per graph, or
+//   Profile40/p/seed, KIn100/k/seed,  (only with DPMSR_ROBUSTNESS_FULL=1:
+//   KInThreshold/{portfolio,clasp}/k/seed  they can take hours; caps 600 s
+//                                      and 120 s per graph, or
 //                                      DPMSR_ROBUSTNESS_LIMIT seconds)
-// CBC solves the exported Usevitch-Panagou MILP (robustness/milp.h).
+// CBC solves the exported Usevitch-Panagou MILP (robustness/milp.h), clasp
+// the exported closed-pair formula (robustness/opb.h).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -19,13 +20,17 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "robustness/constructions.h"
 #include "robustness/milp.h"
+#include "robustness/opb.h"
 #include "robustness/robustness.h"
 
 namespace dpmsr {
@@ -89,6 +94,52 @@ void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
       value = v.value_or(-1);
     } catch (const std::runtime_error&) {
       decided = false;
+    }
+  }
+  state.counters["n"] = g.num_agents();
+  state.counters["decided"] = decided;
+  state.counters["value"] = value;
+}
+
+// The threshold question "r-robust?" (two disjoint closed sets), by the
+// portfolio: value 1 when robust, 0 when not.
+void RunThreshold(benchmark::State& state, const Digraph& g, int r, double limit) {
+  RobustnessDecision d;
+  for (auto _ : state) d = DecideRobustness(g, r, 1, Options(RobustnessAlgorithm::kPortfolio, limit));
+  state.counters["n"] = g.num_agents();
+  state.counters["decided"] = d.verdict != Verdict::kUndecided;
+  state.counters["value"] = d.verdict == Verdict::kRobust;
+}
+
+// The same question as ClosedPairsOpb solved by clasp (configuration frumpy,
+// the fastest of clasp's six on these formulas), `limit` seconds; a model
+// must pass CheckCertificate.
+void RunClasp(benchmark::State& state, const Digraph& g, int r, double limit) {
+  const std::string base = "/tmp/dpmsr_robustness_bench." + std::to_string(getpid());
+  const std::string opb = base + ".opb", out = base + ".out";
+  std::ofstream(opb) << ClosedPairsOpb(g, r);
+  bool decided = false;
+  double value = -1;
+  for (auto _ : state) {
+    std::string cmd = "clasp " + opb + " --configuration=frumpy --time-limit=" +
+                      std::to_string(static_cast<int>(limit)) + " > " + out + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (!WIFEXITED(status) || WEXITSTATUS(status) == 127) {
+      state.SkipWithError(("clasp failed to run, status " + std::to_string(status)).c_str());
+      return;
+    }
+    std::ifstream in(out);
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    try {
+      std::optional<RobustnessPair> pair = ParseOpbSolution(text, g.num_agents(), r);
+      if (pair && !CheckCertificate(g, r, 1, *pair).empty()) {
+        state.SkipWithError("clasp's model is not a pair of disjoint closed sets");
+        return;
+      }
+      decided = true;
+      value = !pair.has_value();
+    } catch (const std::runtime_error&) {
+      decided = false;  // UNKNOWN: the time limit
     }
   }
   state.counters["n"] = g.num_agents();
@@ -221,6 +272,23 @@ void Register() {
                         [g, limit100](benchmark::State& s) {
                           RunMaxR(s, g, RobustnessAlgorithm::kPortfolio, limit100);
                         })
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    }
+  }
+  // The hard thresholds of the k-in family, r = ceil(k/2), by the portfolio
+  // and by clasp on the exported formula.
+  for (int k : {7, 9, 10}) {
+    for (int seed = 1; seed <= 5; ++seed) {
+      Digraph g = KInDigraph(100, k, seed);
+      const int r = (k + 1) / 2;
+      const std::string tail = "/" + std::to_string(k) + "/" + std::to_string(seed);
+      RegisterBenchmark(("KInThreshold/portfolio" + tail).c_str(),
+                        [g, r, limit100](benchmark::State& s) {
+                          RunThreshold(s, g, r, limit100);
+                        })
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      RegisterBenchmark(("KInThreshold/clasp" + tail).c_str(),
+                        [g, r, limit100](benchmark::State& s) { RunClasp(s, g, r, limit100); })
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }
   }

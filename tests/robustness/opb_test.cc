@@ -10,6 +10,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
