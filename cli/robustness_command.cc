@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <memory>
@@ -154,6 +155,18 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
   }
 }
 
+// Writes text_of(g) for the one graph g of `graphs` to `path`; `flag` names
+// the export option in errors.
+void Export(const char* flag, const std::string& path, const std::vector<Digraph>& graphs,
+            const std::function<std::string(const Digraph&)>& text_of) {
+  if (graphs.size() != 1) {
+    throw InputError(flag, fmt::format("needs exactly one graph, got {}", graphs.size()));
+  }
+  std::ofstream out(path);
+  out << text_of(graphs[0]);
+  if (!out) throw InputError(flag, fmt::format("cannot write '{}'", path));
+}
+
 void Run(const CliOptions& o) {
   if (o.path.empty()) throw InputError("FILE", "give a graph file, or - for stdin");
   if (o.r && o.profile) throw InputError("--profile", "give either --r (and --s) or --profile");
@@ -179,20 +192,14 @@ void Run(const CliOptions& o) {
     if (o.s && *o.s != 1) {
       throw InputError("--s", fmt::format("--export-opb asks (r,1)-robustness only, got {}", *o.s));
     }
+    Export("--export-opb", o.export_opb, graphs,
+           [&](const Digraph& g) { return ClosedPairsOpb(g, *o.r); });
+    return;
   }
-  const std::string& export_path = o.export_lp.empty() ? o.export_opb : o.export_lp;
-  if (!export_path.empty()) {
-    const char* flag = o.export_lp.empty() ? "--export-opb" : "--export-lp";
-    if (graphs.size() != 1) {
-      throw InputError(flag, fmt::format("needs exactly one graph, got {}", graphs.size()));
-    }
-    std::ofstream out(export_path);
-    if (!o.export_opb.empty()) {
-      out << ClosedPairsOpb(graphs[0], *o.r);
-    } else {
-      out << (o.r ? MinCostLp(graphs[0], *o.r) : MaxRobustnessLp(graphs[0]));
-    }
-    if (!out) throw InputError(flag, fmt::format("cannot write '{}'", export_path));
+  if (!o.export_lp.empty()) {
+    Export("--export-lp", o.export_lp, graphs, [&](const Digraph& g) {
+      return o.r ? MinCostLp(g, *o.r) : MaxRobustnessLp(g);
+    });
     return;
   }
   int index = 0;

@@ -1,6 +1,7 @@
 #include "robustness/opb.h"
 
 #include <algorithm>
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -55,10 +56,11 @@ std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n,
     std::string lit;
     while (literals >> lit) {
       if (lit.starts_with("-") || !lit.starts_with("x")) continue;
-      const int var = std::stoi(lit.substr(1));
-      if (var < 1 || var > 2 * n) {
-        throw std::runtime_error(fmt::format("model names x{}, beyond the {} "
-                                             "variables", var, 2 * n));
+      int var = 0;
+      const auto [end, error] = std::from_chars(lit.data() + 1, lit.data() + lit.size(), var);
+      if (error != std::errc() || end != lit.data() + lit.size() || var < 1 || var > 2 * n) {
+        throw std::runtime_error(
+            fmt::format("model literal '{}' is not one of x1..x{}", lit, 2 * n));
       }
       (var <= n ? pair.s1 : pair.s2).push_back((var - 1) % n);
     }

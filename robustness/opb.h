@@ -35,7 +35,8 @@ std::string ClosedPairsOpb(const Digraph& g, int r);
 // "s UNSATISFIABLE"): nullopt when unsatisfiable (g is r-robust), else the
 // pair of the model (r set, X sets empty; check it with CheckCertificate).
 // Throws std::runtime_error for any other status (e.g. UNKNOWN on a time
-// limit) or a model that names no agent of one of the sets.
+// limit), a literal that is not one of x1..x(2n), or a model that names no
+// agent of one of the sets.
 std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n,
                                                int r);
 

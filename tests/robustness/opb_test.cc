@@ -102,6 +102,7 @@ TEST(Opb, ParsesSolverStatus) {
   EXPECT_THROW(ParseOpbSolution("s UNKNOWN\n", 2, 1), std::runtime_error);
   EXPECT_THROW(ParseOpbSolution("s SATISFIABLE\n", 2, 1), std::runtime_error);
   EXPECT_THROW(ParseOpbSolution("v x5\ns SATISFIABLE\n", 2, 1), std::runtime_error);
+  EXPECT_THROW(ParseOpbSolution("v x1 xb\ns SATISFIABLE\n", 2, 1), std::runtime_error);
 }
 
 }  // namespace
