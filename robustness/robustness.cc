@@ -427,16 +427,17 @@ class BranchAndBound {
     const B allowed = AndNot(all_, no);
     const int slack = c - x.Count();
     B core = AndNot(allowed, not_t | x);
+    B inside = core | x;  // kept equal to core | x (x and core are disjoint)
     for (bool shrank = true; shrank;) {
       shrank = false;
       const B before = core;
       before.ForEach([&](int v) {
-        const B inside = core | x;
         const int support =
             CountAnd(in_[v], inside) +
             std::min(slack, CountAnd(in_[v], AndNot(allowed, inside)));
         if (support < q_[v]) {
           core.Reset(v);
+          inside.Reset(v);
           shrank = true;
         }
       });

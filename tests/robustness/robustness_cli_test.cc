@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/graph_command.h"
+#include "cli/input_file.h"
 #include "cli/robustness_command.h"
 #include "model/input_error.h"
 #include "robustness/graph_io.h"
@@ -140,18 +140,13 @@ TEST(RobustnessCli, BadInput) {
   ExpectError({Temp("bad.json", "{\"graph\": 3}"), "--format", "scenario"}, "");
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // The path 1 -> 2 -> 3, r = 1: 3 disjointness rows, closed rows for agents 2
 // and 3 (q = 1; agent 1 has q = 0 and none), 2 nonempty rows, 3 symmetry rows.
 TEST(RobustnessCli, ExportsTheClosedPairFormula) {
   std::string path = Temp("path-opb.txt", kPath);
   std::string opb = testing::TempDir() + "path.opb";
   EXPECT_EQ(RunCli({path, "--format", "edgelist", "--r", "1", "--export-opb", opb}), "");
-  std::string text = ReadFile(opb);
+  std::string text = ReadInputFile(opb);
   EXPECT_EQ(text.substr(0, text.find('\n')), "* #variable= 6 #constraint= 12");
   ExpectError({path, "--format", "edgelist", "--export-opb", opb}, "--export-opb");
   ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "2", "--export-opb", opb},
