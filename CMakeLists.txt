@@ -2,10 +2,16 @@ cmake_minimum_required(VERSION 3.25)
 project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 
 # Verified reference and property-checking suite for the DP-MSR algorithms
-# of Dibaji & Ishii (2017). Layout: model/ (scenarios and graphs shared by
-# both engines), reference/ (exact engine), optimized/ (double engine),
-# robustness/ ((r,s)-robustness), cli/ (the dpmsr command), tests/ (unit),
-# properties/ (RapidCheck), bench/ (Google Benchmark), docs/.
+# of Dibaji & Ishii (2017). The libraries, by layer (each links only lower
+# layers; cmake/check_layering.py checks it under ctest):
+#   model      model/       rationals, digraphs, scenarios, their formats
+#   engines    reference/   exact engine, matrix forms, safety intervals
+#              optimized/   double engine
+#              robustness/  (r,s)-robustness, graph formats, constructions
+#   analyses   crosscheck/  the exact-versus-double differential check
+#   testing    test_support/, properties/ (generators): for tests and benches
+#   cli        cli/         the dpmsr command
+# Tests: tests/ (unit), properties/ (RapidCheck); benchmarks: bench/; docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +25,8 @@ option(DPMSR_BUILD_TESTS "Build unit tests and properties" ON)
 option(DPMSR_BUILD_PROPERTIES "Build the RapidCheck property suites" ON)
 option(DPMSR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DPMSR_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check.h)" OFF)
 # The seeded property budget used by ctest; override per run with the
 # RC_PARAMS environment variable (see README).
 set(DPMSR_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING
@@ -29,10 +37,20 @@ if(DPMSR_SANITIZE)
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra)
+# Global, not per target: every translation unit must see the same inline
+# functions.
+if(DPMSR_DCHECKS)
+  add_compile_definitions(DPMSR_DCHECKS=1)
+endif()
+
+# The project's warnings, linked by every project target (never global
+# flags, which would also apply to code the project does not own).
+add_library(dpmsr_warnings INTERFACE)
+add_library(dpmsr::warnings ALIAS dpmsr_warnings)
+target_compile_options(dpmsr_warnings INTERFACE -Wall -Wextra $<$<BOOL:${DPMSR_WERROR}>:-Werror>)
 # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  target_compile_options(dpmsr_warnings INTERFACE -Wno-restrict)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -43,14 +61,20 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+include(cmake/DpmsrLibrary.cmake)
 include(cmake/DpmsrTesting.cmake)
 
 add_subdirectory(model)
 add_subdirectory(reference)
-add_subdirectory(robustness)
 add_subdirectory(optimized)
+add_subdirectory(robustness)
+add_subdirectory(crosscheck)
 add_subdirectory(cli)
+if(DPMSR_BUILD_TESTS OR DPMSR_BUILD_BENCHMARKS)
+  add_subdirectory(test_support)
+endif()
 if(DPMSR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -63,4 +87,12 @@ endif()
 if(DPMSR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+dpmsr_write_layering_manifest()
+if(DPMSR_BUILD_TESTS)
+  add_test(NAME layering_check
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/check_layering.py
+                   ${PROJECT_BINARY_DIR}/layering.json)
+  set_tests_properties(layering_check PROPERTIES LABELS unit TIMEOUT 60)
 endif()

@@ -1,4 +1,6 @@
-# The dpmsr command. The examples are compiled in (cli/embed_examples.cmake).
+# The dpmsr command: every subcommand in dpmsr::cli, main.cc alone in the
+# executable. The examples are compiled in (cli/embed_examples.cmake); the
+# version and git revision come from cli/version.cmake at build time.
 set(DPMSR_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cc)
 file(GLOB DPMSR_EXAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.json)
 add_custom_command(
@@ -7,10 +9,22 @@ add_custom_command(
           -DOUTPUT=${DPMSR_EMBEDDED} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_examples.cmake
   DEPENDS ${DPMSR_EXAMPLE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_examples.cmake
   COMMENT "Embedding examples/*.json")
-add_library(dpmsr_examples ${DPMSR_EMBEDDED})
-add_library(dpmsr::examples ALIAS dpmsr_examples)
-target_include_directories(dpmsr_examples PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_executable(dpmsr main.cc simulate_command.cc)
-target_link_libraries(dpmsr PRIVATE dpmsr::reference dpmsr::optimized dpmsr::examples dpmsr_robustness_cli
-                      CLI11::CLI11 fmt::fmt)
+# Rewritten at every build (only if the revision changed), so that
+# `dpmsr --version` names the commit the binary was built from.
+set(DPMSR_VERSION_CC ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
+add_custom_target(dpmsr_version_file
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${DPMSR_VERSION_CC}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${DPMSR_VERSION_CC}
+  COMMENT "Recording the git revision")
+
+dpmsr_add_library(NAME cli LAYER cli
+  SOURCES graph_command.cc robustness_command.cc simulate_command.cc
+          ${DPMSR_EMBEDDED} ${DPMSR_VERSION_CC}
+  PUBLIC CLI11::CLI11
+  PRIVATE dpmsr::reference dpmsr::optimized dpmsr::robustness nlohmann_json::nlohmann_json
+          fmt::fmt)
+add_dependencies(dpmsr_cli dpmsr_version_file)
+
+dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::model)

@@ -9,10 +9,13 @@
 #include "cli/graph_command.h"
 #include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
+#include "cli/version.h"
 #include "model/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
+  app.set_version_flag("--version", fmt::format("dpmsr {} (git {})", dpmsr::kVersion, dpmsr::kRevision),
+                       "Print the version and the git revision it was built from");
   app.require_subcommand(1);
   dpmsr::AddSimulateCommand(app);
   dpmsr::AddRobustnessCommand(app);

@@ -211,7 +211,7 @@ void RunSimulate(const SimulateOptions& o) {
 
 void AddSimulateCommand(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Run a scenario with the exact engine");
+  CLI::App* cmd = app.add_subcommand("simulate", "Run a scenario with the exact or the fast engine");
   auto* path = cmd->add_option("scenario", options->scenario_path, "Scenario JSON file, or - for stdin");
   auto* example = cmd->add_option("--example", options->example,
                                   "Run an embedded example (examples/NAME.json) instead of a file");

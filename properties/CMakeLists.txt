@@ -1,10 +1,10 @@
 # RapidCheck property suites (ctest label property). Budgets are seeded and
 # fixed for CI; RC_PARAMS in the environment overrides them (README).
-add_library(dpmsr_generators generators.cc)
-add_library(dpmsr::generators ALIAS dpmsr_generators)
-target_link_libraries(dpmsr_generators PUBLIC dpmsr::model rapidcheck)
+dpmsr_add_library(NAME generators LAYER testing
+  SOURCES generators.cc
+  PUBLIC dpmsr::model rapidcheck)
 
-# 1000 synchronous + 1000 asynchronous scenarios in CI (about 3 s).
+# 1000 synchronous + 1000 asynchronous scenarios in CI.
 dpmsr_add_test(NAME matrix_forms_property SOURCES matrix_forms_property.cc LABEL property
                LIBS dpmsr::reference dpmsr::generators
                RC_PARAMS "seed=20261212 max_success=1000")

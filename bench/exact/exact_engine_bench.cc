@@ -11,6 +11,7 @@
 
 #include "model/scenario_json.h"
 #include "reference/exact_engine.h"
+#include "test_support/child_process.h"
 
 namespace dpmsr {
 namespace {
@@ -84,14 +85,12 @@ void BM_PythonFractionsPaperSync(benchmark::State& state) {
                               "/bench/python_fractions_model.py " + std::to_string(state.range(0)) +
                               " --repeat 3";
   for (auto _ : state) {
-    FILE* pipe = popen(command.c_str(), "r");
+    const test::ProcessResult result = test::RunShell(command);
     double seconds = -1;
-    if (pipe == nullptr || std::fscanf(pipe, "seconds=%lf", &seconds) != 1) {
-      if (pipe) pclose(pipe);
+    if (result.exit_code != 0 || std::sscanf(result.out.c_str(), "seconds=%lf", &seconds) != 1) {
       state.SkipWithError("python3 bench/python_fractions_model.py did not run");
       return;
     }
-    pclose(pipe);
     state.SetIterationTime(seconds);
   }
   state.counters["agent_steps_per_s"] = benchmark::Counter(

@@ -1,9 +1,9 @@
-# Optimised engine benchmarks (issue 4): throughput against n, the roofline
-# kernel, the naive baseline and the exact engine in one binary; a peak
-# memory probe. Results: docs/benchmarks-optimized.md.
+# Double engine benchmarks: throughput against n, the roofline kernel, the
+# naive baseline and the exact engine in one binary; a peak memory probe.
+# Results: docs/benchmarks.md.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-add_executable(fast_engine_bench fast_engine_bench.cc)
-target_link_libraries(fast_engine_bench PRIVATE dpmsr::optimized dpmsr::reference benchmark::benchmark
-                      OpenMP::OpenMP_CXX)
-add_executable(fast_engine_memory fast_engine_memory.cc)
-target_link_libraries(fast_engine_memory PRIVATE dpmsr::optimized)
+dpmsr_add_executable(NAME fast_engine_bench SOURCES fast_engine_bench.cc
+                     LIBS dpmsr::optimized dpmsr::reference dpmsr::bench
+                          benchmark::benchmark OpenMP::OpenMP_CXX)
+dpmsr_add_executable(NAME fast_engine_memory SOURCES fast_engine_memory.cc
+                     LIBS dpmsr::optimized dpmsr::bench)

@@ -1,4 +1,4 @@
-# Robustness bench (issue 3): results in docs/benchmarks-robustness.md;
-# summarize.py and plot.sh turn the JSON output into medians and a plot.
-add_executable(robustness_bench robustness_bench.cc)
-target_link_libraries(robustness_bench PRIVATE dpmsr::robustness benchmark::benchmark)
+# Robustness benchmarks, results in docs/benchmarks.md; summarize.py and
+# plot.sh turn the JSON output into medians and a plot.
+dpmsr_add_executable(NAME robustness_bench SOURCES robustness_bench.cc
+                     LIBS dpmsr::robustness dpmsr::test_support benchmark::benchmark)

@@ -1,4 +1,4 @@
-// Exact (r,s)-robustness benchmarks (issue 3). Each case is one seeded graph;
+// Exact (r,s)-robustness benchmarks. Each case is one seeded graph;
 // counters: n, decided (1 when the answer is exact within the time limit),
 // value (the largest r, or the sum of the profile). Families:
 //   Profile16/{plain,exhaustive,bnb,portfolio}/seed  n = 16, 20 seeds of
@@ -16,22 +16,18 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "robustness/constructions.h"
 #include "robustness/milp.h"
 #include "robustness/opb.h"
 #include "robustness/robustness.h"
+#include "test_support/solvers.h"
 
 namespace dpmsr {
 namespace {
@@ -71,25 +67,19 @@ void RunMaxR(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
 
 // CBC on the largest-r programme, `limit` seconds.
 void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
-  const std::string base = "/tmp/dpmsr_robustness_bench." + std::to_string(getpid());
-  const std::string lp = base + ".lp", sol = base + ".sol";
-  std::ofstream(lp) << MaxRobustnessLp(g);
+  const std::string lp = MaxRobustnessLp(g);
   bool decided = false;
   double value = -1;
   for (auto _ : state) {
-    std::remove(sol.c_str());
-    std::string cmd = "cbc " + lp + " sec " + std::to_string(limit) + " solve solu " +
-                      sol + " > /dev/null 2>&1";
-    if (int status = std::system(cmd.c_str()); status != 0) {
+    const test::ProcessResult result = test::RunCbc(lp, limit);
+    if (result.exit_code != 0) {
       // CBC 2.10.8 aborts on some of these programmes (an assertion in
       // CbcModel::reducedCostFix); a missing cbc also lands here.
-      state.SkipWithError(("cbc exited with status " + std::to_string(status)).c_str());
+      state.SkipWithError(("cbc exited with status " + std::to_string(result.exit_code)).c_str());
       return;
     }
-    std::ifstream in(sol);
-    std::string text(std::istreambuf_iterator<char>(in), {});
     try {
-      std::optional<double> v = ParseCbcSolution(text);
+      std::optional<double> v = ParseCbcSolution(result.out);
       decided = v.has_value();
       value = v.value_or(-1);
     } catch (const std::runtime_error&) {
@@ -115,21 +105,17 @@ void RunThreshold(benchmark::State& state, const Digraph& g, int r, double limit
 // the fastest of clasp's six on these formulas), `limit` seconds; a model
 // must pass CheckCertificate.
 void RunClasp(benchmark::State& state, const Digraph& g, int r, double limit) {
-  const std::string base = "/tmp/dpmsr_robustness_bench." + std::to_string(getpid());
-  const std::string opb = base + ".opb", out = base + ".out";
-  std::ofstream(opb) << ClosedPairsOpb(g, r);
+  const std::string opb = ClosedPairsOpb(g, r);
   bool decided = false;
   double value = -1;
   for (auto _ : state) {
-    std::string cmd = "clasp " + opb + " --configuration=frumpy --time-limit=" +
-                      std::to_string(static_cast<int>(limit)) + " > " + out + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (!WIFEXITED(status) || WEXITSTATUS(status) == 127) {
-      state.SkipWithError(("clasp failed to run, status " + std::to_string(status)).c_str());
+    const test::ProcessResult result = test::RunClasp(
+        opb, {"--configuration=frumpy", "--time-limit=" + std::to_string(static_cast<int>(limit))});
+    if (result.exit_code == 127 || result.exit_code >= 128) {
+      state.SkipWithError(("clasp failed to run, status " + std::to_string(result.exit_code)).c_str());
       return;
     }
-    std::ifstream in(out);
-    std::string text(std::istreambuf_iterator<char>(in), {});
+    const std::string& text = result.out;
     try {
       std::optional<RobustnessPair> pair = ParseOpbSolution(text, g.num_agents(), r);
       if (pair && !CheckCertificate(g, r, 1, *pair).empty()) {
@@ -147,8 +133,8 @@ void RunClasp(benchmark::State& state, const Digraph& g, int r, double limit) {
   state.counters["value"] = value;
 }
 
-// The plain brute force the issue measures ("about 6 s for one 16-node
-// profile"): for every r, every unordered pair of disjoint nonempty subsets,
+// The plain brute force of the literature's baseline ("about 6 s for one
+// 16-node profile"): for every r, every unordered pair of disjoint nonempty subsets,
 // X^r computed from scratch, no tables and no pruning. Returns the sum of
 // the profile, to compare with the other algorithms.
 int PlainBruteForceProfileSum(const Digraph& g) {

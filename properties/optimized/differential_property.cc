@@ -16,7 +16,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
-#include "optimized/differential.h"
+#include "crosscheck/differential.h"
 #include "properties/generators.h"
 
 namespace dpmsr {

@@ -10,7 +10,8 @@
 
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
-#include "tests/robustness/algorithm_variants.h"
+#include "test_support/algorithm_variants.h"
+#include "test_support/robustness_checks.h"
 
 namespace dpmsr {
 namespace {
@@ -95,7 +96,7 @@ int VertexConnectivity(const Digraph& g) {
   return n - 1;
 }
 
-// Every variant of tests/robustness/algorithm_variants.h against the
+// Every variant of test_support/algorithm_variants.h against the
 // exhaustive profile.
 RC_GTEST_PROP(RobustnessProperties, EveryAlgorithmAgreesWithExhaustive, ()) {
   Sample s = *GenSample(13, false);
@@ -104,12 +105,7 @@ RC_GTEST_PROP(RobustnessProperties, EveryAlgorithmAgreesWithExhaustive, ()) {
     RobustnessProfile b = ComputeProfile(s.g, o.options);
     RC_ASSERT(b.complete());
     RC_ASSERT(b.s_upper == s.exhaustive.s_upper);
-    for (size_t i = 0; i < b.s_upper.size(); ++i) {
-      if (b.witness[i]) {
-        RC_ASSERT(CheckCertificate(s.g, static_cast<int>(i) + 1,
-                                   b.s_upper[i] + 1, *b.witness[i]) == "");
-      }
-    }
+    RC_ASSERT(test::CheckProfileWitnesses(s.g, b) == "");
   }
 }
 
@@ -127,18 +123,13 @@ RC_GTEST_PROP(RobustnessProperties, DecisionMatchesProfile, ()) {
 // Lemma (i): (r,s) implies (r',s') for r' <= r, s' <= s.
 RC_GTEST_PROP(RobustnessProperties, LemmaIMonotone, ()) {
   Sample s = *GenSample(10, false);
-  const auto& p = s.exhaustive.s_upper;
-  for (size_t i = 1; i < p.size(); ++i) RC_ASSERT(p[i] <= p[i - 1]);
+  RC_ASSERT(test::CheckLemmaIMonotone(s.exhaustive.s_upper) == "");
 }
 
 // Lemma (ii): (r,s) implies (r-1,s+1) (s+1 capped at n).
 RC_GTEST_PROP(RobustnessProperties, LemmaIITradeRForS, ()) {
   Sample s = *GenSample(10, false);
-  const int n = s.g.num_agents();
-  const auto& p = s.exhaustive.s_upper;
-  for (size_t i = 1; i < p.size(); ++i) {
-    if (p[i] >= 1) RC_ASSERT(p[i - 1] >= std::min(n, p[i] + 1));
-  }
+  RC_ASSERT(test::CheckLemmaIITradeRForS(s.exhaustive.s_upper, s.g.num_agents()) == "");
 }
 
 // Lemma (iii) for undirected graphs: r-robust implies r-connected.
@@ -185,13 +176,7 @@ RC_GTEST_PROP(RobustnessProperties, LemmaVBound, ()) {
 // "A graph is (r,s)-robust if it is (r+s-1)-robust."
 RC_GTEST_PROP(RobustnessProperties, RPlusSMinusOneRobustImpliesRS, ()) {
   Sample s = *GenSample(10, false);
-  const int n = s.g.num_agents();
-  const auto& p = s.exhaustive.s_upper;
-  for (int r = 1; r <= (n + 1) / 2; ++r) {
-    for (int sv = 1; r + sv - 1 <= (n + 1) / 2; ++sv) {
-      if (p[r + sv - 2] >= 1) RC_ASSERT(p[r - 1] >= sv);
-    }
-  }
+  RC_ASSERT(test::CheckRPlusSMinusOneImpliesRS(s.exhaustive.s_upper) == "");
 }
 
 // LeBlanc's growth keeps r-robustness.

@@ -2,7 +2,5 @@
 dpmsr_add_test(NAME rational_test SOURCES rational_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
 dpmsr_add_test(NAME digraph_test SOURCES digraph_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
 dpmsr_add_test(NAME scenario_json_test SOURCES scenario_json_test.cc LABEL unit
-               LIBS dpmsr::model GTest::gmock)
-target_compile_definitions(scenario_json_test PRIVATE
-                           DPMSR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+               LIBS dpmsr::model dpmsr::test_support GTest::gmock)
 dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)

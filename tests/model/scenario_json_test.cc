@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/scenario.h"
+#include "test_support/examples.h"
 
 namespace dpmsr {
 namespace {
@@ -244,7 +245,7 @@ TEST(ParseScenarioTest, ExamplesDirectoryParsesAndValidates) {
   for (const char* name : {"paper-sync-dpmsr", "paper-sync-conventional", "paper-sync-not-robust"}) {
     SCOPED_TRACE(name);
     const Scenario s =
-        LoadScenarioFile(std::string(DPMSR_SOURCE_DIR) + "/examples/" + name + ".json");
+        test::LoadExample(name);
     EXPECT_NO_THROW(Validate(s));
     EXPECT_FALSE(s.IsAsynchronous());
     EXPECT_EQ(s.steps, 400);

@@ -13,25 +13,20 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "cli/embedded_examples.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
-#include "optimized/differential.h"
+#include "crosscheck/differential.h"
 #include "optimized/forward_error.h"
 #include "model/graph_generator.h"
 #include "reference/exact_engine.h"
+#include "test_support/examples.h"
 
 namespace dpmsr {
 namespace {
 
 Scenario Parse(const std::string& json) { return ParseScenario(json, "test"); }
 
-Scenario Example(std::string_view name) {
-  for (const EmbeddedExample& e : EmbeddedExamples()) {
-    if (e.name == name) return ParseScenario(e.json, e.name);
-  }
-  throw std::invalid_argument("no example " + std::string(name));
-}
+Scenario Example(const std::string& name) { return test::LoadExample(name); }
 
 // Two agents that see each other, no trimming, T = 1/2, alpha = 3 (alpha T =
 // 3/2 in [9/8, 15/8]). By hand: a_12 = a_21 = 1/2 (one neighbour kept);

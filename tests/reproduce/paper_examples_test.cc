@@ -8,21 +8,15 @@
 
 #include <gtest/gtest.h>
 
-#include "cli/embedded_examples.h"
 #include "model/scenario_json.h"
 #include "reference/exact_engine.h"
 #include "reference/safety_interval.h"
+#include "test_support/examples.h"
 
 namespace dpmsr {
 namespace {
 
-Scenario Example(const std::string& name) {
-  for (const EmbeddedExample& e : EmbeddedExamples()) {
-    if (e.name == name) return ParseScenario(e.json, e.name);
-  }
-  ADD_FAILURE() << "no example " << name;
-  return {};
-}
+Scenario Example(const std::string& name) { return test::LoadExample(name); }
 
 Rational Spread(const ExactEngine& e) {
   std::vector<Rational> x;

@@ -3,39 +3,23 @@
 #include "robustness/milp.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
-
-#include <unistd.h>
+#include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
+#include "test_support/solvers.h"
 
 namespace dpmsr {
 namespace {
 
 // Objective of `lp` solved by cbc; nullopt if infeasible.
 std::optional<double> SolveWithCbc(const std::string& lp) {
-  // Per-process names: other builds may run this test at the same time.
-  std::string base = testing::TempDir() + "robustness_milp_test." + std::to_string(getpid());
-  std::string lp_path = base + ".lp";
-  std::string sol_path = base + ".sol";
-  std::ofstream(lp_path) << lp;
-  std::remove(sol_path.c_str());
-  std::string cmd = "cbc " + lp_path + " solve solu " + sol_path + " > /dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << "is Debian's coinor-cbc installed?";
-  std::string text;
-  {
-    std::ifstream in(sol_path);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  std::remove(lp_path.c_str());
-  std::remove(sol_path.c_str());
-  return ParseCbcSolution(text);
+  const test::ProcessResult result = test::RunCbc(lp);
+  EXPECT_EQ(result.exit_code, 0) << "is Debian's coinor-cbc installed? " << result.err;
+  return ParseCbcSolution(result.out);
 }
 
 TEST(Milp, CbcAgreesWithTheExhaustiveProfile) {

@@ -7,8 +7,6 @@
 // certificate checker; the Lemma's inequalities between profile entries are
 // checked on every graph too. Graph counts: OEIS A000088 and A000273.
 #include <algorithm>
-#include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,25 +14,16 @@
 
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
-#include "tests/robustness/algorithm_variants.h"
+#include "test_support/algorithm_variants.h"
+#include "test_support/child_process.h"
+#include "test_support/robustness_checks.h"
 
 namespace dpmsr {
 namespace {
 
-std::string Run(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"),
-                                             pclose);
-  if (!pipe) return "";
-  std::string out;
-  char buf[65536];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, got);
-  return out;
-}
-
 // Compares the algorithms on every graph; returns the number of graphs.
 int CheckAll(const std::string& command, GraphFormat format) {
-  std::string text = Run(command + " 2>/dev/null");
+  const std::string text = test::RunShell(command).out;
   if (text.empty()) {
     ADD_FAILURE() << "no output from '" << command
                   << "': is Debian's nauty package installed?";
@@ -59,49 +48,31 @@ int CheckAll(const std::string& command, GraphFormat format) {
           << ": " << ToEdgeList(g);
       EXPECT_EQ(a.max_r_upper, b.max_r_upper);
     }
-    for (const RobustnessProfile& pr : profiles) {
-      const RobustnessProfile* p = &pr;
-      for (size_t i = 0; i < p->s_upper.size(); ++i) {
-        int r = static_cast<int>(i) + 1;
-        if (p->s_upper[i] == g.num_agents()) {
-          EXPECT_FALSE(p->witness[i].has_value());
-          continue;
-        }
-        EXPECT_TRUE(p->witness[i].has_value());
-        if (!p->witness[i]) continue;
-        EXPECT_EQ(p->witness[i]->cost(), p->s_upper[i]);
-        EXPECT_EQ(CheckCertificate(g, r, p->s_upper[i] + 1, *p->witness[i]), "");
-      }
+    for (const RobustnessProfile& p : profiles) {
+      EXPECT_EQ(test::CheckProfileWitnesses(g, p), "") << command << " graph " << index;
     }
-    // Lemma `lemma:robust graphs` on every graph: (i) s_max non-increasing
-    // in r, (ii) (r,s) => (r-1,s+1), and (r+s-1)-robust => (r,s)-robust.
+    // Lemma `lemma:robust graphs` on every graph.
     const std::vector<int>& p = profiles.front().s_upper;
-    const int n = g.num_agents();
-    for (size_t i = 1; i < p.size(); ++i) {
-      EXPECT_LE(p[i], p[i - 1]) << "Lemma (i), graph " << index;
-      if (p[i] >= 1) {
-        EXPECT_GE(p[i - 1], std::min(n, p[i] + 1)) << "Lemma (ii)";
-      }
-    }
-    for (int r = 1; r <= static_cast<int>(p.size()); ++r) {
-      for (int s = 1; r + s - 1 <= static_cast<int>(p.size()); ++s) {
-        if (p[r + s - 2] >= 1) {
-          EXPECT_GE(p[r - 1], s) << "(r+s-1) => (r,s)";
-        }
-      }
-    }
+    EXPECT_EQ(test::CheckLemmaIMonotone(p), "") << command << " graph " << index;
+    EXPECT_EQ(test::CheckLemmaIITradeRForS(p, g.num_agents()), "") << command << " graph " << index;
+    EXPECT_EQ(test::CheckRPlusSMinusOneImpliesRS(p), "") << command << " graph " << index;
     if (testing::Test::HasFailure()) break;
   }
   return static_cast<int>(graphs.size());
 }
 
-TEST(NautyAgreement, AllGraphsUpTo8Agents) {
-  const int kGraphs[] = {0, 1, 2, 4, 11, 34, 156, 1044, 12346};
-  for (int n = 1; n <= 8; ++n) {
+TEST(NautyAgreement, AllGraphsUpTo7Agents) {
+  const int kGraphs[] = {0, 1, 2, 4, 11, 34, 156, 1044};
+  for (int n = 1; n <= 7; ++n) {
     EXPECT_EQ(CheckAll("nauty-geng -q " + std::to_string(n), GraphFormat::kGraph6),
               kGraphs[n])
         << n;
   }
+}
+
+// The largest family (most of the test's time): the Release stage only.
+TEST(NautyAgreement, AllGraphsOn8Agents) {
+  EXPECT_EQ(CheckAll("nauty-geng -q 8", GraphFormat::kGraph6), 12346);
 }
 
 TEST(NautyAgreement, AllDigraphsOn5Agents) {

@@ -4,44 +4,25 @@
 // pair that the certificate checker accepts.
 #include "robustness/opb.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "model/input_error.h"
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
+#include "test_support/solvers.h"
 
 namespace dpmsr {
 namespace {
 
+// clasp's answer on `opb`; clasp exits with 10 (a model found), 20 (search
+// space exhausted) or 30 (both), and the "s" line read later says which.
 std::string SolveWithClasp(const std::string& opb) {
-  // Per-process names: other builds may run this test at the same time.
-  std::string base = testing::TempDir() + "robustness_opb_test." + std::to_string(getpid());
-  std::string opb_path = base + ".opb", out_path = base + ".out";
-  std::ofstream(opb_path) << opb;
-  // clasp exits with 10 (a model found), 20 (search space exhausted) or 30
-  // (both); the "s" line read below says which answer it is.
-  std::string cmd = "clasp " + opb_path + " > " + out_path + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  EXPECT_TRUE(code == 10 || code == 20 || code == 30)
-      << "is Debian's clasp installed? exit status " << code;
-  std::string text;
-  {
-    std::ifstream in(out_path);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  std::remove(opb_path.c_str());
-  std::remove(out_path.c_str());
-  return text;
+  const test::ProcessResult result = test::RunClasp(opb);
+  EXPECT_TRUE(result.exit_code == 10 || result.exit_code == 20 || result.exit_code == 30)
+      << "is Debian's clasp installed? exit status " << result.exit_code << ": " << result.err;
+  return result.out;
 }
 
 // Agent 2 receives agent 1 (the path 1 -> 2), r = 1: q_1 = 0 (no row),

@@ -3,8 +3,6 @@
 // findings, each with its counterexample re-checked by CheckCertificate (see
 // docs/robustness.md).
 #include <algorithm>
-#include <cstdio>
-#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,6 +10,7 @@
 #include "robustness/constructions.h"
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
+#include "test_support/child_process.h"
 
 namespace dpmsr {
 namespace {
@@ -56,15 +55,6 @@ TEST(PaperClaims, Fig1) {
   EXPECT_EQ(Decide(h, 2, 2, RobustnessAlgorithm::kExhaustive), Verdict::kNotRobust);
 }
 
-std::string RunCommand(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  char buf[65536];
-  size_t got;
-  while (pipe && (got = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, got);
-  return out;
-}
-
 // Section `sect: simulations`: the complete graph "is the only 3-robust
 // graph with 5 nodes". Finding: false. Among all 9608 digraphs on 5 agents
 // (up to isomorphism) five are 3-robust: K5, K5 minus one edge, K5 minus
@@ -72,7 +62,7 @@ std::string RunCommand(const std::string& command) {
 // minus the edges (4,5),(5,3), and K5 minus the directed 3-cycle
 // (3,5),(5,4),(4,3) with 17 edges. K5 is the only (3,2)-robust one.
 TEST(PaperClaims, K5IsNotTheOnly3RobustGraphOn5Agents) {
-  std::string text = RunCommand("nauty-geng -q 5 | nauty-directg -q");
+  std::string text = test::RunShell("nauty-geng -q 5 | nauty-directg -q").out;
   ASSERT_FALSE(text.empty()) << "needs nauty-geng and nauty-directg";
   std::vector<Digraph> all = ReadGraphs(text, GraphFormat::kDigraph6, "directg");
   ASSERT_EQ(all.size(), 9608u);

@@ -1,11 +1,12 @@
-// The `robustness` and `graph` subcommands in-process: outputs on small
+// The `robustness` and `graph` subcommands of the built binary: outputs on small
 // graphs whose profiles are known by hand (see robustness_test.cc), JSON
 // shape, the exports, constructions and conversions checked against the
-// issue's lists and hand-encoded graph6/digraph6, and an InputError naming
-// the culprit for every kind of bad input.
+// paper's lists and hand-encoded graph6/digraph6, and exit status 2 with a
+// message naming the culprit for every kind of bad input.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/graph_command.h"
-#include "cli/input_file.h"
-#include "cli/robustness_command.h"
-#include "model/input_error.h"
 #include "robustness/graph_io.h"
+#include "test_support/child_process.h"
 
 namespace dpmsr {
 namespace {
@@ -28,34 +26,28 @@ std::string Temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// Runs `dpmsr command args...` and returns its standard output.
-std::string RunCli(std::vector<std::string> args,
-                   const std::string& command = "robustness") {
-  CLI::App app;
-  AddRobustnessCommand(app);
-  AddGraphCommand(app);
-  args.insert(args.begin(), {"dpmsr", command});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  testing::internal::CaptureStdout();
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    testing::internal::GetCapturedStdout();
-    throw;
-  }
-  return testing::internal::GetCapturedStdout();
+// Runs `dpmsr command args...` (the built binary) and returns its standard
+// output; a run that fails is a test failure.
+std::string RunCli(std::vector<std::string> args, const std::string& command = "robustness") {
+  args.insert(args.begin(), {DPMSR_BINARY, command});
+  const test::ProcessResult result = test::RunProgram(args);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return result.out;
 }
 
-// Expects an InputError whose message starts with `field`.
+// Expects exit status 2 and the message "error: FIELD..." on stderr.
 void ExpectError(std::vector<std::string> args, const std::string& field,
                  const std::string& command = "robustness") {
-  try {
-    RunCli(args, command);
-    ADD_FAILURE() << "no error, expected one about " << field;
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).substr(0, field.size()), field) << e.what();
-  }
+  args.insert(args.begin(), {DPMSR_BINARY, command});
+  const test::ProcessResult result = test::RunProgram(args);
+  EXPECT_EQ(result.exit_code, 2) << "expected an error about " << field << "; stderr: " << result.err;
+  const std::string prefix = "error: " + field;
+  EXPECT_EQ(result.err.substr(0, prefix.size()), prefix) << result.err;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // K3 in graph6 is "Bw"; the path 1 -> 2 -> 3 as an edge list.
@@ -146,7 +138,7 @@ TEST(RobustnessCli, ExportsTheClosedPairFormula) {
   std::string path = Temp("path-opb.txt", kPath);
   std::string opb = testing::TempDir() + "path.opb";
   EXPECT_EQ(RunCli({path, "--format", "edgelist", "--r", "1", "--export-opb", opb}), "");
-  std::string text = ReadInputFile(opb);
+  std::string text = ReadFile(opb);
   EXPECT_EQ(text.substr(0, text.find('\n')), "* #variable= 6 #constraint= 12");
   ExpectError({path, "--format", "edgelist", "--export-opb", opb}, "--export-opb");
   ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "2", "--export-opb", opb},
@@ -169,7 +161,7 @@ std::vector<std::vector<int>> InNeighbours(const std::string& edge_list) {
 }
 
 TEST(GraphCli, WritesConstructions) {
-  // Fig. 1 as the issue lists it: N1={2,4}, N2={1,4}, N3={2,4,5},
+  // Fig. 1 (`fig:robustgraph`): N1={2,4}, N2={1,4}, N3={2,4,5},
   // N4={1,2}, N5={1,2,4}.
   EXPECT_EQ(InNeighbours(RunCli({"--construction", "fig1"}, "graph")),
             (std::vector<std::vector<int>>{{2, 4}, {1, 4}, {2, 4, 5}, {1, 2}, {1, 2, 4}}));

@@ -1,4 +1,4 @@
-#include "optimized/differential.h"
+#include "crosscheck/differential.h"
 
 #include <algorithm>
 #include <optional>

@@ -14,8 +14,8 @@
 // disagreement without such a near tie is a bug. A near-tie disagreement
 // ends the comparison of that scenario (the states then follow different
 // trimmed graphs) and is reported as such.
-#ifndef DPMSR_OPTIMIZED_DIFFERENTIAL_H_
-#define DPMSR_OPTIMIZED_DIFFERENTIAL_H_
+#ifndef DPMSR_CROSSCHECK_DIFFERENTIAL_H_
+#define DPMSR_CROSSCHECK_DIFFERENTIAL_H_
 
 #include <cstdint>
 #include <string>
@@ -46,4 +46,4 @@ DifferentialResult RunDifferential(const Scenario& scenario, int64_t max_steps =
 
 }  // namespace dpmsr
 
-#endif  // DPMSR_OPTIMIZED_DIFFERENTIAL_H_
+#endif  // DPMSR_CROSSCHECK_DIFFERENTIAL_H_

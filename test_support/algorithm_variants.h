@@ -4,8 +4,8 @@
 // exhaustive baseline. The portfolio runs with both searches on threads from
 // the start (solo_seconds = 0), so their sharing is exercised, in each of its
 // pairings.
-#ifndef DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
-#define DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
+#ifndef DPMSR_TEST_SUPPORT_ALGORITHM_VARIANTS_H_
+#define DPMSR_TEST_SUPPORT_ALGORITHM_VARIANTS_H_
 
 #include <string>
 #include <vector>
@@ -42,4 +42,4 @@ inline std::vector<AlgorithmVariant> AlgorithmVariants() {
 
 }  // namespace dpmsr::test
 
-#endif  // DPMSR_TESTS_ROBUSTNESS_ALGORITHM_VARIANTS_H_
+#endif  // DPMSR_TEST_SUPPORT_ALGORITHM_VARIANTS_H_
