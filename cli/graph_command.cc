@@ -55,13 +55,13 @@ Digraph Construct(const GraphOptions& o) {
   if (it == Parameters().end()) {
     throw InputError("--construction",
                      fmt::format("unknown '{}' (complete, fig1, proposition, circulant, "
-                                 "attachment, er, kin)", o.construction));
+                                 "attachment, er, kin)",
+                                 o.construction));
   }
   const std::string& name = o.construction;
   const std::vector<std::pair<const char*, bool>> given = {
-      {"--agents", o.agents.has_value()}, {"--k", o.k.has_value()},
-      {"--p", o.p.has_value()},           {"--r", o.r.has_value()},
-      {"--f", o.f.has_value()},           {"--seed", o.seed.has_value()}};
+      {"--agents", o.agents.has_value()}, {"--k", o.k.has_value()}, {"--p", o.p.has_value()},
+      {"--r", o.r.has_value()},           {"--f", o.f.has_value()}, {"--seed", o.seed.has_value()}};
   for (const auto& [flag, present] : given) {
     if (present && !it->second.contains(flag)) {
       throw InputError(flag, fmt::format("not a parameter of the {} construction", name));
@@ -80,8 +80,8 @@ Digraph Construct(const GraphOptions& o) {
   if (name == "proposition") {
     const int f = Require(o.f, "--f", name);
     if (f < 1 || 7L * f > kMaxGraphAgents) {
-      throw InputError("--f", fmt::format("must be in 1..{} (7f agents), got {}",
-                                          kMaxGraphAgents / 7, f));
+      throw InputError("--f",
+                       fmt::format("must be in 1..{} (7f agents), got {}", kMaxGraphAgents / 7, f));
     }
     return PropositionGraph(f, LiteralPropositionWiring(f));
   }
@@ -89,7 +89,8 @@ Digraph Construct(const GraphOptions& o) {
     const int k = Require(o.k, "--k", name);
     if (k < 1 || 2L * k > n - 1) {
       throw InputError("--k", fmt::format("must satisfy 1 <= k and 2k <= agents - 1 = {}, "
-                                          "got {}", n - 1, k));
+                                          "got {}",
+                                          n - 1, k));
     }
     return CirculantGraph(n, k);
   }
@@ -97,7 +98,8 @@ Digraph Construct(const GraphOptions& o) {
     const int r = Require(o.r, "--r", name);
     if (r < 1 || 2L * r - 1 > n) {
       throw InputError("--r", fmt::format("must satisfy 1 <= r and 2r - 1 <= agents = {}, "
-                                          "got {}", n, r));
+                                          "got {}",
+                                          n, r));
     }
     return PreferentialAttachmentGraph(n, r, seed);
   }
@@ -125,12 +127,13 @@ void Run(const GraphOptions& o) {
   if (!o.construction.empty()) {
     graphs.push_back(Construct(o));
   } else {
-    graphs = ReadGraphs(ReadInputFile(o.path), ParseGraphFormat(o.format.value_or("scenario")),
-                        o.path);
+    graphs =
+        ReadGraphs(ReadInputFile(o.path), ParseGraphFormat(o.format.value_or("scenario")), o.path);
   }
   if ((o.to == "edgelist" || o.to == "dot") && graphs.size() != 1) {
     throw InputError("--to", fmt::format("{} holds one graph, the input has {}; use graph6 "
-                                         "or digraph6", o.to, graphs.size()));
+                                         "or digraph6",
+                                         o.to, graphs.size()));
   }
   for (const Digraph& g : graphs) {
     if (o.to == "edgelist") {
@@ -158,13 +161,15 @@ void AddGraphCommand(CLI::App& app) {
   cmd->add_option("FILE", o->path, "graph file to convert, or - for standard input");
   cmd->add_option("--construction", o->construction,
                   "complete, fig1, proposition, circulant, attachment, er or kin");
-  cmd->add_option("--agents", o->agents, "number of agents (complete, circulant, attachment, er, kin)");
+  cmd->add_option("--agents", o->agents,
+                  "number of agents (complete, circulant, attachment, er, kin)");
   cmd->add_option("--k", o->k, "neighbours a side (circulant) or in-neighbours (kin)");
   cmd->add_option("--p", o->p, "edge probability (er)");
   cmd->add_option("--r", o->r, "the robustness the growth keeps (attachment)");
   cmd->add_option("--f", o->f, "malicious agents the proposition's graph is built for");
   cmd->add_option("--seed", o->seed, "seed of the random constructions (default 1)");
-  cmd->add_option("--format", o->format, "with FILE: scenario (default), edgelist, graph6, digraph6");
+  cmd->add_option("--format", o->format,
+                  "with FILE: scenario (default), edgelist, graph6, digraph6");
   cmd->add_option("--to", o->to, "edgelist (default), graph6, digraph6 or dot");
   cmd->callback([o] { Run(*o); });
 }

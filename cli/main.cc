@@ -2,9 +2,9 @@
 // as "error: FIELD: what is wrong" with exit status 2.
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/graph_command.h"
 #include "cli/robustness_command.h"
@@ -14,7 +14,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
-  app.set_version_flag("--version", fmt::format("dpmsr {} (git {})", dpmsr::kVersion, dpmsr::kRevision),
+  app.set_version_flag("--version",
+                       fmt::format("dpmsr {} (git {})", dpmsr::kVersion, dpmsr::kRevision),
                        "Print the version and the git revision it was built from");
   app.require_subcommand(1);
   dpmsr::AddSimulateCommand(app);

@@ -43,15 +43,17 @@ std::vector<int> OneBased(const std::vector<int>& a) {
 }
 
 nlohmann::json PairJson(const RobustnessPair& p) {
-  return {{"r", p.r},           {"S1", OneBased(p.s1)}, {"S2", OneBased(p.s2)},
-          {"X1", OneBased(p.x1)}, {"X2", OneBased(p.x2)}};
+  return {{"r", p.r},
+          {"S1", OneBased(p.s1)},
+          {"S2", OneBased(p.s2)},
+          {"X1", OneBased(p.x1)},
+          {"X2", OneBased(p.x2)}};
 }
 
 std::string PairText(const RobustnessPair& p) {
   return fmt::format("S1 = {{{}}}, S2 = {{{}}}, X^{}_S1 = {{{}}}, X^{}_S2 = {{{}}}",
-                     fmt::join(OneBased(p.s1), ","), fmt::join(OneBased(p.s2), ","),
-                     p.r, fmt::join(OneBased(p.x1), ","), p.r,
-                     fmt::join(OneBased(p.x2), ","));
+                     fmt::join(OneBased(p.s1), ","), fmt::join(OneBased(p.s2), ","), p.r,
+                     fmt::join(OneBased(p.x1), ","), p.r, fmt::join(OneBased(p.x2), ","));
 }
 
 RobustnessOptions MakeOptions(const CliOptions& o) {
@@ -78,18 +80,16 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
                        : d.verdict == Verdict::kNotRobust ? "not robust"
                                                           : Undecided(o);
   if (o.json) {
-    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()},
-                        {"r", *o.r}, {"s", s}, {"status", status},
-                        {"seconds", seconds}};
-    j["robust"] = d.verdict == Verdict::kUndecided
-                      ? nlohmann::json(nullptr)
-                      : nlohmann::json(d.verdict == Verdict::kRobust);
+    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()}, {"r", *o.r}, {"s", s},
+                        {"status", status},         {"seconds", seconds}};
+    j["robust"] = d.verdict == Verdict::kUndecided ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(d.verdict == Verdict::kRobust);
     if (o.certificate && d.certificate) j["certificate"] = PairJson(*d.certificate);
     std::cout << j.dump() << "\n";
     return;
   }
-  fmt::print("graph {}: {} agents, {} edges: ({},{})-robust: {} ({:.3f} s)\n",
-             index, g.num_agents(), g.num_edges(), *o.r, s,
+  fmt::print("graph {}: {} agents, {} edges: ({},{})-robust: {} ({:.3f} s)\n", index,
+             g.num_agents(), g.num_edges(), *o.r, s,
              d.verdict == Verdict::kRobust      ? "yes"
              : d.verdict == Verdict::kNotRobust ? "no"
                                                 : status,
@@ -137,13 +137,14 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
     prof += lo == hi ? fmt::format(" {}:{}", r, hi) : fmt::format(" {}:{}..{}", r, lo, hi);
   }
   if (p.complete()) {
-    fmt::print("graph {}: {} agents, {} edges, max r {}, largest s per r{} ({:.3f} s)\n",
-               index, g.num_agents(), g.num_edges(), p.max_r_upper, prof, seconds);
+    fmt::print("graph {}: {} agents, {} edges, max r {}, largest s per r{} ({:.3f} s)\n", index,
+               g.num_agents(), g.num_edges(), p.max_r_upper, prof, seconds);
   } else {
-    fmt::print("graph {}: {} agents, {} edges: {}; proven: max r in {}..{}, "
-               "largest s per r{} ({:.3f} s)\n",
-               index, g.num_agents(), g.num_edges(), Undecided(o), p.max_r_lower,
-               p.max_r_upper, prof, seconds);
+    fmt::print(
+        "graph {}: {} agents, {} edges: {}; proven: max r in {}..{}, "
+        "largest s per r{} ({:.3f} s)\n",
+        index, g.num_agents(), g.num_edges(), Undecided(o), p.max_r_lower, p.max_r_upper, prof,
+        seconds);
   }
   if (o.certificate) {
     for (int r = 1; r <= rmax; ++r) {
@@ -188,7 +189,8 @@ void Run(const CliOptions& o) {
     throw InputError("--export-opb", "give either --export-lp or --export-opb");
   }
   if (!o.export_opb.empty()) {
-    if (!o.r) throw InputError("--export-opb", "needs --r: the formula asks whether the graph is r-robust");
+    if (!o.r)
+      throw InputError("--export-opb", "needs --r: the formula asks whether the graph is r-robust");
     if (o.s && *o.s != 1) {
       throw InputError("--s", fmt::format("--export-opb asks (r,1)-robustness only, got {}", *o.s));
     }
@@ -197,9 +199,8 @@ void Run(const CliOptions& o) {
     return;
   }
   if (!o.export_lp.empty()) {
-    Export("--export-lp", o.export_lp, graphs, [&](const Digraph& g) {
-      return o.r ? MinCostLp(g, *o.r) : MaxRobustnessLp(g);
-    });
+    Export("--export-lp", o.export_lp, graphs,
+           [&](const Digraph& g) { return o.r ? MinCostLp(g, *o.r) : MaxRobustnessLp(g); });
     return;
   }
   int index = 0;
@@ -217,8 +218,8 @@ void Run(const CliOptions& o) {
 
 void AddRobustnessCommand(CLI::App& app) {
   auto o = std::make_shared<CliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "robustness", "Exact (r,s)-robustness: decide, profile, certify");
+  CLI::App* cmd =
+      app.add_subcommand("robustness", "Exact (r,s)-robustness: decide, profile, certify");
   cmd->add_option("FILE", o->path, "graph file, or - for standard input");
   cmd->add_option("--r", o->r, "decide (r,s)-robustness for this r (>= 1)");
   cmd->add_option("--s", o->s, "with --r: the s to decide (1..n, default 1)");

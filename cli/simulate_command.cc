@@ -40,7 +40,8 @@ Scenario LoadScenario(const SimulateOptions& o) {
     }
     std::string names;
     for (const EmbeddedExample& e : EmbeddedExamples()) names += " " + std::string(e.name);
-    throw InputError("--example", fmt::format("unknown example \"{}\" (known:{})", o.example, names));
+    throw InputError("--example",
+                     fmt::format("unknown example \"{}\" (known:{})", o.example, names));
   }
   return LoadScenarioFile(o.scenario_path);
 }
@@ -59,7 +60,9 @@ std::string Format(double value, std::optional<int> digits) {
   return FormatSignificant(FromDouble(value), digits.value_or(17));
 }
 bool Inside(const Interval& safe, const Rational& x) { return safe.Contains(x); }
-bool Inside(const Interval& safe, double x) { return ToDouble(safe.lo) <= x && x <= ToDouble(safe.hi); }
+bool Inside(const Interval& safe, double x) {
+  return ToDouble(safe.lo) <= x && x <= ToDouble(safe.hi);
+}
 Rational Exact(const Rational& x) { return x; }
 Rational Exact(double x) { return FromDouble(x); }
 
@@ -119,8 +122,8 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
       last_report = now;
       const double seconds = std::chrono::duration<double>(now - start).count();
       const double rate = engine.k() / seconds;
-      fmt::print(std::cerr, "\rstep {}/{}  {:.3g} agent-steps/s  ETA {:.0f} s   ", engine.k(), scenario.steps,
-                 rate * n, (scenario.steps - engine.k()) / rate);
+      fmt::print(std::cerr, "\rstep {}/{}  {:.3g} agent-steps/s  ETA {:.0f} s   ", engine.k(),
+                 scenario.steps, rate * n, (scenario.steps - engine.k()) / rate);
     }
   }
   if (progress && last_report != start) fmt::print(std::cerr, "\n");
@@ -147,35 +150,42 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
   if (normal_count > 8) normal += fmt::format(", ... ({} normal agents)", normal_count);
   const Rational spread = *hi - *lo;
   const Rational initial_spread = *hi0 - *lo0;
-  fmt::print(std::cerr, "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n",
-             n, scenario.graph.num_edges(), scenario.f,
-             scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
-             scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
-             asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
-             scenario.malicious.size(), scenario.steps, kExact ? "exact" : "fast double");
+  fmt::print(
+      std::cerr,
+      "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n", n,
+      scenario.graph.num_edges(), scenario.f,
+      scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
+      scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
+      asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
+      scenario.malicious.size(), scenario.steps, kExact ? "exact" : "fast double");
   fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
              asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
              FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
   const char* compared = kExact ? "" : " (compared in double)";
   if (inside) {
-    fmt::print(std::cerr, "normal agents inside the safety interval{} at every step k = 0..{}: yes\n", compared,
-               scenario.steps);
+    fmt::print(std::cerr,
+               "normal agents inside the safety interval{} at every step k = 0..{}: yes\n",
+               compared, scenario.steps);
   } else {
-    fmt::print(std::cerr, "normal agents inside the safety interval{} at every step: NO (agent {} left it at k = {})\n",
+    fmt::print(std::cerr,
+               "normal agents inside the safety interval{} at every step: NO (agent {} left it at "
+               "k = {})\n",
                compared, first_exit_agent + 1, first_exit);
   }
-  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps, Approx(spread),
-             kExact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
+  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps,
+             Approx(spread), kExact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
   fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(*lo), Approx(*hi));
-  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps, Approx(*max_speed));
+  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps,
+             Approx(*max_speed));
   // Agreement is judged as a final spread below 1/1000 of the initial one;
   // the theorems promise only the limit, so this reports what the run
   // shows, not a proof.
   const bool agreed = initial_spread > 0 ? spread * 1000 <= initial_spread : spread == 0;
-  fmt::print(std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", normal,
-             agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
-             Approx(spread), Approx(initial_spread),
-             agreed ? (inside ? ", inside the safety interval" : ", but left the safety interval") : "");
+  fmt::print(
+      std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", normal,
+      agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
+      Approx(spread), Approx(initial_spread),
+      agreed ? (inside ? ", inside the safety interval" : ", but left the safety interval") : "");
   if constexpr (kExact) {
     if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
   }
@@ -211,8 +221,10 @@ void RunSimulate(const SimulateOptions& o) {
 
 void AddSimulateCommand(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Run a scenario with the exact or the fast engine");
-  auto* path = cmd->add_option("scenario", options->scenario_path, "Scenario JSON file, or - for stdin");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Run a scenario with the exact or the fast engine");
+  auto* path =
+      cmd->add_option("scenario", options->scenario_path, "Scenario JSON file, or - for stdin");
   auto* example = cmd->add_option("--example", options->example,
                                   "Run an embedded example (examples/NAME.json) instead of a file");
   path->excludes(example);
@@ -220,7 +232,8 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "fast"}));
   cmd->add_option("--steps", options->steps, "Number of steps K (overrides the scenario's)");
   cmd->add_option("--csv", options->csv, "Write k,agent,x,v rows to FILE, or - for stdout");
-  cmd->add_option("--decimal", options->decimal, "Print N significant digits instead of exact fractions");
+  cmd->add_option("--decimal", options->decimal,
+                  "Print N significant digits instead of exact fractions");
   cmd->add_flag("--allow-alpha-T-violation", options->allow_alpha_t_violation,
                 "Run even though condition eqn:alpha_T fails");
   cmd->add_flag("--verify-matrices", options->verify_matrices,

@@ -29,13 +29,18 @@ int64_t DelayOf(const Scenario& s, int j, int i, int64_t k) {
 class Comparison {
  public:
   explicit Comparison(const Scenario& scenario)
-      : exact_(scenario), fast_(scenario), bound_(fast_), s_(exact_.scenario()), n_(s_.num_agents()) {
+      : exact_(scenario),
+        fast_(scenario),
+        bound_(fast_),
+        s_(exact_.scenario()),
+        n_(s_.num_agents()) {
     for (int64_t t = -s_.tau; t <= 0; ++t) Record(t);
   }
 
   DifferentialResult Run(int64_t steps) {
     if (CheckValues()) {
-      while (exact_.k() < steps && result_.outcome == DifferentialResult::Outcome::kAgree) StepAndCheck();
+      while (exact_.k() < steps && result_.outcome == DifferentialResult::Outcome::kAgree)
+        StepAndCheck();
     }
     result_.final_position_bound = bound_.position_hat_error();
     result_.final_velocity_bound = bound_.velocity_error();
@@ -65,7 +70,8 @@ class Comparison {
       if (s_.IsMalicious(i)) {
         if (dx > FromDouble(bound_.sample_error(i))) {
           Fail(DifferentialResult::Outcome::kMismatch,
-               fmt::format("k = {}: malicious agent {} position differs by {}", k, i + 1, ToDouble(dx)));
+               fmt::format("k = {}: malicious agent {} position differs by {}", k, i + 1,
+                           ToDouble(dx)));
           return false;
         }
         continue;
@@ -74,8 +80,9 @@ class Comparison {
       const Rational dv = Abs(FromDouble(fast_.velocity(i)) - exact_.velocity(i));
       if (dx > position_bound || dv > velocity_bound) {
         Fail(DifferentialResult::Outcome::kMismatch,
-             fmt::format("k = {}: agent {} differs by {} in x-hat (bound {}), {} in v (bound {})", k, i + 1,
-                         ToDouble(dx), bound_.position_hat_error(), ToDouble(dv), bound_.velocity_error()));
+             fmt::format("k = {}: agent {} differs by {} in x-hat (bound {}), {} in v (bound {})",
+                         k, i + 1, ToDouble(dx), bound_.position_hat_error(), ToDouble(dv),
+                         bound_.velocity_error()));
         return false;
       }
     }
@@ -92,11 +99,14 @@ class Comparison {
   bool NearTie(int i, int64_t k, int j, const std::vector<int>& received,
                const std::vector<double>& err, double own_error) const {
     auto time = [&](int l) { return k - DelayOf(s_, l, i, k); };
-    auto inexact = [&](int l, int64_t t) { return FromDouble(fast_.position_hat(l, t)) != X(l, t); };
+    auto inexact = [&](int l, int64_t t) {
+      return FromDouble(fast_.position_hat(l, t)) != X(l, t);
+    };
     const Rational& own = X(i, k);
     const Rational& xj = X(j, time(j));
     const bool j_inexact = inexact(j, time(j));
-    if ((j_inexact || inexact(i, k)) && Abs(Rational(xj - own)) <= UpperSum(err[j], own_error)) return true;
+    if ((j_inexact || inexact(i, k)) && Abs(Rational(xj - own)) <= UpperSum(err[j], own_error))
+      return true;
     for (int l : received) {
       if (l == j || !(j_inexact || inexact(l, time(l)))) continue;
       if (Abs(Rational(xj - X(l, time(l)))) <= UpperSum(err[j], err[l])) return true;
@@ -115,11 +125,13 @@ class Comparison {
     for (int i = 0; i < n_; ++i) {
       if (s_.IsMalicious(i)) continue;
       if (exact_.updated_last_step(i) != fast_.updated_last_step(i)) {
-        return Fail(DifferentialResult::Outcome::kMismatch, fmt::format("k = {}: agent {} update time differs", k, i + 1));
+        return Fail(DifferentialResult::Outcome::kMismatch,
+                    fmt::format("k = {}: agent {} update time differs", k, i + 1));
       }
       if (!exact_.updated_last_step(i)) continue;  // decisions are held
       if (exact_.missed(i) != fast_.missed(i)) {
-        return Fail(DifferentialResult::Outcome::kMismatch, fmt::format("k = {}: agent {} missed count differs", k, i + 1));
+        return Fail(DifferentialResult::Outcome::kMismatch,
+                    fmt::format("k = {}: agent {} missed count differs", k, i + 1));
       }
       const std::vector<HeldSample>& used = exact_.used(i);
       const std::vector<FastSample> kept = fast_.kept(i);
@@ -129,16 +141,20 @@ class Comparison {
         std::vector<int> received = exact_ignored;
         for (const HeldSample& h : used) received.push_back(h.neighbour);
         std::vector<int> differing;
-        std::set_symmetric_difference(exact_ignored.begin(), exact_ignored.end(), fast_ignored.begin(),
-                                      fast_ignored.end(), std::back_inserter(differing));
+        std::set_symmetric_difference(exact_ignored.begin(), exact_ignored.end(),
+                                      fast_ignored.begin(), fast_ignored.end(),
+                                      std::back_inserter(differing));
         for (int j : differing) {
           if (!NearTie(i, k, j, received, err, own_error)) {
-            return Fail(DifferentialResult::Outcome::kMismatch,
-                        fmt::format("k = {}: agent {} trims neighbour {} differently with no near tie", k, i + 1, j + 1));
+            return Fail(
+                DifferentialResult::Outcome::kMismatch,
+                fmt::format("k = {}: agent {} trims neighbour {} differently with no near tie", k,
+                            i + 1, j + 1));
           }
         }
         return Fail(DifferentialResult::Outcome::kNearTie,
-                    fmt::format("k = {}: agent {} trims differently at a near tie (bound {})", k, i + 1, own_error));
+                    fmt::format("k = {}: agent {} trims differently at a near tie (bound {})", k,
+                                i + 1, own_error));
       }
       bool same = used.size() == kept.size();
       for (size_t q = 0; same && q < used.size(); ++q) {
@@ -148,7 +164,8 @@ class Comparison {
       }
       if (!same) {
         return Fail(DifferentialResult::Outcome::kMismatch,
-                    fmt::format("k = {}: agent {} kept samples (neighbour, time, weight) differ", k, i + 1));
+                    fmt::format("k = {}: agent {} kept samples (neighbour, time, weight) differ", k,
+                                i + 1));
       }
     }
     if (CheckValues()) ++result_.steps_compared;

@@ -7,9 +7,7 @@
 
 namespace dpmsr {
 
-std::string EdgeName(const Edge& e) {
-  return fmt::format("({},{})", e.from + 1, e.to + 1);
-}
+std::string EdgeName(const Edge& e) { return fmt::format("({},{})", e.from + 1, e.to + 1); }
 
 Digraph::Digraph(int num_agents, std::vector<Edge> edges)
     : num_agents_(num_agents), edges_(std::move(edges)) {
@@ -19,13 +17,11 @@ Digraph::Digraph(int num_agents, std::vector<Edge> edges)
   }
   for (const Edge& e : edges_) {
     if (e.from < 0 || e.from >= num_agents || e.to < 0 || e.to >= num_agents) {
-      throw std::invalid_argument(fmt::format(
-          "edge [{},{}] names an agent outside 1..{}", e.from + 1, e.to + 1,
-          num_agents));
+      throw std::invalid_argument(fmt::format("edge [{},{}] names an agent outside 1..{}",
+                                              e.from + 1, e.to + 1, num_agents));
     }
     if (e.from == e.to) {
-      throw std::invalid_argument(
-          fmt::format("edge [{},{}] is a self-loop", e.from + 1, e.to + 1));
+      throw std::invalid_argument(fmt::format("edge [{},{}] is a self-loop", e.from + 1, e.to + 1));
     }
   }
   std::sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) {
@@ -33,8 +29,8 @@ Digraph::Digraph(int num_agents, std::vector<Edge> edges)
   });
   for (size_t e = 1; e < edges_.size(); ++e) {
     if (edges_[e] == edges_[e - 1]) {
-      throw std::invalid_argument(fmt::format(
-          "edge [{},{}] is listed twice", edges_[e].from + 1, edges_[e].to + 1));
+      throw std::invalid_argument(
+          fmt::format("edge [{},{}] is listed twice", edges_[e].from + 1, edges_[e].to + 1));
     }
   }
   in_offsets_.assign(num_agents + 1, 0);
@@ -52,9 +48,7 @@ int Digraph::EdgeIndex(int from, int to) const {
   return (it != last && *it == from) ? static_cast<int>(it - in_.begin()) : -1;
 }
 
-bool Digraph::HasEdge(int from, int to) const {
-  return EdgeIndex(from, to) >= 0;
-}
+bool Digraph::HasEdge(int from, int to) const { return EdgeIndex(from, to) >= 0; }
 
 Digraph Digraph::Symmetrized() const {
   std::vector<Edge> all = edges_;

@@ -51,9 +51,9 @@ class Digraph {
 
  private:
   int num_agents_ = 0;
-  std::vector<Edge> edges_;       // sorted by (to, from)
-  std::vector<int> in_offsets_;   // size n + 1, CSR offsets into in_
-  std::vector<int> in_;           // concatenated in-neighbour lists
+  std::vector<Edge> edges_;      // sorted by (to, from)
+  std::vector<int> in_offsets_;  // size n + 1, CSR offsets into in_
+  std::vector<int> in_;          // concatenated in-neighbour lists
 };
 
 // "(j,i)" in the paper's 1-based numbering, for error messages.

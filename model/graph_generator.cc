@@ -19,7 +19,8 @@ constexpr int64_t kMaxIndex = std::numeric_limits<int>::max();
 int64_t ReadInteger(const nlohmann::json& spec, const char* key) {
   const nlohmann::json& value = spec.at(key);
   if (!value.is_number_integer()) {
-    throw InputError(std::string("graph.") + key, fmt::format("must be an integer, got {}", value.dump()));
+    throw InputError(std::string("graph.") + key,
+                     fmt::format("must be an integer, got {}", value.dump()));
   }
   return value.get<int64_t>();
 }
@@ -27,10 +28,12 @@ int64_t ReadInteger(const nlohmann::json& spec, const char* key) {
 }  // namespace
 
 GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec) {
-  if (!spec.is_object()) throw InputError("graph", "must be an object {\"generator\": ..., \"agents\": ..., ...}");
+  if (!spec.is_object())
+    throw InputError("graph", "must be an object {\"generator\": ..., \"agents\": ..., ...}");
   for (const auto& [key, value] : spec.items()) {
     if (key != "generator" && key != "agents" && key != "k" && key != "seed") {
-      throw InputError("graph", fmt::format("unknown key \"{}\" (known: generator, agents, k, seed)", key));
+      throw InputError("graph",
+                       fmt::format("unknown key \"{}\" (known: generator, agents, k, seed)", key));
     }
   }
   for (const char* key : {"generator", "agents", "k"}) {
@@ -45,35 +48,44 @@ GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec) {
   return out;
 }
 
-int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges) { return 13 * edges + 400 * agents; }
+int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges) {
+  return 13 * edges + 400 * agents;
+}
 
 int64_t PhysicalMemoryBytes() {
-  return static_cast<int64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<int64_t>(sysconf(_SC_PAGE_SIZE));
+  return static_cast<int64_t>(sysconf(_SC_PHYS_PAGES)) *
+         static_cast<int64_t>(sysconf(_SC_PAGE_SIZE));
 }
 
 Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
   if (spec.generator != "k-in") {
-    throw InputError("graph.generator", fmt::format("unknown generator \"{}\" (known: k-in)", spec.generator));
+    throw InputError("graph.generator",
+                     fmt::format("unknown generator \"{}\" (known: k-in)", spec.generator));
   }
   if (spec.agents < 2 || spec.agents > kMaxIndex) {
-    throw InputError("graph.agents", fmt::format("must be in 2..{}, got {}", kMaxIndex, spec.agents));
+    throw InputError("graph.agents",
+                     fmt::format("must be in 2..{}, got {}", kMaxIndex, spec.agents));
   }
   if (spec.k < 0 || spec.k >= spec.agents) {
-    throw InputError("graph.k", fmt::format("must be in 0..agents-1 = 0..{} (an agent cannot receive itself), got {}",
-                                            spec.agents - 1, spec.k));
+    throw InputError(
+        "graph.k",
+        fmt::format("must be in 0..agents-1 = 0..{} (an agent cannot receive itself), got {}",
+                    spec.agents - 1, spec.k));
   }
   if (spec.seed < 0) throw InputError("graph.seed", fmt::format("must be >= 0, got {}", spec.seed));
   if (spec.k > 0 && spec.agents > kMaxIndex / spec.k) {
-    throw InputError("graph", fmt::format("agents * k = {} edges exceeds the limit of {} edges", spec.agents * spec.k,
-                                          kMaxIndex));
+    throw InputError("graph", fmt::format("agents * k = {} edges exceeds the limit of {} edges",
+                                          spec.agents * spec.k, kMaxIndex));
   }
   const int64_t edges = spec.agents * spec.k;
   const int64_t need = EstimatedSimulationBytes(spec.agents, edges);
   const int64_t have = PhysicalMemoryBytes();
   if (have > 0 && need > have) {
-    throw InputError("graph.agents", fmt::format("{} agents with k = {} need about {:.1f} GB to simulate, more than "
-                                                 "this machine's {:.1f} GB of memory",
-                                                 spec.agents, spec.k, need / 1e9, have / 1e9));
+    throw InputError(
+        "graph.agents",
+        fmt::format("{} agents with k = {} need about {:.1f} GB to simulate, more than "
+                    "this machine's {:.1f} GB of memory",
+                    spec.agents, spec.k, need / 1e9, have / 1e9));
   }
   const int n = static_cast<int>(spec.agents);
   const int k = static_cast<int>(spec.k);

@@ -93,8 +93,7 @@ Rational ParseRational(std::string_view text) {
   std::string digits = std::string(int_part) + std::string(frac_part);
   exp10 -= static_cast<int>(frac_part.size());
   const BigInt num = Decimal(digits.empty() ? std::string("0") : digits);
-  Rational value = exp10 >= 0 ? Rational(BigInt(num * Pow10(exp10)))
-                              : Rational(num, Pow10(-exp10));
+  Rational value = exp10 >= 0 ? Rational(BigInt(num * Pow10(exp10))) : Rational(num, Pow10(-exp10));
   return negative ? Rational(-value) : value;
 }
 

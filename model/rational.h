@@ -15,8 +15,8 @@ namespace dpmsr {
 // expression, and Eigen sees an ordinary value type.
 using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational,
                                                boost::multiprecision::et_off>;
-using BigInt = boost::multiprecision::number<boost::multiprecision::gmp_int,
-                                             boost::multiprecision::et_off>;
+using BigInt =
+    boost::multiprecision::number<boost::multiprecision::gmp_int, boost::multiprecision::et_off>;
 
 // Largest |exponent| accepted in scientific notation; 1e100000 would already
 // be a 40 KB integer, which is never what a scenario means.

@@ -26,7 +26,8 @@ int Scenario::MaliciousIndex(int agent) const {
   // this is asked per agent and per neighbour in the engines' step loops.
   auto it = std::lower_bound(malicious.begin(), malicious.end(), agent,
                              [](const MaliciousAgent& m, int a) { return m.agent < a; });
-  return it != malicious.end() && it->agent == agent ? static_cast<int>(it - malicious.begin()) : -1;
+  return it != malicious.end() && it->agent == agent ? static_cast<int>(it - malicious.begin())
+                                                     : -1;
 }
 
 bool Scenario::IsAsynchronous() const {

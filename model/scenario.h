@@ -35,7 +35,7 @@ enum class WeightPolicy {
 struct UpdateSchedule {
   enum class Kind { kEveryStep, kPeriodic, kTimes };
   Kind kind = Kind::kEveryStep;
-  int64_t period = 1;          // kPeriodic: k = offset + m * period
+  int64_t period = 1;  // kPeriodic: k = offset + m * period
   int64_t offset = 0;
   std::vector<int64_t> times;  // kTimes: ascending, distinct
   bool IsUpdateTime(int64_t k) const;
@@ -83,7 +83,7 @@ struct Scenario {
   MaliciousModel model = MaliciousModel::kFTotal;
   Algorithm algorithm = Algorithm::kDpMsr;
   WeightPolicy weights = WeightPolicy::kKept;
-  std::vector<Rational> edge_weights;  // kExplicit: one per graph.edges()
+  std::vector<Rational> edge_weights;   // kExplicit: one per graph.edges()
   std::vector<Rational> x0, v0, delta;  // physical positions x, not x-hat
   // history[l-1] = x[-l] for l = 1..tau (physical positions); together with
   // x0 it forms z[0]. Empty means x0 repeated (nothing is materialised, so a

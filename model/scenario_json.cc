@@ -67,11 +67,12 @@ class ExactDomBuilder {
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) {
     const std::string what = ex.what();
-    throw InputError(std::string(source_),
-                     fmt::format("invalid JSON near byte {}: {}{}", position, what,
-                                 what.find("overflow") != std::string::npos
-                                     ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
-                                     : ""));
+    throw InputError(
+        std::string(source_),
+        fmt::format("invalid JSON near byte {}: {}{}", position, what,
+                    what.find("overflow") != std::string::npos
+                        ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
+                        : ""));
   }
 
   json Take() { return std::move(root_); }
@@ -146,7 +147,8 @@ int64_t ReadInt(const json& v, const std::string& field, int64_t lo, int64_t hi)
 }
 
 bool ReadBool(const json& v, const std::string& field) {
-  if (!v.is_boolean()) throw InputError(field, fmt::format("expected true or false, got {}", Describe(v)));
+  if (!v.is_boolean())
+    throw InputError(field, fmt::format("expected true or false, got {}", Describe(v)));
   return v.get<bool>();
 }
 
@@ -206,7 +208,8 @@ constexpr int kUniformBits = 20;
 std::vector<Rational> ReadValues(const json& v, const std::string& field, int n) {
   if (!v.is_object()) return ReadRationals(v, field);
   const std::string kind = v.contains("generator") && v["generator"].is_string()
-                               ? v["generator"].get<std::string>() : "";
+                               ? v["generator"].get<std::string>()
+                               : "";
   if (kind == "constant") {
     RejectUnknownKeys(v, field, {"generator", "value"});
     if (!v.contains("value")) throw InputError(field + ".value", "missing (required)");
@@ -219,7 +222,9 @@ std::vector<Rational> ReadValues(const json& v, const std::string& field, int n)
     }
     const Rational lo = ReadRational(v["lo"], field + ".lo");
     const Rational hi = ReadRational(v["hi"], field + ".hi");
-    if (hi < lo) throw InputError(field + ".hi", fmt::format("{} is below lo = {}", FormatExact(hi), FormatExact(lo)));
+    if (hi < lo)
+      throw InputError(field + ".hi",
+                       fmt::format("{} is below lo = {}", FormatExact(hi), FormatExact(lo)));
     const int64_t seed = v.contains("seed") ? ReadInt(v["seed"], field + ".seed", 0, INT64_MAX) : 0;
     SplitMix64 rng(static_cast<uint64_t>(seed));
     const Rational step = (hi - lo) / Rational(BigInt(1) << kUniformBits);
@@ -227,8 +232,10 @@ std::vector<Rational> ReadValues(const json& v, const std::string& field, int n)
     for (Rational& x : out) x = lo + step * Rational(rng.Below((uint64_t{1} << kUniformBits) + 1));
     return out;
   }
-  throw InputError(field + ".generator", fmt::format(
-      "expected a list of numbers or a generator \"constant\" or \"uniform\", got {}", Describe(v)));
+  throw InputError(
+      field + ".generator",
+      fmt::format("expected a list of numbers or a generator \"constant\" or \"uniform\", got {}",
+                  Describe(v)));
 }
 
 std::vector<int64_t> ReadTimes(const json& v, const std::string& field) {
@@ -263,8 +270,8 @@ Edge ReadEdge(const json& v, const std::string& field, int n) {
   const int64_t j = ReadInt(v[0], field + "[0]", INT64_MIN, INT64_MAX);
   const int64_t i = ReadInt(v[1], field + "[1]", INT64_MIN, INT64_MAX);
   if (j < 1 || j > n || i < 1 || i > n) {
-    throw InputError(field, fmt::format("edge [{},{}] names an unknown agent (agents are 1..{})",
-                                        j, i, n));
+    throw InputError(
+        field, fmt::format("edge [{},{}] names an unknown agent (agents are 1..{})", j, i, n));
   }
   return {static_cast<int>(j - 1), static_cast<int>(i - 1)};
 }
@@ -280,8 +287,9 @@ Digraph ReadGraph(const json& v, const std::string& field, int n, bool undirecte
   try {
     return Digraph(n, std::move(edges));
   } catch (const std::invalid_argument& e) {
-    throw InputError(field, std::string(e.what()) +
-                                (undirected ? " (\"undirected\": true adds every reverse edge)" : ""));
+    throw InputError(field,
+                     std::string(e.what()) +
+                         (undirected ? " (\"undirected\": true adds every reverse edge)" : ""));
   }
 }
 
@@ -326,16 +334,37 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   const json root = builder.Take();
   ExpectObject(root, std::string(source));
   RejectUnknownKeys(root, "",
-                    {"description", "graph", "agents", "edges", "undirected", "T", "alpha", "f", "model",
-                     "algorithm", "weights", "x0", "v0", "delta", "history", "malicious",
-                     "updates", "delays", "tau", "steps", "edge_sets", "edge_set_period",
+                    {"description",
+                     "graph",
+                     "agents",
+                     "edges",
+                     "undirected",
+                     "T",
+                     "alpha",
+                     "f",
+                     "model",
+                     "algorithm",
+                     "weights",
+                     "x0",
+                     "v0",
+                     "delta",
+                     "history",
+                     "malicious",
+                     "updates",
+                     "delays",
+                     "tau",
+                     "steps",
+                     "edge_sets",
+                     "edge_set_period",
                      "allow_alpha_T_violation"});
   const bool generated = root.contains("graph");
   if (generated && (root.contains("agents") || root.contains("edges"))) {
-    throw InputError("graph", "give either a generated \"graph\" or \"agents\" and \"edges\", not both");
+    throw InputError("graph",
+                     "give either a generated \"graph\" or \"agents\" and \"edges\", not both");
   }
   for (const char* required : {"agents", "edges", "T", "alpha", "f", "x0", "v0"}) {
-    if (generated && (std::string(required) == "agents" || std::string(required) == "edges")) continue;
+    if (generated && (std::string(required) == "agents" || std::string(required) == "edges"))
+      continue;
     if (!root.contains(required)) throw InputError(required, "missing (required)");
   }
   Scenario s;
@@ -344,20 +373,23 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
     s.graph = GenerateGraph(ParseGraphGenerator(root["graph"]));
     if (undirected) s.graph = s.graph.Symmetrized();
   } else {
-    s.graph = ReadGraph(root["edges"], "edges",
-                        static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000)), undirected);
+    s.graph =
+        ReadGraph(root["edges"], "edges",
+                  static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000)), undirected);
   }
   const int n = s.graph.num_agents();
   s.T = ReadRational(root["T"], "T");
   s.alpha = ReadRational(root["alpha"], "alpha");
   s.f = static_cast<int>(ReadInt(root["f"], "f", INT32_MIN, INT32_MAX));
   if (root.contains("model")) {
-    s.model = ReadChoice<MaliciousModel>(root["model"], "model",
-                                         {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
+    s.model = ReadChoice<MaliciousModel>(
+        root["model"], "model",
+        {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
   }
   if (root.contains("algorithm")) {
-    s.algorithm = ReadChoice<Algorithm>(root["algorithm"], "algorithm",
-                                        {{"dp-msr", Algorithm::kDpMsr}, {"conventional", Algorithm::kConventional}});
+    s.algorithm = ReadChoice<Algorithm>(
+        root["algorithm"], "algorithm",
+        {{"dp-msr", Algorithm::kDpMsr}, {"conventional", Algorithm::kConventional}});
   }
   if (root.contains("weights")) {
     const json& w = root["weights"];
@@ -377,19 +409,23 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
         }
         const Edge e = ReadEdge(w[k]["edge"], field + ".edge", n);
         const int index = s.graph.EdgeIndex(e.from, e.to);
-        if (index < 0) throw InputError(field + ".edge", EdgeName(e) + " is not an edge of the graph");
+        if (index < 0)
+          throw InputError(field + ".edge", EdgeName(e) + " is not an edge of the graph");
         if (given[index]) throw InputError(field + ".edge", EdgeName(e) + " has two weights");
         given[index] = ReadRational(w[k]["weight"], field + ".weight");
       }
       for (int index = 0; index < s.graph.num_edges(); ++index) {
         if (!given[index]) {
-          throw InputError("weights", "edge " + EdgeName(s.graph.edges()[index]) + " has no weight");
+          throw InputError("weights",
+                           "edge " + EdgeName(s.graph.edges()[index]) + " has no weight");
         }
         s.edge_weights.push_back(*given[index]);
       }
     } else {
-      throw InputError("weights", fmt::format(
-          "expected \"kept\", \"degree\" or a list of {{\"edge\", \"weight\"}}, got {}", Describe(w)));
+      throw InputError(
+          "weights",
+          fmt::format("expected \"kept\", \"degree\" or a list of {{\"edge\", \"weight\"}}, got {}",
+                      Describe(w)));
     }
   }
   s.x0 = ReadValues(root["x0"], "x0", n);
@@ -398,7 +434,7 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
                                    : std::vector<Rational>(n, Rational(0));
   s.tau = root.contains("tau") ? ReadInt(root["tau"], "tau", INT64_MIN, INT64_MAX) : 0;
   s.steps = root.contains("steps") ? ReadInt(root["steps"], "steps", INT64_MIN + 1, INT64_MAX)
-                                  : kStepsNotGiven;
+                                   : kStepsNotGiven;
   if (root.contains("history")) {
     const json& h = ExpectArray(root["history"], "history");
     for (size_t l = 0; l < h.size(); ++l) {
@@ -414,8 +450,9 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
       ExpectObject(value, field);
       RejectUnknownKeys(value, field, {"strategy", "positions", "omit"});
       if (value.contains("strategy") && value["strategy"] != "positions") {
-        throw InputError(field + ".strategy",
-                         fmt::format("unknown strategy {} (known: \"positions\")", Describe(value["strategy"])));
+        throw InputError(
+            field + ".strategy",
+            fmt::format("unknown strategy {} (known: \"positions\")", Describe(value["strategy"])));
       }
       if (!value.contains("positions")) throw InputError(field, "needs \"positions\"");
       agent.positions = ReadRationals(value["positions"], field + ".positions");
@@ -482,8 +519,8 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
   if (root.contains("edge_set_period")) {
     s.edge_set_period = ReadInt(root["edge_set_period"], "edge_set_period", 1, INT64_MAX);
   }
-  s.allow_alpha_T_violation =
-      root.contains("allow_alpha_T_violation") && ReadBool(root["allow_alpha_T_violation"], "allow_alpha_T_violation");
+  s.allow_alpha_T_violation = root.contains("allow_alpha_T_violation") &&
+                              ReadBool(root["allow_alpha_T_violation"], "allow_alpha_T_violation");
   return s;
 }
 
@@ -503,34 +540,40 @@ void Validate(const Scenario& s) {
   const int n = s.num_agents();
   if (n < 2) throw InputError("agents", fmt::format("need at least 2 agents, got {}", n));
   if (s.T <= 0) throw InputError("T", fmt::format("must be > 0, got {}", FormatExact(s.T)));
-  if (s.alpha <= 0) throw InputError("alpha", fmt::format("must be > 0, got {}", FormatExact(s.alpha)));
+  if (s.alpha <= 0)
+    throw InputError("alpha", fmt::format("must be > 0, got {}", FormatExact(s.alpha)));
   // Condition `eqn:alpha_T`: 1 + T^2/2 <= alpha T <= 2 - T^2/2.
   const Rational half_t2 = s.T * s.T / 2;
   const Rational alpha_t = s.alpha * s.T;
   if (!s.allow_alpha_T_violation && (alpha_t < 1 + half_t2 || alpha_t > 2 - half_t2)) {
-    throw InputError("alpha", fmt::format(
-        "condition eqn:alpha_T fails: need 1 + T^2/2 <= alpha*T <= 2 - T^2/2, i.e. {} <= {} <= {} "
-        "(T = {}, alpha = {}); the lemmas then fail. Set \"allow_alpha_T_violation\": true "
-        "or pass --allow-alpha-T-violation to run anyway",
-        FormatSignificant(1 + half_t2, 6), FormatSignificant(alpha_t, 6),
-        FormatSignificant(2 - half_t2, 6), FormatExact(s.T), FormatExact(s.alpha)));
+    throw InputError(
+        "alpha",
+        fmt::format(
+            "condition eqn:alpha_T fails: need 1 + T^2/2 <= alpha*T <= 2 - T^2/2, i.e. {} <= {} <= "
+            "{} "
+            "(T = {}, alpha = {}); the lemmas then fail. Set \"allow_alpha_T_violation\": true "
+            "or pass --allow-alpha-T-violation to run anyway",
+            FormatSignificant(1 + half_t2, 6), FormatSignificant(alpha_t, 6),
+            FormatSignificant(2 - half_t2, 6), FormatExact(s.T), FormatExact(s.alpha)));
   }
   if (s.f < 0) throw InputError("f", fmt::format("must be >= 0, got {}", s.f));
   if (s.tau < 0) throw InputError("tau", fmt::format("must be >= 0, got {}", s.tau));
   if (s.steps < 0) {
-    throw InputError("steps", s.steps == kStepsNotGiven ? "missing: give \"steps\" in the scenario or --steps"
-                                            : fmt::format("must be >= 0, got {}", s.steps));
+    throw InputError("steps", s.steps == kStepsNotGiven
+                                  ? "missing: give \"steps\" in the scenario or --steps"
+                                  : fmt::format("must be >= 0, got {}", s.steps));
   }
   for (const auto& [name, values] :
        {std::pair{"x0", &s.x0}, std::pair{"v0", &s.v0}, std::pair{"delta", &s.delta}}) {
     if (static_cast<int>(values->size()) != n) {
-      throw InputError(name, fmt::format("has {} entries, expected one per agent ({})",
-                                         values->size(), n));
+      throw InputError(
+          name, fmt::format("has {} entries, expected one per agent ({})", values->size(), n));
     }
   }
   if (!s.history.empty() && static_cast<int64_t>(s.history.size()) != s.tau) {
-    throw InputError("history", fmt::format("has {} rows, expected tau = {} rows (x[-1] .. x[-tau])",
-                                            s.history.size(), s.tau));
+    throw InputError("history",
+                     fmt::format("has {} rows, expected tau = {} rows (x[-1] .. x[-tau])",
+                                 s.history.size(), s.tau));
   }
   for (size_t l = 0; l < s.history.size(); ++l) {
     if (static_cast<int>(s.history[l].size()) != n) {
@@ -556,9 +599,11 @@ void Validate(const Scenario& s) {
   for (int i = 0; i < n; ++i) {
     const UpdateSchedule& u = s.updates[i];
     const std::string field = fmt::format("updates.{}", i + 1);
-    if (u.kind == UpdateSchedule::Kind::kPeriodic && (u.period < 1 || u.offset < 0 || u.offset >= u.period)) {
-      throw InputError(field, fmt::format("need period >= 1 and 0 <= offset < period, got {} and {}",
-                                          u.period, u.offset));
+    if (u.kind == UpdateSchedule::Kind::kPeriodic &&
+        (u.period < 1 || u.offset < 0 || u.offset >= u.period)) {
+      throw InputError(
+          field, fmt::format("need period >= 1 and 0 <= offset < period, got {} and {}", u.period,
+                             u.offset));
     }
     if (u.kind == UpdateSchedule::Kind::kTimes &&
         !std::is_sorted(u.times.begin(), u.times.end(), std::less_equal<>())) {
@@ -567,7 +612,8 @@ void Validate(const Scenario& s) {
   }
   for (const EdgeDelay& d : s.delays) {
     const std::string field = "delays " + EdgeName(d.edge);
-    if (!s.graph.HasEdge(d.edge.from, d.edge.to)) throw InputError(field, "not an edge of the graph");
+    if (!s.graph.HasEdge(d.edge.from, d.edge.to))
+      throw InputError(field, "not an edge of the graph");
     if (d.delays.empty()) throw InputError(field, "the list of delays is empty");
     for (int64_t value : d.delays) {
       if (value < 0 || value > s.tau) {
@@ -590,24 +636,26 @@ void Validate(const Scenario& s) {
     }
     for (int i = 0; i < n; ++i) {
       if (row_sum[i] > 1) {
-        throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1",
-                                                i + 1, FormatExact(row_sum[i])));
+        throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1", i + 1,
+                                                FormatExact(row_sum[i])));
       }
     }
   }
   for (size_t p = 0; p < s.edge_sets.size(); ++p) {
     const std::string field = fmt::format("edge_sets[{}]", p);
-    if (p == 0 && s.edge_sets[0].from != 0) throw InputError(field + ".from", "the first piece must start at 0");
+    if (p == 0 && s.edge_sets[0].from != 0)
+      throw InputError(field + ".from", "the first piece must start at 0");
     if (p > 0 && s.edge_sets[p].from <= s.edge_sets[p - 1].from) {
       throw InputError(field + ".from", "pieces must start at strictly increasing times");
     }
     if (s.edge_set_period > 0 && s.edge_sets[p].from >= s.edge_set_period) {
-      throw InputError(field + ".from", fmt::format("starts at or after edge_set_period = {}",
-                                                    s.edge_set_period));
+      throw InputError(field + ".from",
+                       fmt::format("starts at or after edge_set_period = {}", s.edge_set_period));
     }
     for (const Edge& e : s.edge_sets[p].graph.edges()) {
       if (!s.graph.HasEdge(e.from, e.to)) {
-        throw InputError(field + ".edges", EdgeName(e) + " is not an edge of \"edges\" (the union graph)");
+        throw InputError(field + ".edges",
+                         EdgeName(e) + " is not an edge of \"edges\" (the union graph)");
       }
     }
   }
@@ -619,7 +667,8 @@ void Validate(const Scenario& s) {
   // neighbour j it uses is k - s old, s the sampling time; it must be <= tau.
   std::vector<int64_t> delay_of_edge(s.graph.num_edges(), -1);
   for (size_t d = 0; d < s.delays.size(); ++d) {
-    delay_of_edge[s.graph.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] = static_cast<int64_t>(d);
+    delay_of_edge[s.graph.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] =
+        static_cast<int64_t>(d);
   }
   for (int i = 0; i < n; ++i) {
     // An agent updating at every step holds nothing: its effective delays
@@ -641,11 +690,14 @@ void Validate(const Scenario& s) {
         }
       }
       if (k - oldest_sample > s.tau) {
-        throw InputError("tau", fmt::format(
-            "agent {} at time {} uses a position sampled at time {}{}: effective delay {} exceeds "
-            "tau = {}; declare \"tau\": {} or more, or update more often",
-            i + 1, k, oldest_sample, oldest_from >= 0 ? fmt::format(" (from agent {})", oldest_from + 1) : "",
-            k - oldest_sample, s.tau, k - oldest_sample));
+        throw InputError(
+            "tau",
+            fmt::format("agent {} at time {} uses a position sampled at time {}{}: effective delay "
+                        "{} exceeds "
+                        "tau = {}; declare \"tau\": {} or more, or update more often",
+                        i + 1, k, oldest_sample,
+                        oldest_from >= 0 ? fmt::format(" (from agent {})", oldest_from + 1) : "",
+                        k - oldest_sample, s.tau, k - oldest_sample));
       }
     }
   }
@@ -656,7 +708,8 @@ std::vector<std::string> ModelWarnings(const Scenario& s) {
   const int n_m = static_cast<int>(s.malicious.size());
   if (s.model == MaliciousModel::kFTotal && n_m > s.f) {
     warnings.push_back(fmt::format(
-        "{} malicious agents exceed f = {} of the f-total model: the theorems make no promise", n_m, s.f));
+        "{} malicious agents exceed f = {} of the f-total model: the theorems make no promise", n_m,
+        s.f));
   }
   if (s.model == MaliciousModel::kFLocal) {
     for (int i = 0; i < s.num_agents(); ++i) {
@@ -664,9 +717,11 @@ std::vector<std::string> ModelWarnings(const Scenario& s) {
       int count = 0;
       for (int j : s.graph.in_neighbours(i)) count += s.IsMalicious(j) ? 1 : 0;
       if (count > s.f) {
-        warnings.push_back(fmt::format(
-            "normal agent {} has {} malicious in-neighbours, more than f = {} of the f-local model: "
-            "the theorems make no promise", i + 1, count, s.f));
+        warnings.push_back(
+            fmt::format("normal agent {} has {} malicious in-neighbours, more than f = {} of the "
+                        "f-local model: "
+                        "the theorems make no promise",
+                        i + 1, count, s.f));
       }
     }
   }
@@ -686,7 +741,8 @@ std::string ToJson(const Scenario& s) {
     json w = json::array();
     for (int e = 0; e < s.graph.num_edges(); ++e) {
       const Edge& edge = s.graph.edges()[e];
-      w.push_back({{"edge", {edge.from + 1, edge.to + 1}}, {"weight", RationalJson(s.edge_weights[e])}});
+      w.push_back(
+          {{"edge", {edge.from + 1, edge.to + 1}}, {"weight", RationalJson(s.edge_weights[e])}});
     }
     out["weights"] = w;
   } else {
@@ -722,8 +778,9 @@ std::string ToJson(const Scenario& s) {
   if (!s.delays.empty()) {
     json d = json::array();
     for (const EdgeDelay& delay : s.delays) {
-      d.push_back({{"edge", {delay.edge.from + 1, delay.edge.to + 1}},
-                   {"delay", delay.delays.size() == 1 ? json(delay.delays[0]) : json(delay.delays)}});
+      d.push_back(
+          {{"edge", {delay.edge.from + 1, delay.edge.to + 1}},
+           {"delay", delay.delays.size() == 1 ? json(delay.delays[0]) : json(delay.delays)}});
     }
     out["delays"] = d;
   }
@@ -731,7 +788,8 @@ std::string ToJson(const Scenario& s) {
   if (s.steps >= 0) out["steps"] = s.steps;
   if (!s.edge_sets.empty()) {
     json e = json::array();
-    for (const EdgeSetPiece& p : s.edge_sets) e.push_back({{"from", p.from}, {"edges", EdgesJson(p.graph)}});
+    for (const EdgeSetPiece& p : s.edge_sets)
+      e.push_back({{"from", p.from}, {"edges", EdgesJson(p.graph)}});
     out["edge_sets"] = e;
     if (s.edge_set_period > 0) out["edge_set_period"] = s.edge_set_period;
   }
@@ -740,7 +798,8 @@ std::string ToJson(const Scenario& s) {
   // and diffable.
   std::string text = "{";
   for (auto it = out.begin(); it != out.end(); ++it) {
-    text += (it == out.begin() ? "" : ",") + std::string("\n ") + json(it.key()).dump() + ": " + it.value().dump();
+    text += (it == out.begin() ? "" : ",") + std::string("\n ") + json(it.key()).dump() + ": " +
+            it.value().dump();
   }
   return text + "\n}";
 }

@@ -45,7 +45,8 @@ double Hat(double x, double delta, const std::string& field) {
 
 }  // namespace
 
-FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
+FastEngine::FastEngine(Scenario scenario)
+    : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
   Validate(scenario_);
   const Scenario& s = scenario_;
   const Digraph& g = s.graph;
@@ -68,12 +69,14 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
         Hat(Convert(s.x0[j], "x0[" + agent + "]"), delta_[j], "x0[" + agent + "]");
     for (int64_t l = 1; l <= s.tau; ++l) {
       const std::string field = fmt::format("history[{}][{}]", l, agent);
-      ring_[RingIndex(-l) * n_ + j] = Hat(Convert(s.HistoryPosition(l, j), field), delta_[j], field);
+      ring_[RingIndex(-l) * n_ + j] =
+          Hat(Convert(s.HistoryPosition(l, j), field), delta_[j], field);
     }
   }
   // The one slot before z[0] is never read (sampling times are >= -tau);
   // it holds x-hat[-tau] so that the ring contains no garbage.
-  for (int j = 0; j < n_; ++j) ring_[RingIndex(-s.tau - 1) * n_ + j] = ring_[RingIndex(-s.tau) * n_ + j];
+  for (int j = 0; j < n_; ++j)
+    ring_[RingIndex(-s.tau - 1) * n_ + j] = ring_[RingIndex(-s.tau) * n_ + j];
 
   malicious_index_.assign(n_, -1);
   targets_.resize(s.malicious.size());
@@ -118,7 +121,8 @@ FastEngine::FastEngine(Scenario scenario) : scenario_(std::move(scenario)), n_(s
   if (s.weights == WeightPolicy::kExplicit) {
     edge_weight_.resize(edges);
     for (int e = 0; e < edges; ++e) {
-      edge_weight_[e] = Convert(s.edge_weights[e], fmt::format("weights of edge {}", EdgeName(g.edges()[e])));
+      edge_weight_[e] =
+          Convert(s.edge_weights[e], fmt::format("weights of edge {}", EdgeName(g.edges()[e])));
     }
   }
   for (const EdgeSetPiece& piece : s.edge_sets) {
@@ -411,7 +415,8 @@ std::vector<FastSample> FastEngine::kept(int i) const {
 
 void FastEngine::Step() {
   const Scenario& s = scenario_;
-  for (size_t m = 0; m < s.malicious.size(); ++m) omitting_[s.malicious[m].agent] = s.malicious[m].OmitsAt(k_);
+  for (size_t m = 0; m < s.malicious.size(); ++m)
+    omitting_[s.malicious[m].agent] = s.malicious[m].OmitsAt(k_);
   present_now_ = nullptr;
   if (!present_.empty()) {
     const Digraph* now = &GraphAt(s, k_);
@@ -426,8 +431,9 @@ void FastEngine::Step() {
   int bad = 0;
   // num_threads: never more threads than scratch buffers, even if the caller
   // raised the OpenMP thread count after construction.
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n_ >= kParallelThreshold) \
-    num_threads(static_cast<int>(scratch_.size()))
+#pragma omp parallel for schedule(static) reduction(|                                    \
+                                                    : bad) if (n_ >= kParallelThreshold) \
+    num_threads(static_cast <int>(scratch_.size()))
   for (int i = 0; i < n_; ++i) {
     // Prefetch the current positions of the neighbours of the agent
     // kPrefetchAgents ahead. Neighbours are random, so at large n every
@@ -477,11 +483,12 @@ void FastEngine::ThrowOverflow() const {
   const double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
   for (int i = 0; i < n_; ++i) {
     if (!std::isfinite(x_next[i]) || !std::isfinite(velocity_[i])) {
-      throw std::overflow_error(fmt::format(
-          "fast engine: the state of {} agent {} at k = {} is not a finite double (x = {}, v = {}); "
-          "values this large need the exact engine (--engine exact)",
-          malicious_index_[i] >= 0 ? "malicious" : "normal", i + 1, k_ + 1, x_next[i],
-          velocity_[i]));
+      throw std::overflow_error(
+          fmt::format("fast engine: the state of {} agent {} at k = {} is not a finite double (x = "
+                      "{}, v = {}); "
+                      "values this large need the exact engine (--engine exact)",
+                      malicious_index_[i] >= 0 ? "malicious" : "normal", i + 1, k_ + 1, x_next[i],
+                      velocity_[i]));
     }
   }
 }

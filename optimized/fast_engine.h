@@ -113,13 +113,13 @@ class FastEngine {
   // `Subsec: AsynchFormulation`): u_i = held_sum_i - held_weight_i x_i - alpha v_i
   // with held_sum_i = sum_kept a_ij x-hat_j[t_j] and held_weight_i = sum_kept a_ij.
   std::vector<double> held_sum_, held_weight_;
-  std::vector<double> inverse_;         // inverse_[m] = 1.0 / m, m <= max degree + 1
+  std::vector<double> inverse_;  // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
-  std::vector<int64_t> last_update_;    // asynchronous only: agent's last update time
-  std::vector<int> malicious_index_;    // index into scenario.malicious or -1
+  std::vector<int64_t> last_update_;  // asynchronous only: agent's last update time
+  std::vector<int> malicious_index_;  // index into scenario.malicious or -1
   std::vector<uint8_t> updated_;
-  std::vector<uint8_t> omitting_;       // agent omits its transmission now
-  bool any_omissions_ = false;          // some malicious agent omits at some time
+  std::vector<uint8_t> omitting_;  // agent omits its transmission now
+  bool any_omissions_ = false;     // some malicious agent omits at some time
 
   // Per CSR slot of scenario.graph (edges() order).
   std::vector<uint8_t> status_;
@@ -129,7 +129,7 @@ class FastEngine {
   static constexpr int kDelayEscape = 255;
   std::vector<uint8_t> edge_delay_;
   std::vector<std::pair<int, int>> delay_escapes_;
-  std::vector<double> edge_weight_;      // kExplicit only
+  std::vector<double> edge_weight_;  // kExplicit only
   // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
   std::vector<std::vector<uint8_t>> present_;
   const std::vector<uint8_t>* present_now_ = nullptr;  // G0[k]; null: G0[k] = G

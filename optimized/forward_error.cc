@@ -17,7 +17,9 @@ Rational Abs(const Rational& r) { return r < 0 ? Rational(-r) : r; }
 double Up(const Rational& r) { return ToDouble(r) * kSlack + 0x1p-1074; }
 
 // |computed - exact|, exactly, for a finite double.
-Rational ErrorOf(double computed, const Rational& exact) { return Abs(FromDouble(computed) - exact); }
+Rational ErrorOf(double computed, const Rational& exact) {
+  return Abs(FromDouble(computed) - exact);
+}
 
 // Chooses c in the feasible set described in forward_error.h, exactly: the
 // unconstrained maximiser sqrt(a/T) of the slack alpha T - h - a/c - c T,
@@ -26,7 +28,8 @@ Rational ChooseC(const Rational& T, const Rational& alpha) {
   const Rational h = T * T / 2;
   const Rational a = T - alpha * h;
   const Rational b = 1 - alpha * T;
-  if (a <= 0 || h >= 1) throw std::invalid_argument("forward error bound: eqn:alpha_T does not hold");
+  if (a <= 0 || h >= 1)
+    throw std::invalid_argument("forward error bound: eqn:alpha_T does not hold");
   const Rational lo = a / (1 - h);
   const bool bounded = b < 0;
   const Rational hi = bounded ? Rational(a / -b) : Rational(lo * 4);
@@ -38,7 +41,8 @@ Rational ChooseC(const Rational& T, const Rational& alpha) {
   for (const Rational& c : {best, lo, hi, Rational((lo + hi) / 2)}) {
     if (feasible(c)) return c;
   }
-  throw std::invalid_argument("forward error bound: no convex coordinates (eqn:alpha_T does not hold)");
+  throw std::invalid_argument(
+      "forward error bound: no convex coordinates (eqn:alpha_T does not hold)");
 }
 
 }  // namespace
@@ -60,7 +64,8 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
   for (const MaliciousAgent& a : s.malicious) {
     const int j = a.agent;
     Rational worst = 0;
-    for (int64_t t = -s.tau; t <= 0; ++t) worst = std::max(worst, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
+    for (int64_t t = -s.tau; t <= 0; ++t)
+      worst = std::max(worst, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
     // The engine's targets are ToDouble(p) - ToDouble(delta), as here.
     for (const Rational& p : a.positions) {
       worst = std::max(worst, ErrorOf(ToDouble(p) - ToDouble(s.delta[j]), p - s.delta[j]));
@@ -70,7 +75,8 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
   Rational e0 = 0;
   for (int j = 0; j < s.num_agents(); ++j) {
     if (s.IsMalicious(j)) continue;
-    for (int64_t t = -s.tau; t <= 0; ++t) e0 = std::max(e0, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
+    for (int64_t t = -s.tau; t <= 0; ++t)
+      e0 = std::max(e0, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
     const Rational ex = FromDouble(engine.position_hat(j, 0)) - exact_hat(j, 0);
     const Rational ev = FromDouble(engine.velocity(j)) - s.v0[j];
     e0 = std::max(e0, Abs(Rational(ex + c * ev)));
@@ -104,7 +110,8 @@ void ForwardErrorBound::Step(FastEngine& engine) {
       weight += sample.weight;
     }
     const double U = (weighted + weight * abs_x_[i] + alpha * abs_v_[i]) * kSlack;
-    const double rho = gamma_ * (abs_x_[i] + T * abs_v_[i] + h * U + c_ * (abs_v_[i] + T * U)) * kSlack;
+    const double rho =
+        gamma_ * (abs_x_[i] + T * abs_v_[i] + h * U + c_ * (abs_v_[i] + T * U)) * kSlack;
     next = std::max(next, (read + rho) * kSlack);
   }
   error_ = next;

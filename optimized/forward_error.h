@@ -59,8 +59,8 @@ class ForwardErrorBound {
  private:
   const Scenario& scenario_;
   double c_ = 0;
-  double gamma_ = 0;  // gamma_K
-  double error_ = 0;  // E_k
+  double gamma_ = 0;                     // gamma_K
+  double error_ = 0;                     // E_k
   std::vector<double> malicious_error_;  // per agent; 0 for normal agents
   std::vector<double> abs_x_, abs_v_;    // |x_i[k]|, |v_i[k]| before a step
 };

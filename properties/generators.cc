@@ -14,7 +14,8 @@ struct Gains {
 };
 // Dyadic (T, alpha) with 1 + T^2/2 <= alpha T <= 2 - T^2/2, both ends of the
 // condition included: T = 1/2, alpha T = 9/8 is the lower boundary.
-constexpr Gains kGains[] = {{1, 2, 3, 1}, {1, 4, 5, 1}, {1, 4, 6, 1}, {1, 2, 5, 2}, {1, 2, 9, 4}, {1, 8, 12, 1}};
+constexpr Gains kGains[] = {{1, 2, 3, 1}, {1, 4, 5, 1}, {1, 4, 6, 1},
+                            {1, 2, 5, 2}, {1, 2, 9, 4}, {1, 8, 12, 1}};
 
 std::vector<Rational> Draw(const rc::Gen<Rational>& g, int count) {
   std::vector<Rational> out;
@@ -38,10 +39,9 @@ int64_t LongestHold(const UpdateSchedule& u, int64_t steps) {
 }  // namespace
 
 rc::Gen<Rational> genDyadic(int range, int bits) {
-  return rc::gen::oneOf(
-      rc::gen::map(rc::gen::inRange(-1, 2), [](int v) { return Rational(v); }),
-      rc::gen::map(rc::gen::inRange(-(range << bits), (range << bits) + 1),
-                   [bits](int v) { return Rational(v, 1L << bits); }));
+  return rc::gen::oneOf(rc::gen::map(rc::gen::inRange(-1, 2), [](int v) { return Rational(v); }),
+                        rc::gen::map(rc::gen::inRange(-(range << bits), (range << bits) + 1),
+                                     [bits](int v) { return Rational(v, 1L << bits); }));
 }
 
 rc::Gen<Digraph> genDigraph(int n) {
@@ -67,7 +67,8 @@ rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
     s.alpha = Rational(g.alpha_num, g.alpha_den);
     s.f = *rc::gen::inRange(0, shape.max_f + 1);
     s.algorithm = *rc::gen::inRange(0, 5) == 0 ? Algorithm::kConventional : Algorithm::kDpMsr;
-    s.weights = *rc::gen::element(WeightPolicy::kKept, WeightPolicy::kDegree, WeightPolicy::kExplicit);
+    s.weights =
+        *rc::gen::element(WeightPolicy::kKept, WeightPolicy::kDegree, WeightPolicy::kExplicit);
     if (s.weights == WeightPolicy::kExplicit) {
       for (const Edge& e : s.graph.edges()) {
         // c / (4 d_i) with c in 1..3 keeps a_ij in (0, 1) and sum_j a_ij < 1.
@@ -85,7 +86,8 @@ rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
     for (int i = 0; i < n; ++i) agents[i] = i;
     agents = *rc::gen::exec([agents] {
       std::vector<int> shuffled = agents;
-      for (size_t q = shuffled.size(); q > 1; --q) std::swap(shuffled[q - 1], shuffled[*rc::gen::inRange<size_t>(0, q)]);
+      for (size_t q = shuffled.size(); q > 1; --q)
+        std::swap(shuffled[q - 1], shuffled[*rc::gen::inRange<size_t>(0, q)]);
       return shuffled;
     });
     std::sort(agents.begin(), agents.begin() + n_malicious);
@@ -140,13 +142,16 @@ rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
         for (const Edge& e : s.graph.edges()) {
           if (*rc::gen::inRange(0, 3) != 0) subset.push_back(e);
         }
-        s.edge_sets.push_back({p == 0 ? 0 : s.edge_sets.back().from + *rc::gen::inRange(1, 4), Digraph(n, subset)});
+        s.edge_sets.push_back(
+            {p == 0 ? 0 : s.edge_sets.back().from + *rc::gen::inRange(1, 4), Digraph(n, subset)});
       }
-      if (*rc::gen::inRange(0, 2) == 0) s.edge_set_period = s.edge_sets.back().from + *rc::gen::inRange(1, 3);
+      if (*rc::gen::inRange(0, 2) == 0)
+        s.edge_set_period = s.edge_sets.back().from + *rc::gen::inRange(1, 3);
     }
     // tau covers every effective delay: the longest hold plus the largest delay.
     for (int i = 0; i < n; ++i) {
-      if (!s.IsMalicious(i)) s.tau = std::max(s.tau, LongestHold(s.updates[i], s.steps) + max_delay);
+      if (!s.IsMalicious(i))
+        s.tau = std::max(s.tau, LongestHold(s.updates[i], s.steps) + max_delay);
     }
     s.tau = std::max(s.tau, max_delay);
     for (int64_t l = 0; l < s.tau; ++l) {

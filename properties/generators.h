@@ -61,10 +61,10 @@ struct Arbitrary<dpmsr::Scenario> {
 }  // namespace rc
 
 // RC_ASSERT that also saves the scenario as a rerunnable file on failure.
-#define DPMSR_RC_ASSERT_SCENARIO(condition, scenario, property) \
-  do {                                                          \
+#define DPMSR_RC_ASSERT_SCENARIO(condition, scenario, property)        \
+  do {                                                                 \
     if (!(condition)) ::dpmsr::SaveCounterexample(scenario, property); \
-    RC_ASSERT(condition);                                       \
+    RC_ASSERT(condition);                                              \
   } while (false)
 
 #endif  // DPMSR_PROPERTIES_GENERATORS_H_

@@ -23,8 +23,10 @@ void CheckMatrixForms(const Scenario& s, const char* property) {
     engine.Step();
     verifier.Observe(engine);
   }
-  RC_TAG(verifier.printed_lambda2_mismatches() > 0 ? "printed Lambda_2k differs" : "printed Lambda_2k agrees");
-  RC_TAG(verifier.negative_malicious_rows() > 0 ? "negative malicious rows" : "no negative malicious rows");
+  RC_TAG(verifier.printed_lambda2_mismatches() > 0 ? "printed Lambda_2k differs"
+                                                   : "printed Lambda_2k agrees");
+  RC_TAG(verifier.negative_malicious_rows() > 0 ? "negative malicious rows"
+                                                : "no negative malicious rows");
   if (!verifier.failures().empty()) RC_LOG() << verifier.failures().front() << "\n";
   DPMSR_RC_ASSERT_SCENARIO(verifier.failures().empty(), s, property);
   RC_ASSERT(verifier.steps_checked() == s.steps);

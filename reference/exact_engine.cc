@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
-#include <gmp.h>
 #include <fmt/format.h>
+#include <gmp.h>
 
 #include "model/scenario_json.h"
 #include "reference/trimming.h"
@@ -108,8 +108,9 @@ int64_t ExactEngine::Delay(int j, int i, int64_t k) const {
 
 Rational ExactEngine::position_hat(int i, int64_t time) const {
   if (i < 0 || i >= n_ || time > k_ || time < k_ - scenario_.tau) {
-    throw std::out_of_range(fmt::format("position_hat({}, {}): need agent in 0..{} and time in [{}, {}]",
-                                        i, time, n_ - 1, k_ - scenario_.tau, k_));
+    throw std::out_of_range(
+        fmt::format("position_hat({}, {}): need agent in 0..{} and time in [{}, {}]", i, time,
+                    n_ - 1, k_ - scenario_.tau, k_));
   }
   return Rational(SlotValue(Slot(i, time)), denominator_);
 }
@@ -217,7 +218,8 @@ void ExactEngine::Step() {
     BigInt out = 0;
     mpz_ptr op = out.backend().data();
     if (form.constant != 0) {
-      mpz_divexact(op, new_denominator.backend().data(), mpq_denref(form.constant.backend().data()));
+      mpz_divexact(op, new_denominator.backend().data(),
+                   mpq_denref(form.constant.backend().data()));
       mpz_mul(op, op, mpq_numref(form.constant.backend().data()));
     }
     for (const Term& t : form.terms) {
@@ -255,9 +257,11 @@ void ExactEngine::ReduceCommonFactor() {
   for (const BigInt& value : velocity_) fold(value);
   if (g == 1) return;
   for (auto& row : ring_) {
-    for (BigInt& value : row) mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
+    for (BigInt& value : row)
+      mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
   }
-  for (BigInt& value : velocity_) mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
+  for (BigInt& value : velocity_)
+    mpz_divexact(value.backend().data(), value.backend().data(), g.backend().data());
   mpz_divexact(denominator_.backend().data(), denominator_.backend().data(), g.backend().data());
 }
 

@@ -91,7 +91,8 @@ void MatrixFormVerifier::Fail(const std::string& what) {
   if (failures_.size() < 20) failures_.push_back(what);
 }
 
-void MatrixFormVerifier::CheckStochasticRows(const RationalMatrix& m, const std::string& name, int64_t k) {
+void MatrixFormVerifier::CheckStochasticRows(const RationalMatrix& m, const std::string& name,
+                                             int64_t k) {
   for (Eigen::Index p = 0; p < m.rows(); ++p) {
     bool negative = false;
     Rational sum = 0;
@@ -139,11 +140,13 @@ void MatrixFormVerifier::Observe(const ExactEngine& engine) {
   const RationalVector& x_next = x_hat_[now + tau_];
   // eqn: DelayPosVel (eqn: PosVel when every delay is zero).
   const RationalVector x_direct = cur.Gamma * z + Q_ * v_[k] + half_t2_ * (B_ * uM);
-  const RationalVector v_direct = Rational(-scenario_.T) * (cur.L_tau * z) + R_ * v_[k] +
-                                  scenario_.T * (B_ * uM);
+  const RationalVector v_direct =
+      Rational(-scenario_.T) * (cur.L_tau * z) + R_ * v_[k] + scenario_.T * (B_ * uM);
   ++steps_checked_;
-  if (x_direct != x_next) Fail(fmt::format("k = {}: eqn: DelayPosVel (positions) differs from the direct step", k));
-  if (v_direct != v_[now]) Fail(fmt::format("k = {}: eqn: DelayPosVel (velocities) differs from the direct step", k));
+  if (x_direct != x_next)
+    Fail(fmt::format("k = {}: eqn: DelayPosVel (positions) differs from the direct step", k));
+  if (v_direct != v_[now])
+    Fail(fmt::format("k = {}: eqn: DelayPosVel (velocities) differs from the direct step", k));
   if (k < 1) return;
 
   // Lemma `Lemma: DelayFinalEqu`, k >= 1.
@@ -158,7 +161,9 @@ void MatrixFormVerifier::Observe(const ExactEngine& engine) {
   lambda << lambda1, lambda2_derived;
   ++lemma_checks_;
   if (lambda1 * z + lambda2_derived * z_prev + u_sum != x_next) {
-    Fail(fmt::format("k = {}: Lemma DelayFinalEqu (with L_tau[k-1] in Lambda_2k) differs from the direct step", k));
+    Fail(fmt::format(
+        "k = {}: Lemma DelayFinalEqu (with L_tau[k-1] in Lambda_2k) differs from the direct step",
+        k));
   }
   if (lambda1 * z + lambda2_printed * z_prev + u_sum != x_next) ++printed_lambda2_mismatches_;
   CheckStochasticRows(lambda, "[Lambda_1k Lambda_2k]", k);

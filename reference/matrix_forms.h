@@ -37,8 +37,8 @@ using RationalVector = Eigen::Matrix<Rational, Eigen::Dynamic, 1>;
 // The exact matrices of one step k (from k to k+1), in paper order.
 struct StepMatrices {
   int64_t k = 0;
-  RationalMatrix L_tau;   // n x (tau+1)n: [L_tau^N[k]; 0]
-  RationalMatrix Gamma;   // n x (tau+1)n
+  RationalMatrix L_tau;      // n x (tau+1)n: [L_tau^N[k]; 0]
+  RationalMatrix Gamma;      // n x (tau+1)n
   bool synchronous = false;  // every sample used at k was taken at k
 };
 
@@ -50,9 +50,9 @@ class MatrixFormVerifier {
   void Observe(const ExactEngine& engine);
 
   const std::vector<std::string>& failures() const { return failures_; }
-  int64_t steps_checked() const { return steps_checked_; }       // eqn: DelayPosVel
-  int64_t lemma_checks() const { return lemma_checks_; }         // Lemma DelayFinalEqu, k >= 1
-  int64_t phi_checks() const { return phi_checks_; }             // Lemma lemmapositionupdates
+  int64_t steps_checked() const { return steps_checked_; }  // eqn: DelayPosVel
+  int64_t lemma_checks() const { return lemma_checks_; }    // Lemma DelayFinalEqu, k >= 1
+  int64_t phi_checks() const { return phi_checks_; }        // Lemma lemmapositionupdates
   int64_t printed_lambda2_mismatches() const { return printed_lambda2_mismatches_; }
   int64_t negative_malicious_rows() const { return negative_malicious_rows_; }
   std::string Summary() const;
@@ -64,7 +64,7 @@ class MatrixFormVerifier {
 
  private:
   StepMatrices BuildStep(const ExactEngine& engine) const;
-  RationalVector Z(int64_t time) const;  // z[time] = [x[time]; ...; x[time - tau]]
+  RationalVector Z(int64_t time) const;            // z[time] = [x[time]; ...; x[time - tau]]
   RationalVector MaliciousInput(int64_t k) const;  // u^M[k], exact
   void Fail(const std::string& what);
   // Nonnegativity of the first n_N rows and their unit row sums.

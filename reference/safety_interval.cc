@@ -8,9 +8,10 @@ namespace {
 
 // Shared body: positions is the list of normal x-hat values to span.
 Interval Widen(const Scenario& s, const std::vector<Rational>& positions) {
-  if (positions.empty()) throw std::invalid_argument("no normal agent: the safety interval is undefined");
+  if (positions.empty())
+    throw std::invalid_argument("no normal agent: the safety interval is undefined");
   const Rational gain = s.T - s.alpha * s.T * s.T / 2;  // T - alpha T^2 / 2
-  Rational lo_shift = 0, hi_shift = 0;                   // min{0, .}, max{0, .}
+  Rational lo_shift = 0, hi_shift = 0;                  // min{0, .}, max{0, .}
   for (int i = 0; i < s.num_agents(); ++i) {
     if (s.IsMalicious(i)) continue;
     const Rational step = gain * s.v0[i];

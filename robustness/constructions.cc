@@ -19,9 +19,7 @@ uint64_t UniformInt(std::mt19937_64& rng, uint64_t bound) {
   }
 }
 
-double UniformReal(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+double UniformReal(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 void AddComplete(std::vector<Edge>& edges, int first, int count) {
   for (int i = first; i < first + count; ++i) {
@@ -62,20 +60,16 @@ PropositionWiring LiteralPropositionWiring(int f) {
 Digraph PropositionGraph(int f, const PropositionWiring& w) {
   if (f < 1) throw std::invalid_argument(fmt::format("f must be >= 1, got {}", f));
   const int g1 = 0, g2 = 4 * f, g3 = 5 * f, g4 = 6 * f, n = 7 * f;
-  auto check = [&](const std::vector<std::vector<int>>& lists, int size,
-                   const char* name) {
+  auto check = [&](const std::vector<std::vector<int>>& lists, int size, const char* name) {
     if (static_cast<int>(lists.size()) != f) {
-      throw std::invalid_argument(
-          fmt::format("{} needs {} lists, got {}", name, f, lists.size()));
+      throw std::invalid_argument(fmt::format("{} needs {} lists, got {}", name, f, lists.size()));
     }
     for (const auto& l : lists) {
       std::set<int> distinct(l.begin(), l.end());
-      if (static_cast<int>(l.size()) != size ||
-          static_cast<int>(distinct.size()) != size || *distinct.begin() < 0 ||
-          *distinct.rbegin() >= 4 * f) {
+      if (static_cast<int>(l.size()) != size || static_cast<int>(distinct.size()) != size ||
+          *distinct.begin() < 0 || *distinct.rbegin() >= 4 * f) {
         throw std::invalid_argument(fmt::format(
-            "{}: each list needs {} distinct agents of G1 (0..{})", name, size,
-            4 * f - 1));
+            "{}: each list needs {} distinct agents of G1 (0..{})", name, size, 4 * f - 1));
       }
     }
   };
@@ -98,8 +92,8 @@ Digraph PropositionGraph(int f, const PropositionWiring& w) {
 
 Digraph CirculantGraph(int n, int k) {
   if (k < 1 || 2 * k > n - 1) {
-    throw std::invalid_argument(fmt::format(
-        "a circulant needs 1 <= k and 2k <= n - 1, got n = {}, k = {}", n, k));
+    throw std::invalid_argument(
+        fmt::format("a circulant needs 1 <= k and 2k <= n - 1, got n = {}, k = {}", n, k));
   }
   std::vector<Edge> edges;
   for (int i = 0; i < n; ++i) {
@@ -113,10 +107,10 @@ Digraph CirculantGraph(int n, int k) {
 
 Digraph PreferentialAttachmentGraph(int n, int r, uint64_t seed) {
   if (r < 1 || n < 2 * r - 1) {
-    throw std::invalid_argument(fmt::format(
-        "preferential attachment needs r >= 1 and n >= 2r - 1, got n = {}, "
-        "r = {}",
-        n, r));
+    throw std::invalid_argument(
+        fmt::format("preferential attachment needs r >= 1 and n >= 2r - 1, got n = {}, "
+                    "r = {}",
+                    n, r));
   }
   std::mt19937_64 rng(seed);
   const int m0 = 2 * r - 1;
@@ -168,8 +162,7 @@ Digraph ErdosRenyiDigraph(int n, double p, uint64_t seed) {
 
 Digraph KInDigraph(int n, int k, uint64_t seed) {
   if (n < 1 || k < 0 || k >= n) {
-    throw std::invalid_argument(
-        fmt::format("k-in needs 0 <= k < n, got n = {}, k = {}", n, k));
+    throw std::invalid_argument(fmt::format("k-in needs 0 <= k < n, got n = {}, k = {}", n, k));
   }
   std::mt19937_64 rng(seed);
   std::vector<Edge> edges;

@@ -13,8 +13,8 @@ namespace {
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' ||
-                        s.back() == '\n')) {
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n')) {
     s.remove_suffix(1);
   }
   return s;
@@ -50,8 +50,7 @@ Decoded Decode(std::string_view s, const std::string& field, bool square) {
     if (c < 63 || c > 126) {
       throw InputError(field, fmt::format("byte {} is outside the printable "
                                           "range 63..126",
-                                          static_cast<int>(
-                                              static_cast<unsigned char>(c))));
+                                          static_cast<int>(static_cast<unsigned char>(c))));
     }
   }
   if (s.empty()) throw InputError(field, "empty graph");
@@ -78,8 +77,8 @@ Decoded Decode(std::string_view s, const std::string& field, bool square) {
   int64_t nbits = square ? n * n : n * (n - 1) / 2;
   int64_t nbytes = (nbits + 5) / 6;
   if (static_cast<int64_t>(s.size() - pos) != nbytes) {
-    throw InputError(field, fmt::format("{} agents need {} data bytes, got {}",
-                                        n, nbytes, s.size() - pos));
+    throw InputError(
+        field, fmt::format("{} agents need {} data bytes, got {}", n, nbytes, s.size() - pos));
   }
   Decoded d;
   d.n = static_cast<int>(n);
@@ -192,14 +191,12 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
     while (!line.empty()) {
       size_t end = line.find_first_of(" \t");
       words.push_back(line.substr(0, end));
-      line = end == std::string_view::npos ? std::string_view{}
-                                           : Trim(line.substr(end));
+      line = end == std::string_view::npos ? std::string_view{} : Trim(line.substr(end));
     }
     auto number = [&](std::string_view w) {
       long long v = 0;
       auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-      if (ec != std::errc() || p != w.data() + w.size() || v < 1 ||
-          v > 1000000) {
+      if (ec != std::errc() || p != w.data() + w.size() || v < 1 || v > 1000000) {
         throw InputError(field, fmt::format("'{}' is not an agent number "
                                             "1..1000000",
                                             w));
@@ -221,16 +218,15 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
     }
     int j = number(words[0]), i = number(words[1]);
     if (declared >= 0 && (j > declared || i > declared)) {
-      throw InputError(field, fmt::format("unknown agent {} (agents {})",
-                                          std::max(i, j), declared));
+      throw InputError(field,
+                       fmt::format("unknown agent {} (agents {})", std::max(i, j), declared));
     }
     largest = std::max({largest, i, j});
     edges.push_back({j - 1, i - 1});
   }
   int n = declared >= 0 ? declared : largest;
   if (n < 1) {
-    throw InputError(fmt::format("edgelist ({})", source),
-                     "no agents: give edges or 'agents N'");
+    throw InputError(fmt::format("edgelist ({})", source), "no agents: give edges or 'agents N'");
   }
   return Build(n, std::move(edges), fmt::format("edgelist ({})", source));
 }
@@ -252,16 +248,13 @@ std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
         ++lineno;
         if (Trim(line).empty()) continue;
         std::string where = fmt::format("{} line {}", source, lineno);
-        graphs.push_back(format == GraphFormat::kGraph6
-                             ? ParseGraph6(line, where)
-                             : ParseDigraph6(line, where));
+        graphs.push_back(format == GraphFormat::kGraph6 ? ParseGraph6(line, where)
+                                                        : ParseDigraph6(line, where));
       }
       if (graphs.empty()) {
-        throw InputError(fmt::format("{} ({})", format == GraphFormat::kGraph6
-                                                    ? "graph6"
-                                                    : "digraph6",
-                                     source),
-                         "no graph in the input");
+        throw InputError(
+            fmt::format("{} ({})", format == GraphFormat::kGraph6 ? "graph6" : "digraph6", source),
+            "no graph in the input");
       }
       break;
     }
@@ -276,10 +269,10 @@ std::string ToGraph6(const Digraph& g) {
     for (int i = 0; i < j; ++i) {
       bool a = g.HasEdge(i, j), b = g.HasEdge(j, i);
       if (a != b) {
-        throw std::invalid_argument(fmt::format(
-            "graph6 needs an undirected graph, but only one of edges [{},{}] "
-            "and [{},{}] is present",
-            i + 1, j + 1, j + 1, i + 1));
+        throw std::invalid_argument(
+            fmt::format("graph6 needs an undirected graph, but only one of edges [{},{}] "
+                        "and [{},{}] is present",
+                        i + 1, j + 1, j + 1, i + 1));
       }
       bits.push_back(a);
     }

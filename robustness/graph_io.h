@@ -27,8 +27,7 @@ GraphFormat ParseGraphFormat(std::string_view name);
 
 // All graphs in `text` (one for scenario and edge lists, one per line for
 // graph6 / digraph6). `source` names the input in messages.
-std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
-                                std::string_view source);
+std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format, std::string_view source);
 
 Digraph ParseEdgeList(std::string_view text, std::string_view source);
 Digraph ParseGraph6(std::string_view line, std::string_view source);

@@ -20,8 +20,7 @@ constexpr int64_t kRestartStepsPerAgent = 50;
 // a quarter of the agents are in excess, both halves are peeled to their
 // largest closed subsets (removing an agent only adds outside in-neighbours
 // to its old set): two nonempty cores are a pair.
-std::optional<std::pair<std::vector<int>, std::vector<int>>>
-LocalSearchClosedPair(
+std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPair(
     const Digraph& g, int r, int64_t max_steps,
     const std::optional<std::chrono::steady_clock::time_point>& deadline) {
   const int n = g.num_agents();
@@ -33,9 +32,9 @@ LocalSearchClosedPair(
   auto excess = [&](int o) { return std::max(0, o - (r - 1)); };
   std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(r));
   std::vector<char> side(n);
-  std::vector<int> other(n);       // o_v
-  std::vector<int64_t> tabu(n);    // v may flip from this step on
-  std::vector<int> outside(n);     // peeling: in-neighbours outside v's core
+  std::vector<int> other(n);     // o_v
+  std::vector<int64_t> tabu(n);  // v may flip from this step on
+  std::vector<int> outside(n);   // peeling: in-neighbours outside v's core
   std::vector<char> removed(n);
   std::vector<int> queue;
 
@@ -78,10 +77,8 @@ LocalSearchClosedPair(
       tabu[v] = 0;
     }
     int best = energy;
-    for (int64_t since = 0; since < restart_steps && step < max_steps;
-         ++since, ++step) {
-      if ((step & 255) == 0 && deadline &&
-          std::chrono::steady_clock::now() >= *deadline) {
+    for (int64_t since = 0; since < restart_steps && step < max_steps; ++since, ++step) {
+      if ((step & 255) == 0 && deadline && std::chrono::steady_clock::now() >= *deadline) {
         return std::nullopt;
       }
       if (4 * in_excess <= n) {

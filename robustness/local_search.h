@@ -23,8 +23,7 @@ namespace dpmsr::internal {
 // within max_steps moves or before the deadline. Deterministic: the same
 // graph, r and budget give the same answer (unless the deadline cuts it
 // short). Requires r >= 1 and max_steps >= 0.
-std::optional<std::pair<std::vector<int>, std::vector<int>>>
-LocalSearchClosedPair(
+std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPair(
     const Digraph& g, int r, int64_t max_steps,
     const std::optional<std::chrono::steady_clock::time_point>& deadline);
 

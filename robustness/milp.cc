@@ -68,8 +68,8 @@ std::string MinCostLp(const Digraph& g, int r) {
     std::string b = fmt::format("b{}_", k), y = fmt::format("y{}_", k);
     for (int i = 0; i < n; ++i) {
       if (g.in_degree(i) > 0) {
-        lp += fmt::format(" x{}{}:{} - {} {}{} <= {}\n", y, i + 1,
-                          LaplacianRow(g, i, b), g.in_degree(i), y, i + 1, r - 1);
+        lp += fmt::format(" x{}{}:{} - {} {}{} <= {}\n", y, i + 1, LaplacianRow(g, i, b),
+                          g.in_degree(i), y, i + 1, r - 1);
       }
       lp += fmt::format(" s{}{}: {}{} - {}{} <= 0\n", y, i + 1, y, i + 1, b, i + 1);
     }

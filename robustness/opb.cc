@@ -43,8 +43,7 @@ std::string ClosedPairsOpb(const Digraph& g, int r) {
   return opb;
 }
 
-std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n,
-                                               int r) {
+std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, int r) {
   std::istringstream lines(text);
   std::string line, status;
   RobustnessPair pair;

@@ -37,8 +37,7 @@ std::string ClosedPairsOpb(const Digraph& g, int r);
 // Throws std::runtime_error for any other status (e.g. UNKNOWN on a time
 // limit), a literal that is not one of x1..x(2n), or a model that names no
 // agent of one of the sets.
-std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n,
-                                               int r);
+std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, int r);
 
 }  // namespace dpmsr
 

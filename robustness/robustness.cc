@@ -30,12 +30,11 @@ bool Passed(const Deadline& d) { return d && Clock::now() >= *d; }
 
 // The outcome of one search for admissible pairs of cost < bound.
 struct SearchResult {
-  bool complete = true;               // every pair was considered
+  bool complete = true;                // every pair was considered
   std::optional<RobustnessPair> best;  // cheapest pair found with cost < bound
 };
 
-RobustnessPair MakePair(const Digraph& g, int r, std::vector<int> s1,
-                        std::vector<int> s2) {
+RobustnessPair MakePair(const Digraph& g, int r, std::vector<int> s1, std::vector<int> s2) {
   RobustnessPair p;
   p.r = r;
   p.x1 = ReachableSet(g, s1, r);
@@ -49,8 +48,8 @@ RobustnessPair MakePair(const Digraph& g, int r, std::vector<int> s1,
 // Exhaustive baseline: tabulate, for every subset S, whether X^r_S != S and
 // |X^r_S|, then enumerate every unordered pair of disjoint nonempty subsets
 // once (S1 holds the lowest agent of S1 u S2).
-SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound,
-                              bool first_only, const Deadline& deadline) {
+SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound, bool first_only,
+                              const Deadline& deadline) {
   const int n = g.num_agents();
   const uint32_t full = (uint32_t{1} << n) - 1;
   std::vector<uint32_t> in(n, 0);
@@ -161,15 +160,23 @@ class BranchAndBound {
   // and every incumbent found is offered to it.
   BranchAndBound(const Digraph& g, int r, const Deadline& deadline,
                  internal::SearchControl* control = nullptr)
-      : g_(g), n_(g.num_agents()), r_(r), deadline_(deadline), control_(control),
-        all_(internal::FirstBits<W>(n_)), in_(n_), agent_(n_), q_(n_),
-        base_(n_), side1_(n_), side2_(n_) {
+      : g_(g),
+        n_(g.num_agents()),
+        r_(r),
+        deadline_(deadline),
+        control_(control),
+        all_(internal::FirstBits<W>(n_)),
+        in_(n_),
+        agent_(n_),
+        q_(n_),
+        base_(n_),
+        side1_(n_),
+        side2_(n_) {
     // Internal node k is agent agent_[k]; agents by decreasing in-degree, so
     // the first anchors need many in-neighbours inside and propagate most.
     for (int v = 0; v < n_; ++v) agent_[v] = v;
-    std::stable_sort(agent_.begin(), agent_.end(), [&](int u, int v) {
-      return g.in_degree(u) > g.in_degree(v);
-    });
+    std::stable_sort(agent_.begin(), agent_.end(),
+                     [&](int u, int v) { return g.in_degree(u) > g.in_degree(v); });
     std::vector<int> node(n_);
     for (int k = 0; k < n_; ++k) node[agent_[k]] = k;
     for (int k = 0; k < n_; ++k) {
@@ -190,8 +197,7 @@ class BranchAndBound {
     int next = 0;
     try {
       while (!Done()) {
-        int i = shared_pairs ? control_->next_anchor_pair.fetch_add(
-                                   1, std::memory_order_relaxed)
+        int i = shared_pairs ? control_->next_anchor_pair.fetch_add(1, std::memory_order_relaxed)
                              : next++;
         if (i >= pairs) break;
         int a = 0;  // pair i in the order (0, 1), (0, 2), ..., (1, 2), ...
@@ -298,8 +304,7 @@ class BranchAndBound {
   // or unable to be a T-node next to the other side's anchor), kNever if
   // the value is not in its domain.
   static constexpr int kNever = 1 << 20;
-  int SideCost(int v, const B& no, const B& not_t, const B& undecided,
-               const Need& partner) const {
+  int SideCost(int v, const B& no, const B& not_t, const B& undecided, const Need& partner) const {
     if (no.Test(v)) return kNever;
     if (not_t.Test(v) || CountAnd(in_[v], no) >= r_) return 1;
     return !Compatible(NeedOf(v, undecided, no), partner, v);
@@ -402,8 +407,7 @@ class BranchAndBound {
       }
       // A T-node with r-1 in-neighbours surely outside its set pulls its
       // other in-neighbours in.
-      auto pull = [&](const B& in, const B& x, const B& no, const B& must,
-                      B& into_no_other) {
+      auto pull = [&](const B& in, const B& x, const B& no, const B& must, B& into_no_other) {
         AndNot(in, x).ForEach([&](int v) {
           if ((info.tight || must.Test(v)) && CountAnd(in_[v], no) == r_ - 1) {
             B p = AndNot(in_[v], in | no);
@@ -422,8 +426,7 @@ class BranchAndBound {
   // The slack core of one set (class comment): its possible T-nodes (not in
   // no, not_t or x) that survive peeling when |X| <= c, x = surely in X.
   // With an anchor, stops as soon as the anchor is peeled.
-  B SlackCore(const B& x, const B& no, const B& not_t, int c,
-              int anchor = -1) const {
+  B SlackCore(const B& x, const B& no, const B& not_t, int c, int anchor = -1) const {
     const B allowed = AndNot(all_, no);
     const int slack = c - x.Count();
     B core = AndNot(allowed, not_t | x);
@@ -433,8 +436,7 @@ class BranchAndBound {
       const B before = core;
       before.ForEach([&](int v) {
         const int support =
-            CountAnd(in_[v], inside) +
-            std::min(slack, CountAnd(in_[v], AndNot(allowed, inside)));
+            CountAnd(in_[v], inside) + std::min(slack, CountAnd(in_[v], AndNot(allowed, inside)));
         if (support < q_[v]) {
           core.Reset(v);
           inside.Reset(v);
@@ -448,8 +450,7 @@ class BranchAndBound {
 
   // The least c in lo..hi whose slack core holds `anchor`; hi + 1 if none.
   // Upwards from lo, where it usually is (cores only grow with c).
-  int LeastSlack(const B& x, const B& no, const B& not_t, int anchor, int lo,
-                 int hi) const {
+  int LeastSlack(const B& x, const B& no, const B& not_t, int anchor, int lo, int hi) const {
     int c = lo;
     while (c <= hi && !SlackCore(x, no, not_t, c, anchor).Test(anchor)) ++c;
     return c;
@@ -461,8 +462,7 @@ class BranchAndBound {
   // S2 is limited by |x1| only, which saves computing the least c1.
   bool SlackCores(State& s, const Info& info, bool& shrank) const {
     const int hi2 = bound_ - 1 - info.x1.Count();
-    const int c2 = LeastSlack(info.x2, s.no2, s.not_t2, s.must2.First(),
-                              info.x2.Count(), hi2);
+    const int c2 = LeastSlack(info.x2, s.no2, s.not_t2, s.must2.First(), info.x2.Count(), hi2);
     if (c2 > hi2) return false;
     const int hi1 = bound_ - 1 - c2;
     const B core1 = SlackCore(info.x1, s.no1, s.not_t1, hi1, s.must1.First());
@@ -489,9 +489,8 @@ class BranchAndBound {
   // anchor cannot be a T-node at that size or the size is below the decided
   // members plus the supporters the anchor needs. Returns hi, the most
   // nodes the set can hold.
-  int SizeCosts(const B& in, const B& x, const B& no, int anchor,
-                const Need& need, const std::vector<int>& side,
-                std::vector<int>& cost) const {
+  int SizeCosts(const B& in, const B& x, const B& no, int anchor, const Need& need,
+                const std::vector<int>& side, std::vector<int>& cost) const {
     const int hi = n_ - no.Count();
     // decided[t] / conditional[t]: decided members that are T-nodes only
     // from size t on / supporters with no extra cost from size t on.
@@ -527,12 +526,11 @@ class BranchAndBound {
 
   // The size bound (class comment): the least extra cost over the sizes the
   // two sets can take; kNever when none fit.
-  int SizeBound(const State& s, const Info& info, const Need& need_a,
-                const Need& need_b) const {
-    const int hi1 = SizeCosts(info.in1, info.x1, s.no1, s.must1.First(), need_a,
-                              side1_, size_cost1_);
-    const int hi2 = SizeCosts(info.in2, info.x2, s.no2, s.must2.First(), need_b,
-                              side2_, size_cost2_);
+  int SizeBound(const State& s, const Info& info, const Need& need_a, const Need& need_b) const {
+    const int hi1 =
+        SizeCosts(info.in1, info.x1, s.no1, s.must1.First(), need_a, side1_, size_cost1_);
+    const int hi2 =
+        SizeCosts(info.in2, info.x2, s.no2, s.must2.First(), need_b, side2_, size_cost2_);
     const int avail = n_ - (s.no1 & s.no2).Count();
     int best = kNever;
     for (int sigma1 = 0; sigma1 <= hi1 && sigma1 <= avail; ++sigma1) {
@@ -551,10 +549,16 @@ class BranchAndBound {
     int cost = 0;
     bool t1 = false, t2 = false;
     info.in1.ForEach([&](int v) {
-      if (CountAnd(in_[v], out1) >= r_) ++cost; else t1 = true;
+      if (CountAnd(in_[v], out1) >= r_)
+        ++cost;
+      else
+        t1 = true;
     });
     info.in2.ForEach([&](int v) {
-      if (CountAnd(in_[v], out2) >= r_) ++cost; else t2 = true;
+      if (CountAnd(in_[v], out2) >= r_)
+        ++cost;
+      else
+        t2 = true;
     });
     if (t1 && t2 && cost < bound_) {
       bound_ = cost;
@@ -574,8 +578,7 @@ class BranchAndBound {
     // Branch on an undecided in-neighbour of the T-node closest to its limit
     // of r-1 outside in-neighbours.
     int u = -1, side = 0, best_gap = r_ + 1;
-    auto consider = [&](const B& in, const B& x, const B& out, const B& must,
-                        int which) {
+    auto consider = [&](const B& in, const B& x, const B& out, const B& must, int which) {
       AndNot(in, x).ForEach([&](int v) {
         if (!info.tight && !must.Test(v)) return;
         int gap = r_ - 1 - CountAnd(in_[v], out);
@@ -609,7 +612,7 @@ class BranchAndBound {
   const Deadline deadline_;
   internal::SearchControl* const control_;
   const B all_;
-  std::vector<B> in_;      // in-neighbours, internal numbering
+  std::vector<B> in_;       // in-neighbours, internal numbering
   std::vector<int> agent_;  // internal node -> agent
   std::vector<int> q_;      // in-neighbours a T-node needs inside its set
   // Propagate's scratch: per undecided node its per-node bound and its costs
@@ -629,56 +632,47 @@ void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
               : a == RobustnessAlgorithm::kBranchAndBound ? kMaxBranchAndBound
                                                           : kMaxSat;
   if (g.num_agents() > limit) {
-    throw InputError(
-        "graph", fmt::format("{} agents is too large for the {} algorithm "
-                             "(at most {})",
-                             g.num_agents(), AlgorithmName(a), limit));
+    throw InputError("graph", fmt::format("{} agents is too large for the {} algorithm "
+                                          "(at most {})",
+                                          g.num_agents(), AlgorithmName(a), limit));
   }
 }
 
-SearchResult BranchAndBoundSearch(const Digraph& g, int r, int bound,
-                                  bool first_only, const Deadline& deadline,
-                                  internal::SearchControl* control,
+SearchResult BranchAndBoundSearch(const Digraph& g, int r, int bound, bool first_only,
+                                  const Deadline& deadline, internal::SearchControl* control,
                                   bool shared_pairs = false) {
   const int n = g.num_agents();
   if (n <= 64) {
-    return BranchAndBound<1>(g, r, deadline, control)
-        .Run(bound, first_only, shared_pairs);
+    return BranchAndBound<1>(g, r, deadline, control).Run(bound, first_only, shared_pairs);
   }
   if (n <= 128) {
-    return BranchAndBound<2>(g, r, deadline, control)
-        .Run(bound, first_only, shared_pairs);
+    return BranchAndBound<2>(g, r, deadline, control).Run(bound, first_only, shared_pairs);
   }
-  return BranchAndBound<4>(g, r, deadline, control)
-      .Run(bound, first_only, shared_pairs);
+  return BranchAndBound<4>(g, r, deadline, control).Run(bound, first_only, shared_pairs);
 }
 
-SearchResult SatSearchResult(const Digraph& g, int r, int bound,
-                             bool first_only, const Deadline& deadline,
-                             internal::SearchControl* control,
+SearchResult SatSearchResult(const Digraph& g, int r, int bound, bool first_only,
+                             const Deadline& deadline, internal::SearchControl* control,
                              bool saturated = false) {
-  internal::SatOutcome sat = internal::SatSearch(g, r, bound, first_only,
-                                                 deadline, control, saturated);
+  internal::SatOutcome sat =
+      internal::SatSearch(g, r, bound, first_only, deadline, control, saturated);
   SearchResult result;
   result.complete = sat.complete;
   if (sat.pair) {
-    result.best = MakePair(g, r, std::move(sat.pair->first),
-                           std::move(sat.pair->second));
+    result.best = MakePair(g, r, std::move(sat.pair->first), std::move(sat.pair->second));
   }
   return result;
 }
 
 // `seconds` from now, or `deadline` if that comes first.
 Deadline Within(double seconds, const Deadline& deadline) {
-  const Clock::time_point t =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(seconds));
+  const Clock::time_point t = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(seconds));
   return deadline && *deadline < t ? deadline : Deadline(t);
 }
 
 // Keeps the cheaper of two candidate pairs in `into`.
-void KeepCheaper(std::optional<RobustnessPair>& into,
-                 std::optional<RobustnessPair> candidate) {
+void KeepCheaper(std::optional<RobustnessPair>& into, std::optional<RobustnessPair> candidate) {
   if (candidate && (!into || candidate->cost() < into->cost())) {
     into = std::move(candidate);
   }
@@ -706,32 +700,30 @@ void KeepCheaper(std::optional<RobustnessPair>& into,
 // proof that the SAT search did not (100-agent k-in digraphs), and the two
 // threads run the plain and the saturated SAT formula, each faster on some
 // of those graphs; the first to finish stops the other.
-SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
-                             bool first_only, const RobustnessOptions& o) {
+SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only,
+                             const RobustnessOptions& o) {
   const int n = g.num_agents();
   const bool fits_bnb = n <= kMaxBranchAndBound;
   const bool two_sats = n > o.bnb_partner_max_agents && bound == 1;
   if (!internal::SatFits(g, r, bound)) {
     // Too large a formula: the branch and bound alone (beyond its own size
     // limit the SAT search throws the error that names the formula size).
-    return fits_bnb
-               ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
-               : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+    return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
+                    : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
   if (!fits_bnb && !two_sats) {
     return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
   SearchResult result;
   if (fits_bnb) {
-    result = BranchAndBoundSearch(g, r, bound, first_only,
-                                  Within(o.solo_seconds, o.deadline), nullptr);
+    result =
+        BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
     if (result.complete || Passed(o.deadline)) return result;
   }
   if (bound == 1 && o.local_search_steps_per_agent > 0) {
     const int64_t steps = int64_t{o.local_search_steps_per_agent} * n;
     if (auto pair = internal::LocalSearchClosedPair(g, r, steps, o.deadline)) {
-      result.best = MakePair(g, r, std::move(pair->first),
-                             std::move(pair->second));
+      result.best = MakePair(g, r, std::move(pair->first), std::move(pair->second));
       result.complete = true;  // cost 0: nothing is cheaper
       return result;
     }
@@ -750,35 +742,31 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound,
   std::exception_ptr sat_error;
   std::thread sat_thread([&] {
     try {
-      sat = SatSearchResult(
-          g, r, bound, first_only,
-          two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
-          &control);
-      if (!sat.complete && !two_sats && !control.stopped() &&
-          !Passed(o.deadline)) {
+      sat = SatSearchResult(g, r, bound, first_only,
+                            two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
+                            &control);
+      if (!sat.complete && !two_sats && !control.stopped() && !Passed(o.deadline)) {
         second_worker = true;
-        second = BranchAndBoundSearch(g, r, control.current_bound(),
-                                      first_only, o.deadline, &control,
-                                      /*shared_pairs=*/true);
+        second =
+            BranchAndBoundSearch(g, r, control.current_bound(), first_only, o.deadline, &control,
+                                 /*shared_pairs=*/true);
       }
     } catch (...) {
       sat_error = std::current_exception();
     }
     if (!second_worker || (first_only && second.best)) control.stop = true;
   });
-  SearchResult other =
-      two_sats
-          ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
-                            /*saturated=*/true)
-          : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
-                                 /*shared_pairs=*/true);
+  SearchResult other = two_sats
+                           ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
+                                             /*saturated=*/true)
+                           : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
+                                                  /*shared_pairs=*/true);
   if (two_sats || !second_worker || (first_only && other.best)) {
     control.stop = true;
   }
   sat_thread.join();
   if (sat_error) std::rethrow_exception(sat_error);
-  result.complete = sat.complete || (other.complete &&
-                                     (!second_worker || second.complete));
+  result.complete = sat.complete || (other.complete && (!second_worker || second.complete));
   KeepCheaper(result.best, std::move(other.best));
   KeepCheaper(result.best, std::move(second.best));
   KeepCheaper(result.best, std::move(sat.best));
@@ -806,10 +794,14 @@ int MaxProfileR(int n) { return (n + 1) / 2; }
 
 std::string_view AlgorithmName(RobustnessAlgorithm a) {
   switch (a) {
-    case RobustnessAlgorithm::kExhaustive: return "exhaustive";
-    case RobustnessAlgorithm::kBranchAndBound: return "bnb";
-    case RobustnessAlgorithm::kSat: return "sat";
-    case RobustnessAlgorithm::kPortfolio: return "portfolio";
+    case RobustnessAlgorithm::kExhaustive:
+      return "exhaustive";
+    case RobustnessAlgorithm::kBranchAndBound:
+      return "bnb";
+    case RobustnessAlgorithm::kSat:
+      return "sat";
+    case RobustnessAlgorithm::kPortfolio:
+      return "portfolio";
   }
   return "";
 }
@@ -819,14 +811,12 @@ RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name) {
   if (name == "bnb") return RobustnessAlgorithm::kBranchAndBound;
   if (name == "sat") return RobustnessAlgorithm::kSat;
   if (name == "portfolio") return RobustnessAlgorithm::kPortfolio;
-  throw InputError("algorithm",
-                   fmt::format("unknown algorithm '{}' (expected exhaustive, "
-                               "bnb, sat or portfolio)",
-                               name));
+  throw InputError("algorithm", fmt::format("unknown algorithm '{}' (expected exhaustive, "
+                                            "bnb, sat or portfolio)",
+                                            name));
 }
 
-std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s,
-                              int r) {
+std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s, int r) {
   std::vector<char> inside(g.num_agents(), 0);
   for (int v : s) inside[v] = 1;
   std::vector<int> x;
@@ -839,8 +829,7 @@ std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s,
   return x;
 }
 
-std::string CheckCertificate(const Digraph& g, int r, int s,
-                             const RobustnessPair& p) {
+std::string CheckCertificate(const Digraph& g, int r, int s, const RobustnessPair& p) {
   const int n = g.num_agents();
   if (p.r != r) return fmt::format("certificate is for r = {}, not {}", p.r, r);
   std::vector<int> owner(n, 0);
@@ -863,14 +852,12 @@ std::string CheckCertificate(const Digraph& g, int r, int s,
   if (x1.size() == p.s1.size()) return "X^r_S1 = S1";
   if (x2.size() == p.s2.size()) return "X^r_S2 = S2";
   if (static_cast<int>(x1.size() + x2.size()) >= s) {
-    return fmt::format("|X^r_S1| + |X^r_S2| = {} >= s = {}",
-                       x1.size() + x2.size(), s);
+    return fmt::format("|X^r_S1| + |X^r_S2| = {} >= s = {}", x1.size() + x2.size(), s);
   }
   return "";
 }
 
-RobustnessDecision DecideRobustness(const Digraph& g, int r, int s,
-                                    const RobustnessOptions& o) {
+RobustnessDecision DecideRobustness(const Digraph& g, int r, int s, const RobustnessOptions& o) {
   if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
   if (s < 1 || s > g.num_agents()) {
     throw InputError("s", fmt::format("must be in 1..{} (the number of "
@@ -889,8 +876,7 @@ RobustnessDecision DecideRobustness(const Digraph& g, int r, int s,
   return d;
 }
 
-MinCostResult MinAdmissibleCost(const Digraph& g, int r,
-                                const RobustnessOptions& o) {
+MinCostResult MinAdmissibleCost(const Digraph& g, int r, const RobustnessOptions& o) {
   if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
   CheckSize(g, o.algorithm);
   const int n = g.num_agents();
@@ -904,8 +890,7 @@ MinCostResult MinAdmissibleCost(const Digraph& g, int r,
 
 bool RobustnessProfile::complete() const { return s_lower == s_upper; }
 
-RobustnessProfile ComputeProfile(const Digraph& g,
-                                 const RobustnessOptions& o) {
+RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
   CheckSize(g, o.algorithm);
   const int n = g.num_agents();
   const int rmax = MaxProfileR(n);

@@ -61,14 +61,12 @@ struct RobustnessPair {
 };
 
 // X^r_S for S given as agent list (any order, no duplicates); ascending.
-std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s,
-                              int r);
+std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s, int r);
 
 // The independent checker: empty string iff `pair` proves that g is not
 // (r,s)-robust (it recomputes X^r_S1 and X^r_S2 from scratch and compares
 // them with the stored ones), else a message saying what is wrong.
-std::string CheckCertificate(const Digraph& g, int r, int s,
-                             const RobustnessPair& pair);
+std::string CheckCertificate(const Digraph& g, int r, int s, const RobustnessPair& pair);
 
 struct RobustnessOptions {
   RobustnessAlgorithm algorithm = RobustnessAlgorithm::kPortfolio;
@@ -115,8 +113,7 @@ struct MinCostResult {
   std::optional<RobustnessPair> witness;
   bool exact() const { return lower == upper; }
 };
-MinCostResult MinAdmissibleCost(const Digraph& g, int r,
-                                const RobustnessOptions& options = {});
+MinCostResult MinAdmissibleCost(const Digraph& g, int r, const RobustnessOptions& options = {});
 
 // The robustness profile: for r = 1..ceil(n/2), s_max[r-1] = the largest s
 // with g (r,s)-robust (0 if not r-robust, n if (r,n)-robust), and max_r =
@@ -129,8 +126,7 @@ struct RobustnessProfile {
   int max_r_lower = 0, max_r_upper = 0;
   bool complete() const;
 };
-RobustnessProfile ComputeProfile(const Digraph& g,
-                                 const RobustnessOptions& options = {});
+RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& options = {});
 
 // The largest r with g r-robust, deciding every threshold r = 1, 2, ... up to
 // the first that fails, without computing the s parts of the profile.
@@ -141,8 +137,7 @@ struct MaxRResult {
   int upper = 0;
   std::optional<RobustnessPair> witness;  // for r = upper + 1 when found
 };
-MaxRResult MaxRobustness(const Digraph& g,
-                         const RobustnessOptions& options = {});
+MaxRResult MaxRobustness(const Digraph& g, const RobustnessOptions& options = {});
 
 }  // namespace dpmsr
 

@@ -20,8 +20,7 @@ using Clock = std::chrono::steady_clock;
 // -v), added straight to the solver.
 class Cnf {
  public:
-  Cnf(CaDiCaL::Solver& solver, int num_fixed_vars)
-      : solver_(solver), next_(num_fixed_vars + 1) {}
+  Cnf(CaDiCaL::Solver& solver, int num_fixed_vars) : solver_(solver), next_(num_fixed_vars + 1) {}
 
   int NewVar() { return next_++; }
 
@@ -62,12 +61,18 @@ class Cnf {
     if (k >= static_cast<int>(lits.size())) return;
     if (k == 0) {
       for (int l : lits) {
-        if (guard) Clause({-l, -guard}); else Clause({-l});
+        if (guard)
+          Clause({-l, -guard});
+        else
+          Clause({-l});
       }
       return;
     }
     std::vector<int> o = Totalizer(lits, k + 1);
-    if (guard) Clause({-o[k], -guard}); else Clause({-o[k]});
+    if (guard)
+      Clause({-o[k], -guard});
+    else
+      Clause({-o[k]});
   }
 
  private:
@@ -77,12 +82,10 @@ class Cnf {
 
 class StopTerminator : public CaDiCaL::Terminator {
  public:
-  StopTerminator(const std::optional<Clock::time_point>& deadline,
-                 const SearchControl* control)
+  StopTerminator(const std::optional<Clock::time_point>& deadline, const SearchControl* control)
       : deadline_(deadline), control_(control) {}
   bool terminate() override {
-    return (control_ && control_->stopped()) ||
-           (deadline_ && Clock::now() >= *deadline_);
+    return (control_ && control_->stopped()) || (deadline_ && Clock::now() >= *deadline_);
   }
 
  private:
@@ -120,17 +123,15 @@ bool SatFits(const Digraph& g, int r, int bound) {
 // When bound == 1 no node may cost anything: t1_v is a_v itself, no y, and
 // the pair is two disjoint closed sets.
 SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
-                     const std::optional<Clock::time_point>& deadline,
-                     SearchControl* control, bool saturated) {
+                     const std::optional<Clock::time_point>& deadline, SearchControl* control,
+                     bool saturated) {
   const int n = g.num_agents();
   SatOutcome result;
   if (n < 2 || bound < 1) return result;
-  if (const long clauses = EstimatedClauses(g, r, bound);
-      clauses > kMaxSatClauses) {
-    throw InputError(
-        "graph", fmt::format("the SAT formula for r = {} would hold about {} "
-                             "clauses (at most {}); try --algorithm bnb",
-                             r, clauses, kMaxSatClauses));
+  if (const long clauses = EstimatedClauses(g, r, bound); clauses > kMaxSatClauses) {
+    throw InputError("graph", fmt::format("the SAT formula for r = {} would hold about {} "
+                                          "clauses (at most {}); try --algorithm bnb",
+                                          r, clauses, kMaxSatClauses));
   }
   CaDiCaL::Solver solver;
   // No messages on stdout (CaDiCaL reports, e.g., an exclusion that
@@ -304,9 +305,8 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
       break;
     }
     result.pair = model_pair();
-    const int cost =
-        static_cast<int>(ReachableSet(g, result.pair->first, r).size() +
-                         ReachableSet(g, result.pair->second, r).size());
+    const int cost = static_cast<int>(ReachableSet(g, result.pair->first, r).size() +
+                                      ReachableSet(g, result.pair->second, r).size());
     if (control) control->Offer(cost);
     if (first_only || cost == 0) break;
     current = cost;

@@ -32,8 +32,7 @@ struct SatOutcome {
 // bound == 1 the formula also says that no agent outside both sets could
 // join one (see sat_search.cc); it changes the speed, never the answer.
 SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
-                     const std::optional<std::chrono::steady_clock::time_point>&
-                         deadline,
+                     const std::optional<std::chrono::steady_clock::time_point>& deadline,
                      SearchControl* control = nullptr, bool saturated = false);
 
 // Whether SatSearch(g, r, bound, ...) stays within kMaxSatClauses (it

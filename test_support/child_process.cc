@@ -51,7 +51,8 @@ ProcessResult RunProgram(const std::vector<std::string>& argv, std::string_view 
     // the child waits for us to drain its output.
     Check(fcntl(in[1], F_SETFL, O_NONBLOCK) == 0, "fcntl");
   }
-  pollfd fds[3] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}, {input.empty() ? -1 : in[1], POLLOUT, 0}};
+  pollfd fds[3] = {
+      {out[0], POLLIN, 0}, {err[0], POLLIN, 0}, {input.empty() ? -1 : in[1], POLLOUT, 0}};
   std::string* sinks[2] = {&result.out, &result.err};
   int open_outputs = 2;
   char buffer[65536];

@@ -13,7 +13,8 @@ std::string CheckProfileWitnesses(const Digraph& g, const RobustnessProfile& p) 
       if (p.witness[i]) return fmt::format("r = {}: s_max = n, yet a witness is given", r);
       continue;
     }
-    if (!p.witness[i]) return fmt::format("r = {}: s_max = {} < n without a witness", r, p.s_upper[i]);
+    if (!p.witness[i])
+      return fmt::format("r = {}: s_max = {} < n without a witness", r, p.s_upper[i]);
     if (p.witness[i]->cost() != p.s_upper[i]) {
       return fmt::format("r = {}: the witness costs {}, s_max = {}", r, p.witness[i]->cost(),
                          p.s_upper[i]);

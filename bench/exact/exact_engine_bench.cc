@@ -21,7 +21,8 @@ Scenario PaperSync(int64_t steps) {
     "edges": [[1,2],[1,4],[1,5],[2,1],[2,3],[2,4],[2,5],[4,1],[4,2],[4,3],[4,5],[5,3]],
     "T": "0.3", "alpha": "3.67", "f": 1,
     "x0": ["10","4","2.5","1","8"], "v0": ["0","-6","-5","1","4"],
-    "malicious": {"1": {"positions": ["10"]}}})", "paper");
+    "malicious": {"1": {"positions": ["10"]}}})",
+                             "paper");
   s.steps = steps;
   return s;
 }
@@ -34,7 +35,8 @@ Scenario Random(int n, int64_t steps) {
   const int degree = std::min(n - 1, 6);
   for (int i = 0; i < n; ++i) {
     std::vector<int> others;
-    for (int j = 0; j < n; ++j) if (j != i) others.push_back(j);
+    for (int j = 0; j < n; ++j)
+      if (j != i) others.push_back(j);
     std::shuffle(others.begin(), others.end(), rng);
     for (int q = 0; q < degree; ++q) edges.push_back({others[q], i});
   }
@@ -76,7 +78,11 @@ BENCHMARK(BM_ExactPaperSync)->Arg(400)->Unit(benchmark::kMillisecond);
 void BM_ExactRandom(benchmark::State& state) {
   RunAndReport(state, Random(static_cast<int>(state.range(0)), state.range(1)));
 }
-BENCHMARK(BM_ExactRandom)->Args({5, 100})->Args({20, 100})->Args({100, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactRandom)
+    ->Args({5, 100})
+    ->Args({20, 100})
+    ->Args({100, 100})
+    ->Unit(benchmark::kMillisecond);
 
 // The Python model times its own simulation (interpreter start excluded):
 // best of 3 runs per iteration, reported as manual time.
@@ -96,7 +102,11 @@ void BM_PythonFractionsPaperSync(benchmark::State& state) {
   state.counters["agent_steps_per_s"] = benchmark::Counter(
       static_cast<double>(5 * state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_PythonFractionsPaperSync)->Arg(400)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PythonFractionsPaperSync)
+    ->Arg(400)
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dpmsr

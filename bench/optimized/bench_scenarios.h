@@ -7,8 +7,8 @@
 
 #include <cstdint>
 
-#include "model/scenario.h"
 #include "model/graph_generator.h"
+#include "model/scenario.h"
 
 namespace dpmsr {
 

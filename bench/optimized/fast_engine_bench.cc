@@ -111,10 +111,12 @@ void BM_FastEngine(benchmark::State& state) {
   const double roofline = RooflineRate(engine);
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) engine.Step();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   benchmark::DoNotOptimize(engine.position(0));
   SetRate(state, n);
-  state.counters["roofline_ratio"] = static_cast<double>(n) * state.iterations() / seconds / roofline;
+  state.counters["roofline_ratio"] =
+      static_cast<double>(n) * state.iterations() / seconds / roofline;
   state.counters["threads"] = omp_get_max_threads();
 }
 BENCHMARK(BM_FastEngine)
@@ -134,8 +136,14 @@ void BM_Roofline(benchmark::State& state) {
   }
   SetRate(state, n);
 }
-BENCHMARK(BM_Roofline)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->ArgName("n")
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Roofline)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->ArgName("n")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_Naive(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -150,7 +158,8 @@ void BM_Naive(benchmark::State& state) {
       fast.Step();
     }
     for (int i = 0; i < n; ++i) {
-      if (std::abs(naive.position(i) - fast.position(i)) > 1e-9 * (1 + std::abs(fast.position(i)))) {
+      if (std::abs(naive.position(i) - fast.position(i)) >
+          1e-9 * (1 + std::abs(fast.position(i)))) {
         state.SkipWithError("naive baseline disagrees with the fast engine");
         return;
       }
@@ -160,7 +169,13 @@ void BM_Naive(benchmark::State& state) {
   for (auto _ : state) naive.Step();
   SetRate(state, n);
 }
-BENCHMARK(BM_Naive)->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("n")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Naive)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->ArgName("n")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The three engines on one small scenario, 8 steps from k = 0 per iteration
 // (the exact engine's numbers grow with every step, so each iteration starts
@@ -179,9 +194,18 @@ void BM_SmallRun(benchmark::State& state) {
   state.counters["agent_steps_per_s"] = benchmark::Counter(
       static_cast<double>(kSmallN) * kSmallSteps * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SmallRun<ExactEngine>)->Name("BM_SmallRun/exact")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SmallRun<NaiveEngine>)->Name("BM_SmallRun/naive")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SmallRun<FastEngine>)->Name("BM_SmallRun/fast")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallRun<ExactEngine>)
+    ->Name("BM_SmallRun/exact")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SmallRun<NaiveEngine>)
+    ->Name("BM_SmallRun/naive")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SmallRun<FastEngine>)
+    ->Name("BM_SmallRun/fast")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace dpmsr

@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
   for (int k = 0; k < steps; ++k) engine.Step();
   std::printf("n = %d, edges = %.0f, tau = %lld, %d steps\n", n, edges,
               static_cast<long long>(engine.scenario().tau), steps);
-  std::printf("resident after scenario: %.1f B/edge, after engine: %.1f B/edge, peak (VmHWM): %.1f B/edge\n",
-              after_scenario / edges, after_engine / edges, StatusBytes("VmHWM") / edges);
+  std::printf(
+      "resident after scenario: %.1f B/edge, after engine: %.1f B/edge, peak (VmHWM): %.1f "
+      "B/edge\n",
+      after_scenario / edges, after_engine / edges, StatusBytes("VmHWM") / edges);
   return 0;
 }

@@ -22,7 +22,6 @@
 #include <string>
 #include <vector>
 
-
 #include "robustness/constructions.h"
 #include "robustness/milp.h"
 #include "robustness/opb.h"
@@ -41,8 +40,7 @@ RobustnessOptions Options(RobustnessAlgorithm a, double limit_seconds) {
   return o;
 }
 
-void RunProfile(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
-                double limit) {
+void RunProfile(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a, double limit) {
   bool complete = true;
   int sum = 0;
   for (auto _ : state) {
@@ -56,8 +54,7 @@ void RunProfile(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a
   state.counters["value"] = sum;
 }
 
-void RunMaxR(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a,
-             double limit) {
+void RunMaxR(benchmark::State& state, const Digraph& g, RobustnessAlgorithm a, double limit) {
   MaxRResult m;
   for (auto _ : state) m = MaxRobustness(g, Options(a, limit));
   state.counters["n"] = g.num_agents();
@@ -95,7 +92,8 @@ void RunCbc(benchmark::State& state, const Digraph& g, double limit) {
 // portfolio: value 1 when robust, 0 when not.
 void RunThreshold(benchmark::State& state, const Digraph& g, int r, double limit) {
   RobustnessDecision d;
-  for (auto _ : state) d = DecideRobustness(g, r, 1, Options(RobustnessAlgorithm::kPortfolio, limit));
+  for (auto _ : state)
+    d = DecideRobustness(g, r, 1, Options(RobustnessAlgorithm::kPortfolio, limit));
   state.counters["n"] = g.num_agents();
   state.counters["decided"] = d.verdict != Verdict::kUndecided;
   state.counters["value"] = d.verdict == Verdict::kRobust;
@@ -112,7 +110,8 @@ void RunClasp(benchmark::State& state, const Digraph& g, int r, double limit) {
     const test::ProcessResult result = test::RunClasp(
         opb, {"--configuration=frumpy", "--time-limit=" + std::to_string(static_cast<int>(limit))});
     if (result.exit_code == 127 || result.exit_code >= 128) {
-      state.SkipWithError(("clasp failed to run, status " + std::to_string(result.exit_code)).c_str());
+      state.SkipWithError(
+          ("clasp failed to run, status " + std::to_string(result.exit_code)).c_str());
       return;
     }
     const std::string& text = result.out;
@@ -150,7 +149,10 @@ int PlainBruteForceProfileSum(const Digraph& g) {
     has_t = false;
     for (uint32_t rest = set; rest; rest &= rest - 1) {
       int v = __builtin_ctz(rest);
-      if (__builtin_popcount(in[v] & ~set) >= r) ++count; else has_t = true;
+      if (__builtin_popcount(in[v] & ~set) >= r)
+        ++count;
+      else
+        has_t = true;
     }
     return count;
   };
@@ -196,9 +198,9 @@ void Register() {
         ->Iterations(1);
     for (auto a : {RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound,
                    RobustnessAlgorithm::kPortfolio}) {
-      RegisterBenchmark(("Profile16/" + std::string(AlgorithmName(a)) + "/" +
-                         std::to_string(seed)).c_str(),
-                        [g, a](benchmark::State& s) { RunProfile(s, g, a, 600); })
+      RegisterBenchmark(
+          ("Profile16/" + std::string(AlgorithmName(a)) + "/" + std::to_string(seed)).c_str(),
+          [g, a](benchmark::State& s) { RunProfile(s, g, a, 600); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
@@ -206,11 +208,9 @@ void Register() {
   for (double p : {0.3, 0.5, 0.8}) {
     for (int seed = 1; seed <= 10; ++seed) {
       Digraph g = ErdosRenyiDigraph(25, p, seed);
-      RegisterBenchmark(("Profile25/" + std::to_string(p).substr(0, 3) + "/" +
-                         std::to_string(seed)).c_str(),
-                        [g](benchmark::State& s) {
-                          RunProfile(s, g, RobustnessAlgorithm::kPortfolio, 60);
-                        })
+      RegisterBenchmark(
+          ("Profile25/" + std::to_string(p).substr(0, 3) + "/" + std::to_string(seed)).c_str(),
+          [g](benchmark::State& s) { RunProfile(s, g, RobustnessAlgorithm::kPortfolio, 60); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()
           ->Iterations(1);
@@ -221,19 +221,26 @@ void Register() {
       Digraph g = ErdosRenyiDigraph(n, 0.5, seed);
       std::string tail = "/" + std::to_string(n) + "/" + std::to_string(seed);
       if (n <= 20) {
-        RegisterBenchmark(("MaxR/exhaustive" + tail).c_str(), [g](benchmark::State& s) {
-          RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600);
-        })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        RegisterBenchmark(
+            ("MaxR/exhaustive" + tail).c_str(),
+            [g](benchmark::State& s) { RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->Iterations(1);
       }
       for (auto a : {RobustnessAlgorithm::kBranchAndBound, RobustnessAlgorithm::kPortfolio}) {
         RegisterBenchmark(("MaxR/" + std::string(AlgorithmName(a)) + tail).c_str(),
                           [g, a](benchmark::State& s) { RunMaxR(s, g, a, 600); })
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->Iterations(1);
       }
       if (n <= 30) {
-        RegisterBenchmark(("MaxR/cbc" + tail).c_str(), [g](benchmark::State& s) {
-          RunCbc(s, g, 120);
-        })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        RegisterBenchmark(("MaxR/cbc" + tail).c_str(),
+                          [g](benchmark::State& s) { RunCbc(s, g, 120); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->Iterations(1);
       }
     }
   }
@@ -243,12 +250,14 @@ void Register() {
   for (double p : {0.3, 0.5, 0.8}) {
     for (int seed = 1; seed <= 10; ++seed) {
       Digraph g = ErdosRenyiDigraph(40, p, seed);
-      RegisterBenchmark(("Profile40/" + std::to_string(p).substr(0, 3) + "/" +
-                         std::to_string(seed)).c_str(),
-                        [g, limit40](benchmark::State& s) {
-                          RunProfile(s, g, RobustnessAlgorithm::kPortfolio, limit40);
-                        })
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      RegisterBenchmark(
+          ("Profile40/" + std::to_string(p).substr(0, 3) + "/" + std::to_string(seed)).c_str(),
+          [g, limit40](benchmark::State& s) {
+            RunProfile(s, g, RobustnessAlgorithm::kPortfolio, limit40);
+          })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
     }
   }
   for (int k = 6; k <= 10; ++k) {
@@ -258,7 +267,9 @@ void Register() {
                         [g, limit100](benchmark::State& s) {
                           RunMaxR(s, g, RobustnessAlgorithm::kPortfolio, limit100);
                         })
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
     }
   }
   // The hard thresholds of the k-in family, r = ceil(k/2), by the portfolio
@@ -269,13 +280,15 @@ void Register() {
       const int r = (k + 1) / 2;
       const std::string tail = "/" + std::to_string(k) + "/" + std::to_string(seed);
       RegisterBenchmark(("KInThreshold/portfolio" + tail).c_str(),
-                        [g, r, limit100](benchmark::State& s) {
-                          RunThreshold(s, g, r, limit100);
-                        })
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+                        [g, r, limit100](benchmark::State& s) { RunThreshold(s, g, r, limit100); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
       RegisterBenchmark(("KInThreshold/clasp" + tail).c_str(),
                         [g, r, limit100](benchmark::State& s) { RunClasp(s, g, r, limit100); })
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
     }
   }
 }

@@ -38,7 +38,9 @@ const char* const kNames[] = {"synchronous", "asynchronous", "tie-heavy"};
 // rc::gen::inRange scales with RapidCheck's size, which starts at 0, so the
 // generator's early scenarios are tiny; these properties draw every scenario
 // at full size (n, steps, delays, densities over their whole ranges).
-rc::Gen<Scenario> FullSize(const ScenarioShape& shape) { return rc::gen::resize(100, genScenario(shape)); }
+rc::Gen<Scenario> FullSize(const ScenarioShape& shape) {
+  return rc::gen::resize(100, genScenario(shape));
+}
 
 void Check(const Scenario& s, const char* name) {
   const DifferentialResult r = RunDifferential(s);
@@ -46,11 +48,13 @@ void Check(const Scenario& s, const char* name) {
   RC_LOG() << r.message << "\n";
   DPMSR_RC_ASSERT_SCENARIO(r.outcome != DifferentialResult::Outcome::kMismatch, s,
                            std::string("fast-engine-") + name);
-  DPMSR_RC_ASSERT_SCENARIO(r.outcome != DifferentialResult::Outcome::kAgree || r.steps_compared == s.steps, s,
-                           std::string("fast-engine-") + name);
+  DPMSR_RC_ASSERT_SCENARIO(
+      r.outcome != DifferentialResult::Outcome::kAgree || r.steps_compared == s.steps, s,
+      std::string("fast-engine-") + name);
   Tally& t = TallyFor(name);
   ++t.scenarios;
-  if (r.outcome == DifferentialResult::Outcome::kNearTie && t.near_ties++ == 0) t.first_near_tie = r.message;
+  if (r.outcome == DifferentialResult::Outcome::kNearTie && t.near_ties++ == 0)
+    t.first_near_tie = r.message;
   t.steps += r.steps_compared;
   t.max_error = std::max(t.max_error, r.max_position_error);
   t.max_bound = std::max(t.max_bound, r.final_position_bound);
@@ -91,7 +95,8 @@ RC_GTEST_PROP(FastEngineDifferential, TieHeavy, ()) {
 TEST(FastEngineDifferential, ReportNearTies) {
   for (const char* name : kNames) {
     const Tally& t = TallyFor(name);
-    std::cout << std::scientific << std::setprecision(3) << name << ": " << t.scenarios << " scenarios, " << t.steps << " steps compared, " << t.near_ties
+    std::cout << std::scientific << std::setprecision(3) << name << ": " << t.scenarios
+              << " scenarios, " << t.steps << " steps compared, " << t.near_ties
               << " ended at a near tie; max |x-hat error| " << t.max_error << ", max final bound "
               << t.max_bound << "\n";
     if (t.near_ties > 0) std::cout << "  first near tie: " << t.first_near_tie << "\n";

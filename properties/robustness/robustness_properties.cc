@@ -24,17 +24,16 @@ struct Sample {
 // A random digraph on 1..max_n agents with a random density, symmetric when
 // `undirected`, and its exhaustive profile.
 rc::Gen<Sample> GenSample(int max_n, bool undirected) {
-  return rc::gen::map(
-      rc::gen::tuple(rc::gen::inRange(1, max_n + 1), rc::gen::inRange(0, 101),
-                     rc::gen::arbitrary<uint64_t>()),
-      [undirected](const std::tuple<int, int, uint64_t>& t) {
-        auto [n, percent, seed] = t;
-        Digraph g = ErdosRenyiDigraph(n, percent / 100.0, seed);
-        if (undirected) g = g.Symmetrized();
-        RobustnessOptions ex;
-        ex.algorithm = RobustnessAlgorithm::kExhaustive;
-        return Sample{g, ComputeProfile(g, ex)};
-      });
+  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(1, max_n + 1), rc::gen::inRange(0, 101),
+                                     rc::gen::arbitrary<uint64_t>()),
+                      [undirected](const std::tuple<int, int, uint64_t>& t) {
+                        auto [n, percent, seed] = t;
+                        Digraph g = ErdosRenyiDigraph(n, percent / 100.0, seed);
+                        if (undirected) g = g.Symmetrized();
+                        RobustnessOptions ex;
+                        ex.algorithm = RobustnessAlgorithm::kExhaustive;
+                        return Sample{g, ComputeProfile(g, ex)};
+                      });
 }
 
 // Agents reachable from `root` along edges, skipping `removed`.
@@ -86,8 +85,7 @@ int VertexConnectivity(const Digraph& g) {
     bool cut = false;
     ForEachRemoval(n, k, [&](const std::vector<char>& removed) {
       if (cut) return;
-      int root = static_cast<int>(std::find(removed.begin(), removed.end(), 0) -
-                                  removed.begin());
+      int root = static_cast<int>(std::find(removed.begin(), removed.end(), 0) - removed.begin());
       std::vector<char> seen = Reach(g, root, removed);
       for (int v = 0; v < n; ++v) cut |= !removed[v] && !seen[v];
     });
@@ -149,9 +147,8 @@ RC_GTEST_PROP(RobustnessProperties, LemmaIIIandIVSpanningTrees, ()) {
   const int r = s.exhaustive.max_r_upper;
   RC_PRE(r >= 1);
   for (int k = 0; k < std::min(r, n); ++k) {
-    ForEachRemoval(n, k, [&](const std::vector<char>& removed) {
-      RC_ASSERT(HasSpanningTree(s.g, removed));
-    });
+    ForEachRemoval(
+        n, k, [&](const std::vector<char>& removed) { RC_ASSERT(HasSpanningTree(s.g, removed)); });
   }
 }
 

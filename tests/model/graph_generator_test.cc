@@ -72,8 +72,8 @@ TEST(GraphGeneratorTest, BadOptionsAreClearErrors) {
 }
 
 TEST(GraphGeneratorTest, ParsesTheJsonSpec) {
-  const GraphGeneratorSpec s =
-      ParseGraphGenerator(nlohmann::json::parse(R"({"generator": "k-in", "agents": 1000000, "k": 10, "seed": 1})"));
+  const GraphGeneratorSpec s = ParseGraphGenerator(
+      nlohmann::json::parse(R"({"generator": "k-in", "agents": 1000000, "k": 10, "seed": 1})"));
   EXPECT_EQ(s.generator, "k-in");
   EXPECT_EQ(s.agents, 1000000);
   EXPECT_EQ(s.k, 10);

@@ -97,8 +97,7 @@ void ExpectRejected(const std::string& text, const std::string& why) {
     EXPECT_THAT(e.what(), HasSubstr("\"" + text + "\"")) << text;
     EXPECT_THAT(e.what(), HasSubstr(why)) << text;
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "\"" << text << "\" threw something other than invalid_argument: "
-                  << e.what();
+    ADD_FAILURE() << "\"" << text << "\" threw something other than invalid_argument: " << e.what();
   }
 }
 
@@ -182,19 +181,19 @@ TEST(FormatSignificantTest, RoundingCarriesIntoANewDigit) {
   EXPECT_EQ(FormatSignificant(Q(9995, 1000), 3), "10.0");  // 9.995 -> 10.0
   EXPECT_EQ(FormatSignificant(Q(-9995, 1000), 3), "-10.0");
   EXPECT_EQ(FormatSignificant(Q(999999, 1000000), 3), "1.00");  // 0.999999
-  EXPECT_EQ(FormatSignificant(Q(9996, 10000), 3), "1.00");       // 0.9996
-  EXPECT_EQ(FormatSignificant(Q(95), 1), "100");  // 9.5e1 -> 1e2, plain
+  EXPECT_EQ(FormatSignificant(Q(9996, 10000), 3), "1.00");      // 0.9996
+  EXPECT_EQ(FormatSignificant(Q(95), 1), "100");                // 9.5e1 -> 1e2, plain
   // Just below the tie: no carry.
   EXPECT_EQ(FormatSignificant(Q(99949, 10000), 3), "9.99");  // 9.9949
 }
 
 TEST(FormatSignificantTest, TiesGoAwayFromZero) {
-  EXPECT_EQ(FormatSignificant(Q(1, 8), 2), "0.13");    // 0.125
+  EXPECT_EQ(FormatSignificant(Q(1, 8), 2), "0.13");  // 0.125
   EXPECT_EQ(FormatSignificant(Q(-1, 8), 2), "-0.13");
-  EXPECT_EQ(FormatSignificant(Q(5, 2), 1), "3");       // 2.5
+  EXPECT_EQ(FormatSignificant(Q(5, 2), 1), "3");  // 2.5
   EXPECT_EQ(FormatSignificant(Q(-5, 2), 1), "-3");
-  EXPECT_EQ(FormatSignificant(Q(7, 2), 1), "4");       // not round-half-even
-  EXPECT_EQ(FormatSignificant(Q(3, 8), 2), "0.38");    // 0.375
+  EXPECT_EQ(FormatSignificant(Q(7, 2), 1), "4");     // not round-half-even
+  EXPECT_EQ(FormatSignificant(Q(3, 8), 2), "0.38");  // 0.375
   // Just below a tie rounds down: 0.1249999 -> 0.12.
   EXPECT_EQ(FormatSignificant(Q(1249999, 10000000), 2), "0.12");
 }
@@ -276,11 +275,11 @@ TEST(DoubleConversionTest, FromDoubleRejectsNonFinite) {
 // -------------------------------------------------------------- BitLength
 
 TEST(BitLengthTest, HandExamples) {
-  EXPECT_EQ(BitLength(Q(0)), 1u);       // 0 bits + 1 bit for the denominator 1
-  EXPECT_EQ(BitLength(Q(1)), 2u);       // 1 + 1
-  EXPECT_EQ(BitLength(Q(5, 3)), 5u);    // 101 (3) + 11 (2)
-  EXPECT_EQ(BitLength(Q(-7, 8)), 7u);   // 111 (3) + 1000 (4), sign ignored
-  EXPECT_EQ(BitLength(Q(6, 4)), 4u);    // reduced: 3/2 -> 2 + 2
+  EXPECT_EQ(BitLength(Q(0)), 1u);          // 0 bits + 1 bit for the denominator 1
+  EXPECT_EQ(BitLength(Q(1)), 2u);          // 1 + 1
+  EXPECT_EQ(BitLength(Q(5, 3)), 5u);       // 101 (3) + 11 (2)
+  EXPECT_EQ(BitLength(Q(-7, 8)), 7u);      // 111 (3) + 1000 (4), sign ignored
+  EXPECT_EQ(BitLength(Q(6, 4)), 4u);       // reduced: 3/2 -> 2 + 2
   EXPECT_EQ(BitLength(Q(255, 256)), 17u);  // 8 + 9
   BigInt two100 = 1;
   two100 <<= 100;

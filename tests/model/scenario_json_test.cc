@@ -114,22 +114,22 @@ void ExpectInputError(Stage stage, const std::string& text, const std::string& f
   }
 }
 
-#define EXPECT_PARSE_ERROR(input, field, fragment)                        \
-  do {                                                                    \
-    SCOPED_TRACE("parse error expected");                                 \
-    ExpectInputError(Stage::kParse, Text(input), field, fragment);        \
+#define EXPECT_PARSE_ERROR(input, field, fragment)                 \
+  do {                                                             \
+    SCOPED_TRACE("parse error expected");                          \
+    ExpectInputError(Stage::kParse, Text(input), field, fragment); \
   } while (0)
 
-#define EXPECT_VALIDATE_ERROR(input, field, fragment)                     \
-  do {                                                                    \
-    SCOPED_TRACE("validation error expected");                            \
-    ExpectInputError(Stage::kValidate, Text(input), field, fragment);     \
+#define EXPECT_VALIDATE_ERROR(input, field, fragment)                 \
+  do {                                                                \
+    SCOPED_TRACE("validation error expected");                        \
+    ExpectInputError(Stage::kValidate, Text(input), field, fragment); \
   } while (0)
 
-#define EXPECT_VALID(input)                                               \
-  do {                                                                    \
-    SCOPED_TRACE("valid scenario expected");                              \
-    EXPECT_NO_THROW(Validate(ParseScenario(Text(input), "test.json")));   \
+#define EXPECT_VALID(input)                                             \
+  do {                                                                  \
+    SCOPED_TRACE("valid scenario expected");                            \
+    EXPECT_NO_THROW(Validate(ParseScenario(Text(input), "test.json"))); \
   } while (0)
 
 // Same scenario, field by field.
@@ -242,10 +242,10 @@ TEST(ParseScenarioTest, IssueExampleEveryField) {
 }
 
 TEST(ParseScenarioTest, ExamplesDirectoryParsesAndValidates) {
-  for (const char* name : {"paper-sync-dpmsr", "paper-sync-conventional", "paper-sync-not-robust"}) {
+  for (const char* name :
+       {"paper-sync-dpmsr", "paper-sync-conventional", "paper-sync-not-robust"}) {
     SCOPED_TRACE(name);
-    const Scenario s =
-        test::LoadExample(name);
+    const Scenario s = test::LoadExample(name);
     EXPECT_NO_THROW(Validate(s));
     EXPECT_FALSE(s.IsAsynchronous());
     EXPECT_EQ(s.steps, 400);
@@ -257,7 +257,8 @@ TEST(ParseScenarioTest, JsonNumbersAreReadExactlyFromTheirText) {
     "edges": [[1,2],[1,4],[1,5],[2,1],[2,3],[2,4],[2,5],[4,1],[4,2],[4,3],[4,5],[5,3]],
     "T": 0.3, "alpha": 3.67, "f": 1,
     "x0": [10, 4, 2.5, 1, 8e0], "v0": [0, -6, -5, 1, 4.0],
-    "delta": [0.1, -0.25, 1e-3, 1E2, 123456789012345678901234567890]})", "numbers.json");
+    "delta": [0.1, -0.25, 1e-3, 1E2, 123456789012345678901234567890]})",
+                                   "numbers.json");
   EXPECT_EQ(s.T, Q(3, 10));  // not the double nearest 0.3
   EXPECT_EQ(s.alpha, Q(367, 100));
   EXPECT_EQ(s.x0, Qs({Q(10), Q(4), Q(5, 2), Q(1), Q(8)}));
@@ -294,10 +295,12 @@ TEST(ParseScenarioTest, NumbersBeyondDoubleRange) {
 
 TEST(ParseScenarioTest, NumbersAsStringsAndAsJsonNumbersAgree) {
   const Scenario as_numbers = ParseScenario(R"({"agents": 2, "edges": [[1,2],[2,1]],
-    "T": 0.3, "alpha": 3.67, "f": 0, "x0": [0.19, -1.5e-3], "v0": [0.25, 0.0625]})", "a");
+    "T": 0.3, "alpha": 3.67, "f": 0, "x0": [0.19, -1.5e-3], "v0": [0.25, 0.0625]})",
+                                            "a");
   const Scenario as_strings = ParseScenario(R"({"agents": 2, "edges": [[1,2],[2,1]],
     "T": "3/10", "alpha": "367/100", "f": 0, "x0": ["19/100", "-3/2000"],
-    "v0": ["1/4", "1/16"]})", "b");
+    "v0": ["1/4", "1/16"]})",
+                                            "b");
   ExpectSameScenario(as_numbers, as_strings);
   EXPECT_EQ(as_numbers.x0[0], Q(19, 100));
   EXPECT_EQ(as_numbers.v0[0], Q(1, 4));  // "0.25" is not octal 025 = 21
@@ -306,14 +309,16 @@ TEST(ParseScenarioTest, NumbersAsStringsAndAsJsonNumbersAgree) {
 TEST(ParseScenarioTest, Undirected) {
   const Scenario s = ParseScenario(R"({"agents": 3, "edges": [[1,2],[2,3]],
     "undirected": true, "T": "0.3", "alpha": "3.67", "f": 0,
-    "x0": [0,0,0], "v0": [0,0,0]})", "u");
+    "x0": [0,0,0], "v0": [0,0,0]})",
+                                   "u");
   EXPECT_EQ(s.graph.num_edges(), 4);
   EXPECT_THAT(Neighbours(s.graph, 0), ElementsAre(1));     // N1 = {2}
   EXPECT_THAT(Neighbours(s.graph, 1), ElementsAre(0, 2));  // N2 = {1,3}
   EXPECT_THAT(Neighbours(s.graph, 2), ElementsAre(1));     // N3 = {2}
   // "undirected": false (the default) keeps the edges as given.
   const Scenario d = ParseScenario(R"({"agents": 3, "edges": [[1,2],[2,3]],
-    "T": "0.3", "alpha": "3.67", "f": 0, "x0": [0,0,0], "v0": [0,0,0]})", "d");
+    "T": "0.3", "alpha": "3.67", "f": 0, "x0": [0,0,0], "v0": [0,0,0]})",
+                                   "d");
   EXPECT_EQ(d.graph.num_edges(), 2);
   EXPECT_THAT(Neighbours(d.graph, 0), IsEmpty());
   EXPECT_THAT(Neighbours(d.graph, 1), ElementsAre(0));
@@ -353,7 +358,8 @@ TEST(ParseScenarioTest, OptionalKeys) {
     "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 3, "edges": [[1,2],[3,1]]}],
     "edge_set_period": 5,
     "allow_alpha_T_violation": true,
-    "steps": 0})", "optional.json");
+    "steps": 0})",
+                                   "optional.json");
   EXPECT_EQ(s.model, MaliciousModel::kFLocal);
   EXPECT_EQ(s.algorithm, Algorithm::kConventional);
   EXPECT_EQ(s.weights, WeightPolicy::kExplicit);
@@ -361,8 +367,8 @@ TEST(ParseScenarioTest, OptionalKeys) {
   EXPECT_EQ(s.edge_weights, Qs({Q(1, 2), Q(1, 4), Q(1, 3), Q(1, 5)}));
   EXPECT_EQ(s.delta, Qs({Q(1, 2), Q(0), Q(-1)}));
   ASSERT_EQ(s.history.size(), 2u);
-  EXPECT_EQ(s.history[0], Qs({Q(4), Q(5), Q(6)}));      // x[-1]
-  EXPECT_EQ(s.history[1], Qs({Q(7, 2), Q(8), Q(9)}));   // x[-2]
+  EXPECT_EQ(s.history[0], Qs({Q(4), Q(5), Q(6)}));     // x[-1]
+  EXPECT_EQ(s.history[1], Qs({Q(7, 2), Q(8), Q(9)}));  // x[-2]
   ASSERT_EQ(s.malicious.size(), 1u);
   EXPECT_EQ(s.malicious[0].agent, 2);
   EXPECT_EQ(s.malicious[0].positions, Qs({Q(1), Q(2)}));
@@ -409,7 +415,8 @@ TEST(ToJsonTest, RoundTripEveryFeature) {
     "delays": [{"edge": [1,2], "delay": [0, 1]}, {"edge": [4,3], "delay": 1}],
     "edge_sets": [{"from": 0, "edges": [[1,2],[2,3]]}, {"from": 2, "edges": [[3,4]]}],
     "edge_set_period": 4,
-    "allow_alpha_T_violation": true})", "sink.json");
+    "allow_alpha_T_violation": true})",
+                                   "sink.json");
   ASSERT_EQ(s.graph.num_edges(), 8);
   ASSERT_EQ(s.edge_sets[0].graph.num_edges(), 4);  // symmetrized as well
   const std::string text = ToJson(s);
@@ -788,7 +795,8 @@ TEST(ParseErrorTest, MalformedExplicitWeights) {
   json j = Small();
   j["weights"] = json::parse(R"([[2,1,"1/2"]])");
   EXPECT_PARSE_ERROR(j, "weights[0]", "expected an object");
-  j["weights"] = json::parse(R"([{"edge": [2,1], "weight": "1/2"}, {"edge": [2,1], "weight": "1/3"}])");
+  j["weights"] =
+      json::parse(R"([{"edge": [2,1], "weight": "1/2"}, {"edge": [2,1], "weight": "1/3"}])");
   EXPECT_PARSE_ERROR(j, "weights[1].edge", "(2,1) has two weights");
   j["weights"] = json::parse(R"([{"edge": [2,1]}])");
   EXPECT_PARSE_ERROR(j, "weights[0]", "needs \"edge\" and \"weight\"");
@@ -1105,7 +1113,8 @@ TEST(ValidateTest, ExplicitWeightNotInOpenUnitInterval) {
   for (const char* w : {"0", "1", "-1/2", "3/2"}) {
     SCOPED_TRACE(w);
     json j = Small();
-    j["weights"] = json::parse(R"([{"edge": [2,1], "weight": "1/4"}, {"edge": [3,1], "weight": "1/4"},
+    j["weights"] =
+        json::parse(R"([{"edge": [2,1], "weight": "1/4"}, {"edge": [3,1], "weight": "1/4"},
                                    {"edge": [1,2], "weight": "1/4"}, {"edge": [1,3], "weight": "1/4"}])");
     j["weights"][2]["weight"] = w;
     EXPECT_VALIDATE_ERROR(j, "weights",
@@ -1136,7 +1145,8 @@ TEST(ValidateTest, ExplicitWeightsCountBuiltInCode) {
 
 TEST(ValidateTest, EdgeSetNotASubgraph) {
   json j = Base();
-  j["edge_sets"] = json::parse(R"([{"from": 0, "edges": [[1,2]]}, {"from": 4, "edges": [[2,1],[3,1]]}])");
+  j["edge_sets"] =
+      json::parse(R"([{"from": 0, "edges": [[1,2]]}, {"from": 4, "edges": [[2,1],[3,1]]}])");
   EXPECT_VALIDATE_ERROR(j, "edge_sets[1].edges", "(3,1) is not an edge of \"edges\"");
   j["edge_sets"][1]["edges"] = json::parse("[[2,1],[4,1]]");
   EXPECT_VALID(j);

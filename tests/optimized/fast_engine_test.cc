@@ -13,11 +13,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include "crosscheck/differential.h"
+#include "model/graph_generator.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
-#include "crosscheck/differential.h"
 #include "optimized/forward_error.h"
-#include "model/graph_generator.h"
 #include "reference/exact_engine.h"
 #include "test_support/examples.h"
 
@@ -126,7 +126,8 @@ TEST(FastEngineTest, OmissionsTrimFewer) {
 // forward error bound; T = 0.3 and alpha = 3.67 are not dyadic, so this also
 // exercises the conversion terms of the bound.
 TEST(FastEngineTest, AgreesWithExactEngineOnPaperExamples) {
-  for (const char* name : {"paper-sync-dpmsr", "paper-sync-conventional", "paper-sync-not-robust"}) {
+  for (const char* name :
+       {"paper-sync-dpmsr", "paper-sync-conventional", "paper-sync-not-robust"}) {
     SCOPED_TRACE(name);
     const Scenario s = Example(name);
     const DifferentialResult r = RunDifferential(s);
@@ -197,7 +198,8 @@ Scenario LargeScenario() {
     s.updates[i].period = 2;
     s.updates[i].offset = i % 2;
   }
-  for (size_t e = 0; e < s.graph.edges().size(); e += 7) s.delays.push_back({s.graph.edges()[e], {1, 2}});
+  for (size_t e = 0; e < s.graph.edges().size(); e += 7)
+    s.delays.push_back({s.graph.edges()[e], {1, 2}});
   s.tau = 3;  // hold 1 + delay 2
   s.history.assign(s.tau, s.x0);
   MaliciousAgent a, b;
@@ -276,9 +278,11 @@ TEST(FastEngineTest, HugeMaliciousValuesAreTrimmed) {
     e.Step();
     for (int i : {1, 3, 4}) {
       const std::vector<int>& ignored = e.ignored(i);
-      EXPECT_TRUE(std::find(ignored.begin(), ignored.end(), 0) != ignored.end()) << "agent " << i + 1 << " k " << k;
+      EXPECT_TRUE(std::find(ignored.begin(), ignored.end(), 0) != ignored.end())
+          << "agent " << i + 1 << " k " << k;
     }
-    for (int i = 1; i < 5; ++i) EXPECT_TRUE(std::isfinite(e.position(i)) && std::abs(e.position(i)) < 20);
+    for (int i = 1; i < 5; ++i)
+      EXPECT_TRUE(std::isfinite(e.position(i)) && std::abs(e.position(i)) < 20);
   }
 }
 
@@ -293,7 +297,8 @@ TEST(FastEngineTest, OverflowIsRefused) {
     e.Step();
     FAIL() << "no overflow reported";
   } catch (const std::overflow_error& err) {
-    EXPECT_NE(std::string(err.what()).find("normal agent 3 at k = 1"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("normal agent 3 at k = 1"), std::string::npos)
+        << err.what();
   }
 }
 

@@ -20,9 +20,11 @@ constexpr const char* kFig1Edges =
 
 Scenario PaperSync(const std::string& algorithm) {
   return ParseScenario(std::string(R"({"agents": 5, )") + kFig1Edges + R"(,
-    "T": "0.3", "alpha": "3.67", "f": 1, "algorithm": ")" + algorithm + R"(",
+    "T": "0.3", "alpha": "3.67", "f": 1, "algorithm": ")" +
+                           algorithm + R"(",
     "x0": ["10","4","2.5","1","8"], "v0": ["0","-6","-5","1","4"],
-    "malicious": {"1": {"positions": ["10"]}}, "steps": 3})", "test");
+    "malicious": {"1": {"positions": ["10"]}}, "steps": 3})",
+                       "test");
 }
 
 std::vector<int> Neighbours(const ExactEngine& e, int i) {
@@ -83,7 +85,8 @@ constexpr const char* kTriangle =
 TEST(ExactEngineTest, AsynchronousHoldAndDelayByHand) {
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
       "x0": [0, 4, 8], "v0": [0, 0, 0], "updates": {"1": {"times": [0, 2]}},
-      "delays": [{"edge": [2, 1], "delay": 1}], "tau": 2, "steps": 2})", "test");
+      "delays": [{"edge": [2, 1], "delay": 1}], "tau": 2, "steps": 2})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   // k = 0: agent 1 samples x2[-1] = 4 (history = x0) and x3[0] = 8, a = 1/3:
@@ -113,7 +116,8 @@ TEST(ExactEngineTest, OmissiveFaultTrimsFMinusMissed) {
   const Scenario s = ParseScenario(R"({"agents": 4, "edges": [[1,2],[1,3],[1,4],[2,1],[2,3],
       [2,4],[3,1],[3,2],[3,4],[4,1],[4,2],[4,3]], "T": "1/2", "alpha": 3, "f": 1,
       "x0": [0, 1, 2, 100], "v0": [0, 0, 0, 0],
-      "malicious": {"4": {"positions": [100], "omit": [0]}}, "steps": 1})", "test");
+      "malicious": {"4": {"positions": [100], "omit": [0]}}, "steps": 1})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   EXPECT_EQ(e.missed(2), 1);
@@ -128,7 +132,8 @@ TEST(ExactEngineTest, TimeVaryingGraphAndDegreeWeights) {
   // G0[0] = {(2,1)}, G0[k >= 1] = {(3,1)}; f = 0, weights 1/(1 + d_i[k]).
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
       "weights": "degree", "x0": [0, 4, 8], "v0": [0, 0, 0], "steps": 2,
-      "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 1, "edges": [[3,1]]}]})", "test");
+      "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 1, "edges": [[3,1]]}]})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   // k = 0: agent 1 hears agent 2 only, a = 1/2: u = 2, x = 1/4, v = 1.
@@ -148,7 +153,8 @@ TEST(ExactEngineTest, ExplicitWeights) {
       "weights": [{"edge": [1,2], "weight": "1/4"}, {"edge": [1,3], "weight": "1/2"},
                   {"edge": [2,1], "weight": "1/8"}, {"edge": [2,3], "weight": "1/2"},
                   {"edge": [3,1], "weight": "1/8"}, {"edge": [3,2], "weight": "1/4"}],
-      "x0": [0, 4, 8], "v0": [0, 0, 0], "steps": 1})", "test");
+      "x0": [0, 4, 8], "v0": [0, 0, 0], "steps": 1})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   // Agent 1: u = 4/8 + 8/8 = 3/2, x = 3/16. Agent 2: u = -4/4 + 4/4 = 0.
@@ -162,7 +168,8 @@ TEST(ExactEngineTest, MaliciousPositionsCycleAndInputIsDerived) {
   // v[2] = 4(9 - 2) + 25 = 53, x[3] = 2 again.
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 1,
       "x0": [0, 4, 8], "v0": [0, 0, 1], "malicious": {"3": {"positions": [2, 9]}},
-      "steps": 3})", "test");
+      "steps": 3})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   EXPECT_EQ(e.position(2), Q("2"));
@@ -178,7 +185,8 @@ TEST(ExactEngineTest, FormationOffsetsUseRelativePositions) {
   // delta = (0, 2, 0): x-hat = x - delta, so agent 2 at x = 6 acts as 4.
   // With f = 0, agent 1 (x-hat 0) sees 4 and 8: u = 4, x = 1/2 as above.
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "x0": [0, 6, 8], "v0": [0, 0, 0], "delta": [0, 2, 0], "steps": 1})", "test");
+      "x0": [0, 6, 8], "v0": [0, 0, 0], "delta": [0, 2, 0], "steps": 1})",
+                                   "test");
   ExactEngine e(s);
   e.Step();
   EXPECT_EQ(e.position(0), Q("1/2"));
@@ -191,7 +199,8 @@ TEST(ExactEngineTest, ManyStepsStayExactAcrossReductions) {
   // (degree policy on a complete graph), sum of velocities obeys
   // sum v[k+1] = (1 - alpha T) sum v[k] (the Laplacian terms cancel).
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "weights": "degree", "x0": ["0.1", 4, 8], "v0": [1, "-1/3", 0], "steps": 40})", "test");
+      "weights": "degree", "x0": ["0.1", 4, 8], "v0": [1, "-1/3", 0], "steps": 40})",
+                                   "test");
   ExactEngine e(s);
   for (int k = 0; k < 40; ++k) {
     const Rational before = e.velocity(0) + e.velocity(1) + e.velocity(2);

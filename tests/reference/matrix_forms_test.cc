@@ -14,7 +14,8 @@ Scenario PaperSync() {
   return ParseScenario(R"({"agents": 5,
     "edges": [[1,2],[1,4],[1,5],[2,1],[2,3],[2,4],[2,5],[4,1],[4,2],[4,3],[4,5],[5,3]],
     "T": "0.3", "alpha": "3.67", "f": 1, "x0": ["10","4","2.5","1","8"],
-    "v0": ["0","-6","-5","1","4"], "malicious": {"1": {"positions": ["10"]}}, "steps": 5})", "paper");
+    "v0": ["0","-6","-5","1","4"], "malicious": {"1": {"positions": ["10"]}}, "steps": 5})",
+                       "paper");
 }
 
 TEST(MatrixFormsTest, PaperOrderAndQR) {
@@ -54,7 +55,8 @@ TEST(MatrixFormsTest, PrintedLambda2FailsWhenTheGraphChanges) {
   // docs/evidence/lambda2-printed-index.json: G0[0] = {(2,1)}, G0[1] = {(3,1)}.
   const Scenario s = ParseScenario(R"({"agents": 3, "edges": [[1,2],[1,3],[2,1],[2,3],[3,1],[3,2]],
     "T": "1/2", "alpha": 3, "f": 0, "weights": "degree", "x0": [0, 4, 8], "v0": [0, 0, 0],
-    "steps": 2, "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 1, "edges": [[3,1]]}]})", "evidence");
+    "steps": 2, "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 1, "edges": [[3,1]]}]})",
+                                   "evidence");
   ExactEngine e(s);
   MatrixFormVerifier v(s);
   v.Observe(e);

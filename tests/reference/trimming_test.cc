@@ -46,7 +46,8 @@ TEST(TrimmingTest, ZeroSelectedByBothRulesIsDroppedOnce) {
   // Values 0, 5, -5 with f = 1: the upper rule drops 5, the lower drops -5,
   // zero survives. With values 0, 0 and f = 1, the upper rule takes the first
   // zero (smaller number first) and so does the lower rule: only it goes.
-  EXPECT_EQ(IgnoredByDpMsr<int>(std::vector<int>{0, 5, -5}, 1), (std::vector<bool>{false, true, true}));
+  EXPECT_EQ(IgnoredByDpMsr<int>(std::vector<int>{0, 5, -5}, 1),
+            (std::vector<bool>{false, true, true}));
   EXPECT_EQ(IgnoredByDpMsr<int>(std::vector<int>{0, 0}, 1), (std::vector<bool>{true, false}));
 }
 

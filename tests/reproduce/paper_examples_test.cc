@@ -39,9 +39,11 @@ RunOutcome RunToEnd(ExactEngine& e, const Interval& safe) {
   RunOutcome run;
   while (e.k() < e.scenario().steps) {
     e.Step();
-    if (e.scenario().num_agents() >= 5 && !e.used(4).empty()) run.agent_5_never_used_a_neighbour = false;
+    if (e.scenario().num_agents() >= 5 && !e.used(4).empty())
+      run.agent_5_never_used_a_neighbour = false;
     for (int i = 0; i < e.scenario().num_agents(); ++i) {
-      if (!e.scenario().IsMalicious(i) && !safe.Contains(e.position_hat(i, e.k()))) run.stayed_in_safety = false;
+      if (!e.scenario().IsMalicious(i) && !safe.Contains(e.position_hat(i, e.k())))
+        run.stayed_in_safety = false;
     }
   }
   return run;
@@ -72,7 +74,8 @@ TEST(PaperExampleTest, ConventionalLawFollowsTheMaliciousAgent) {
   // "The normal agents achieve agreement, but by following the malicious
   // agent. Thus, the safety condition is not met."
   EXPECT_FALSE(run.stayed_in_safety);
-  for (int i = 1; i < 5; ++i) EXPECT_LT(abs(e.position(i) - 10), Rational(1, 100)) << "agent " << i + 1;
+  for (int i = 1; i < 5; ++i)
+    EXPECT_LT(abs(e.position(i) - 10), Rational(1, 100)) << "agent " << i + 1;
 }
 
 TEST(PaperExampleTest, WithoutEdge25AgentFiveCannotUpdateAndNoConsensus) {
@@ -97,7 +100,8 @@ TEST(PaperExampleTest, AsynchronousOverFig1SplitsIntoTwoGroups) {
   EXPECT_EQ(safe.lo, Rational(17303, 20000));
   EXPECT_EQ(safe.hi, Rational(208091, 20000));
   EXPECT_EQ(TwoDecimals(safe.lo), "0.87");
-  EXPECT_EQ(Rational(10) + Rational(4) * (s.T - s.alpha * s.T * s.T / 2), Rational(52697, 5000));  // 10.5394, printed 10.54
+  EXPECT_EQ(Rational(10) + Rational(4) * (s.T - s.alpha * s.T * s.T / 2),
+            Rational(52697, 5000));  // 10.5394, printed 10.54
   ExactEngine e(s);
   const RunOutcome run = RunToEnd(e, safe);
   EXPECT_TRUE(run.stayed_in_safety);

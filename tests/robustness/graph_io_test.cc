@@ -100,8 +100,10 @@ TEST(Constructions, PropositionDegrees) {
     Digraph g = PropositionGraph(f, LiteralPropositionWiring(f));
     ASSERT_EQ(g.num_agents(), 7 * f);
     for (int i = 0; i < 7 * f; ++i) {
-      int expected = i < 4 * f ? 4 * f - 1 : i < 5 * f ? 3 * f - 1
-                                          : i < 6 * f ? 3 * f - 1 : 6 * f - 1;
+      int expected = i < 4 * f   ? 4 * f - 1
+                     : i < 5 * f ? 3 * f - 1
+                     : i < 6 * f ? 3 * f - 1
+                                 : 6 * f - 1;
       EXPECT_EQ(g.in_degree(i), expected) << f << " " << i;
     }
   }
@@ -130,8 +132,7 @@ TEST(Constructions, PreferentialAttachmentIsRRobust) {
       Digraph g = PreferentialAttachmentGraph(14, r, seed);
       RobustnessOptions ex;
       ex.algorithm = RobustnessAlgorithm::kExhaustive;
-      EXPECT_EQ(DecideRobustness(g, r, 1, ex).verdict, Verdict::kRobust)
-          << r << " " << seed;
+      EXPECT_EQ(DecideRobustness(g, r, 1, ex).verdict, Verdict::kRobust) << r << " " << seed;
     }
   }
 }

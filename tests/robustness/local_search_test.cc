@@ -38,15 +38,13 @@ TEST(LocalSearch, AnswersAreClosedPairsOnSmallGraphs) {
     const int n = 4 + seed % 9;
     const Digraph g = ErdosRenyiDigraph(n, 0.2 + 0.1 * (seed % 7), seed);
     for (int r = 1; r <= (n + 1) / 2; ++r) {
-      const bool robust =
-          DecideRobustness(g, r, 1, ex).verdict == Verdict::kRobust;
+      const bool robust = DecideRobustness(g, r, 1, ex).verdict == Verdict::kRobust;
       not_robust += !robust;
       auto p = LocalSearchClosedPair(g, r, 100 * n, std::nullopt);
       if (!p) continue;
       ++found;
       EXPECT_FALSE(robust) << "seed " << seed << " r " << r;
-      EXPECT_EQ(CheckCertificate(g, r, 1, AsPair(g, r, *p)), "")
-          << "seed " << seed << " r " << r;
+      EXPECT_EQ(CheckCertificate(g, r, 1, AsPair(g, r, *p)), "") << "seed " << seed << " r " << r;
     }
   }
   // The search is incomplete, yet with the portfolio's budget it finds a
@@ -87,15 +85,13 @@ TEST(LocalSearch, FindsNearBisectionOfKInDigraph) {
 TEST(LocalSearch, NoStepsNoAnswer) {
   const Digraph g = KInDigraph(100, 8, 1);
   EXPECT_FALSE(LocalSearchClosedPair(g, 5, 0, std::nullopt).has_value());
-  EXPECT_FALSE(LocalSearchClosedPair(Digraph(1, {}), 1, kSteps, std::nullopt)
-                   .has_value());
+  EXPECT_FALSE(LocalSearchClosedPair(Digraph(1, {}), 1, kSteps, std::nullopt).has_value());
 }
 
 TEST(LocalSearch, StopsAtPassedDeadline) {
   const Digraph g = KInDigraph(100, 9, 1);
-  EXPECT_FALSE(LocalSearchClosedPair(g, 5, int64_t{1} << 40,
-                                     std::chrono::steady_clock::now())
-                   .has_value());
+  EXPECT_FALSE(
+      LocalSearchClosedPair(g, 5, int64_t{1} << 40, std::chrono::steady_clock::now()).has_value());
 }
 
 }  // namespace

@@ -25,15 +25,13 @@ namespace {
 int CheckAll(const std::string& command, GraphFormat format) {
   const std::string text = test::RunShell(command).out;
   if (text.empty()) {
-    ADD_FAILURE() << "no output from '" << command
-                  << "': is Debian's nauty package installed?";
+    ADD_FAILURE() << "no output from '" << command << "': is Debian's nauty package installed?";
     return 0;
   }
   std::vector<Digraph> graphs = ReadGraphs(text, format, command);
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
-  const std::vector<test::AlgorithmVariant> others =
-      test::AlgorithmVariants();
+  const std::vector<test::AlgorithmVariant> others = test::AlgorithmVariants();
   int index = 0;
   for (const Digraph& g : graphs) {
     ++index;
@@ -44,8 +42,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
       const RobustnessProfile& b = profiles.back();
       EXPECT_TRUE(a.complete() && b.complete());
       EXPECT_EQ(a.s_upper, b.s_upper)
-          << command << " graph " << index << ", " << o.name
-          << ": " << ToEdgeList(g);
+          << command << " graph " << index << ", " << o.name << ": " << ToEdgeList(g);
       EXPECT_EQ(a.max_r_upper, b.max_r_upper);
     }
     for (const RobustnessProfile& p : profiles) {
@@ -64,8 +61,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
 TEST(NautyAgreement, AllGraphsUpTo7Agents) {
   const int kGraphs[] = {0, 1, 2, 4, 11, 34, 156, 1044};
   for (int n = 1; n <= 7; ++n) {
-    EXPECT_EQ(CheckAll("nauty-geng -q " + std::to_string(n), GraphFormat::kGraph6),
-              kGraphs[n])
+    EXPECT_EQ(CheckAll("nauty-geng -q " + std::to_string(n), GraphFormat::kGraph6), kGraphs[n])
         << n;
   }
 }
@@ -76,8 +72,7 @@ TEST(NautyAgreement, AllGraphsOn8Agents) {
 }
 
 TEST(NautyAgreement, AllDigraphsOn5Agents) {
-  EXPECT_EQ(CheckAll("nauty-geng -q 5 | nauty-directg -q", GraphFormat::kDigraph6),
-            9608);
+  EXPECT_EQ(CheckAll("nauty-geng -q 5 | nauty-directg -q", GraphFormat::kDigraph6), 9608);
 }
 
 TEST(NautyAgreement, Connected6AgentGraphs) {

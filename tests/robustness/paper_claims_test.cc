@@ -113,15 +113,14 @@ TEST(PaperClaims, PropositionGraph) {
     for (int i = 0; i < g.num_agents(); ++i) min_degree = std::min(min_degree, g.in_degree(i));
     EXPECT_EQ(min_degree, 3 * f - 1);
     EXPECT_EQ(Decide(g, 2 * f, 1, RobustnessAlgorithm::kBranchAndBound), Verdict::kRobust);
-    EXPECT_EQ(Decide(g, f + 1, f + 1, RobustnessAlgorithm::kBranchAndBound),
-              Verdict::kNotRobust);
+    EXPECT_EQ(Decide(g, f + 1, f + 1, RobustnessAlgorithm::kBranchAndBound), Verdict::kNotRobust);
     if (g.num_agents() <= kMaxExhaustive) {
       EXPECT_EQ(Decide(g, 2 * f, 1, RobustnessAlgorithm::kExhaustive), Verdict::kRobust);
     }
   }
   for (int f = 1; f <= 6; ++f) {
-    EXPECT_EQ(CheckCertificate(PropositionGraph(f, LiteralPropositionWiring(f)), f + 1,
-                               f + 1, PropositionCertificate(f)),
+    EXPECT_EQ(CheckCertificate(PropositionGraph(f, LiteralPropositionWiring(f)), f + 1, f + 1,
+                               PropositionCertificate(f)),
               "")
         << f;
   }

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "robustness/graph_io.h"
@@ -40,7 +40,8 @@ void ExpectError(std::vector<std::string> args, const std::string& field,
                  const std::string& command = "robustness") {
   args.insert(args.begin(), {DPMSR_BINARY, command});
   const test::ProcessResult result = test::RunProgram(args);
-  EXPECT_EQ(result.exit_code, 2) << "expected an error about " << field << "; stderr: " << result.err;
+  EXPECT_EQ(result.exit_code, 2) << "expected an error about " << field
+                                 << "; stderr: " << result.err;
   const std::string prefix = "error: " + field;
   EXPECT_EQ(result.err.substr(0, prefix.size()), prefix) << result.err;
 }
@@ -54,8 +55,8 @@ std::string ReadFile(const std::string& path) {
 const char kPath[] = "1 2\n2 3\n";
 
 TEST(RobustnessCli, JsonProfileOfTheDirectedPath) {
-  std::string out = RunCli({Temp("path.txt", kPath), "--format", "edgelist", "--json",
-                         "--certificate"});
+  std::string out =
+      RunCli({Temp("path.txt", kPath), "--format", "edgelist", "--json", "--certificate"});
   nlohmann::json j = nlohmann::json::parse(out);
   EXPECT_EQ(j["agents"], 3);
   EXPECT_EQ(j["edges"], 2);
@@ -83,8 +84,8 @@ TEST(RobustnessCli, ManyGraph6LinesGiveOneLineEach) {
 
 TEST(RobustnessCli, DecisionWithCertificate) {
   std::string path = Temp("path2.txt", kPath);
-  std::string out = RunCli({path, "--format", "edgelist", "--r", "1", "--s", "2",
-                         "--json", "--certificate", "--algorithm", "exhaustive"});
+  std::string out = RunCli({path, "--format", "edgelist", "--r", "1", "--s", "2", "--json",
+                            "--certificate", "--algorithm", "exhaustive"});
   nlohmann::json j = nlohmann::json::parse(out);
   EXPECT_EQ(j["robust"], false);
   EXPECT_EQ(j["certificate"]["S1"], nlohmann::json({1}));
@@ -105,8 +106,8 @@ TEST(RobustnessCli, TimeLimitGivesBoundsNotAnswers) {
       }
     }
   }
-  std::string out = RunCli({Temp("big.txt", text), "--format", "edgelist", "--json",
-                         "--time-limit", "0.001"});
+  std::string out =
+      RunCli({Temp("big.txt", text), "--format", "edgelist", "--json", "--time-limit", "0.001"});
   nlohmann::json j = nlohmann::json::parse(out);
   EXPECT_EQ(j["status"], "undecided within 0.001 s");
   EXPECT_FALSE(j.contains("profile"));
@@ -141,12 +142,12 @@ TEST(RobustnessCli, ExportsTheClosedPairFormula) {
   std::string text = ReadFile(opb);
   EXPECT_EQ(text.substr(0, text.find('\n')), "* #variable= 6 #constraint= 12");
   ExpectError({path, "--format", "edgelist", "--export-opb", opb}, "--export-opb");
-  ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "2", "--export-opb", opb},
-              "--s");
-  ExpectError({path, "--format", "edgelist", "--r", "1", "--export-opb", opb, "--export-lp",
-               opb}, "--export-opb");
+  ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "2", "--export-opb", opb}, "--s");
+  ExpectError({path, "--format", "edgelist", "--r", "1", "--export-opb", opb, "--export-lp", opb},
+              "--export-opb");
   ExpectError({path, "--format", "edgelist", "--r", "1", "--export-opb",
-               testing::TempDir() + "no-such-dir/x.opb"}, "--export-opb");
+               testing::TempDir() + "no-such-dir/x.opb"},
+              "--export-opb");
 }
 
 // In-neighbour lists (1-based) of an edge list.
@@ -203,8 +204,7 @@ TEST(GraphCli, BadInput) {
   ExpectError({"--construction", "nope"}, "--construction", "graph");
   ExpectError({"--construction", "kin", "--agents", "5", "--k", "5"}, "--k", "graph");
   ExpectError({"--construction", "kin", "--agents", "5"}, "--k", "graph");
-  ExpectError({"--construction", "kin", "--agents", "5", "--k", "2", "--p", "0.5"}, "--p",
-              "graph");
+  ExpectError({"--construction", "kin", "--agents", "5", "--k", "2", "--p", "0.5"}, "--p", "graph");
   ExpectError({"--construction", "er", "--agents", "5", "--p", "1.5"}, "--p", "graph");
   ExpectError({"--construction", "complete", "--agents", "0"}, "--agents", "graph");
   ExpectError({"--construction", "complete", "--agents", "10001"}, "--agents", "graph");

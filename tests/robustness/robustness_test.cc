@@ -10,9 +10,9 @@
 namespace dpmsr {
 namespace {
 
-const RobustnessAlgorithm kAll[] = {
-    RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound,
-    RobustnessAlgorithm::kSat, RobustnessAlgorithm::kPortfolio};
+const RobustnessAlgorithm kAll[] = {RobustnessAlgorithm::kExhaustive,
+                                    RobustnessAlgorithm::kBranchAndBound, RobustnessAlgorithm::kSat,
+                                    RobustnessAlgorithm::kPortfolio};
 
 RobustnessOptions With(RobustnessAlgorithm a) {
   RobustnessOptions o;
@@ -71,8 +71,7 @@ TEST(Profile, CompleteGraphs) {
       EXPECT_EQ(p.s_upper, std::vector<int>((n + 1) / 2, n)) << n;
       EXPECT_EQ(p.max_r_lower, (n + 1) / 2);
       if (n >= 2) {
-        EXPECT_EQ(DecideRobustness(g, (n + 1) / 2 + 1, 1, With(a)).verdict,
-                  Verdict::kNotRobust)
+        EXPECT_EQ(DecideRobustness(g, (n + 1) / 2 + 1, 1, With(a)).verdict, Verdict::kNotRobust)
             << n << " " << AlgorithmName(a);
       }
     }
@@ -125,8 +124,7 @@ TEST(Decide, RejectsBadParameters) {
   }
   // K_300 at r = 150: 2 * 300 * 299 * 150 = 26.9 million clauses for the
   // closedness constraints alone, beyond kMaxSatClauses.
-  EXPECT_THROW(DecideRobustness(CompleteGraph(300), 150, 1,
-                                With(RobustnessAlgorithm::kSat)),
+  EXPECT_THROW(DecideRobustness(CompleteGraph(300), 150, 1, With(RobustnessAlgorithm::kSat)),
                InputError);
 }
 
