@@ -14,6 +14,7 @@
 
 #include "cli/embedded_examples.h"
 #include "model/scenario_json.h"
+#include "model/validation.h"
 #include "optimized/fast_engine.h"
 #include "reference/exact_engine.h"
 #include "reference/matrix_forms.h"

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,8 +9,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "model/debug_check.h"
 #include "model/input_error.h"
-#include "model/scenario_json.h"
+#include "model/validation.h"
 
 namespace dpmsr {
 namespace {
@@ -158,7 +158,7 @@ int64_t FastEngine::RingIndex(int64_t time) const {
 }
 
 double FastEngine::position_hat(int i, int64_t time) const {
-  assert(time <= k_ && time >= k_ - scenario_.tau - 1 && time >= -scenario_.tau);
+  DPMSR_DCHECK(time <= k_ && time >= k_ - scenario_.tau - 1 && time >= -scenario_.tau);
   return ring_[RingIndex(time) * n_ + i];
 }
 

@@ -8,6 +8,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "model/scenario_json.h"
+#include "model/validation.h"
 #include "properties/generators.h"
 #include "reference/exact_engine.h"
 #include "reference/matrix_forms.h"

@@ -1,12 +1,12 @@
 #include "reference/exact_engine.h"
 
 #include <algorithm>
-#include <cassert>
 
 #include <fmt/format.h>
 #include <gmp.h>
 
-#include "model/scenario_json.h"
+#include "model/debug_check.h"
+#include "model/validation.h"
 #include "reference/trimming.h"
 
 namespace dpmsr {
@@ -82,7 +82,7 @@ ExactEngine::ExactEngine(Scenario scenario)
 }
 
 int ExactEngine::Slot(int j, int64_t time) const {
-  assert(time <= k_ && time >= k_ - scenario_.tau);
+  DPMSR_DCHECK(time <= k_ && time >= k_ - scenario_.tau);
   return static_cast<int>(Mod(time, ring_size_)) * n_ + j;
 }
 

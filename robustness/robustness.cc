@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cstdint>
 #include <exception>
 #include <thread>
@@ -12,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "model/debug_check.h"
 #include "model/input_error.h"
 #include "robustness/bitset.h"
 #include "robustness/local_search.h"
@@ -189,7 +189,7 @@ class BranchAndBound {
   // the control's counter (workers on other threads take the rest); then
   // complete means that it finished every pair it took.
   SearchResult Run(int bound, bool first_only, bool shared_pairs = false) {
-    assert(!shared_pairs || control_);
+    DPMSR_DCHECK(!shared_pairs || control_);
     bound_ = bound;
     first_only_ = first_only;
     SearchResult result;

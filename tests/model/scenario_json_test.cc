@@ -3,6 +3,7 @@
 // (each checking InputError::field() and, where the code quotes it, the
 // offending value), and the f-total / f-local warnings.
 #include "model/scenario_json.h"
+#include "model/validation.h"
 
 #include <string>
 #include <vector>
