@@ -4,12 +4,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "model/input_error.h"
-#include "model/splitmix64.h"
+#include "model/random.h"
 
 namespace dpmsr {
 namespace {
@@ -87,11 +88,17 @@ Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
                     "this machine's {:.1f} GB of memory",
                     spec.agents, spec.k, need / 1e9, have / 1e9));
   }
-  const int n = static_cast<int>(spec.agents);
-  const int k = static_cast<int>(spec.k);
-  SplitMix64 rng(static_cast<uint64_t>(spec.seed));
+  return KInDigraph(static_cast<int>(spec.agents), static_cast<int>(spec.k),
+                    static_cast<uint64_t>(spec.seed));
+}
+
+Digraph KInDigraph(int n, int k, uint64_t seed) {
+  if (n < 1 || k < 0 || k >= n) {
+    throw std::invalid_argument(fmt::format("k-in needs 0 <= k < n, got n = {}, k = {}", n, k));
+  }
+  Random rng(seed);
   std::vector<Edge> list;
-  list.reserve(static_cast<size_t>(edges));
+  list.reserve(static_cast<size_t>(n) * static_cast<size_t>(k));
   // Rejection sampling of distinct others, with a marker per agent for the
   // O(1) "already picked" test. For k > (n-1)/2 it samples the n-1-k agents
   // left out instead, so that the expected number of draws per agent stays

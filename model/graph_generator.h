@@ -1,9 +1,9 @@
-// Generated graphs for runs too large to list edge by edge (issue 4, item
-// 4), e.g. {"generator": "k-in", "agents": 1000000, "k": 10, "seed": 1}.
+// Generated graphs for runs too large to list edge by edge, e.g.
+// {"generator": "k-in", "agents": 1000000, "k": 10, "seed": 1}.
 //
 //   "k-in"  every agent receives k distinct other agents, chosen uniformly
-//           at random (splitmix64 seeded with `seed`), so in-degrees are
-//           exactly k and out-degrees are random.
+//           at random (model/random.h seeded with `seed`), so in-degrees
+//           are exactly k and out-degrees are random.
 //
 // The same (generator, agents, k, seed) gives the same graph on every
 // platform. Memory is linear in the edges: 12 bytes per edge in the Digraph
@@ -38,6 +38,13 @@ GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec);
 // this machine's physical memory (estimated as 13 bytes per edge plus 400
 // bytes per agent for the scenario and the fast engine).
 Digraph GenerateGraph(const GraphGeneratorSpec& spec);
+
+// The k-in digraph itself, the one used everywhere (scenario files,
+// `dpmsr graph --construction kin`, tests and benchmarks): agent i receives
+// k distinct others drawn uniformly, agent by agent from 1 to n, from
+// Random(seed). Requires 1 <= n and 0 <= k < n (throws
+// std::invalid_argument otherwise); no memory check.
+Digraph KInDigraph(int n, int k, uint64_t seed);
 
 // Bytes the estimate above gives, and the machine's physical memory.
 int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges);

@@ -1,7 +1,7 @@
 #include "model/scenario_json.h"
 
 #include "model/graph_generator.h"
-#include "model/splitmix64.h"
+#include "model/random.h"
 
 #include <algorithm>
 #include <fstream>
@@ -226,7 +226,7 @@ std::vector<Rational> ReadValues(const json& v, const std::string& field, int n)
       throw InputError(field + ".hi",
                        fmt::format("{} is below lo = {}", FormatExact(hi), FormatExact(lo)));
     const int64_t seed = v.contains("seed") ? ReadInt(v["seed"], field + ".seed", 0, INT64_MAX) : 0;
-    SplitMix64 rng(static_cast<uint64_t>(seed));
+    Random rng(static_cast<uint64_t>(seed));
     const Rational step = (hi - lo) / Rational(BigInt(1) << kUniformBits);
     std::vector<Rational> out(n);
     for (Rational& x : out) x = lo + step * Rational(rng.Below((uint64_t{1} << kUniformBits) + 1));

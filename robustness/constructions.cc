@@ -1,25 +1,15 @@
 #include "robustness/constructions.h"
 
 #include <algorithm>
-#include <random>
 #include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "model/random.h"
+
 namespace dpmsr {
 namespace {
-
-// Uniform in 0..bound-1 by rejection (std distributions are not portable).
-uint64_t UniformInt(std::mt19937_64& rng, uint64_t bound) {
-  uint64_t limit = ~uint64_t{0} - (~uint64_t{0} % bound);
-  for (;;) {
-    uint64_t x = rng();
-    if (x < limit) return x % bound;
-  }
-}
-
-double UniformReal(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 void AddComplete(std::vector<Edge>& edges, int first, int count) {
   for (int i = first; i < first + count; ++i) {
@@ -112,7 +102,7 @@ Digraph PreferentialAttachmentGraph(int n, int r, uint64_t seed) {
                     "r = {}",
                     n, r));
   }
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   const int m0 = 2 * r - 1;
   std::vector<Edge> edges;
   AddComplete(edges, 0, m0);
@@ -125,7 +115,7 @@ Digraph PreferentialAttachmentGraph(int n, int r, uint64_t seed) {
       for (int u = 0; u < v; ++u) {
         if (!chosen.count(u)) total += degree[u] + 1;
       }
-      int64_t pick = static_cast<int64_t>(UniformInt(rng, total));
+      int64_t pick = static_cast<int64_t>(rng.Below(static_cast<uint64_t>(total)));
       for (int u = 0; u < v; ++u) {
         if (chosen.count(u)) continue;
         pick -= degree[u] + 1;
@@ -150,32 +140,11 @@ Digraph ErdosRenyiDigraph(int n, double p, uint64_t seed) {
     throw std::invalid_argument(
         fmt::format("Erdos-Renyi needs n >= 1 and 0 <= p <= 1, got {}, {}", n, p));
   }
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   std::vector<Edge> edges;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      if (i != j && UniformReal(rng) < p) edges.push_back({j, i});
-    }
-  }
-  return Digraph(n, std::move(edges));
-}
-
-Digraph KInDigraph(int n, int k, uint64_t seed) {
-  if (n < 1 || k < 0 || k >= n) {
-    throw std::invalid_argument(fmt::format("k-in needs 0 <= k < n, got n = {}, k = {}", n, k));
-  }
-  std::mt19937_64 rng(seed);
-  std::vector<Edge> edges;
-  for (int i = 0; i < n; ++i) {
-    std::vector<int> others;
-    for (int j = 0; j < n; ++j) {
-      if (j != i) others.push_back(j);
-    }
-    // Partial Fisher-Yates: the first k entries are a uniform k-subset.
-    for (int t = 0; t < k; ++t) {
-      int pick = t + static_cast<int>(UniformInt(rng, others.size() - t));
-      std::swap(others[t], others[pick]);
-      edges.push_back({others[t], i});
+      if (i != j && rng.Unit() < p) edges.push_back({j, i});
     }
   }
   return Digraph(n, std::move(edges));

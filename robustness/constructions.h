@@ -1,6 +1,8 @@
 // Graph constructions with known robustness, for tests and users. Agents are
-// 0-based; seeded generators use std::mt19937_64 with our own integer and
-// real draws, so a seed gives the same graph on every platform.
+// 0-based; the seeded ones draw from the project's random source
+// (model/random.h), so a seed gives the same graph on every platform. The
+// k-in digraph is the model's (model/graph_generator.h), the one scenario
+// files generate.
 #ifndef DPMSR_ROBUSTNESS_CONSTRUCTIONS_H_
 #define DPMSR_ROBUSTNESS_CONSTRUCTIONS_H_
 
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "model/graph_generator.h"
 
 namespace dpmsr {
 
@@ -48,9 +51,6 @@ Digraph PreferentialAttachmentGraph(int n, int r, uint64_t seed);
 
 // Every ordered pair (j, i), j != i, is an edge with probability p.
 Digraph ErdosRenyiDigraph(int n, double p, uint64_t seed);
-
-// Every agent receives k distinct agents drawn uniformly; 0 <= k < n.
-Digraph KInDigraph(int n, int k, uint64_t seed);
 
 }  // namespace dpmsr
 

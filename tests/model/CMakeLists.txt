@@ -3,4 +3,5 @@ dpmsr_add_test(NAME rational_test SOURCES rational_test.cc LABEL unit LIBS dpmsr
 dpmsr_add_test(NAME digraph_test SOURCES digraph_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
 dpmsr_add_test(NAME scenario_json_test SOURCES scenario_json_test.cc LABEL unit
                LIBS dpmsr::model dpmsr::test_support GTest::gmock)
+dpmsr_add_test(NAME random_test SOURCES random_test.cc LABEL unit LIBS dpmsr::model)
 dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)

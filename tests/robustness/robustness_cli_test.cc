@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "model/graph_generator.h"
 #include "robustness/graph_io.h"
 #include "test_support/child_process.h"
 
@@ -187,6 +188,11 @@ TEST(GraphCli, WritesConstructions) {
   EXPECT_EQ(with_seed("7"), with_seed("7"));
   EXPECT_NE(with_seed("7"), with_seed("8"));
   EXPECT_EQ(RunCli(kin, "graph"), with_seed("1"));
+  // One k-in generator: the graph a scenario file generates with the same
+  // (agents, k, seed).
+  const Digraph generated = GenerateGraph(ParseGraphGenerator(
+      nlohmann::json::parse(R"({"generator": "k-in", "agents": 30, "k": 4, "seed": 7})")));
+  EXPECT_EQ(ParseEdgeList(with_seed("7"), "graph").edges(), generated.edges());
 }
 
 TEST(GraphCli, ConvertsFiles) {
