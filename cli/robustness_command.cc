@@ -42,12 +42,12 @@ std::vector<int> OneBased(const std::vector<int>& a) {
   return b;
 }
 
-nlohmann::json PairJson(const RobustnessPair& p) {
-  return {{"r", p.r},
-          {"S1", OneBased(p.s1)},
+nlohmann::ordered_json PairJson(const RobustnessPair& p) {
+  return {{"S1", OneBased(p.s1)},
           {"S2", OneBased(p.s2)},
           {"X1", OneBased(p.x1)},
-          {"X2", OneBased(p.x2)}};
+          {"X2", OneBased(p.x2)},
+          {"r", p.r}};
 }
 
 std::string PairText(const RobustnessPair& p) {
@@ -105,29 +105,32 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int rmax = static_cast<int>(p.s_upper.size());
   if (o.json) {
-    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()}};
+    // Ordered, so that the entries of r appear as 1, 2, ..., 10 rather than
+    // in string order; the keys of the line are inserted alphabetically.
+    using Ordered = nlohmann::ordered_json;
+    Ordered j = {{"agents", g.num_agents()}};
+    if (o.certificate) {
+      Ordered certs = Ordered::object();
+      for (int r = 1; r <= rmax; ++r) {
+        if (p.witness[r - 1]) certs[std::to_string(r)] = PairJson(*p.witness[r - 1]);
+      }
+      j["certificates"] = certs;
+    }
+    j["edges"] = g.num_edges();
+    Ordered prof = Ordered::object();
     if (p.complete()) {
       j["max_r"] = p.max_r_upper;
-      nlohmann::json prof = nlohmann::json::object();
       for (int r = 1; r <= rmax; ++r) prof[std::to_string(r)] = p.s_upper[r - 1];
       j["profile"] = prof;
     } else {
-      j["status"] = Undecided(o);
       j["max_r_bounds"] = {p.max_r_lower, p.max_r_upper};
-      nlohmann::json prof = nlohmann::json::object();
       for (int r = 1; r <= rmax; ++r) {
         prof[std::to_string(r)] = {p.s_lower[r - 1], p.s_upper[r - 1]};
       }
       j["profile_bounds"] = prof;
     }
     j["seconds"] = seconds;
-    if (o.certificate) {
-      nlohmann::json certs = nlohmann::json::object();
-      for (int r = 1; r <= rmax; ++r) {
-        if (p.witness[r - 1]) certs[std::to_string(r)] = PairJson(*p.witness[r - 1]);
-      }
-      j["certificates"] = certs;
-    }
+    if (!p.complete()) j["status"] = Undecided(o);
     std::cout << j.dump() << "\n";
     return;
   }

@@ -67,6 +67,17 @@ TEST(RobustnessCli, JsonProfileOfTheDirectedPath) {
   EXPECT_EQ(j["certificates"]["2"]["X1"], nlohmann::json::array());
 }
 
+// Profile keys in numeric order, "9" before "10" (string order would put
+// "10" right after "1"): K20 has entries r = 1..10, all (r, 20)-robust.
+TEST(RobustnessCli, ProfileKeysInNumericOrder) {
+  const std::string k20 = RunCli({"--construction", "complete", "--agents", "20"}, "graph");
+  const std::string out = RunCli({Temp("k20.txt", k20), "--format", "edgelist", "--json"});
+  EXPECT_NE(out.find(R"("profile":{"1":20,"2":20,"3":20,"4":20,"5":20,"6":20,"7":20,"8":20,)"
+                     R"("9":20,"10":20})"),
+            std::string::npos)
+      << out;
+}
+
 TEST(RobustnessCli, ManyGraph6LinesGiveOneLineEach) {
   // K3 ("Bw"), three isolated agents ("B?"), K4 ("C~").
   std::string out = RunCli({Temp("g6.txt", "Bw\nB?\nC~\n"), "--format", "graph6", "--json"});
