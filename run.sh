@@ -6,15 +6,18 @@
 #   ./run.sh test    the whole test suite (ctest: unit, property, reproduce)
 #                    and the unit tests under ASan + UBSan
 #   ./run.sh bench   the benchmarks, results to bench/results/
+#   ./run.sh check-format   fails when a source differs from clang-format's
+#                    output (.clang-format)
 # Property budgets: RC_PARAMS="seed=N max_success=M" ./run.sh test overrides
-# the seeded CI budget (see README).
+# the seeded CI budget (see README). DPMSR_WERROR=ON makes compiler warnings
+# errors (CI sets it).
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config git python3 libeigen3-dev libboost-dev
           libgmp-dev librapidcheck-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libcadical-dev nauty gnuplot-nox
-          coinor-cbc clasp)
+          coinor-cbc clasp clang-format)
 JOBS=$(nproc)
 
 install_packages() {
@@ -32,8 +35,16 @@ install_packages() {
 }
 
 build() {  # build PRESET
-  cmake --preset "$1" >/dev/null
+  cmake --preset "$1" -DDPMSR_WERROR="${DPMSR_WERROR:-OFF}" >/dev/null
   cmake --build --preset "$1" -j "$JOBS"
+}
+
+# stage NAME COMMAND...: runs the command and prints its wall time.
+stage() {
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "== stage '$name': $((SECONDS - start)) s"
 }
 
 case "${1:-}" in
@@ -48,11 +59,16 @@ case "${1:-}" in
     ;;
   test)
     install_packages
-    build release
-    ctest --preset release -j "$JOBS"
+    stage "release build" build release
+    stage "release tests" ctest --preset release -j "$JOBS"
     echo "== unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    build asan-ubsan
-    ctest --preset asan-ubsan -j "$JOBS"
+    stage "asan-ubsan build" build asan-ubsan
+    stage "asan-ubsan tests" ctest --preset asan-ubsan -j "$JOBS"
+    ;;
+  check-format)
+    install_packages
+    git ls-files '*.cc' '*.h' | xargs clang-format --dry-run --Werror
+    echo "== every source is formatted (.clang-format)"
     ;;
   bench)
     install_packages
@@ -60,7 +76,7 @@ case "${1:-}" in
     bench/run_benchmarks.sh build/release
     ;;
   *)
-    echo "usage: $0 main|test|bench" >&2
+    echo "usage: $0 main|test|bench|check-format" >&2
     exit 2
     ;;
 esac

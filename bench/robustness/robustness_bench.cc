@@ -132,9 +132,9 @@ void RunClasp(benchmark::State& state, const Digraph& g, int r, double limit) {
   state.counters["value"] = value;
 }
 
-// The plain brute force of the literature's baseline ("about 6 s for one
-// 16-node profile"): for every r, every unordered pair of disjoint nonempty subsets,
-// X^r computed from scratch, no tables and no pruning. Returns the sum of
+// The plain brute force of the target's baseline ("about 6 s for one
+// 16-node profile"): for every r, every unordered pair of disjoint nonempty
+// subsets, X^r computed from scratch, no tables and no pruning. Returns the sum of
 // the profile, to compare with the other algorithms.
 int PlainBruteForceProfileSum(const Digraph& g) {
   const int n = g.num_agents();

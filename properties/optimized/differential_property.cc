@@ -1,10 +1,10 @@
-// Differential properties of the fast engine against the exact engine
-// (issue 4, item 2): on seeded random scenarios whose inputs both
+// Differential properties of the fast engine against the exact engine: on
+// seeded random scenarios whose inputs both
 // arithmetics represent exactly (dyadic values and gains, from
 // properties/generators.h), every trimming decision agrees at every step
 // and every position and velocity agrees within the forward error bound of
 // optimized/forward_error.h; a decision may differ only at a near tie
-// (optimized/differential.h), which ends that scenario's comparison and is
+// (crosscheck/differential.h), which ends that scenario's comparison and is
 // counted. The counts are printed by the last test of this file.
 #include <algorithm>
 #include <iomanip>

@@ -17,7 +17,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
-// Edges [j, i] (agent i receives agent j), 1-based, as in issue 2.
+// Edges [j, i] (agent i receives agent j), 1-based, as in scenario files.
 Digraph Fig1() {
   const int edges[][2] = {{1, 2}, {1, 4}, {1, 5}, {2, 1}, {2, 3}, {2, 4},
                           {2, 5}, {4, 1}, {4, 2}, {4, 3}, {4, 5}, {5, 3}};
