@@ -9,10 +9,10 @@
 #include "model/input_error.h"
 
 namespace dpmsr {
+namespace {
 
-void Validate(const Scenario& s) {
-  const int n = s.num_agents();
-  if (n < 2) throw InputError("agents", fmt::format("need at least 2 agents, got {}", n));
+// T > 0, alpha > 0 and condition `eqn:alpha_T` unless overridden.
+void ValidateGains(const Scenario& s) {
   if (s.T <= 0) throw InputError("T", fmt::format("must be > 0, got {}", FormatExact(s.T)));
   if (s.alpha <= 0)
     throw InputError("alpha", fmt::format("must be > 0, got {}", FormatExact(s.alpha)));
@@ -23,13 +23,18 @@ void Validate(const Scenario& s) {
     throw InputError(
         "alpha",
         fmt::format(
-            "condition eqn:alpha_T fails: need 1 + T^2/2 <= alpha*T <= 2 - T^2/2, i.e. {} <= {} <= "
-            "{} "
-            "(T = {}, alpha = {}); the lemmas then fail. Set \"allow_alpha_T_violation\": true "
-            "or pass --allow-alpha-T-violation to run anyway",
+            "condition eqn:alpha_T fails: need 1 + T^2/2 <= alpha*T <= 2 - T^2/2, "
+            "i.e. {} <= {} <= {} (T = {}, alpha = {}); the lemmas then fail. "
+            "Set \"allow_alpha_T_violation\": true or pass --allow-alpha-T-violation to run "
+            "anyway",
             FormatSignificant(1 + half_t2, 6), FormatSignificant(alpha_t, 6),
             FormatSignificant(2 - half_t2, 6), FormatExact(s.T), FormatExact(s.alpha)));
   }
+}
+
+// f, tau and steps, and the lengths of the per-agent lists.
+void ValidateCounts(const Scenario& s) {
+  const int n = s.num_agents();
   if (s.f < 0) throw InputError("f", fmt::format("must be >= 0, got {}", s.f));
   if (s.tau < 0) throw InputError("tau", fmt::format("must be >= 0, got {}", s.tau));
   if (s.steps < 0) {
@@ -58,6 +63,11 @@ void Validate(const Scenario& s) {
   if (static_cast<int>(s.updates.size()) != n) {
     throw InputError("updates", fmt::format("{} schedules for {} agents", s.updates.size(), n));
   }
+}
+
+// Distinct malicious agents with positions and no update schedule.
+void ValidateMalicious(const Scenario& s) {
+  const int n = s.num_agents();
   for (size_t m = 0; m < s.malicious.size(); ++m) {
     const MaliciousAgent& agent = s.malicious[m];
     const std::string field = fmt::format("malicious.{}", agent.agent + 1);
@@ -70,6 +80,11 @@ void Validate(const Scenario& s) {
                        "agent is malicious: its motion is given by its strategy, not a schedule");
     }
   }
+}
+
+// Periodic schedules with 0 <= offset < period; strictly increasing times.
+void ValidateSchedules(const Scenario& s) {
+  const int n = s.num_agents();
   for (int i = 0; i < n; ++i) {
     const UpdateSchedule& u = s.updates[i];
     const std::string field = fmt::format("updates.{}", i + 1);
@@ -84,6 +99,10 @@ void Validate(const Scenario& s) {
       throw InputError(field + ".times", "times must be strictly increasing");
     }
   }
+}
+
+// Delays on edges of the graph, each in [0, tau].
+void ValidateDelays(const Scenario& s) {
   for (const EdgeDelay& d : s.delays) {
     const std::string field = "delays " + EdgeName(d.edge);
     if (!s.graph.HasEdge(d.edge.from, d.edge.to))
@@ -95,26 +114,35 @@ void Validate(const Scenario& s) {
       }
     }
   }
-  if (s.weights == WeightPolicy::kExplicit) {
-    if (static_cast<int>(s.edge_weights.size()) != s.graph.num_edges()) {
-      throw InputError("weights", "need one weight per edge");
+}
+
+// Explicit weights: one per edge, each in (0, 1), row sums <= 1.
+void ValidateWeights(const Scenario& s) {
+  if (s.weights != WeightPolicy::kExplicit) return;
+  const int n = s.num_agents();
+  if (static_cast<int>(s.edge_weights.size()) != s.graph.num_edges()) {
+    throw InputError("weights", "need one weight per edge");
+  }
+  std::vector<Rational> row_sum(n, Rational(0));
+  for (int e = 0; e < s.graph.num_edges(); ++e) {
+    const Rational& w = s.edge_weights[e];
+    if (w <= 0 || w >= 1) {
+      throw InputError("weights", fmt::format("a_ij for edge {} is {}, outside (0, 1)",
+                                              EdgeName(s.graph.edges()[e]), FormatExact(w)));
     }
-    std::vector<Rational> row_sum(n, Rational(0));
-    for (int e = 0; e < s.graph.num_edges(); ++e) {
-      const Rational& w = s.edge_weights[e];
-      if (w <= 0 || w >= 1) {
-        throw InputError("weights", fmt::format("a_ij for edge {} is {}, outside (0, 1)",
-                                                EdgeName(s.graph.edges()[e]), FormatExact(w)));
-      }
-      row_sum[s.graph.edges()[e].to] += w;
-    }
-    for (int i = 0; i < n; ++i) {
-      if (row_sum[i] > 1) {
-        throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1", i + 1,
-                                                FormatExact(row_sum[i])));
-      }
+    row_sum[s.graph.edges()[e].to] += w;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (row_sum[i] > 1) {
+      throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1", i + 1,
+                                              FormatExact(row_sum[i])));
     }
   }
+}
+
+// Time-varying edge sets: pieces from 0 on, strictly increasing, within
+// the period, subgraphs of the graph.
+void ValidateEdgeSets(const Scenario& s) {
   for (size_t p = 0; p < s.edge_sets.size(); ++p) {
     const std::string field = fmt::format("edge_sets[{}]", p);
     if (p == 0 && s.edge_sets[0].from != 0)
@@ -136,9 +164,13 @@ void Validate(const Scenario& s) {
   if (s.edge_set_period > 0 && s.edge_sets.empty()) {
     throw InputError("edge_set_period", "given without \"edge_sets\"");
   }
-  // Effective delays (Section `Subsec: AsynchFormulation`): between updates a
-  // normal agent holds the positions it sampled, so at time k the value of
-  // neighbour j it uses is k - s old, s the sampling time; it must be <= tau.
+}
+
+// Effective delays (Section `Subsec: AsynchFormulation`): between updates a
+// normal agent holds the positions it sampled, so at time k the value of
+// neighbour j it uses is k - s old, s the sampling time; it must be <= tau.
+void ValidateEffectiveDelays(const Scenario& s) {
+  const int n = s.num_agents();
   std::vector<int64_t> delay_of_edge(s.graph.num_edges(), -1);
   for (size_t d = 0; d < s.delays.size(); ++d) {
     delay_of_edge[s.graph.EdgeIndex(s.delays[d].edge.from, s.delays[d].edge.to)] =
@@ -146,7 +178,7 @@ void Validate(const Scenario& s) {
   }
   for (int i = 0; i < n; ++i) {
     // An agent updating at every step holds nothing: its effective delays
-    // are the tau_ij[k] already checked against tau above.
+    // are the tau_ij[k] that ValidateDelays checked against tau.
     if (s.IsMalicious(i) || s.updates[i].kind == UpdateSchedule::Kind::kEveryStep) continue;
     int64_t oldest_sample = 0;
     int oldest_from = -1;
@@ -175,6 +207,21 @@ void Validate(const Scenario& s) {
       }
     }
   }
+}
+
+}  // namespace
+
+void Validate(const Scenario& s) {
+  const int n = s.num_agents();
+  if (n < 2) throw InputError("agents", fmt::format("need at least 2 agents, got {}", n));
+  ValidateGains(s);
+  ValidateCounts(s);
+  ValidateMalicious(s);
+  ValidateSchedules(s);
+  ValidateDelays(s);
+  ValidateWeights(s);
+  ValidateEdgeSets(s);
+  ValidateEffectiveDelays(s);
 }
 
 std::vector<std::string> ModelWarnings(const Scenario& s) {
