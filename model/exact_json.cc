@@ -1,0 +1,203 @@
+#include "model/exact_json.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace dpmsr::internal {
+namespace {
+
+using nlohmann::json;
+
+// Builds a json DOM from SAX events, keeping the text of every non-integer
+// number (JSON floats become strings holding their lexeme, so "0.3" and 0.3
+// are both read exactly later) and refusing duplicate keys, which the
+// standard DOM parser would silently overwrite.
+class ExactDomBuilder {
+ public:
+  explicit ExactDomBuilder(std::string_view source) : source_(source) {}
+
+  bool null() { return Put(json(nullptr)); }
+  bool boolean(bool b) { return Put(json(b)); }
+  bool number_integer(json::number_integer_t v) { return Put(json(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return Put(json(v)); }
+  bool number_float(json::number_float_t, const json::string_t& lexeme) {
+    return Put(json(lexeme));
+  }
+  bool string(json::string_t& s) { return Put(json(s)); }
+  bool binary(json::binary_t&) { return Put(json(nullptr)); }
+  bool start_object(std::size_t) { return Open(json::object()); }
+  bool key(json::string_t& k) {
+    if (!keys_.back().insert(k).second) {
+      throw InputError(KeyField(Path(), k), "the key appears twice in one object");
+    }
+    pending_key_ = k;
+    return true;
+  }
+  bool end_object() {
+    stack_.pop_back();
+    keys_.pop_back();
+    names_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) { return Open(json::array()); }
+  bool end_array() { return end_object(); }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) {
+    const std::string what = ex.what();
+    throw InputError(
+        std::string(source_),
+        fmt::format("invalid JSON near byte {}: {}{}", position, what,
+                    what.find("overflow") != std::string::npos
+                        ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
+                        : ""));
+  }
+
+  json Take() { return std::move(root_); }
+
+ private:
+  bool Open(json container) {
+    names_.push_back(NextName());
+    Put(std::move(container));
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool Put(json value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      last_ = &root_;
+    } else if (stack_.back()->is_array()) {
+      stack_.back()->push_back(std::move(value));
+      last_ = &stack_.back()->back();
+    } else {
+      last_ = &(*stack_.back())[pending_key_];
+      *last_ = std::move(value);
+    }
+    return true;
+  }
+  // The name of a container about to start: its key, or [index] in a list.
+  std::string NextName() const {
+    if (stack_.empty()) return "";
+    if (stack_.back()->is_array()) return IndexField("", stack_.back()->size());
+    return pending_key_;
+  }
+  // The open containers as a field name, e.g. malicious.1 or delays[0].
+  std::string Path() const {
+    std::string out;
+    for (const std::string& name : names_) {
+      if (!out.empty() && !name.empty() && name.front() != '[') out += ".";
+      out += name;
+    }
+    return out;
+  }
+
+  std::string_view source_;
+  json root_;
+  json* last_ = nullptr;
+  std::vector<json*> stack_;
+  std::vector<std::set<std::string>> keys_;
+  std::vector<std::string> names_;  // parallel to stack_
+  std::string pending_key_;
+};
+
+}  // namespace
+
+json ParseExactJson(std::string_view text, std::string_view source) {
+  ExactDomBuilder builder(source);
+  json::sax_parse(text.begin(), text.end(), &builder);
+  return builder.Take();
+}
+
+std::string Describe(const json& v) {
+  std::string text = v.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
+Rational ReadRational(const json& v, const std::string& field) {
+  if (v.is_number_integer()) {
+    return v.is_number_unsigned() ? Rational(v.get<uint64_t>()) : Rational(v.get<int64_t>());
+  }
+  if (v.is_string()) {
+    try {
+      return ParseRational(v.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(field, e.what());
+    }
+  }
+  throw InputError(field, fmt::format("expected a number, got {}", Describe(v)));
+}
+
+std::vector<Rational> ReadRationals(const json& v, const std::string& field) {
+  std::vector<Rational> out;
+  ExpectArray(v, field);
+  for (size_t k = 0; k < v.size(); ++k) out.push_back(ReadRational(v[k], IndexField(field, k)));
+  return out;
+}
+
+int64_t ReadInt(const json& v, const std::string& field, int64_t lo, int64_t hi) {
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<uint64_t>() > INT64_MAX)) {
+    throw InputError(field, fmt::format("expected an integer, got {}", Describe(v)));
+  }
+  const int64_t value = v.get<int64_t>();
+  if (value < lo || value > hi) {
+    throw InputError(field, fmt::format("{} is outside [{}, {}]", value, lo, hi));
+  }
+  return value;
+}
+
+bool ReadBool(const json& v, const std::string& field) {
+  if (!v.is_boolean())
+    throw InputError(field, fmt::format("expected true or false, got {}", Describe(v)));
+  return v.get<bool>();
+}
+
+const json& ExpectArray(const json& v, const std::string& field) {
+  if (!v.is_array()) throw InputError(field, fmt::format("expected a list, got {}", Describe(v)));
+  return v;
+}
+
+const json& ExpectObject(const json& v, const std::string& field) {
+  if (!v.is_object())
+    throw InputError(field, fmt::format("expected an object, got {}", Describe(v)));
+  return v;
+}
+
+void RejectUnknownKeys(const json& object, const std::string& field,
+                       std::initializer_list<std::string_view> known) {
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      throw InputError(KeyField(field, key), fmt::format("unknown key (known keys: {})", list));
+    }
+  }
+}
+
+void RequireKeys(const json& object, const std::string& field,
+                 std::initializer_list<std::string_view> required) {
+  for (std::string_view key : required) {
+    if (!object.contains(key)) throw InputError(KeyField(field, key), "missing (required)");
+  }
+}
+
+const json& ReadObject(const json& v, const std::string& field,
+                       std::initializer_list<std::string_view> known,
+                       std::initializer_list<std::string_view> required) {
+  ExpectObject(v, field);
+  RejectUnknownKeys(v, field, known);
+  for (std::string_view key : required) {
+    if (!v.contains(key)) {
+      std::string names;
+      for (std::string_view k : required) {
+        names += (names.empty() ? "\"" : " and \"") + std::string(k) + "\"";
+      }
+      throw InputError(field, "needs " + names);
+    }
+  }
+  return v;
+}
+
+}  // namespace dpmsr::internal

@@ -1,0 +1,73 @@
+// The exact JSON reading shared by the model's JSON readers (the scenario
+// format, model/scenario_json.h, and the graph generator spec,
+// model/graph_generator.h). Numbers keep their text: a JSON number that is
+// not an integer becomes a string holding its lexeme, so that "0.3" and 0.3
+// both read as 3/10; duplicate keys are errors instead of being overwritten.
+// Every reader below throws InputError naming `field`.
+#ifndef DPMSR_MODEL_EXACT_JSON_H_
+#define DPMSR_MODEL_EXACT_JSON_H_
+
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "model/input_error.h"
+#include "model/rational.h"
+
+namespace dpmsr::internal {
+
+// Parses `text`, refusing duplicate keys (the field is the key's path).
+// Syntax errors name `source` as the field.
+nlohmann::json ParseExactJson(std::string_view text, std::string_view source);
+
+// The value as JSON text, shortened to 40 characters, for messages.
+std::string Describe(const nlohmann::json& v);
+
+// A number: a JSON integer, or a string read exactly by ParseRational.
+Rational ReadRational(const nlohmann::json& v, const std::string& field);
+// A list of numbers; entry k is named field[k].
+std::vector<Rational> ReadRationals(const nlohmann::json& v, const std::string& field);
+// A JSON integer in [lo, hi].
+int64_t ReadInt(const nlohmann::json& v, const std::string& field, int64_t lo = INT64_MIN,
+                int64_t hi = INT64_MAX);
+bool ReadBool(const nlohmann::json& v, const std::string& field);
+
+// One of the named string values of an enumeration.
+template <typename E>
+E ReadChoice(const nlohmann::json& v, const std::string& field,
+             std::initializer_list<std::pair<const char*, E>> choices) {
+  std::string names;
+  for (const auto& [name, value] : choices) {
+    if (v.is_string() && v.get<std::string>() == name) return value;
+    names += (names.empty() ? "\"" : " or \"") + std::string(name) + "\"";
+  }
+  throw InputError(field, fmt::format("expected {}, got {}", names, Describe(v)));
+}
+
+// `v` itself when it is a list (an object), for chaining.
+const nlohmann::json& ExpectArray(const nlohmann::json& v, const std::string& field);
+const nlohmann::json& ExpectObject(const nlohmann::json& v, const std::string& field);
+
+// Throws InputError("FIELD.KEY", "unknown key (known keys: ...)") for the
+// first key of `object` not in `known`.
+void RejectUnknownKeys(const nlohmann::json& object, const std::string& field,
+                       std::initializer_list<std::string_view> known);
+// Throws InputError("FIELD.KEY", "missing (required)") for the first of
+// `required` that `object` lacks.
+void RequireKeys(const nlohmann::json& object, const std::string& field,
+                 std::initializer_list<std::string_view> required);
+// An object with only `known` keys, among them every one of `required`
+// (else InputError(field, "needs \"a\" and \"b\"")).
+const nlohmann::json& ReadObject(const nlohmann::json& v, const std::string& field,
+                                 std::initializer_list<std::string_view> known,
+                                 std::initializer_list<std::string_view> required);
+
+}  // namespace dpmsr::internal
+
+#endif  // DPMSR_MODEL_EXACT_JSON_H_
