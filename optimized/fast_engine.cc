@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
+#include <cstdint>
+#include <span>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "model/debug_check.h"
 #include "model/input_error.h"
 #include "model/validation.h"
+#include "optimized/trimming_kernel.h"
 
 namespace dpmsr {
 namespace {
@@ -41,6 +43,15 @@ double Hat(double x, double delta, const std::string& field) {
     throw InputError(field, "position minus delta overflows a double (use --engine exact)");
   }
   return out;
+}
+
+// x, or +0 if dropped (dropped is 0 or 1). Kept values are summed in list
+// order through this mask instead of a branch on the drop flag (which is
+// random on random data): dropped - 1 is all ones for a kept value and 0 for
+// a dropped one, and adding +0 leaves a sum unchanged (sums start at +0 and
+// so are never -0). The compiler turns `dropped ? 0.0 : x` into a branch.
+[[gnu::always_inline]] inline double Masked(double x, uint8_t dropped) {
+  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (uint64_t{dropped} - 1));
 }
 
 }  // namespace
@@ -197,42 +208,62 @@ std::vector<FastSample> FastEngine::kept(int i) const {
   return out;
 }
 
-// Steps 1-2 of (asynchronous) DP-MSR for normal agent i at an update time
-// k, as ExactEngine::SampleAndTrim, plus the held sums of the control law.
-//
-// Every array is read through a local pointer: the per-edge status and the
-// drop flags are bytes, and a store through a byte pointer may alias
-// anything, so member vectors would be reloaded after every such store.
-//
-// Forced inline into Step()'s loop (the compiler keeps it out of line): the
-// call's per-agent setup (a dozen member and scenario loads) can then be
-// hoisted and the held sums forwarded to the state update; measured about
-// 8% less time per agent-step at n = 10^5 and 10^6.
-[[gnu::always_inline]] inline void FastEngine::SampleAndTrim(int i, int thread, int64_t row_now) {
-  const Scenario& s = scenario_;
-  const Digraph& g = s.graph;
-  Scratch& sc = scratch_[thread];
-  double* const value = sc.value.data();
-  int* const slot = sc.slot.data();
-  uint8_t* const drop = sc.drop.data();
-  uint8_t* const status = status_.data();
+// The arrays the stages of a sample-and-trim share, as local pointers (see
+// SampleAndTrim).
+struct FastEngine::SampleArrays {
+  Scratch* scratch;
+  double* value;    // the received values, in list order
+  int* slot;        // their CSR slots
+  uint8_t* drop;    // the trimming decision per received value
+  uint8_t* status;  // status_
+};
+
+// What Gather passes on: how many values were received (value[] and
+// slot[]), how many neighbours omitted, how many are present in G0[k].
+struct FastEngine::Gathered {
+  int received = 0;
+  int missed = 0;
+  int degree_now = 0;
+};
+
+// What MarkAndSum passes on. decided: `kept` (the number of kept values),
+// `sum` (theirs, in list order) and the statuses of the received slots are
+// the decision's; otherwise only drop[] is.
+struct FastEngine::Marked {
+  int kept = 0;
+  double sum = 0;
+  bool decided = false;
+};
+
+// The held part of u_i: sum_kept a_ij x-hat_j[t_j] and sum_kept a_ij.
+struct FastEngine::HeldSums {
+  double sum = 0;
+  double weight = 0;
+};
+
+// Gather (step 1): for each in-neighbour j of agent i in list order, at the
+// update time k = k_, its slot gets kAbsent if the edge is not in G0[k],
+// else kMissed if j omits now, else x-hat_j[k - tau_ij[k]] is appended to
+// value[] and the slot to slot[]. Received slots' statuses are left to
+// MarkAndSum and Weights.
+[[gnu::always_inline]] inline FastEngine::Gathered FastEngine::Gather(int i, int64_t row_now,
+                                                                      const SampleArrays& a) const {
+  double* const value = a.value;
+  int* const slot = a.slot;
+  uint8_t* const status = a.status;
   const double* const ring = ring_.data();
   const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
   const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
   const uint8_t* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
   const int64_t n = n_, k = k_, ring_size = ring_size_;
 
+  const Digraph& g = scenario_.graph;
   const auto neighbours = g.in_neighbours(i);
   const int* const nb = neighbours.data();
   const int d = static_cast<int>(neighbours.size());
   // CSR: agent i's in-neighbours are the contiguous slots [first, first + d)
   // of the graph's edge arrays, so per-edge state is one flat array.
   const int first = static_cast<int>(nb - g.in_neighbours(0).data());
-  // Ring rows by subtraction rather than modulo: the slot of time k - d,
-  // 0 <= d <= tau, is row_now - d wrapped once (row_now, the slot of k, is
-  // computed once per step). Integer division per edge would cost more
-  // than the whole gather.
-  const double own = ring[row_now * n + i];
   int received = 0, missed = 0, degree_now = 0;
   if (!present && !omitting && !edge_delay) {
     // The common case (the whole of synchronous DP-MSR on a fixed graph):
@@ -258,159 +289,115 @@ std::vector<FastSample> FastEngine::kept(int i) const {
       ++missed;
       continue;
     }
+    // Ring rows by subtraction rather than modulo: the slot of time k - d,
+    // 0 <= d <= tau, is row_now - d wrapped once (row_now, the slot of k, is
+    // computed once per step). Integer division per edge would cost more
+    // than the whole gather.
     const int64_t delay = edge_delay ? DelayAt(e, k) : 0;
     const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
     value[received] = ring[row * n + j];
     slot[received] = e;
     ++received;
   }
-  missed_[i] = missed;
-  // The sampling times need no per-edge store: kept() recomputes them from
-  // the update time and the delays.
-  if (!synchronous_) last_update_[i] = k;
-  const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
-  // The relative value x_j - x_i is >= 0 exactly when x_j >= x_i, and
-  // relative values order as the positions do, so the rule compares the
-  // sampled positions with each other and with x_i: no subtraction, hence
-  // no rounding in any trimming decision. The rule drops the first `trim`
-  // entries of the upper side in the strict total order "larger value
-  // first, then smaller list position (= agent number)", and likewise for
-  // the lower side.
-  const double* const v = value;
-  // Trims of 0, 1 and 2 (every f <= 2, the case that matters in practice)
-  // are decided by two thresholds per agent, in O(d) with no data-dependent
-  // branch (on random data a selection algorithm's branches mispredict
-  // about half the time; the rank counting this replaces cost O(d^2)).
-  // The t-th value of a side is its threshold: the side drops every entry
-  // beyond it (larger, resp. smaller) and as many entries equal to it as the
-  // t drops leave, in list order (the tie rule: smaller agent number first).
-  // With trim 0 the thresholds are infinite and nothing is at or beyond
-  // them.
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  double up_thr = kInf, lo_thr = -kInf;
-  int up_ties = 0, lo_ties = 0;
-  const bool by_threshold = trim <= 2;
-  if (trim == 1 || trim == 2) {
-    // The two largest of the values >= x_i and the two smallest of those
-    // <= x_i, with multiplicity, by min/max. x_i itself is the sentinel
-    // (each side is padded with x_i twice): a side with fewer than t entries
-    // then has threshold x_i, and every entry of the side is >= (resp. <=)
-    // x_i, so all of them go, as the rule says.
-    double up1 = own, up2 = own, lo1 = own, lo2 = own;
-    for (int q = 0; q < received; ++q) {
-      const double w = std::max(v[q], own);
-      up2 = std::max(up2, std::min(up1, w));
-      up1 = std::max(up1, w);
-      const double z = std::min(v[q], own);
-      lo2 = std::min(lo2, std::max(lo1, z));
-      lo1 = std::min(lo1, z);
-    }
-    // With t = 2 one entry is beyond the threshold iff the two largest
-    // differ. The thresholds are >= x_i (resp. <= x_i), so an entry beyond
-    // or at a threshold is on that side.
-    up_thr = trim == 1 ? up1 : up2;
-    lo_thr = trim == 1 ? lo1 : lo2;
-    up_ties = trim - (trim == 2 && up1 > up2);
-    lo_ties = trim - (trim == 2 && lo1 < lo2);
-  } else if (trim > 2) {
-    // Larger trims: selection, not sorting. nth_element (linear time)
-    // partitions the first t entries of each side's order in front.
-    int* const upper = sc.upper.data();
-    int* const lower = sc.lower.data();
-    int n_upper = 0, n_lower = 0;
-    for (int q = 0; q < received; ++q) {
-      drop[q] = 0;
-      if (v[q] >= own) upper[n_upper++] = q;
-      if (v[q] <= own) lower[n_lower++] = q;
-    }
-    auto mark = [&](int* idx, int count, auto before) {
-      if (count > trim) std::nth_element(idx, idx + trim, idx + count, before);
-      for (int q = 0; q < std::min(trim, count); ++q) drop[idx[q]] = 1;
-    };
-    mark(upper, n_upper, [v](int a, int b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
-    mark(lower, n_lower, [v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
-  }
-  // The sampled positions and weights are fixed until the next update, so
-  // their weighted sum is formed once here rather than at every step.
-  //
-  // Kept values are summed in list order through a mask instead of a
-  // branch on the drop flag (which is random on random data): drop - 1 is
-  // all ones for a kept value and 0 for a dropped one, and adding +0 leaves
-  // the sum unchanged (it starts at +0 and so is never -0). The compiler
-  // turns `drop ? 0.0 : v` into a branch. kKept = 0 and kIgnored = 1, so the
-  // flag is the status.
+  return {received, missed, degree_now};
+}
+
+// Mark and sum (step 2): the trimming kernel's decision on the received
+// values for the agent at `own`, `trim` drops per side, into drop[]. On the
+// kernel's threshold path (trims 0..2) the same pass stores each received
+// slot's status and forms the kept count and the masked sum of the kept
+// values; Marked::decided says whether those are the decision's.
+[[gnu::always_inline]] inline FastEngine::Marked FastEngine::MarkAndSum(
+    double own, int trim, int received, const SampleArrays& a) const {
+  // kKept = 0 and kIgnored = 1, so a drop flag is the status.
   static_assert(kKept == 0 && kIgnored == 1);
-  auto masked = [](double x, uint8_t dropped) {
-    return std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (uint64_t{dropped} - 1));
-  };
+  const double* const v = a.value;
+  const int* const slot = a.slot;
+  uint8_t* const status = a.status;
   int kept = 0;
   double sum = 0;
-  bool decided = false;
-  if (by_threshold) {
-    // One pass marks every entry at or beyond a threshold, stores the
-    // statuses, sums the kept values and counts the entries each side
-    // marked. The two rules are independent, so an entry equal to x_i that
-    // both select is dropped once and nobody is dropped in its place.
-    // Bitwise | on 0/1 integers rather than ||, which becomes a branch.
-    int up_marked = 0, lo_marked = 0;
-    for (int q = 0; q < received; ++q) {
-      const int up = v[q] >= up_thr, lo = v[q] <= lo_thr;
-      const uint8_t dropped = static_cast<uint8_t>(up | lo);
-      drop[q] = dropped;
-      status[slot[q]] = dropped;
-      kept += 1 - dropped;
-      sum += masked(v[q], dropped);
-      up_marked += up;
-      lo_marked += lo;
-    }
-    // A side with t or more entries marks at least t, exactly t unless more
-    // entries sit at its threshold than drops are left (equal positions);
-    // a smaller side marks all of its fewer than t. So more than t marks
-    // mean that only the first tied entries in list order go. Rare on
-    // continuous data, so the branch is predictable there.
-    decided = up_marked <= trim && lo_marked <= trim;
-    if (!decided) {
-      for (int q = 0; q < received; ++q) {
-        const int up_tie = v[q] == up_thr, lo_tie = v[q] == lo_thr;
-        const int up = (v[q] > up_thr) | (up_tie & (up_ties > 0));
-        const int lo = (v[q] < lo_thr) | (lo_tie & (lo_ties > 0));
-        up_ties -= up_tie;
-        lo_ties -= lo_tie;
-        drop[q] = static_cast<uint8_t>(up | lo);
-      }
-    }
-  }
-  double weight_sum = 0;
-  if (s.weights == WeightPolicy::kExplicit) {
-    kept = 0;
-    sum = 0;
+  const bool decided = fast::MarkIgnoredByDpMsr(
+      std::span<const double>(v, received), own, trim, a.drop,
+      {a.scratch->upper.data(), a.scratch->lower.data()}, [&](int q, uint8_t dropped) {
+        status[slot[q]] = dropped;
+        kept += 1 - dropped;
+        sum += Masked(v[q], dropped);
+      });
+  return {kept, sum, decided};
+}
+
+// Weights: the held sums from the decision under the scenario's weight
+// policy: explicit a_ij, or the uniform 1/(1 + m) with m the number of kept
+// (kKept) or present (kDegree) neighbours. Stores the received slots'
+// statuses from drop[] where MarkAndSum's are not the decision's, and with
+// explicit weights (whose sums MarkAndSum does not form).
+[[gnu::always_inline]] inline FastEngine::HeldSums FastEngine::Weights(
+    const Gathered& gathered, const Marked& marked, const SampleArrays& a) const {
+  const double* const v = a.value;
+  const int* const slot = a.slot;
+  const uint8_t* const drop = a.drop;
+  uint8_t* const status = a.status;
+  const int received = gathered.received;
+  if (scenario_.weights == WeightPolicy::kExplicit) {
+    double sum = 0, weight_sum = 0;
     const double* const weight = edge_weight_.data();
     for (int q = 0; q < received; ++q) {
       status[slot[q]] = drop[q];
       if (drop[q]) continue;
-      ++kept;
       sum += weight[slot[q]] * v[q];
       weight_sum += weight[slot[q]];
     }
-  } else {
-    if (!decided) {
-      kept = 0;
-      sum = 0;
-      for (int q = 0; q < received; ++q) {
-        status[slot[q]] = drop[q];
-        kept += 1 - drop[q];
-        sum += masked(v[q], drop[q]);
-      }
-    }
-    // 1/(1 + m) from a table made once: a division per agent is slower
-    // than the rest of the arithmetic, and the table holds the same
-    // correctly rounded quotients.
-    const double w = inverse_[1 + (s.weights == WeightPolicy::kKept ? kept : degree_now)];
-    sum *= w;
-    weight_sum = kept * w;
+    return {sum, weight_sum};
   }
-  held_sum_[i] = sum;
-  held_weight_[i] = weight_sum;
+  int kept = marked.kept;
+  double sum = marked.sum;
+  if (!marked.decided) {
+    kept = 0;
+    sum = 0;
+    for (int q = 0; q < received; ++q) {
+      status[slot[q]] = drop[q];
+      kept += 1 - drop[q];
+      sum += Masked(v[q], drop[q]);
+    }
+  }
+  // 1/(1 + m) from a table made once: a division per agent is slower than
+  // the rest of the arithmetic, and the table holds the same correctly
+  // rounded quotients.
+  const double w =
+      inverse_[1 + (scenario_.weights == WeightPolicy::kKept ? kept : gathered.degree_now)];
+  return {sum * w, kept * w};
+}
+
+// Steps 1-2 of (asynchronous) DP-MSR for normal agent i at an update time
+// k, as ExactEngine::SampleAndTrim, plus the held sums of the control law,
+// in three stages: Gather (step 1), MarkAndSum (step 2, by the trimming
+// kernel, optimized/trimming_kernel.h) and Weights.
+//
+// Every array is read through a local pointer (SampleArrays): the per-edge
+// status and the drop flags are bytes, and a store through a byte pointer
+// may alias anything, so member vectors would be reloaded after every such
+// store.
+//
+// Forced inline into Step()'s loop, as are its stages and the kernel (the
+// compiler keeps it out of line): the call's per-agent setup (a dozen member
+// and scenario loads) can then be hoisted and the held sums forwarded to the
+// state update; measured about 8% less time per agent-step at n = 10^5 and
+// 10^6.
+[[gnu::always_inline]] inline void FastEngine::SampleAndTrim(int i, int thread, int64_t row_now) {
+  Scratch& sc = scratch_[thread];
+  const SampleArrays a = {&sc, sc.value.data(), sc.slot.data(), sc.drop.data(), status_.data()};
+  const double own = ring_[row_now * n_ + i];
+  const Gathered gathered = Gather(i, row_now, a);
+  missed_[i] = gathered.missed;
+  // The sampling times need no per-edge store: kept() recomputes them from
+  // the update time and the delays.
+  if (!synchronous_) last_update_[i] = k_;
+  const Scenario& s = scenario_;
+  const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - gathered.missed) : 0;
+  const Marked marked = MarkAndSum(own, trim, gathered.received, a);
+  const HeldSums held = Weights(gathered, marked, a);
+  held_sum_[i] = held.sum;
+  held_weight_[i] = held.weight;
 }
 
 void FastEngine::Step() {

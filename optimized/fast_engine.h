@@ -94,6 +94,14 @@ class FastEngine {
   // Steps 1-2 and the held sums for normal agent i at an update time k;
   // row_now = RingIndex(k).
   void SampleAndTrim(int i, int thread, int64_t row_now);
+  // The stages of SampleAndTrim and what they pass on (fast_engine.cc).
+  struct SampleArrays;
+  struct Gathered;
+  struct Marked;
+  struct HeldSums;
+  Gathered Gather(int i, int64_t row_now, const SampleArrays& a) const;
+  Marked MarkAndSum(double own, int trim, int received, const SampleArrays& a) const;
+  HeldSums Weights(const Gathered& gathered, const Marked& marked, const SampleArrays& a) const;
   // Throws std::overflow_error for the first agent whose new state is not
   // finite.
   void ThrowOverflow() const;
