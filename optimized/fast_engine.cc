@@ -59,8 +59,26 @@ double Hat(double x, double delta, const std::string& field) {
 FastEngine::FastEngine(Scenario scenario)
     : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
   Validate(scenario_);
+  SetGains();
+  SetInitialState();
+  SetMaliciousAgents();
+  omitting_.assign(n_, 0);
+  updated_.assign(n_, 0);
+  missed_.assign(n_, 0);
+  held_sum_.assign(n_, 0.0);
+  held_weight_.assign(n_, 0.0);
+  // Before the first step nothing was kept or ignored (as in ExactEngine).
+  status_.assign(scenario_.graph.num_edges(), kAbsent);
+  if (!synchronous_) last_update_.assign(n_, 0);
+  // Per-edge arrays exist only when the scenario uses them: at a million
+  // agents every byte per edge is 10 MB.
+  SetEdgeDelays();
+  SetEdgeWeightsAndSets();
+  AllocateScratch();
+}
+
+void FastEngine::SetGains() {
   const Scenario& s = scenario_;
-  const Digraph& g = s.graph;
   ring_size_ = s.tau + 2;
   synchronous_ = !s.IsAsynchronous();
   T_ = Convert(s.T, "T");
@@ -68,7 +86,10 @@ FastEngine::FastEngine(Scenario scenario)
   // T^2/2 and its inverse are rounded once from the exact values.
   half_t2_ = Convert(s.T * s.T / 2, "T");
   inv_half_t2_ = Convert(2 / (s.T * s.T), "T");
+}
 
+void FastEngine::SetInitialState() {
+  const Scenario& s = scenario_;
   delta_.resize(n_);
   velocity_.resize(n_);
   ring_.assign(static_cast<size_t>(ring_size_) * n_, 0.0);
@@ -88,7 +109,10 @@ FastEngine::FastEngine(Scenario scenario)
   // it holds x-hat[-tau] so that the ring contains no garbage.
   for (int j = 0; j < n_; ++j)
     ring_[RingIndex(-s.tau - 1) * n_ + j] = ring_[RingIndex(-s.tau) * n_ + j];
+}
 
+void FastEngine::SetMaliciousAgents() {
+  const Scenario& s = scenario_;
   malicious_index_.assign(n_, -1);
   targets_.resize(s.malicious.size());
   for (size_t m = 0; m < s.malicious.size(); ++m) {
@@ -100,24 +124,17 @@ FastEngine::FastEngine(Scenario scenario)
       targets_[m].push_back(Hat(Convert(a.positions[q], field), delta_[a.agent], field));
     }
   }
-  omitting_.assign(n_, 0);
-  updated_.assign(n_, 0);
-  missed_.assign(n_, 0);
-  held_sum_.assign(n_, 0.0);
-  held_weight_.assign(n_, 0.0);
+}
 
-  const int edges = g.num_edges();
-  // Before the first step nothing was kept or ignored (as in ExactEngine).
-  status_.assign(edges, kAbsent);
-  if (!synchronous_) last_update_.assign(n_, 0);
-  // Per-edge arrays exist only when the scenario uses them: at a million
-  // agents every byte per edge is 10 MB.
+void FastEngine::SetEdgeDelays() {
+  const Scenario& s = scenario_;
+  const Digraph& g = s.graph;
   // A constant delay below kDelayEscape (the common case) is stored in the
   // per-edge byte itself, so reading it costs no indirection into
   // scenario.delays (two dependent cache misses per delayed edge at a
   // million agents, and a modulo in EdgeDelay::At); a byte rather than an
   // int saves 3 bytes per edge. Other delays escape to delay_escapes_.
-  if (!s.delays.empty()) edge_delay_.assign(edges, 0);
+  if (!s.delays.empty()) edge_delay_.assign(g.num_edges(), 0);
   for (size_t d = 0; d < s.delays.size(); ++d) {
     const EdgeDelay& delay = s.delays[d];
     const int e = g.EdgeIndex(delay.edge.from, delay.edge.to);
@@ -129,6 +146,12 @@ FastEngine::FastEngine(Scenario scenario)
     }
   }
   std::sort(delay_escapes_.begin(), delay_escapes_.end());
+}
+
+void FastEngine::SetEdgeWeightsAndSets() {
+  const Scenario& s = scenario_;
+  const Digraph& g = s.graph;
+  const int edges = g.num_edges();
   if (s.weights == WeightPolicy::kExplicit) {
     edge_weight_.resize(edges);
     for (int e = 0; e < edges; ++e) {
@@ -141,7 +164,10 @@ FastEngine::FastEngine(Scenario scenario)
     for (const Edge& e : piece.graph.edges()) present[g.EdgeIndex(e.from, e.to)] = 1;
     present_.push_back(std::move(present));
   }
+}
 
+void FastEngine::AllocateScratch() {
+  const Digraph& g = scenario_.graph;
   int max_degree = 0;
   for (int i = 0; i < n_; ++i) max_degree = std::max(max_degree, g.in_degree(i));
   inverse_.resize(max_degree + 2);

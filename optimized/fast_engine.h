@@ -88,6 +88,21 @@ class FastEngine {
   // neighbour at its last update.
   enum SlotStatus : uint8_t { kKept, kIgnored, kMissed, kAbsent };
 
+  // The constructor's setup steps, in this order (each throws InputError
+  // naming the first input that does not convert to a finite double).
+  // Gains and the ring's shape.
+  void SetGains();
+  // delta, v0 and the ring rows of x0 and the history z[0].
+  void SetInitialState();
+  // malicious_index_, any_omissions_ and the converted targets.
+  void SetMaliciousAgents();
+  // edge_delay_ and delay_escapes_ (none without delays).
+  void SetEdgeDelays();
+  // edge_weight_ (kExplicit only) and present_ (time-varying G0[k] only).
+  void SetEdgeWeightsAndSets();
+  // inverse_ and the per-thread scratch, sized by the maximum in-degree.
+  void AllocateScratch();
+
   int64_t RingIndex(int64_t time) const;
   // tau_ij[k] of CSR slot e.
   int64_t DelayAt(int e, int64_t k) const;
