@@ -1,6 +1,8 @@
 # Unit tests of the exact engine, its trimming rule and matrix forms, and the
-# exact engine against an independent Python fractions model.
-dpmsr_add_test(NAME trimming_test SOURCES trimming_test.cc LABEL unit LIBS dpmsr::reference)
+# exact engine against an independent Python fractions model. The trimming
+# test also runs on the double engine's trimming kernel (dpmsr::optimized).
+dpmsr_add_test(NAME trimming_test SOURCES trimming_test.cc LABEL unit
+               LIBS dpmsr::reference dpmsr::optimized)
 dpmsr_add_test(NAME exact_engine_test SOURCES exact_engine_test.cc LABEL unit LIBS dpmsr::reference)
 add_test(NAME python_cross_check
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python_cross_check.sh $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR})
