@@ -57,106 +57,148 @@ rc::Gen<Digraph> genDigraph(int n) {
   });
 }
 
+namespace {
+
+// The draws of genScenario, in the order it makes them (a seed replays the
+// same scenario only if the order stays). Each is called inside its
+// rc::gen::exec and fills one part of `s`.
+
+// T and alpha, f, the control law and the weights.
+void DrawGainsAndLaw(Scenario& s, const ScenarioShape& shape) {
+  const Gains g = *rc::gen::elementOf(std::vector<Gains>(std::begin(kGains), std::end(kGains)));
+  s.T = Rational(g.t_num, g.t_den);
+  s.alpha = Rational(g.alpha_num, g.alpha_den);
+  s.f = *rc::gen::inRange(0, shape.max_f + 1);
+  s.algorithm = *rc::gen::inRange(0, 5) == 0 ? Algorithm::kConventional : Algorithm::kDpMsr;
+  s.weights =
+      *rc::gen::element(WeightPolicy::kKept, WeightPolicy::kDegree, WeightPolicy::kExplicit);
+  if (s.weights == WeightPolicy::kExplicit) {
+    for (const Edge& e : s.graph.edges()) {
+      // c / (4 d_i) with c in 1..3 keeps a_ij in (0, 1) and sum_j a_ij < 1.
+      s.edge_weights.push_back(Rational(*rc::gen::inRange(1, 4), 4 * s.graph.in_degree(e.to)));
+    }
+  }
+}
+
+// At most f malicious agents (at most n - 1), at random, with 1..3
+// positions often far outside the normal range; omissions when
+// asynchronous.
+void DrawMalicious(Scenario& s, const ScenarioShape& shape) {
+  const int n = s.num_agents();
+  const int n_malicious = *rc::gen::inRange(0, std::min(s.f, n - 1) + 1);
+  std::vector<int> agents(n);
+  for (int i = 0; i < n; ++i) agents[i] = i;
+  agents = *rc::gen::exec([agents] {
+    std::vector<int> shuffled = agents;
+    for (size_t q = shuffled.size(); q > 1; --q)
+      std::swap(shuffled[q - 1], shuffled[*rc::gen::inRange<size_t>(0, q)]);
+    return shuffled;
+  });
+  std::sort(agents.begin(), agents.begin() + n_malicious);
+  for (int m = 0; m < n_malicious; ++m) {
+    MaliciousAgent a;
+    a.agent = agents[m];
+    a.positions = Draw(genDyadic(64, 2), *rc::gen::inRange(1, 4));  // often far outside
+    if (shape.asynchronous && *rc::gen::inRange(0, 3) == 0) {
+      for (int64_t k = 0; k < s.steps; ++k) {
+        if (*rc::gen::inRange(0, 3) == 0) a.omit_times.push_back(k);
+      }
+    }
+    s.malicious.push_back(a);
+  }
+}
+
+// Each normal agent updates at every step, periodically or at listed times.
+void DrawSchedules(Scenario& s) {
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (s.IsMalicious(i)) continue;
+    UpdateSchedule& u = s.updates[i];
+    switch (*rc::gen::inRange(0, 3)) {
+      case 0:
+        break;
+      case 1:
+        u.kind = UpdateSchedule::Kind::kPeriodic;
+        u.period = *rc::gen::inRange(1, 5);
+        u.offset = *rc::gen::inRange<int64_t>(0, u.period);
+        break;
+      default:
+        u.kind = UpdateSchedule::Kind::kTimes;
+        for (int64_t k = 1; k < s.steps; ++k) {
+          if (*rc::gen::inRange(0, 2) == 0) u.times.push_back(k);
+        }
+    }
+  }
+}
+
+// Delays on about half of the edges, constant or cycling; returns the
+// largest.
+int64_t DrawDelays(Scenario& s, const ScenarioShape& shape) {
+  int64_t max_delay = 0;
+  for (const Edge& e : s.graph.edges()) {
+    if (*rc::gen::inRange(0, 2) == 0) continue;
+    EdgeDelay d{e, {}};
+    const int length = *rc::gen::inRange(1, 4);
+    for (int q = 0; q < length; ++q) {
+      d.delays.push_back(*rc::gen::inRange(0, shape.max_delay + 1));
+      max_delay = std::max(max_delay, d.delays.back());
+    }
+    s.delays.push_back(d);
+  }
+  std::sort(s.delays.begin(), s.delays.end(),
+            [](const EdgeDelay& a, const EdgeDelay& b) { return a.edge < b.edge; });
+  return max_delay;
+}
+
+// Half of the time, 2..3 pieces of random subgraphs, sometimes periodic.
+void DrawEdgeSets(Scenario& s) {
+  if (*rc::gen::inRange(0, 2) != 0) return;
+  const int pieces = *rc::gen::inRange(2, 4);
+  for (int p = 0; p < pieces; ++p) {
+    std::vector<Edge> subset;
+    for (const Edge& e : s.graph.edges()) {
+      if (*rc::gen::inRange(0, 3) != 0) subset.push_back(e);
+    }
+    s.edge_sets.push_back({p == 0 ? 0 : s.edge_sets.back().from + *rc::gen::inRange(1, 4),
+                           Digraph(s.num_agents(), subset)});
+  }
+  if (*rc::gen::inRange(0, 2) == 0)
+    s.edge_set_period = s.edge_sets.back().from + *rc::gen::inRange(1, 3);
+}
+
+// tau covering every effective delay (the longest hold plus the largest
+// delay), and the history x[-1..-tau], often x0 repeated.
+void SetTauAndHistory(Scenario& s, int64_t max_delay, const rc::Gen<Rational>& value) {
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (!s.IsMalicious(i)) s.tau = std::max(s.tau, LongestHold(s.updates[i], s.steps) + max_delay);
+  }
+  s.tau = std::max(s.tau, max_delay);
+  for (int64_t l = 0; l < s.tau; ++l) {
+    s.history.push_back(*rc::gen::inRange(0, 2) == 0 ? s.x0 : Draw(value, s.num_agents()));
+  }
+}
+
+}  // namespace
+
 rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
   return rc::gen::exec([shape] {
     Scenario s;
     const int n = *rc::gen::inRange(shape.min_agents, shape.max_agents + 1);
     s.graph = *genDigraph(n);
-    const Gains g = *rc::gen::elementOf(std::vector<Gains>(std::begin(kGains), std::end(kGains)));
-    s.T = Rational(g.t_num, g.t_den);
-    s.alpha = Rational(g.alpha_num, g.alpha_den);
-    s.f = *rc::gen::inRange(0, shape.max_f + 1);
-    s.algorithm = *rc::gen::inRange(0, 5) == 0 ? Algorithm::kConventional : Algorithm::kDpMsr;
-    s.weights =
-        *rc::gen::element(WeightPolicy::kKept, WeightPolicy::kDegree, WeightPolicy::kExplicit);
-    if (s.weights == WeightPolicy::kExplicit) {
-      for (const Edge& e : s.graph.edges()) {
-        // c / (4 d_i) with c in 1..3 keeps a_ij in (0, 1) and sum_j a_ij < 1.
-        s.edge_weights.push_back(Rational(*rc::gen::inRange(1, 4), 4 * s.graph.in_degree(e.to)));
-      }
-    }
+    DrawGainsAndLaw(s, shape);
     const rc::Gen<Rational> value = genDyadic(8, 2);
     s.x0 = Draw(value, n);
     s.v0 = Draw(value, n);
     s.delta = *rc::gen::inRange(0, 4) == 0 ? Draw(value, n) : std::vector<Rational>(n, Rational(0));
     s.steps = *rc::gen::inRange(1, shape.max_steps + 1);
     s.updates.assign(n, UpdateSchedule{});
-    const int n_malicious = *rc::gen::inRange(0, std::min(s.f, n - 1) + 1);
-    std::vector<int> agents(n);
-    for (int i = 0; i < n; ++i) agents[i] = i;
-    agents = *rc::gen::exec([agents] {
-      std::vector<int> shuffled = agents;
-      for (size_t q = shuffled.size(); q > 1; --q)
-        std::swap(shuffled[q - 1], shuffled[*rc::gen::inRange<size_t>(0, q)]);
-      return shuffled;
-    });
-    std::sort(agents.begin(), agents.begin() + n_malicious);
-    for (int m = 0; m < n_malicious; ++m) {
-      MaliciousAgent a;
-      a.agent = agents[m];
-      a.positions = Draw(genDyadic(64, 2), *rc::gen::inRange(1, 4));  // often far outside
-      if (shape.asynchronous && *rc::gen::inRange(0, 3) == 0) {
-        for (int64_t k = 0; k < s.steps; ++k) {
-          if (*rc::gen::inRange(0, 3) == 0) a.omit_times.push_back(k);
-        }
-      }
-      s.malicious.push_back(a);
-    }
+    DrawMalicious(s, shape);
     int64_t max_delay = 0;
     if (shape.asynchronous) {
-      for (int i = 0; i < n; ++i) {
-        if (s.IsMalicious(i)) continue;
-        UpdateSchedule& u = s.updates[i];
-        switch (*rc::gen::inRange(0, 3)) {
-          case 0:
-            break;
-          case 1:
-            u.kind = UpdateSchedule::Kind::kPeriodic;
-            u.period = *rc::gen::inRange(1, 5);
-            u.offset = *rc::gen::inRange<int64_t>(0, u.period);
-            break;
-          default:
-            u.kind = UpdateSchedule::Kind::kTimes;
-            for (int64_t k = 1; k < s.steps; ++k) {
-              if (*rc::gen::inRange(0, 2) == 0) u.times.push_back(k);
-            }
-        }
-      }
-      for (const Edge& e : s.graph.edges()) {
-        if (*rc::gen::inRange(0, 2) == 0) continue;
-        EdgeDelay d{e, {}};
-        const int length = *rc::gen::inRange(1, 4);
-        for (int q = 0; q < length; ++q) {
-          d.delays.push_back(*rc::gen::inRange(0, shape.max_delay + 1));
-          max_delay = std::max(max_delay, d.delays.back());
-        }
-        s.delays.push_back(d);
-      }
-      std::sort(s.delays.begin(), s.delays.end(),
-                [](const EdgeDelay& a, const EdgeDelay& b) { return a.edge < b.edge; });
+      DrawSchedules(s);
+      max_delay = DrawDelays(s, shape);
     }
-    if (shape.time_varying && *rc::gen::inRange(0, 2) == 0) {
-      const int pieces = *rc::gen::inRange(2, 4);
-      for (int p = 0; p < pieces; ++p) {
-        std::vector<Edge> subset;
-        for (const Edge& e : s.graph.edges()) {
-          if (*rc::gen::inRange(0, 3) != 0) subset.push_back(e);
-        }
-        s.edge_sets.push_back(
-            {p == 0 ? 0 : s.edge_sets.back().from + *rc::gen::inRange(1, 4), Digraph(n, subset)});
-      }
-      if (*rc::gen::inRange(0, 2) == 0)
-        s.edge_set_period = s.edge_sets.back().from + *rc::gen::inRange(1, 3);
-    }
-    // tau covers every effective delay: the longest hold plus the largest delay.
-    for (int i = 0; i < n; ++i) {
-      if (!s.IsMalicious(i))
-        s.tau = std::max(s.tau, LongestHold(s.updates[i], s.steps) + max_delay);
-    }
-    s.tau = std::max(s.tau, max_delay);
-    for (int64_t l = 0; l < s.tau; ++l) {
-      s.history.push_back(*rc::gen::inRange(0, 2) == 0 ? s.x0 : Draw(value, n));
-    }
+    if (shape.time_varying) DrawEdgeSets(s);
+    SetTauAndHistory(s, max_delay, value);
     return s;
   });
 }
