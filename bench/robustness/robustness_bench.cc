@@ -180,117 +180,105 @@ double MixedDensity(int seed) {
   return kP[seed % 5];
 }
 
-void Register() {
-  using benchmark::RegisterBenchmark;
-  const bool full = std::getenv("DPMSR_ROBUSTNESS_FULL") != nullptr;
+// Registers one benchmark run once (wall time, milliseconds).
+template <typename F>
+void Once(const std::string& name, F run) {
+  benchmark::RegisterBenchmark(name.c_str(), run)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Iterations(1);
+}
+
+// Profile16/{plain,exhaustive,bnb,portfolio}/seed.
+void RegisterProfile16() {
   for (int seed = 1; seed <= 20; ++seed) {
     Digraph g = ErdosRenyiDigraph(16, MixedDensity(seed), seed);
-    RegisterBenchmark(("Profile16/plain/" + std::to_string(seed)).c_str(),
-                      [g](benchmark::State& s) {
-                        int sum = 0;
-                        for (auto _ : s) sum = PlainBruteForceProfileSum(g);
-                        s.counters["n"] = g.num_agents();
-                        s.counters["decided"] = 1;
-                        s.counters["value"] = sum;
-                      })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->Iterations(1);
+    Once("Profile16/plain/" + std::to_string(seed), [g](benchmark::State& s) {
+      int sum = 0;
+      for (auto _ : s) sum = PlainBruteForceProfileSum(g);
+      s.counters["n"] = g.num_agents();
+      s.counters["decided"] = 1;
+      s.counters["value"] = sum;
+    });
     for (auto a : {RobustnessAlgorithm::kExhaustive, RobustnessAlgorithm::kBranchAndBound,
                    RobustnessAlgorithm::kPortfolio}) {
-      RegisterBenchmark(
+      benchmark::RegisterBenchmark(
           ("Profile16/" + std::string(AlgorithmName(a)) + "/" + std::to_string(seed)).c_str(),
           [g, a](benchmark::State& s) { RunProfile(s, g, a, 600); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
   }
+}
+
+// Profile{25,40}/p/seed: full profiles by the portfolio, `limit` seconds.
+void RegisterProfiles(int n, double limit) {
   for (double p : {0.3, 0.5, 0.8}) {
     for (int seed = 1; seed <= 10; ++seed) {
-      Digraph g = ErdosRenyiDigraph(25, p, seed);
-      RegisterBenchmark(
-          ("Profile25/" + std::to_string(p).substr(0, 3) + "/" + std::to_string(seed)).c_str(),
-          [g](benchmark::State& s) { RunProfile(s, g, RobustnessAlgorithm::kPortfolio, 60); })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
+      Digraph g = ErdosRenyiDigraph(n, p, seed);
+      Once("Profile" + std::to_string(n) + "/" + std::to_string(p).substr(0, 3) + "/" +
+               std::to_string(seed),
+           [g, limit](benchmark::State& s) {
+             RunProfile(s, g, RobustnessAlgorithm::kPortfolio, limit);
+           });
     }
   }
-  for (int n = 10; n <= (full ? 40 : 30); n += 2) {
+}
+
+// MaxR/{exhaustive,bnb,portfolio,cbc}/n/seed: the largest r of ER(n, 0.5).
+void RegisterMaxR(int max_n) {
+  for (int n = 10; n <= max_n; n += 2) {
     for (int seed = 1; seed <= 3; ++seed) {
       Digraph g = ErdosRenyiDigraph(n, 0.5, seed);
       std::string tail = "/" + std::to_string(n) + "/" + std::to_string(seed);
       if (n <= 20) {
-        RegisterBenchmark(
-            ("MaxR/exhaustive" + tail).c_str(),
-            [g](benchmark::State& s) { RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime()
-            ->Iterations(1);
+        Once("MaxR/exhaustive" + tail,
+             [g](benchmark::State& s) { RunMaxR(s, g, RobustnessAlgorithm::kExhaustive, 600); });
       }
       for (auto a : {RobustnessAlgorithm::kBranchAndBound, RobustnessAlgorithm::kPortfolio}) {
-        RegisterBenchmark(("MaxR/" + std::string(AlgorithmName(a)) + tail).c_str(),
-                          [g, a](benchmark::State& s) { RunMaxR(s, g, a, 600); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime()
-            ->Iterations(1);
+        Once("MaxR/" + std::string(AlgorithmName(a)) + tail,
+             [g, a](benchmark::State& s) { RunMaxR(s, g, a, 600); });
       }
-      if (n <= 30) {
-        RegisterBenchmark(("MaxR/cbc" + tail).c_str(),
-                          [g](benchmark::State& s) { RunCbc(s, g, 120); })
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime()
-            ->Iterations(1);
-      }
+      if (n <= 30) Once("MaxR/cbc" + tail, [g](benchmark::State& s) { RunCbc(s, g, 120); });
     }
   }
-  if (!full) return;
-  const char* cap = std::getenv("DPMSR_ROBUSTNESS_LIMIT");
-  const double limit40 = cap ? std::atof(cap) : 600, limit100 = cap ? std::atof(cap) : 120;
-  for (double p : {0.3, 0.5, 0.8}) {
-    for (int seed = 1; seed <= 10; ++seed) {
-      Digraph g = ErdosRenyiDigraph(40, p, seed);
-      RegisterBenchmark(
-          ("Profile40/" + std::to_string(p).substr(0, 3) + "/" + std::to_string(seed)).c_str(),
-          [g, limit40](benchmark::State& s) {
-            RunProfile(s, g, RobustnessAlgorithm::kPortfolio, limit40);
-          })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
-    }
-  }
+}
+
+// KIn100/k/seed: the largest r of 100-agent k-in digraphs; KInThreshold:
+// their hard thresholds, r = ceil(k/2), by the portfolio and by clasp on the
+// exported formula.
+void RegisterKIn100(double limit) {
   for (int k = 6; k <= 10; ++k) {
     for (int seed = 1; seed <= 5; ++seed) {
       Digraph g = KInDigraph(100, k, seed);
-      RegisterBenchmark(("KIn100/" + std::to_string(k) + "/" + std::to_string(seed)).c_str(),
-                        [g, limit100](benchmark::State& s) {
-                          RunMaxR(s, g, RobustnessAlgorithm::kPortfolio, limit100);
-                        })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
+      Once("KIn100/" + std::to_string(k) + "/" + std::to_string(seed),
+           [g, limit](benchmark::State& s) {
+             RunMaxR(s, g, RobustnessAlgorithm::kPortfolio, limit);
+           });
     }
   }
-  // The hard thresholds of the k-in family, r = ceil(k/2), by the portfolio
-  // and by clasp on the exported formula.
   for (int k : {7, 9, 10}) {
     for (int seed = 1; seed <= 5; ++seed) {
       Digraph g = KInDigraph(100, k, seed);
       const int r = (k + 1) / 2;
       const std::string tail = "/" + std::to_string(k) + "/" + std::to_string(seed);
-      RegisterBenchmark(("KInThreshold/portfolio" + tail).c_str(),
-                        [g, r, limit100](benchmark::State& s) { RunThreshold(s, g, r, limit100); })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
-      RegisterBenchmark(("KInThreshold/clasp" + tail).c_str(),
-                        [g, r, limit100](benchmark::State& s) { RunClasp(s, g, r, limit100); })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
+      Once("KInThreshold/portfolio" + tail,
+           [g, r, limit](benchmark::State& s) { RunThreshold(s, g, r, limit); });
+      Once("KInThreshold/clasp" + tail,
+           [g, r, limit](benchmark::State& s) { RunClasp(s, g, r, limit); });
     }
   }
+}
+
+void Register() {
+  const bool full = std::getenv("DPMSR_ROBUSTNESS_FULL") != nullptr;
+  RegisterProfile16();
+  RegisterProfiles(25, 60);
+  RegisterMaxR(full ? 40 : 30);
+  if (!full) return;
+  const char* cap = std::getenv("DPMSR_ROBUSTNESS_LIMIT");
+  RegisterProfiles(40, cap ? std::atof(cap) : 600);
+  RegisterKIn100(cap ? std::atof(cap) : 120);
 }
 
 }  // namespace
