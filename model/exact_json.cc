@@ -127,7 +127,7 @@ Rational ReadRational(const json& v, const std::string& field) {
       throw InputError(field, e.what());
     }
   }
-  throw InputError(field, fmt::format("expected a number, got {}", Describe(v)));
+  throw WrongType(field, "a number", Describe(v));
 }
 
 std::vector<Rational> ReadRationals(const json& v, const std::string& field) {
@@ -139,29 +139,30 @@ std::vector<Rational> ReadRationals(const json& v, const std::string& field) {
 
 int64_t ReadInt(const json& v, const std::string& field, int64_t lo, int64_t hi) {
   if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<uint64_t>() > INT64_MAX)) {
-    throw InputError(field, fmt::format("expected an integer, got {}", Describe(v)));
+    throw WrongType(field, "an integer", Describe(v));
   }
   const int64_t value = v.get<int64_t>();
-  if (value < lo || value > hi) {
-    throw InputError(field, fmt::format("{} is outside [{}, {}]", value, lo, hi));
-  }
+  if (value < lo || value > hi) throw OutOfRange(field, value, lo, hi);
   return value;
 }
 
 bool ReadBool(const json& v, const std::string& field) {
-  if (!v.is_boolean())
-    throw InputError(field, fmt::format("expected true or false, got {}", Describe(v)));
+  if (!v.is_boolean()) throw WrongType(field, "true or false", Describe(v));
   return v.get<bool>();
 }
 
+std::string ReadString(const json& v, const std::string& field) {
+  if (!v.is_string()) throw WrongType(field, "a string", Describe(v));
+  return v.get<std::string>();
+}
+
 const json& ExpectArray(const json& v, const std::string& field) {
-  if (!v.is_array()) throw InputError(field, fmt::format("expected a list, got {}", Describe(v)));
+  if (!v.is_array()) throw WrongType(field, "a list", Describe(v));
   return v;
 }
 
 const json& ExpectObject(const json& v, const std::string& field) {
-  if (!v.is_object())
-    throw InputError(field, fmt::format("expected an object, got {}", Describe(v)));
+  if (!v.is_object()) throw WrongType(field, "an object", Describe(v));
   return v;
 }
 
@@ -169,9 +170,7 @@ void RejectUnknownKeys(const json& object, const std::string& field,
                        std::initializer_list<std::string_view> known) {
   for (const auto& [key, value] : object.items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string list;
-      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      throw InputError(KeyField(field, key), fmt::format("unknown key (known keys: {})", list));
+      throw UnknownKey(KeyField(field, key), known);
     }
   }
 }
@@ -179,7 +178,7 @@ void RejectUnknownKeys(const json& object, const std::string& field,
 void RequireKeys(const json& object, const std::string& field,
                  std::initializer_list<std::string_view> required) {
   for (std::string_view key : required) {
-    if (!object.contains(key)) throw InputError(KeyField(field, key), "missing (required)");
+    if (!object.contains(key)) throw MissingKey(KeyField(field, key));
   }
 }
 
@@ -188,15 +187,7 @@ const json& ReadObject(const json& v, const std::string& field,
                        std::initializer_list<std::string_view> required) {
   ExpectObject(v, field);
   RejectUnknownKeys(v, field, known);
-  for (std::string_view key : required) {
-    if (!v.contains(key)) {
-      std::string names;
-      for (std::string_view k : required) {
-        names += (names.empty() ? "\"" : " and \"") + std::string(k) + "\"";
-      }
-      throw InputError(field, "needs " + names);
-    }
-  }
+  RequireKeys(v, field, required);
   return v;
 }
 

@@ -3,7 +3,8 @@
 // model/graph_generator.h). Numbers keep their text: a JSON number that is
 // not an integer becomes a string holding its lexeme, so that "0.3" and 0.3
 // both read as 3/10; duplicate keys are errors instead of being overwritten.
-// Every reader below throws InputError naming `field`.
+// Every reader below throws InputError naming `field`, worded by
+// model/input_error.h.
 #ifndef DPMSR_MODEL_EXACT_JSON_H_
 #define DPMSR_MODEL_EXACT_JSON_H_
 
@@ -14,7 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "model/input_error.h"
@@ -37,6 +37,7 @@ std::vector<Rational> ReadRationals(const nlohmann::json& v, const std::string& 
 int64_t ReadInt(const nlohmann::json& v, const std::string& field, int64_t lo = INT64_MIN,
                 int64_t hi = INT64_MAX);
 bool ReadBool(const nlohmann::json& v, const std::string& field);
+std::string ReadString(const nlohmann::json& v, const std::string& field);
 
 // One of the named string values of an enumeration.
 template <typename E>
@@ -47,23 +48,20 @@ E ReadChoice(const nlohmann::json& v, const std::string& field,
     if (v.is_string() && v.get<std::string>() == name) return value;
     names += (names.empty() ? "\"" : " or \"") + std::string(name) + "\"";
   }
-  throw InputError(field, fmt::format("expected {}, got {}", names, Describe(v)));
+  throw WrongType(field, names, Describe(v));
 }
 
 // `v` itself when it is a list (an object), for chaining.
 const nlohmann::json& ExpectArray(const nlohmann::json& v, const std::string& field);
 const nlohmann::json& ExpectObject(const nlohmann::json& v, const std::string& field);
 
-// Throws InputError("FIELD.KEY", "unknown key (known keys: ...)") for the
-// first key of `object` not in `known`.
+// Throws UnknownKey for the first key of `object` not in `known`.
 void RejectUnknownKeys(const nlohmann::json& object, const std::string& field,
                        std::initializer_list<std::string_view> known);
-// Throws InputError("FIELD.KEY", "missing (required)") for the first of
-// `required` that `object` lacks.
+// Throws MissingKey for the first of `required` that `object` lacks.
 void RequireKeys(const nlohmann::json& object, const std::string& field,
                  std::initializer_list<std::string_view> required);
-// An object with only `known` keys, among them every one of `required`
-// (else InputError(field, "needs \"a\" and \"b\"")).
+// An object with only `known` keys, among them every one of `required`.
 const nlohmann::json& ReadObject(const nlohmann::json& v, const std::string& field,
                                  std::initializer_list<std::string_view> known,
                                  std::initializer_list<std::string_view> required);

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/random.h"
 
@@ -17,35 +18,16 @@ namespace {
 
 constexpr int64_t kMaxIndex = std::numeric_limits<int>::max();
 
-int64_t ReadInteger(const nlohmann::json& spec, const char* key) {
-  const nlohmann::json& value = spec.at(key);
-  if (!value.is_number_integer()) {
-    throw InputError(std::string("graph.") + key,
-                     fmt::format("must be an integer, got {}", value.dump()));
-  }
-  return value.get<int64_t>();
-}
-
 }  // namespace
 
 GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec) {
-  if (!spec.is_object())
-    throw InputError("graph", "must be an object {\"generator\": ..., \"agents\": ..., ...}");
-  for (const auto& [key, value] : spec.items()) {
-    if (key != "generator" && key != "agents" && key != "k" && key != "seed") {
-      throw InputError("graph",
-                       fmt::format("unknown key \"{}\" (known: generator, agents, k, seed)", key));
-    }
-  }
-  for (const char* key : {"generator", "agents", "k"}) {
-    if (!spec.contains(key)) throw InputError(std::string("graph.") + key, "is required");
-  }
-  if (!spec["generator"].is_string()) throw InputError("graph.generator", "must be a string");
+  internal::ReadObject(spec, "graph", {"generator", "agents", "k", "seed"},
+                       {"generator", "agents", "k"});
   GraphGeneratorSpec out;
-  out.generator = spec["generator"].get<std::string>();
-  out.agents = ReadInteger(spec, "agents");
-  out.k = ReadInteger(spec, "k");
-  if (spec.contains("seed")) out.seed = ReadInteger(spec, "seed");
+  out.generator = internal::ReadString(spec["generator"], "graph.generator");
+  out.agents = internal::ReadInt(spec["agents"], "graph.agents");
+  out.k = internal::ReadInt(spec["k"], "graph.k");
+  if (spec.contains("seed")) out.seed = internal::ReadInt(spec["seed"], "graph.seed");
   return out;
 }
 
@@ -60,23 +42,19 @@ int64_t PhysicalMemoryBytes() {
 
 Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
   if (spec.generator != "k-in") {
-    throw InputError("graph.generator",
-                     fmt::format("unknown generator \"{}\" (known: k-in)", spec.generator));
+    throw WrongType("graph.generator", "\"k-in\"", fmt::format("\"{}\"", spec.generator));
   }
   if (spec.agents < 2 || spec.agents > kMaxIndex) {
-    throw InputError("graph.agents",
-                     fmt::format("must be in 2..{}, got {}", kMaxIndex, spec.agents));
+    throw OutOfRange("graph.agents", spec.agents, 2, kMaxIndex);
   }
   if (spec.k < 0 || spec.k >= spec.agents) {
-    throw InputError(
-        "graph.k",
-        fmt::format("must be in 0..agents-1 = 0..{} (an agent cannot receive itself), got {}",
-                    spec.agents - 1, spec.k));
+    throw OutOfRange("graph.k", spec.k, 0, spec.agents - 1,
+                     "agents - 1: an agent cannot receive itself");
   }
-  if (spec.seed < 0) throw InputError("graph.seed", fmt::format("must be >= 0, got {}", spec.seed));
+  if (spec.seed < 0) throw OutOfRange("graph.seed", spec.seed, 0, INT64_MAX);
   if (spec.k > 0 && spec.agents > kMaxIndex / spec.k) {
-    throw InputError("graph", fmt::format("agents * k = {} edges exceeds the limit of {} edges",
-                                          spec.agents * spec.k, kMaxIndex));
+    throw OutOfRange("graph", fmt::format("agents * k = {}", spec.agents * spec.k), 0, kMaxIndex,
+                     "the edges a graph can hold");
   }
   const int64_t edges = spec.agents * spec.k;
   const int64_t need = EstimatedSimulationBytes(spec.agents, edges);

@@ -28,8 +28,10 @@ struct GraphGeneratorSpec {
 };
 
 // Reads {"generator": ..., "agents": N, "k": K, "seed": S} (seed defaults to
-// 0). Throws InputError naming the field ("graph.generator", "graph.agents",
-// "graph.k", "graph.seed", or "graph" for unknown keys and wrong types).
+// 0) with the scenario reader's exact JSON reading. Throws InputError naming
+// the field ("graph" when it is not an object, "graph.generator",
+// "graph.agents", "graph.k", "graph.seed", "graph.KEY" for an unknown key),
+// in the words of model/input_error.h.
 GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec);
 
 // Generates the graph. Throws InputError for an unknown generator, agents

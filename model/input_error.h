@@ -1,10 +1,25 @@
-// The one error type for bad user input: it names the field at fault, so
-// that every message reads "FIELD: what is wrong", and the CLI exits non-zero.
-// A field is a path into the input: in JSON, keys joined by '.' and list
-// indices in brackets ("graph.k", "delays[0].edge", "malicious.4.positions[2]").
+// The one error type for bad user input, and the words every input reader
+// uses for the common faults.
+//
+// An InputError names the field at fault, so that every message reads
+// "FIELD: what is wrong", and the CLI exits non-zero. A field is a path into
+// the input: in JSON, keys joined by '.' and list indices in brackets
+// ("graph.k", "delays[0].edge", "malicious.4.positions[2]"); in line-based
+// text, "FILE:LINE" ("graphs.g6:3"); for a whole file, its path.
+//
+// The four common faults are worded by the factories below, one wording
+// each, whatever the reader:
+//   missing key   "FIELD: missing (required)"
+//   wrong type    "FIELD: expected EXPECTED, got GOT"
+//   unknown key   "FIELD: unknown key (known keys: a, b, c)"
+//   out of range  "FIELD: VALUE is outside [LO, HI]", optionally " (NOTE)"
+// Faults particular to one input (a self-loop, times out of order, a
+// truncated graph6 string) are worded where they are found.
 #ifndef DPMSR_MODEL_INPUT_ERROR_H_
 #define DPMSR_MODEL_INPUT_ERROR_H_
 
+#include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -22,10 +37,28 @@ class InputError : public std::runtime_error {
 };
 
 // The field paths: `key` inside `parent` ("parent.key", or "key" at the top
-// level, where `parent` is empty) and entry `index` of the list `parent`
-// ("parent[index]").
+// level, where `parent` is empty), entry `index` of the list `parent`
+// ("parent[index]"), and line `line` of the file `source` ("source:line").
 std::string KeyField(std::string_view parent, std::string_view key);
 std::string IndexField(std::string_view parent, size_t index);
+std::string LineField(std::string_view source, int64_t line);
+
+// A required key is absent; `field` is the path of the key itself.
+InputError MissingKey(std::string field);
+
+// The value at `field` is not of the kind `expected` ("an integer", "a
+// list", "\"f-total\" or \"f-local\""); `got` shows what is there.
+InputError WrongType(std::string field, std::string_view expected, std::string_view got);
+
+// The key at `field` (its full path) is none of `known`.
+InputError UnknownKey(std::string field, std::initializer_list<std::string_view> known);
+
+// `value` (the number, or a phrase naming it: "agent 7") is outside
+// [lo, hi]; `note`, when given, says why the range is what it is.
+InputError OutOfRange(std::string field, std::string_view value, int64_t lo, int64_t hi,
+                      std::string_view note = {});
+InputError OutOfRange(std::string field, int64_t value, int64_t lo, int64_t hi,
+                      std::string_view note = {});
 
 }  // namespace dpmsr
 

@@ -43,8 +43,7 @@ constexpr int kUniformBits = 20;
 
 // {"generator": "uniform", "lo": a, "hi": b, "seed": s} (seed >= 0) for n agents.
 std::vector<Rational> ReadUniformValues(const json& v, const std::string& field, int n) {
-  RejectUnknownKeys(v, field, {"generator", "lo", "hi", "seed"});
-  RequireKeys(v, field, {"lo", "hi"});
+  ReadObject(v, field, {"generator", "lo", "hi", "seed"}, {"lo", "hi"});
   const Rational lo = ReadRational(v["lo"], field + ".lo");
   const Rational hi = ReadRational(v["hi"], field + ".hi");
   if (hi < lo) {
@@ -67,15 +66,12 @@ std::vector<Rational> ReadValues(const json& v, const std::string& field, int n)
                                ? v["generator"].get<std::string>()
                                : "";
   if (kind == "constant") {
-    RejectUnknownKeys(v, field, {"generator", "value"});
-    RequireKeys(v, field, {"value"});
+    ReadObject(v, field, {"generator", "value"}, {"value"});
     return std::vector<Rational>(n, ReadRational(v["value"], field + ".value"));
   }
   if (kind == "uniform") return ReadUniformValues(v, field, n);
-  throw InputError(
-      field + ".generator",
-      fmt::format("expected a list of numbers or a generator \"constant\" or \"uniform\", got {}",
-                  Describe(v)));
+  throw WrongType(field + ".generator",
+                  "a list of numbers or a generator \"constant\" or \"uniform\"", Describe(v));
 }
 
 std::vector<int64_t> ReadTimes(const json& v, const std::string& field) {
@@ -104,9 +100,7 @@ int ReadAgentKey(const std::string& key, const std::string& field, int n) {
 }
 
 Edge ReadEdge(const json& v, const std::string& field, int n) {
-  if (!v.is_array() || v.size() != 2) {
-    throw InputError(field, fmt::format("expected an edge [j, i], got {}", Describe(v)));
-  }
+  if (!v.is_array() || v.size() != 2) throw WrongType(field, "an edge [j, i]", Describe(v));
   const int64_t j = ReadInt(v[0], field + "[0]");
   const int64_t i = ReadInt(v[1], field + "[1]");
   if (j < 1 || j > n || i < 1 || i > n) {
@@ -155,10 +149,8 @@ void ReadWeights(const json& w, Scenario& s) {
     return;
   }
   if (!w.is_array()) {
-    throw InputError(
-        "weights",
-        fmt::format("expected \"kept\", \"degree\" or a list of {{\"edge\", \"weight\"}}, got {}",
-                    Describe(w)));
+    throw WrongType("weights", "\"kept\", \"degree\" or a list of {\"edge\", \"weight\"}",
+                    Describe(w));
   }
   s.weights = WeightPolicy::kExplicit;
   std::vector<std::optional<Rational>> given(s.graph.num_edges());
@@ -199,12 +191,12 @@ std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
     agent.agent = ReadAgentKey(key, field, n);
     ExpectObject(value, field);
     RejectUnknownKeys(value, field, {"strategy", "positions", "omit"});
-    if (value.contains("strategy") && value["strategy"] != "positions") {
-      throw InputError(
-          field + ".strategy",
-          fmt::format("unknown strategy {} (known: \"positions\")", Describe(value["strategy"])));
+    if (value.contains("strategy")) {
+      agent.strategy = ReadChoice<MaliciousAgent::Strategy>(
+          value["strategy"], field + ".strategy",
+          {{"positions", MaliciousAgent::Strategy::kPositions}});
     }
-    if (!value.contains("positions")) throw InputError(field, "needs \"positions\"");
+    RequireKeys(value, field, {"positions"});
     agent.positions = ReadRationals(value["positions"], field + ".positions");
     if (value.contains("omit")) agent.omit_times = ReadTimes(value["omit"], field + ".omit");
     out.push_back(std::move(agent));

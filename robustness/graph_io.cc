@@ -45,19 +45,22 @@ struct Decoded {
   std::vector<bool> bits;
 };
 
-Decoded Decode(std::string_view s, const std::string& field, bool square) {
+// `format` ("graph6" or "digraph6") names the format in messages.
+Decoded Decode(std::string_view s, const std::string& field, std::string_view format, bool square) {
   for (char c : s) {
     if (c < 63 || c > 126) {
-      throw InputError(field, fmt::format("byte {} is outside the printable "
-                                          "range 63..126",
-                                          static_cast<int>(static_cast<unsigned char>(c))));
+      throw OutOfRange(field,
+                       fmt::format("byte {}", static_cast<int>(static_cast<unsigned char>(c))), 63,
+                       126, fmt::format("{} is printable ASCII", format));
     }
   }
-  if (s.empty()) throw InputError(field, "empty graph");
+  if (s.empty()) throw InputError(field, fmt::format("empty {} graph", format));
   int64_t n = 0;
   size_t pos = 0;
   auto value = [&](size_t count) {
-    if (s.size() < pos + count) throw InputError(field, "truncated size field");
+    if (s.size() < pos + count) {
+      throw InputError(field, fmt::format("truncated {} size field", format));
+    }
     int64_t v = 0;
     for (size_t k = 0; k < count; ++k) v = (v << 6) | (s[pos + k] - 63);
     pos += count;
@@ -72,13 +75,12 @@ Decoded Decode(std::string_view s, const std::string& field, bool square) {
     pos = 2;
     n = value(6);
   }
-  if (n < 1) throw InputError(field, "a graph needs at least one agent");
-  if (n > 100000) throw InputError(field, fmt::format("{} agents is too many", n));
+  if (n < 1 || n > 100000) throw OutOfRange(field, fmt::format("{} agents", n), 1, 100000);
   int64_t nbits = square ? n * n : n * (n - 1) / 2;
   int64_t nbytes = (nbits + 5) / 6;
   if (static_cast<int64_t>(s.size() - pos) != nbytes) {
-    throw InputError(
-        field, fmt::format("{} agents need {} data bytes, got {}", n, nbytes, s.size() - pos));
+    throw InputError(field, fmt::format("{} agents need {} {} data bytes, got {}", n, nbytes,
+                                        format, s.size() - pos));
   }
   Decoded d;
   d.n = static_cast<int>(n);
@@ -132,7 +134,7 @@ GraphFormat ParseGraphFormat(std::string_view name) {
 }
 
 Digraph ParseGraph6(std::string_view line, std::string_view source) {
-  std::string field = fmt::format("graph6 ({})", source);
+  const std::string field(source);
   line = Trim(line);
   if (line.starts_with(">>graph6<<")) line.remove_prefix(10);
   if (line.starts_with(":") || line.starts_with(";")) {
@@ -141,7 +143,7 @@ Digraph ParseGraph6(std::string_view line, std::string_view source) {
   if (line.starts_with("&")) {
     throw InputError(field, "this is digraph6; use --format digraph6");
   }
-  Decoded d = Decode(line, field, /*square=*/false);
+  Decoded d = Decode(line, field, "graph6", /*square=*/false);
   std::vector<Edge> edges;
   int64_t k = 0;
   for (int j = 1; j < d.n; ++j) {
@@ -156,14 +158,14 @@ Digraph ParseGraph6(std::string_view line, std::string_view source) {
 }
 
 Digraph ParseDigraph6(std::string_view line, std::string_view source) {
-  std::string field = fmt::format("digraph6 ({})", source);
+  const std::string field(source);
   line = Trim(line);
   if (line.starts_with(">>digraph6<<")) line.remove_prefix(12);
   if (!line.starts_with("&")) {
     throw InputError(field, "a digraph6 graph starts with '&'");
   }
   line.remove_prefix(1);
-  Decoded d = Decode(line, field, /*square=*/true);
+  Decoded d = Decode(line, field, "digraph6", /*square=*/true);
   std::vector<Edge> edges;
   for (int i = 0; i < d.n; ++i) {
     for (int j = 0; j < d.n; ++j) {
@@ -183,7 +185,7 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
   int declared = -1, largest = 0, lineno = 0;
   for (std::string_view raw : Lines(text)) {
     ++lineno;
-    std::string field = fmt::format("edgelist ({} line {})", source, lineno);
+    const std::string field = LineField(source, lineno);
     std::string_view line = raw.substr(0, raw.find('#'));
     line = Trim(line);
     if (line.empty()) continue;
@@ -196,10 +198,11 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
     auto number = [&](std::string_view w) {
       long long v = 0;
       auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-      if (ec != std::errc() || p != w.data() + w.size() || v < 1 || v > 1000000) {
-        throw InputError(field, fmt::format("'{}' is not an agent number "
-                                            "1..1000000",
-                                            w));
+      if (ec == std::errc::invalid_argument || p != w.data() + w.size()) {
+        throw WrongType(field, "an agent number", fmt::format("'{}'", w));
+      }
+      if (ec != std::errc() || v < 1 || v > 1000000) {
+        throw OutOfRange(field, fmt::format("agent {}", w), 1, 1000000);
       }
       return static_cast<int>(v);
     };
@@ -218,17 +221,17 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
     }
     int j = number(words[0]), i = number(words[1]);
     if (declared >= 0 && (j > declared || i > declared)) {
-      throw InputError(field,
-                       fmt::format("unknown agent {} (agents {})", std::max(i, j), declared));
+      throw OutOfRange(field, fmt::format("agent {}", std::max(i, j)), 1, declared,
+                       fmt::format("the line 'agents {}'", declared));
     }
     largest = std::max({largest, i, j});
     edges.push_back({j - 1, i - 1});
   }
   int n = declared >= 0 ? declared : largest;
   if (n < 1) {
-    throw InputError(fmt::format("edgelist ({})", source), "no agents: give edges or 'agents N'");
+    throw InputError(std::string(source), "no agents in the edge list: give edges or 'agents N'");
   }
-  return Build(n, std::move(edges), fmt::format("edgelist ({})", source));
+  return Build(n, std::move(edges), std::string(source));
 }
 
 std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
@@ -247,14 +250,14 @@ std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
       for (std::string_view line : Lines(text)) {
         ++lineno;
         if (Trim(line).empty()) continue;
-        std::string where = fmt::format("{} line {}", source, lineno);
+        const std::string where = LineField(source, lineno);
         graphs.push_back(format == GraphFormat::kGraph6 ? ParseGraph6(line, where)
                                                         : ParseDigraph6(line, where));
       }
       if (graphs.empty()) {
-        throw InputError(
-            fmt::format("{} ({})", format == GraphFormat::kGraph6 ? "graph6" : "digraph6", source),
-            "no graph in the input");
+        throw InputError(std::string(source),
+                         fmt::format("no {} graph in the input",
+                                     format == GraphFormat::kGraph6 ? "graph6" : "digraph6"));
       }
       break;
     }

@@ -86,7 +86,8 @@ TEST(GraphGeneratorTest, ParsesTheJsonSpec) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(field_of(R"({"generator": "k-in", "agents": 10, "k": 2, "colour": 1})"), "graph");
+  EXPECT_EQ(field_of(R"({"generator": "k-in", "agents": 10, "k": 2, "colour": 1})"),
+            "graph.colour");
   EXPECT_EQ(field_of(R"({"generator": "k-in", "agents": 10})"), "graph.k");
   EXPECT_EQ(field_of(R"({"generator": "k-in", "agents": 1.5, "k": 2})"), "graph.agents");
   EXPECT_EQ(field_of(R"({"generator": 3, "agents": 10, "k": 2})"), "graph.generator");

@@ -673,7 +673,7 @@ TEST(ParseErrorTest, MaliciousKeyNotAnAgent) {
 TEST(ParseErrorTest, MaliciousUnknownStrategy) {
   json j = Base();
   j["malicious"]["1"]["strategy"] = "random";
-  EXPECT_PARSE_ERROR(j, "malicious.1.strategy", "unknown strategy \"random\"");
+  EXPECT_PARSE_ERROR(j, "malicious.1.strategy", "expected \"positions\", got \"random\"");
   j["malicious"]["1"]["strategy"] = "positions";
   EXPECT_VALID(j);
 }
@@ -681,7 +681,7 @@ TEST(ParseErrorTest, MaliciousUnknownStrategy) {
 TEST(ParseErrorTest, MaliciousWithoutPositions) {
   json j = Base();
   j["malicious"]["1"].erase("positions");
-  EXPECT_PARSE_ERROR(j, "malicious.1", "needs \"positions\"");
+  EXPECT_PARSE_ERROR(j, "malicious.1.positions", "missing (required)");
   j = Base();
   j["malicious"]["1"] = "10";
   EXPECT_PARSE_ERROR(j, "malicious.1", "expected an object");
@@ -765,7 +765,7 @@ TEST(ParseErrorTest, MalformedDelays) {
   j["delays"] = json::parse(R"([{"edge": [4,2], "delay": 1}, {"edge": [4,2], "delay": 2}])");
   EXPECT_PARSE_ERROR(j, "delays[1].edge", "(4,2) has two delay entries");
   j["delays"] = json::parse(R"([{"edge": [4,2]}])");
-  EXPECT_PARSE_ERROR(j, "delays[0]", "needs \"edge\" and \"delay\"");
+  EXPECT_PARSE_ERROR(j, "delays[0].delay", "missing (required)");
   j["delays"] = json::parse(R"([{"edge": [4,2], "delay": []}])");
   EXPECT_PARSE_ERROR(j, "delays[0].delay", "empty");
   j["delays"] = json::parse(R"([{"edge": [4,2], "delay": "1"}])");
@@ -800,7 +800,7 @@ TEST(ParseErrorTest, MalformedExplicitWeights) {
       json::parse(R"([{"edge": [2,1], "weight": "1/2"}, {"edge": [2,1], "weight": "1/3"}])");
   EXPECT_PARSE_ERROR(j, "weights[1].edge", "(2,1) has two weights");
   j["weights"] = json::parse(R"([{"edge": [2,1]}])");
-  EXPECT_PARSE_ERROR(j, "weights[0]", "needs \"edge\" and \"weight\"");
+  EXPECT_PARSE_ERROR(j, "weights[0].weight", "missing (required)");
   j["weights"] = json::parse(R"([{"edge": [2,1], "weight": "half"}])");
   EXPECT_PARSE_ERROR(j, "weights[0].weight", "\"half\"");
   j["weights"] = json::parse(R"([{"edge": [2,1], "weight": "nan"}])");
@@ -810,7 +810,7 @@ TEST(ParseErrorTest, MalformedExplicitWeights) {
 TEST(ParseErrorTest, MalformedEdgeSets) {
   json j = Base();
   j["edge_sets"] = json::parse(R"([{"edges": [[1,2]]}])");
-  EXPECT_PARSE_ERROR(j, "edge_sets[0]", "needs \"from\" and \"edges\"");
+  EXPECT_PARSE_ERROR(j, "edge_sets[0].from", "missing (required)");
   j["edge_sets"] = json::parse(R"([{"from": -1, "edges": [[1,2]]}])");
   EXPECT_PARSE_ERROR(j, "edge_sets[0].from", "-1 is outside");
   j["edge_sets"] = json::parse(R"([{"from": 0, "edges": [[2,2]]}])");
@@ -1294,10 +1294,10 @@ TEST(GeneratedScenarioTest, Errors) {
   EXPECT_PARSE_ERROR(j, "graph.k", "cannot receive itself");
   j = Generated();
   j["graph"]["generator"] = "small-world";
-  EXPECT_PARSE_ERROR(j, "graph.generator", "unknown generator");
+  EXPECT_PARSE_ERROR(j, "graph.generator", "expected \"k-in\", got \"small-world\"");
   j = Generated();
   j["graph"]["seed"] = -1;
-  EXPECT_PARSE_ERROR(j, "graph.seed", ">= 0");
+  EXPECT_PARSE_ERROR(j, "graph.seed", "-1 is outside [0,");
   j = Generated();
   j["x0"]["hi"] = -3;
   EXPECT_PARSE_ERROR(j, "x0.hi", "below lo");

@@ -1,10 +1,17 @@
 // Graph formats against hand-decoded strings (nauty's format description)
-// and round trips; constructions against their definitions.
+// and round trips; constructions against their definitions; the one error
+// vocabulary of every input reader.
 #include "robustness/graph_io.h"
 
-#include <gtest/gtest.h>
+#include <functional>
+#include <string>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/graph_generator.h"
 #include "model/input_error.h"
+#include "model/scenario_json.h"
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
 
@@ -75,6 +82,112 @@ TEST(Formats, MalformedNautyStrings) {
   EXPECT_THROW(ReadGraphs("\n\n", GraphFormat::kGraph6, "t"), InputError);
   EXPECT_EQ(ReadGraphs("Bw\n\nBg\n", GraphFormat::kGraph6, "t").size(), 2u);
 }
+
+// The four common faults read alike in every reader (model/input_error.h):
+// the scenario reader, the graph generator reader, and the edge list,
+// graph6 and digraph6 readers (which have no keys, so no missing or unknown
+// key). Each row names the reader, the fault, the field and the whole
+// message.
+enum class Fault { kMissingKey, kWrongType, kUnknownKey, kOutOfRange };
+
+struct VocabularyCase {
+  const char* name;
+  Fault fault;
+  std::function<void()> read;  // throws the InputError
+  const char* field;
+  const char* message;
+};
+
+// A two-agent scenario with `extra` keys added to agents, edges, T, alpha,
+// x0 and v0.
+std::function<void()> ReadScenario(const std::string& extra) {
+  return [extra] {
+    ParseScenario(R"({"agents": 2, "edges": [[1,2],[2,1]], "T": "0.3", "alpha": "3.67", )" + extra +
+                      R"(, "x0": [0, 1], "v0": [0, 0]})",
+                  "s.json");
+  };
+}
+
+// A graph generator spec, read and generated.
+std::function<void()> ReadGenerator(const char* spec) {
+  return [spec] { GenerateGraph(ParseGraphGenerator(nlohmann::json::parse(spec))); };
+}
+
+// Line-based text in `format`, from the file g.txt.
+std::function<void()> ReadText(GraphFormat format, const char* text) {
+  return [format, text] { ReadGraphs(text, format, "g.txt"); };
+}
+
+const VocabularyCase kVocabulary[] = {
+    {"ScenarioMissingKey", Fault::kMissingKey, ReadScenario(R"("tau": 0)"), "f",
+     "missing (required)"},
+    {"ScenarioMissingNestedKey", Fault::kMissingKey,
+     ReadScenario(R"("f": 0, "delays": [{"edge": [1, 2]}])"), "delays[0].delay",
+     "missing (required)"},
+    {"ScenarioWrongType", Fault::kWrongType, ReadScenario(R"("f": "1")"), "f",
+     R"(expected an integer, got "1")"},
+    {"ScenarioWrongChoice", Fault::kWrongType, ReadScenario(R"("f": 0, "model": "f-global")"),
+     "model", R"(expected "f-total" or "f-local", got "f-global")"},
+    {"ScenarioUnknownKey", Fault::kUnknownKey,
+     ReadScenario(R"("f": 0, "malicious": {"1": {"positions": [0], "bogus": 1}})"),
+     "malicious.1.bogus", "unknown key (known keys: strategy, positions, omit)"},
+    {"ScenarioOutOfRange", Fault::kOutOfRange,
+     ReadScenario(R"("f": 0, "updates": {"2": {"period": 0}})"), "updates.2.period",
+     "0 is outside [1, 9223372036854775807]"},
+    {"GeneratorMissingKey", Fault::kMissingKey,
+     ReadGenerator(R"({"generator": "k-in", "agents": 10})"), "graph.k", "missing (required)"},
+    {"GeneratorWrongType", Fault::kWrongType,
+     ReadGenerator(R"({"generator": "k-in", "agents": 1.5, "k": 2})"), "graph.agents",
+     "expected an integer, got 1.5"},
+    {"GeneratorUnknownKey", Fault::kUnknownKey,
+     ReadGenerator(R"({"generator": "k-in", "agents": 10, "k": 2, "colour": 1})"), "graph.colour",
+     "unknown key (known keys: generator, agents, k, seed)"},
+    {"GeneratorOutOfRange", Fault::kOutOfRange,
+     ReadGenerator(R"({"generator": "k-in", "agents": 10, "k": 10})"), "graph.k",
+     "10 is outside [0, 9] (agents - 1: an agent cannot receive itself)"},
+    {"EdgeListWrongType", Fault::kWrongType, ReadText(GraphFormat::kEdgeList, "1 2\n1 x\n"),
+     "g.txt:2", "expected an agent number, got 'x'"},
+    {"EdgeListOutOfRange", Fault::kOutOfRange, ReadText(GraphFormat::kEdgeList, "agents 3\n1 4\n"),
+     "g.txt:2", "agent 4 is outside [1, 3] (the line 'agents 3')"},
+    {"Graph6OutOfRange", Fault::kOutOfRange, ReadText(GraphFormat::kGraph6, "Bw\nB!\n"), "g.txt:2",
+     "byte 33 is outside [63, 126] (graph6 is printable ASCII)"},
+    {"Digraph6OutOfRange", Fault::kOutOfRange, ReadText(GraphFormat::kDigraph6, "&?\n"), "g.txt:1",
+     "0 agents is outside [1, 100000]"},
+};
+
+class InputVocabularyTest : public testing::TestWithParam<VocabularyCase> {};
+
+TEST_P(InputVocabularyTest, SameWordsInEveryReader) {
+  const VocabularyCase& c = GetParam();
+  try {
+    c.read();
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), c.field);
+    EXPECT_EQ(std::string(e.what()), std::string(c.field) + ": " + c.message);
+  }
+  const std::string message = c.message;
+  switch (c.fault) {
+    case Fault::kMissingKey:
+      EXPECT_EQ(message, "missing (required)");
+      break;
+    case Fault::kWrongType:
+      EXPECT_EQ(message.rfind("expected ", 0), 0u) << message;
+      EXPECT_NE(message.find(", got "), std::string::npos) << message;
+      break;
+    case Fault::kUnknownKey:
+      EXPECT_EQ(message.rfind("unknown key (known keys: ", 0), 0u) << message;
+      break;
+    case Fault::kOutOfRange:
+      EXPECT_NE(message.find(" is outside ["), std::string::npos) << message;
+      break;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllReaders, InputVocabularyTest, testing::ValuesIn(kVocabulary),
+                         [](const testing::TestParamInfo<VocabularyCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(Formats, Dot) {
   EXPECT_EQ(ToDot(Digraph(2, {{0, 1}})), "digraph G {\n  1;\n  2;\n  1 -> 2;\n}\n");

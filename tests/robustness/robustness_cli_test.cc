@@ -128,10 +128,14 @@ TEST(RobustnessCli, TimeLimitGivesBoundsNotAnswers) {
 
 TEST(RobustnessCli, BadInput) {
   std::string path = Temp("path3.txt", kPath);
-  ExpectError({Temp("bad.g6", "B\x01\n"), "--format", "graph6"}, "graph6");
-  ExpectError({Temp("short.g6", "C\n"), "--format", "graph6"}, "graph6");
-  ExpectError({Temp("unknown.txt", "agents 3\n1 4\n"), "--format", "edgelist"}, "edgelist");
-  ExpectError({Temp("zero.txt", "0 1\n"), "--format", "edgelist"}, "edgelist");
+  const std::string bad = Temp("bad.g6", "B\x01\n");
+  ExpectError({bad, "--format", "graph6"}, bad + ":1");
+  const std::string short_graph = Temp("short.g6", "C\n");
+  ExpectError({short_graph, "--format", "graph6"}, short_graph + ":1");
+  const std::string unknown = Temp("unknown.txt", "agents 3\n1 4\n");
+  ExpectError({unknown, "--format", "edgelist"}, unknown + ":2");
+  const std::string zero = Temp("zero.txt", "0 1\n");
+  ExpectError({zero, "--format", "edgelist"}, zero + ":1");
   ExpectError({path, "--format", "edgelist", "--r", "0"}, "--r");
   ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "4"}, "--s");
   ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "0"}, "--s");
