@@ -12,8 +12,8 @@
 
 #include <fmt/format.h>
 
-#include "cli/input_file.h"
 #include "model/input_error.h"
+#include "model/text_file.h"
 #include "robustness/constructions.h"
 #include "robustness/graph_io.h"
 
@@ -128,7 +128,7 @@ void Run(const GraphOptions& o) {
     graphs.push_back(Construct(o));
   } else {
     graphs =
-        ReadGraphs(ReadInputFile(o.path), ParseGraphFormat(o.format.value_or("scenario")), o.path);
+        ReadGraphs(ReadTextFile(o.path), ParseGraphFormat(o.format.value_or("scenario")), o.path);
   }
   if ((o.to == "edgelist" || o.to == "dot") && graphs.size() != 1) {
     throw InputError("--to", fmt::format("{} holds one graph, the input has {}; use graph6 "

@@ -13,8 +13,8 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/input_file.h"
 #include "model/input_error.h"
+#include "model/text_file.h"
 #include "robustness/graph_io.h"
 #include "robustness/milp.h"
 #include "robustness/opb.h"
@@ -182,7 +182,7 @@ void Run(const CliOptions& o) {
   }
   ParseRobustnessAlgorithm(o.algorithm);
   GraphFormat format = ParseGraphFormat(o.format);
-  std::vector<Digraph> graphs = ReadGraphs(ReadInputFile(o.path), format, o.path);
+  std::vector<Digraph> graphs = ReadGraphs(ReadTextFile(o.path), format, o.path);
   for (const Digraph& g : graphs) {
     if (o.s && *o.s > g.num_agents()) {
       throw InputError("--s", fmt::format("must be <= n = {}, got {}", g.num_agents(), *o.s));

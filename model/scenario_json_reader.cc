@@ -4,9 +4,6 @@
 #include "model/scenario_json.h"
 
 #include <algorithm>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -19,6 +16,7 @@
 #include "model/exact_json.h"
 #include "model/graph_generator.h"
 #include "model/random.h"
+#include "model/text_file.h"
 
 namespace dpmsr {
 namespace {
@@ -371,15 +369,7 @@ Scenario ParseScenario(std::string_view text, std::string_view source) {
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open the scenario file");
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  return ParseScenario(text, path);
+  return ParseScenario(ReadTextFile(path), path);
 }
 
 }  // namespace dpmsr

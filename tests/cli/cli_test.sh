@@ -49,7 +49,7 @@ JSON
 
 # --- missing file
 run simulate "$work/no-such-file.json"
-expect_error "missing file" 2 "error: $work/no-such-file.json: cannot open the scenario file"
+expect_error "missing file" 2 "error: $work/no-such-file.json: cannot read: No such file or directory"
 
 # --- malformed JSON
 printf '{"agents": 3,' >"$work/malformed.json"

@@ -1248,7 +1248,7 @@ TEST(LoadScenarioFileTest, MissingFile) {
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "/nonexistent/dir/scenario.json");
-    EXPECT_THAT(e.what(), HasSubstr("cannot open"));
+    EXPECT_THAT(e.what(), HasSubstr("cannot read: No such file or directory"));
   }
 }
 

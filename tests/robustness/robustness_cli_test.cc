@@ -142,7 +142,8 @@ TEST(RobustnessCli, BadInput) {
   ExpectError({path, "--format", "edgelist", "--s", "1"}, "--s");
   ExpectError({path, "--format", "nope"}, "format");
   ExpectError({path, "--format", "edgelist", "--algorithm", "nope"}, "algorithm");
-  ExpectError({testing::TempDir() + "does-not-exist", "--format", "edgelist"}, "FILE");
+  const std::string missing = testing::TempDir() + "does-not-exist";
+  ExpectError({missing, "--format", "edgelist"}, missing);
   std::string big = "agents 21\n1 2\n";
   ExpectError({Temp("big21.txt", big), "--format", "edgelist", "--algorithm", "exhaustive"},
               "graph");
@@ -236,7 +237,8 @@ TEST(GraphCli, BadInput) {
   ExpectError({"--construction", "fig1", "--to", "graph6"}, "--to", "graph");
   ExpectError({"--construction", "fig1", "--to", "nope"}, "--to", "graph");
   ExpectError({Temp("two.g6", "Bw\nBw\n"), "--format", "graph6"}, "--to", "graph");
-  ExpectError({testing::TempDir() + "does-not-exist"}, "FILE", "graph");
+  const std::string missing = testing::TempDir() + "does-not-exist";
+  ExpectError({missing}, missing, "graph");
 }
 
 }  // namespace
