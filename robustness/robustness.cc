@@ -1,7 +1,6 @@
 #include "robustness/robustness.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <exception>
 #include <thread>
@@ -14,97 +13,22 @@
 #include "model/debug_check.h"
 #include "model/input_error.h"
 #include "robustness/bitset.h"
+#include "robustness/exhaustive_search.h"
 #include "robustness/local_search.h"
 #include "robustness/sat_search.h"
 #include "robustness/search_control.h"
+#include "robustness/search_result.h"
 
 namespace dpmsr {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-using Deadline = std::optional<Clock::time_point>;
+using internal::Clock;
+using internal::Deadline;
+using internal::MakePair;
+using internal::Passed;
+using internal::SearchResult;
 
 struct TimedOut {};
-
-bool Passed(const Deadline& d) { return d && Clock::now() >= *d; }
-
-// The outcome of one search for admissible pairs of cost < bound.
-struct SearchResult {
-  bool complete = true;                // every pair was considered
-  std::optional<RobustnessPair> best;  // cheapest pair found with cost < bound
-};
-
-RobustnessPair MakePair(const Digraph& g, int r, std::vector<int> s1, std::vector<int> s2) {
-  RobustnessPair p;
-  p.r = r;
-  p.x1 = ReachableSet(g, s1, r);
-  p.x2 = ReachableSet(g, s2, r);
-  p.s1 = std::move(s1);
-  p.s2 = std::move(s2);
-  return p;
-}
-
-// ---------------------------------------------------------------------------
-// Exhaustive baseline: tabulate, for every subset S, whether X^r_S != S and
-// |X^r_S|, then enumerate every unordered pair of disjoint nonempty subsets
-// once (S1 holds the lowest agent of S1 u S2).
-SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound, bool first_only,
-                              const Deadline& deadline) {
-  const int n = g.num_agents();
-  const uint32_t full = (uint32_t{1} << n) - 1;
-  std::vector<uint32_t> in(n, 0);
-  for (int v = 0; v < n; ++v) {
-    for (int u : g.in_neighbours(v)) in[v] |= uint32_t{1} << u;
-  }
-  constexpr uint8_t kInadmissible = 0xff;
-  std::vector<uint8_t> cost(size_t{full} + 1, kInadmissible);
-  for (uint32_t set = 1; set <= full; ++set) {
-    int x = 0;
-    bool has_t = false;
-    for (uint32_t rest = set; rest; rest &= rest - 1) {
-      int v = std::countr_zero(rest);
-      int outside = g.in_degree(v) - std::popcount(in[v] & set);
-      if (outside >= r) {
-        ++x;
-      } else {
-        has_t = true;
-      }
-    }
-    if (has_t) cost[set] = static_cast<uint8_t>(x);
-  }
-  SearchResult result;
-  int best = bound;
-  uint32_t best1 = 0, best2 = 0;
-  for (uint32_t s1 = 1; s1 <= full; ++s1) {
-    if ((s1 & 0xff) == 0 && Passed(deadline)) {
-      result.complete = false;
-      break;
-    }
-    if (cost[s1] == kInadmissible || cost[s1] >= best) continue;
-    uint32_t low = s1 & (~s1 + 1);
-    uint32_t cand = full & ~s1 & ~((low << 1) - 1);
-    for (uint32_t s2 = cand; s2; s2 = (s2 - 1) & cand) {
-      if (cost[s2] != kInadmissible && cost[s1] + cost[s2] < best) {
-        best = cost[s1] + cost[s2];
-        best1 = s1;
-        best2 = s2;
-        if (first_only) break;
-      }
-    }
-    if (first_only && best1) break;
-  }
-  if (best1) {
-    auto agents = [n](uint32_t set) {
-      std::vector<int> a;
-      for (int v = 0; v < n; ++v) {
-        if ((set >> v) & 1) a.push_back(v);
-      }
-      return a;
-    };
-    result.best = MakePair(g, r, agents(best1), agents(best2));
-  }
-  return result;
-}
 
 // ---------------------------------------------------------------------------
 // Branch and bound. Every agent has a domain, a subset of {in S1, in S2, in
@@ -777,7 +701,7 @@ SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
                     const RobustnessOptions& o) {
   switch (o.algorithm) {
     case RobustnessAlgorithm::kExhaustive:
-      return ExhaustiveSearch(g, r, bound, first_only, o.deadline);
+      return internal::ExhaustiveSearch(g, r, bound, first_only, o.deadline);
     case RobustnessAlgorithm::kBranchAndBound:
       return BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
     case RobustnessAlgorithm::kSat:
