@@ -1,7 +1,11 @@
 # Unit tests of the model: rationals, digraphs, scenario format, validation.
 dpmsr_add_test(NAME rational_test SOURCES rational_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
 dpmsr_add_test(NAME digraph_test SOURCES digraph_test.cc LABEL unit LIBS dpmsr::model GTest::gmock)
-dpmsr_add_test(NAME scenario_json_test SOURCES scenario_json_test.cc LABEL unit
-               LIBS dpmsr::model dpmsr::test_support GTest::gmock)
+# The scenario format: reading and writing, and the table of bad inputs
+# (scenario_test_cases.h) refused by the reader and by validation.
+dpmsr_add_test(NAME scenario_json_test
+               SOURCES scenario_json_test.cc scenario_reader_errors_test.cc
+                       scenario_validation_test.cc
+               LABEL unit LIBS dpmsr::model dpmsr::test_support GTest::gmock)
 dpmsr_add_test(NAME random_test SOURCES random_test.cc LABEL unit LIBS dpmsr::model)
 dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)
