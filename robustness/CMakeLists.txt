@@ -7,6 +7,6 @@ find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
 find_library(CADICAL_LIBRARY cadical REQUIRED)
 dpmsr_add_library(NAME robustness LAYER engines
   SOURCES branch_and_bound.cc constructions.cc exhaustive_search.cc graph_io.cc local_search.cc
-          milp.cc opb.cc robustness.cc sat_search.cc
+          milp.cc opb.cc portfolio.cc robustness.cc sat_search.cc
   PUBLIC dpmsr::model PRIVATE ${CADICAL_LIBRARY})
 target_include_directories(dpmsr_robustness SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})

@@ -1,9 +1,7 @@
 #include "robustness/robustness.h"
 
 #include <algorithm>
-#include <cstdint>
-#include <exception>
-#include <thread>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -13,19 +11,13 @@
 #include "model/input_error.h"
 #include "robustness/branch_and_bound.h"
 #include "robustness/exhaustive_search.h"
-#include "robustness/local_search.h"
-#include "robustness/sat_search.h"
-#include "robustness/search_control.h"
+#include "robustness/portfolio.h"
 #include "robustness/search_result.h"
 
 namespace dpmsr {
 namespace {
 
-using internal::BranchAndBoundSearch;
-using internal::Clock;
-using internal::Deadline;
 using internal::MakePair;
-using internal::Passed;
 using internal::SearchResult;
 
 void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
@@ -39,139 +31,17 @@ void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
   }
 }
 
-SearchResult SatSearchResult(const Digraph& g, int r, int bound, bool first_only,
-                             const Deadline& deadline, internal::SearchControl* control,
-                             bool saturated = false) {
-  internal::SatOutcome sat =
-      internal::SatSearch(g, r, bound, first_only, deadline, control, saturated);
-  SearchResult result;
-  result.complete = sat.complete;
-  if (sat.pair) {
-    result.best = MakePair(g, r, std::move(sat.pair->first), std::move(sat.pair->second));
-  }
-  return result;
-}
-
-// `seconds` from now, or `deadline` if that comes first.
-Deadline Within(double seconds, const Deadline& deadline) {
-  const Clock::time_point t = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                 std::chrono::duration<double>(seconds));
-  return deadline && *deadline < t ? deadline : Deadline(t);
-}
-
-// Keeps the cheaper of two candidate pairs in `into`.
-void KeepCheaper(std::optional<RobustnessPair>& into, std::optional<RobustnessPair> candidate) {
-  if (candidate && (!into || candidate->cost() < into->cost())) {
-    into = std::move(candidate);
-  }
-}
-
-// The portfolio. The searches are strong in different places: the branch
-// and bound's cost bounds prove minimal costs and small-graph answers
-// quickly, clause learning proves r-robustness of large sparse graphs and
-// finds cheap pairs in dense ones. So the branch and bound runs alone for
-// options.solo_seconds (most graphs end there, and a thread would cost more
-// than their whole search). A threshold question (bound 1) then gets
-// options.local_search_steps_per_agent moves per agent of the local
-// search, which finds the near-bisection pairs of large graphs in
-// milliseconds where they exist (it cannot prove their absence). Then two
-// threads search side by side, sharing the incumbent bound. The first is a
-// branch and bound worker, the second the SAT search for
-// options.sat_partner_seconds (1 s): long enough to contribute the cheap
-// pairs it finds early in dense graphs, after which it has not finished a
-// minimisation that the branch and bound did not (40-agent profiles), so
-// its thread becomes a second worker; the workers take anchor pairs from
-// one counter, and the search is over when both have run out or one
-// search has finished the whole question. On the threshold question
-// (bound 1) of graphs with more than options.bnb_partner_max_agents agents
-// (64) closed sets are large, the branch and bound has never finished a
-// proof that the SAT search did not (100-agent k-in digraphs), and the two
-// threads run the plain and the saturated SAT formula, each faster on some
-// of those graphs; the first to finish stops the other.
-SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only,
-                             const RobustnessOptions& o) {
-  const int n = g.num_agents();
-  const bool fits_bnb = n <= kMaxBranchAndBound;
-  const bool two_sats = n > o.bnb_partner_max_agents && bound == 1;
-  if (!internal::SatFits(g, r, bound)) {
-    // Too large a formula: the branch and bound alone (beyond its own size
-    // limit the SAT search throws the error that names the formula size).
-    return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
-                    : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
-  }
-  if (!fits_bnb && !two_sats) {
-    return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
-  }
-  SearchResult result;
-  if (fits_bnb) {
-    result =
-        BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
-    if (result.complete || Passed(o.deadline)) return result;
-  }
-  if (bound == 1 && o.local_search_steps_per_agent > 0) {
-    const int64_t steps = int64_t{o.local_search_steps_per_agent} * n;
-    if (auto pair = internal::LocalSearchClosedPair(g, r, steps, o.deadline)) {
-      result.best = MakePair(g, r, std::move(pair->first), std::move(pair->second));
-      result.complete = true;  // cost 0: nothing is cheaper
-      return result;
-    }
-    if (Passed(o.deadline)) {
-      result.complete = false;
-      return result;
-    }
-  }
-  if (result.best) bound = result.best->cost();
-  internal::SearchControl control(bound);
-  // The SAT thread's result and, once it has become one, its branch and
-  // bound worker's. A worker that finishes leaves the other worker its
-  // anchor pair; anything else that finishes ends every search.
-  SearchResult sat, second;
-  std::atomic<bool> second_worker{false};
-  std::exception_ptr sat_error;
-  std::thread sat_thread([&] {
-    try {
-      sat = SatSearchResult(g, r, bound, first_only,
-                            two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
-                            &control);
-      if (!sat.complete && !two_sats && !control.stopped() && !Passed(o.deadline)) {
-        second_worker = true;
-        second =
-            BranchAndBoundSearch(g, r, control.current_bound(), first_only, o.deadline, &control,
-                                 /*shared_pairs=*/true);
-      }
-    } catch (...) {
-      sat_error = std::current_exception();
-    }
-    if (!second_worker || (first_only && second.best)) control.stop = true;
-  });
-  SearchResult other = two_sats
-                           ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
-                                             /*saturated=*/true)
-                           : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
-                                                  /*shared_pairs=*/true);
-  if (two_sats || !second_worker || (first_only && other.best)) {
-    control.stop = true;
-  }
-  sat_thread.join();
-  if (sat_error) std::rethrow_exception(sat_error);
-  result.complete = sat.complete || (other.complete && (!second_worker || second.complete));
-  KeepCheaper(result.best, std::move(other.best));
-  KeepCheaper(result.best, std::move(second.best));
-  KeepCheaper(result.best, std::move(sat.best));
-  return result;
-}
-
 SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
                     const RobustnessOptions& o) {
   switch (o.algorithm) {
     case RobustnessAlgorithm::kExhaustive:
       return internal::ExhaustiveSearch(g, r, bound, first_only, o.deadline);
     case RobustnessAlgorithm::kBranchAndBound:
-      return BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
+      return internal::BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
     case RobustnessAlgorithm::kSat:
-      return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+      return internal::SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
     case RobustnessAlgorithm::kPortfolio:
-      return PortfolioSearch(g, r, bound, first_only, o);
+      return internal::PortfolioSearch(g, r, bound, first_only, o);
   }
   return {};
 }

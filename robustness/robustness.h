@@ -14,16 +14,19 @@
 // which it can only reach when no admissible pair exists, since a pair costs
 // at most n - 2).
 //
-// Two independent exact algorithms compute m_r and must agree:
+// Four exact algorithms compute m_r and must agree (the agreement test
+// compares the last three with the first on every graph of up to 8 agents):
+// three independent searches and a portfolio of two of them.
 //  * kExhaustive: the enumeration of LeBlanc & Koutsoukos over all pairs of
-//    disjoint nonempty subsets (about 3^n / 2 pairs), n <= kMaxExhaustive;
-//  * kBranchAndBound: a constraint-propagating branch and bound (see
-//    robustness.cc and docs/robustness.md), n <= kMaxBranchAndBound;
+//    disjoint nonempty subsets (about 3^n / 2 pairs), n <= kMaxExhaustive
+//    (exhaustive_search.h);
+//  * kBranchAndBound: a constraint-propagating branch and bound
+//    (branch_and_bound.h and docs/robustness.md), n <= kMaxBranchAndBound;
 //  * kSat: the same search as a propositional formula decided by the CDCL
 //    solver CaDiCaL (sat_search.h), n <= kMaxSat and a clause budget;
 //  * kPortfolio (the default): the branch and bound alone for a moment,
 //    then both it and the SAT search on two threads, sharing the incumbent;
-//    the first to finish answers (robustness.cc says why).
+//    the first to finish answers (portfolio.h says why).
 #ifndef DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 #define DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 
@@ -76,11 +79,11 @@ struct RobustnessOptions {
   // kPortfolio: how long the SAT search runs beside the branch and bound
   // before its thread becomes a second branch and bound worker, taking the
   // anchor pairs not yet searched (not on the threshold searches of large
-  // graphs, where two SAT searches run; robustness.cc says why).
+  // graphs, where two SAT searches run; portfolio.h says why).
   double sat_partner_seconds = 1.0;
   // kPortfolio: on threshold searches (two disjoint closed sets) of graphs
   // with more agents than this, the second thread runs the saturated SAT
-  // formula instead of the branch and bound (robustness.cc says why).
+  // formula instead of the branch and bound (portfolio.h says why).
   int bnb_partner_max_agents = 64;
   // kPortfolio: moves per agent of the local search for two disjoint closed
   // sets (local_search.h) that runs on threshold searches after the solo

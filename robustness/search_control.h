@@ -1,5 +1,5 @@
 // What searches for the same cheapest admissible pair share when they run
-// side by side (the portfolio of robustness.cc): a stop flag, raised when
+// side by side (the portfolio of portfolio.h): a stop flag, raised when
 // the answer is known, the cost of the cheapest pair any has found, so each
 // prunes with the others' incumbent, and the next anchor pair for branch
 // and bound workers that split the anchor pairs between them. Every field

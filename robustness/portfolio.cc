@@ -1,0 +1,118 @@
+#include "robustness/portfolio.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <optional>
+#include <thread>
+#include <utility>
+
+#include "robustness/branch_and_bound.h"
+#include "robustness/local_search.h"
+#include "robustness/sat_search.h"
+
+namespace dpmsr::internal {
+namespace {
+
+// `seconds` from now, or `deadline` if that comes first.
+Deadline Within(double seconds, const Deadline& deadline) {
+  const Clock::time_point t = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(seconds));
+  return deadline && *deadline < t ? deadline : Deadline(t);
+}
+
+// Keeps the cheaper of two candidate pairs in `into`.
+void KeepCheaper(std::optional<RobustnessPair>& into, std::optional<RobustnessPair> candidate) {
+  if (candidate && (!into || candidate->cost() < into->cost())) {
+    into = std::move(candidate);
+  }
+}
+
+}  // namespace
+
+SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only,
+                             const RobustnessOptions& o) {
+  const int n = g.num_agents();
+  const bool fits_bnb = n <= kMaxBranchAndBound;
+  const bool two_sats = n > o.bnb_partner_max_agents && bound == 1;
+  if (!SatFits(g, r, bound)) {
+    // Too large a formula: the branch and bound alone (beyond its own size
+    // limit the SAT search throws the error that names the formula size).
+    return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
+                    : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+  }
+  if (!fits_bnb && !two_sats) {
+    return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+  }
+  SearchResult result;
+  if (fits_bnb) {
+    result =
+        BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
+    if (result.complete || Passed(o.deadline)) return result;
+  }
+  if (bound == 1 && o.local_search_steps_per_agent > 0) {
+    const int64_t steps = int64_t{o.local_search_steps_per_agent} * n;
+    if (auto pair = LocalSearchClosedPair(g, r, steps, o.deadline)) {
+      result.best = MakePair(g, r, std::move(pair->first), std::move(pair->second));
+      result.complete = true;  // cost 0: nothing is cheaper
+      return result;
+    }
+    if (Passed(o.deadline)) {
+      result.complete = false;
+      return result;
+    }
+  }
+  if (result.best) bound = result.best->cost();
+  SearchControl control(bound);
+  // The SAT thread's result and, once it has become one, its branch and
+  // bound worker's. A worker that finishes leaves the other worker its
+  // anchor pair; anything else that finishes ends every search.
+  SearchResult sat, second;
+  std::atomic<bool> second_worker{false};
+  std::exception_ptr sat_error;
+  std::thread sat_thread([&] {
+    try {
+      sat = SatSearchResult(g, r, bound, first_only,
+                            two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
+                            &control);
+      if (!sat.complete && !two_sats && !control.stopped() && !Passed(o.deadline)) {
+        second_worker = true;
+        second =
+            BranchAndBoundSearch(g, r, control.current_bound(), first_only, o.deadline, &control,
+                                 /*shared_pairs=*/true);
+      }
+    } catch (...) {
+      sat_error = std::current_exception();
+    }
+    if (!second_worker || (first_only && second.best)) control.stop = true;
+  });
+  SearchResult other = two_sats
+                           ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
+                                             /*saturated=*/true)
+                           : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
+                                                  /*shared_pairs=*/true);
+  if (two_sats || !second_worker || (first_only && other.best)) {
+    control.stop = true;
+  }
+  sat_thread.join();
+  if (sat_error) std::rethrow_exception(sat_error);
+  result.complete = sat.complete || (other.complete && (!second_worker || second.complete));
+  KeepCheaper(result.best, std::move(other.best));
+  KeepCheaper(result.best, std::move(second.best));
+  KeepCheaper(result.best, std::move(sat.best));
+  return result;
+}
+
+SearchResult SatSearchResult(const Digraph& g, int r, int bound, bool first_only,
+                             const Deadline& deadline, SearchControl* control, bool saturated) {
+  SatOutcome sat = SatSearch(g, r, bound, first_only, deadline, control, saturated);
+  SearchResult result;
+  result.complete = sat.complete;
+  if (sat.pair) {
+    result.best = MakePair(g, r, std::move(sat.pair->first), std::move(sat.pair->second));
+  }
+  return result;
+}
+
+}  // namespace dpmsr::internal
