@@ -1,4 +1,5 @@
-# The double engine (optimized/fast_engine.h) and its forward error bound
+# The double engine (optimized/fast_engine.h), its trimming kernel
+# (optimized/trimming_kernel.h, header only) and its forward error bound
 # (optimized/forward_error.h). It knows only the model: the comparison with
 # the exact engine is crosscheck/.
 find_package(OpenMP REQUIRED COMPONENTS CXX)

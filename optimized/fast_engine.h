@@ -3,8 +3,9 @@
 // entry points, on IEEE double. It follows the exact engine's semantics step
 // for step: dynamics `eqn: SecondOrderDynamicsDicrete`, control law `eq3` /
 // `eqn: DelayControl1`, trimming of step 2 (reference/trimming.h, including
-// the tie rule), asynchronous updates with held samples, per-edge delays,
-// omissive faults (trim f - m_i), time-varying G0[k], malicious positions.
+// the tie rule; on doubles optimized/trimming_kernel.h), asynchronous
+// updates with held samples, per-edge delays, omissive faults (trim
+// f - m_i), time-varying G0[k], malicious positions.
 //
 // What differs is arithmetic and layout:
 //   * Inputs are converted with ToDouble (model/rational.h). A value that
@@ -90,7 +91,7 @@ class FastEngine {
 
   // The constructor's setup steps, in this order (each throws InputError
   // naming the first input that does not convert to a finite double).
-  // Gains and the ring's shape.
+  // Gains, the ring's shape and whether updates are synchronous.
   void SetGains();
   // delta, v0 and the ring rows of x0 and the history z[0].
   void SetInitialState();
