@@ -67,6 +67,91 @@ bool Inside(const Interval& safe, double x) {
 Rational Exact(const Rational& x) { return x; }
 Rational Exact(double x) { return FromDouble(x); }
 
+// Whether every normal agent stayed inside the safety interval, and if not,
+// the first agent and time at which one left it.
+struct SafetyWatch {
+  bool inside = true;
+  int64_t first_exit = -1;
+  int first_exit_agent = -1;
+};
+
+// The normal agents at the end of a run, in exact arithmetic on the
+// engine's final values: the range of their positions x-hat, their initial
+// range, their largest |v|, and a short list of who they are.
+struct FinalState {
+  Rational lo, hi, lo0, hi0, max_speed;
+  std::string normal;
+};
+
+template <typename Engine>
+FinalState Summarize(const Engine& engine) {
+  const Scenario& scenario = engine.scenario();
+  std::optional<Rational> lo, hi, max_speed, lo0, hi0;
+  std::string normal;
+  int normal_count = 0;
+  for (int i = 0; i < scenario.num_agents(); ++i) {
+    if (scenario.IsMalicious(i)) continue;
+    const Rational x = Exact(engine.position_hat(i, engine.k()));
+    const Rational v = Exact(engine.velocity(i));
+    const Rational speed = v < 0 ? Rational(-v) : v;
+    const Rational x0 = scenario.x0[i] - scenario.delta[i];
+    if (!lo || x < *lo) lo = x;
+    if (!hi || x > *hi) hi = x;
+    if (!lo0 || x0 < *lo0) lo0 = x0;
+    if (!hi0 || x0 > *hi0) hi0 = x0;
+    if (!max_speed || speed > *max_speed) max_speed = speed;
+    ++normal_count;
+    if (normal_count <= 8) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
+  }
+  if (normal_count > 8) normal += fmt::format(", ... ({} normal agents)", normal_count);
+  return {*lo, *hi, *lo0, *hi0, *max_speed, normal};
+}
+
+// The summary on stderr: the scenario, the safety interval and whether the
+// normal agents stayed inside it, the final spread and speeds, the outcome.
+void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const Interval& safe,
+                  const SafetyWatch& watch, const FinalState& end) {
+  const Rational spread = end.hi - end.lo;
+  const Rational initial_spread = end.hi0 - end.lo0;
+  fmt::print(
+      std::cerr,
+      "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n",
+      scenario.num_agents(), scenario.graph.num_edges(), scenario.f,
+      scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
+      scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
+      asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
+      scenario.malicious.size(), scenario.steps, exact ? "exact" : "fast double");
+  fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
+             asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
+             FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
+  const char* compared = exact ? "" : " (compared in double)";
+  if (watch.inside) {
+    fmt::print(std::cerr,
+               "normal agents inside the safety interval{} at every step k = 0..{}: yes\n",
+               compared, scenario.steps);
+  } else {
+    fmt::print(std::cerr,
+               "normal agents inside the safety interval{} at every step: NO (agent {} left it at "
+               "k = {})\n",
+               compared, watch.first_exit_agent + 1, watch.first_exit);
+  }
+  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps,
+             Approx(spread), exact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
+  fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(end.lo), Approx(end.hi));
+  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps,
+             Approx(end.max_speed));
+  // Agreement is judged as a final spread below 1/1000 of the initial one;
+  // the theorems promise only the limit, so this reports what the run
+  // shows, not a proof.
+  const bool agreed = initial_spread > 0 ? spread * 1000 <= initial_spread : spread == 0;
+  fmt::print(
+      std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", end.normal,
+      agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
+      Approx(spread), Approx(initial_spread),
+      agreed ? (watch.inside ? ", inside the safety interval" : ", but left the safety interval")
+             : "");
+}
+
 // Runs `scenario` on Engine (ExactEngine or FastEngine), writes the CSV and
 // the summary. When stderr is a terminal, a progress line (steps done, rate,
 // ETA) is refreshed about once a second.
@@ -89,18 +174,14 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
       throw InputError("--verify-matrices", "needs --engine exact");
     }
   }
-  bool inside = true;
-  int64_t first_exit = -1;
-  int first_exit_agent = -1;
+  SafetyWatch watch;
   auto observe = [&] {
     if constexpr (kExact) {
       if (verifier) verifier->Observe(engine);
     }
-    for (int i = 0; i < n && inside; ++i) {
+    for (int i = 0; i < n && watch.inside; ++i) {
       if (!scenario.IsMalicious(i) && !Inside(safe, engine.position_hat(i, engine.k()))) {
-        inside = false;
-        first_exit = engine.k();
-        first_exit_agent = i;
+        watch = {false, engine.k(), i};
       }
     }
     if (csv) {
@@ -129,64 +210,7 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
   }
   if (progress && last_report != start) fmt::print(std::cerr, "\n");
   if (csv) csv->flush();
-
-  // The summary, in exact arithmetic on the engine's final values.
-  std::optional<Rational> lo, hi, max_speed, lo0, hi0;
-  std::string normal;
-  int normal_count = 0;
-  for (int i = 0; i < n; ++i) {
-    if (scenario.IsMalicious(i)) continue;
-    const Rational x = Exact(engine.position_hat(i, engine.k()));
-    const Rational v = Exact(engine.velocity(i));
-    const Rational speed = v < 0 ? Rational(-v) : v;
-    const Rational x0 = scenario.x0[i] - scenario.delta[i];
-    if (!lo || x < *lo) lo = x;
-    if (!hi || x > *hi) hi = x;
-    if (!lo0 || x0 < *lo0) lo0 = x0;
-    if (!hi0 || x0 > *hi0) hi0 = x0;
-    if (!max_speed || speed > *max_speed) max_speed = speed;
-    ++normal_count;
-    if (normal_count <= 8) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
-  }
-  if (normal_count > 8) normal += fmt::format(", ... ({} normal agents)", normal_count);
-  const Rational spread = *hi - *lo;
-  const Rational initial_spread = *hi0 - *lo0;
-  fmt::print(
-      std::cerr,
-      "scenario: {} agents, {} edges, f = {} ({}), {}, {}, {} malicious, {} steps, {} engine\n", n,
-      scenario.graph.num_edges(), scenario.f,
-      scenario.model == MaliciousModel::kFTotal ? "f-total" : "f-local",
-      scenario.algorithm == Algorithm::kDpMsr ? "DP-MSR" : "conventional law eq3",
-      asynchronous ? fmt::format("asynchronous, tau = {}", scenario.tau) : "synchronous",
-      scenario.malicious.size(), scenario.steps, kExact ? "exact" : "fast double");
-  fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
-             asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
-             FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
-  const char* compared = kExact ? "" : " (compared in double)";
-  if (inside) {
-    fmt::print(std::cerr,
-               "normal agents inside the safety interval{} at every step k = 0..{}: yes\n",
-               compared, scenario.steps);
-  } else {
-    fmt::print(std::cerr,
-               "normal agents inside the safety interval{} at every step: NO (agent {} left it at "
-               "k = {})\n",
-               compared, first_exit_agent + 1, first_exit);
-  }
-  fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps,
-             Approx(spread), kExact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
-  fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(*lo), Approx(*hi));
-  fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps,
-             Approx(*max_speed));
-  // Agreement is judged as a final spread below 1/1000 of the initial one;
-  // the theorems promise only the limit, so this reports what the run
-  // shows, not a proof.
-  const bool agreed = initial_spread > 0 ? spread * 1000 <= initial_spread : spread == 0;
-  fmt::print(
-      std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", normal,
-      agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
-      Approx(spread), Approx(initial_spread),
-      agreed ? (inside ? ", inside the safety interval" : ", but left the safety interval") : "");
+  PrintSummary(scenario, kExact, asynchronous, safe, watch, Summarize(engine));
   if constexpr (kExact) {
     if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
   }
