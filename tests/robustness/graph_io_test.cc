@@ -72,9 +72,16 @@ TEST(Formats, EdgeListDetails) {
 }
 
 TEST(Formats, MalformedNautyStrings) {
-  EXPECT_THROW(ParseGraph6("B", "t"), InputError);       // no data byte
-  EXPECT_THROW(ParseGraph6("Bww", "t"), InputError);     // one too many
-  EXPECT_THROW(ParseGraph6("B\x20", "t"), InputError);   // byte below 63
+  EXPECT_THROW(ParseGraph6("B", "t"), InputError);    // no data byte
+  EXPECT_THROW(ParseGraph6("Bww", "t"), InputError);  // one too many
+  // '>' (62) is below the range: refused for the byte, not for the length.
+  try {
+    ParseGraph6("B>", "t");
+    ADD_FAILURE() << "'>' accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("byte 62 is outside [63, 126]"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(ParseGraph6(":Bw", "t"), InputError);     // sparse6
   EXPECT_THROW(ParseGraph6("?", "t"), InputError);       // zero agents
   EXPECT_THROW(ParseDigraph6("BG?", "t"), InputError);   // no '&'
