@@ -97,13 +97,13 @@ struct TrimThresholds {
 // more than `trim` entries. The two rules are independent, so an entry equal
 // to x_i that both select is marked once and nobody in its place.
 template <typename OnMark>
-[[gnu::always_inline]] inline bool MarkAtOrBeyond(const double* v, int n,
-                                                  const TrimThresholds& thresholds, int trim,
-                                                  uint8_t* drop, OnMark& on_mark) {
+[[gnu::always_inline]] inline bool MarkAtOrBeyond(const double* v, int n, TrimThresholds thresholds,
+                                                  int trim, uint8_t* drop, OnMark& on_mark) {
+  const double upper = thresholds.upper, lower = thresholds.lower;
   // Bitwise | on 0/1 integers rather than ||, which becomes a branch.
   int up_marked = 0, lo_marked = 0;
   for (int q = 0; q < n; ++q) {
-    const int up = v[q] >= thresholds.upper, lo = v[q] <= thresholds.lower;
+    const int up = v[q] >= upper, lo = v[q] <= lower;
     const uint8_t dropped = static_cast<uint8_t>(up | lo);
     drop[q] = dropped;
     on_mark(q, dropped);
@@ -121,13 +121,14 @@ template <typename OnMark>
 // The tie pass, after MarkAtOrBeyond returned false: drop[q] for every
 // entry of v[0, n), where of the entries equal to a threshold only the first
 // upper_ties (resp. lower_ties) in list order go.
-[[gnu::always_inline]] inline void DropFirstTies(const double* v, int n,
-                                                 const TrimThresholds& thresholds, uint8_t* drop) {
+[[gnu::always_inline]] inline void DropFirstTies(const double* v, int n, TrimThresholds thresholds,
+                                                 uint8_t* drop) {
+  const double upper = thresholds.upper, lower = thresholds.lower;
   int up_ties = thresholds.upper_ties, lo_ties = thresholds.lower_ties;
   for (int q = 0; q < n; ++q) {
-    const int up_tie = v[q] == thresholds.upper, lo_tie = v[q] == thresholds.lower;
-    const int up = (v[q] > thresholds.upper) | (up_tie & (up_ties > 0));
-    const int lo = (v[q] < thresholds.lower) | (lo_tie & (lo_ties > 0));
+    const int up_tie = v[q] == upper, lo_tie = v[q] == lower;
+    const int up = (v[q] > upper) | (up_tie & (up_ties > 0));
+    const int lo = (v[q] < lower) | (lo_tie & (lo_ties > 0));
     up_ties -= up_tie;
     lo_ties -= lo_tie;
     drop[q] = static_cast<uint8_t>(up | lo);
