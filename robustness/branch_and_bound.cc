@@ -150,114 +150,144 @@ inline int BranchAndBound<W>::SideCost(int v, const B& no, const B& not_t, const
 template <int W>
 inline bool BranchAndBound<W>::Propagate(State& s, Info& info) const {
   for (;;) {
-    if ((s.no1 & s.no2 & s.no0).Any()) return false;
-    info.in1 = s.no2 & s.no0;
-    info.in2 = s.no1 & s.no0;
-    if (!SideX(info.in1, s.no1, s.not_t1, info.x1) || !SideX(info.in2, s.no2, s.not_t2, info.x2)) {
-      return false;
-    }
-    if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
-    B undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
-    const Need need_a = NeedOf(s.must1.First(), undecided, s.no1);
-    const Need need_b = NeedOf(s.must2.First(), undecided, s.no2);
-    // A decided node that cannot be a T-node next to the other anchor
-    // will be in X.
-    AndNot(info.in1, info.x1 | s.must1).ForEach([&](int v) {
-      if (!Compatible(NeedOf(v, undecided, s.no1), need_b, v)) info.x1.Set(v);
-    });
-    AndNot(info.in2, info.x2 | s.must2).ForEach([&](int v) {
-      if (!Compatible(NeedOf(v, undecided, s.no2), need_a, v)) info.x2.Set(v);
-    });
-    auto cost1 = [&](int v) { return SideCost(v, s.no1, s.not_t1, undecided, need_b); };
-    auto cost2 = [&](int v) { return SideCost(v, s.no2, s.not_t2, undecided, need_a); };
+    Round round;
+    if (!DeriveX(s, info, round)) return false;
     State t = s;
-    // Dominance: a node in neither set with fewer than r in-neighbours
-    // outside S1 could join S1 as a T-node without raising the cost (it
-    // only lowers outside counts in S1 and changes nothing for S2), so
-    // some cheapest pair puts no such node in neither set.
-    AndNot(all_, s.no0).ForEach([&](int v) {
-      if (CountAnd(in_[v], AndNot(all_, info.in1)) < r_ ||
-          CountAnd(in_[v], AndNot(all_, info.in2)) < r_) {
-        t.no0.Set(v);
-      }
-    });
-    // Lower bound: the cost is the sum over nodes of "in X"; a decided
-    // node adds its X status, an undecided one at least the cheapest of
-    // its values (0 for neither, 1 for a side where it is surely in X).
-    int lb = info.x1.Count() + info.x2.Count();
-    bool ok = true;
-    undecided.ForEach([&](int v) {
-      int c0 = t.no0.Test(v) ? kNever : 0;
-      side1_[v] = cost1(v);
-      side2_[v] = cost2(v);
-      int m = std::min({c0, side1_[v], side2_[v]});
-      if (m == kNever) ok = false;
-      base_[v] = m;
-      lb += m;
-    });
-    if (!ok || lb >= bound_) return false;
-    if (lb + SizeBound(s, info, need_a, need_b) >= bound_) return false;
+    Dominance(info, t);
+    const int lb = NodeCostBound(t, info, round);
+    if (lb >= bound_) return false;
+    if (lb + SizeBound(s, info, round.need_a, round.need_b) >= bound_) return false;
     bool cores_shrank = false;
     if (!SlackCores(s, info, cores_shrank)) return false;
     if (cores_shrank) continue;  // x and the node costs depend on not_t
     info.tight = lb == bound_ - 1;
-    if (info.tight) {
-      // No unit of cost is left: every node takes a cheapest value and
-      // every decided node not in X stays a T-node.
-      undecided.ForEach([&](int v) {
-        if (side1_[v] > base_[v]) t.no1.Set(v);
-        if (side2_[v] > base_[v]) t.no2.Set(v);
-      });
-    }
-    // A T-node v of S1 with gap g_v = r-1-(in-neighbours surely outside
-    // S1) needs all but g_v of its undecided in-neighbours U_v in S1, and
-    // a T-node w of S2 likewise; those two groups are disjoint, so
-    // (|U_v| - g_v) + (|U_w| - g_w) <= |U_v u U_w|, and on equality every
-    // node of U_v u U_w is used: U_v \ U_w in S1, U_w \ U_v in S2.
-    {
-      B m1 = info.tight ? AndNot(info.in1, info.x1) : s.must1;
-      B m2 = info.tight ? AndNot(info.in2, info.x2) : s.must2;
-      std::vector<Need> needs2;
-      m2.ForEach([&](int w) {
-        Need nw = NeedOf(w, undecided, s.no2);
-        if (nw.need > 0) needs2.push_back(nw);
-      });
-      bool feasible = true;
-      m1.ForEach([&](int v) {
-        if (!feasible) return;
-        Need nv = NeedOf(v, undecided, s.no1);
-        if (nv.need <= 0) return;
-        for (const Need& nw : needs2) {
-          int room = (nv.u | nw.u).Count();
-          if (nv.need + nw.need > room) {
-            feasible = false;
-            return;
-          }
-          if (nv.need + nw.need == room) {
-            t.no0 = t.no0 | nv.u | nw.u;
-            t.no2 = t.no2 | AndNot(nv.u, nw.u);
-            t.no1 = t.no1 | AndNot(nw.u, nv.u);
-          }
-        }
-      });
-      if (!feasible) return false;
-    }
-    // A T-node with r-1 in-neighbours surely outside its set pulls its
-    // other in-neighbours in.
-    auto pull = [&](const B& in, const B& x, const B& no, const B& must, B& into_no_other) {
-      AndNot(in, x).ForEach([&](int v) {
-        if ((info.tight || must.Test(v)) && CountAnd(in_[v], no) == r_ - 1) {
-          B p = AndNot(in_[v], in | no);
-          t.no0 = t.no0 | p;
-          into_no_other = into_no_other | p;
-        }
-      });
-    };
-    pull(info.in1, info.x1, s.no1, s.must1, t.no2);
-    pull(info.in2, info.x2, s.no2, s.must2, t.no1);
+    if (info.tight) CheapestValues(round.undecided, t);
+    if (!DisjointSupports(s, info, round.undecided, t)) return false;
+    Pull(s, info, t);
     if (t == s) return true;
     s = t;
   }
+}
+
+template <int W>
+inline bool BranchAndBound<W>::DeriveX(const State& s, Info& info, Round& round) const {
+  if ((s.no1 & s.no2 & s.no0).Any()) return false;
+  info.in1 = s.no2 & s.no0;
+  info.in2 = s.no1 & s.no0;
+  if (!SideX(info.in1, s.no1, s.not_t1, info.x1) || !SideX(info.in2, s.no2, s.not_t2, info.x2)) {
+    return false;
+  }
+  if ((info.x1 & s.must1).Any() || (info.x2 & s.must2).Any()) return false;
+  round.undecided = AndNot(all_, info.in1 | info.in2 | (s.no1 & s.no2));
+  round.need_a = NeedOf(s.must1.First(), round.undecided, s.no1);
+  round.need_b = NeedOf(s.must2.First(), round.undecided, s.no2);
+  // A decided node that cannot be a T-node next to the other anchor will be
+  // in X.
+  AndNot(info.in1, info.x1 | s.must1).ForEach([&](int v) {
+    if (!Compatible(NeedOf(v, round.undecided, s.no1), round.need_b, v)) info.x1.Set(v);
+  });
+  AndNot(info.in2, info.x2 | s.must2).ForEach([&](int v) {
+    if (!Compatible(NeedOf(v, round.undecided, s.no2), round.need_a, v)) info.x2.Set(v);
+  });
+  return true;
+}
+
+// A node in neither set with fewer than r in-neighbours outside S1 could
+// join S1 as a T-node without raising the cost (it only lowers outside
+// counts in S1 and changes nothing for S2), so some cheapest pair puts no
+// such node in neither set.
+template <int W>
+inline void BranchAndBound<W>::Dominance(const Info& info, State& t) const {
+  AndNot(all_, t.no0).ForEach([&](int v) {
+    if (CountAnd(in_[v], AndNot(all_, info.in1)) < r_ ||
+        CountAnd(in_[v], AndNot(all_, info.in2)) < r_) {
+      t.no0.Set(v);
+    }
+  });
+}
+
+// The cost is the sum over nodes of "in X"; a decided node adds its X
+// status, an undecided one at least the cheapest of its values (0 for
+// neither, 1 for a side where it is surely in X).
+template <int W>
+inline int BranchAndBound<W>::NodeCostBound(const State& t, const Info& info,
+                                            const Round& round) const {
+  auto cost1 = [&](int v) { return SideCost(v, t.no1, t.not_t1, round.undecided, round.need_b); };
+  auto cost2 = [&](int v) { return SideCost(v, t.no2, t.not_t2, round.undecided, round.need_a); };
+  int lb = info.x1.Count() + info.x2.Count();
+  bool ok = true;
+  round.undecided.ForEach([&](int v) {
+    int c0 = t.no0.Test(v) ? kNever : 0;
+    side1_[v] = cost1(v);
+    side2_[v] = cost2(v);
+    int m = std::min({c0, side1_[v], side2_[v]});
+    if (m == kNever) ok = false;
+    base_[v] = m;
+    lb += m;
+  });
+  return ok ? lb : kNever;
+}
+
+// No unit of cost is left: every node takes a cheapest value and every
+// decided node not in X stays a T-node (the latter is what info.tight tells
+// DisjointSupports, Pull and Search).
+template <int W>
+inline void BranchAndBound<W>::CheapestValues(const B& undecided, State& t) const {
+  undecided.ForEach([&](int v) {
+    if (side1_[v] > base_[v]) t.no1.Set(v);
+    if (side2_[v] > base_[v]) t.no2.Set(v);
+  });
+}
+
+// A T-node v of S1 with gap g_v = r-1-(in-neighbours surely outside S1)
+// needs all but g_v of its undecided in-neighbours U_v in S1, and a T-node
+// w of S2 likewise; those two groups are disjoint, so (|U_v| - g_v) +
+// (|U_w| - g_w) <= |U_v u U_w|, and on equality every node of U_v u U_w is
+// used: U_v \ U_w in S1, U_w \ U_v in S2.
+template <int W>
+inline bool BranchAndBound<W>::DisjointSupports(const State& s, const Info& info,
+                                                const B& undecided, State& t) const {
+  B m1 = info.tight ? AndNot(info.in1, info.x1) : s.must1;
+  B m2 = info.tight ? AndNot(info.in2, info.x2) : s.must2;
+  std::vector<Need> needs2;
+  m2.ForEach([&](int w) {
+    Need nw = NeedOf(w, undecided, s.no2);
+    if (nw.need > 0) needs2.push_back(nw);
+  });
+  bool feasible = true;
+  m1.ForEach([&](int v) {
+    if (!feasible) return;
+    Need nv = NeedOf(v, undecided, s.no1);
+    if (nv.need <= 0) return;
+    for (const Need& nw : needs2) {
+      int room = (nv.u | nw.u).Count();
+      if (nv.need + nw.need > room) {
+        feasible = false;
+        return;
+      }
+      if (nv.need + nw.need == room) {
+        t.no0 = t.no0 | nv.u | nw.u;
+        t.no2 = t.no2 | AndNot(nv.u, nw.u);
+        t.no1 = t.no1 | AndNot(nw.u, nv.u);
+      }
+    }
+  });
+  return feasible;
+}
+
+template <int W>
+inline void BranchAndBound<W>::Pull(const State& s, const Info& info, State& t) const {
+  auto pull = [&](const B& in, const B& x, const B& no, const B& must, B& into_no_other) {
+    AndNot(in, x).ForEach([&](int v) {
+      if ((info.tight || must.Test(v)) && CountAnd(in_[v], no) == r_ - 1) {
+        B p = AndNot(in_[v], in | no);
+        t.no0 = t.no0 | p;
+        into_no_other = into_no_other | p;
+      }
+    });
+  };
+  pull(info.in1, info.x1, s.no1, s.must1, t.no2);
+  pull(info.in2, info.x2, s.no2, s.must2, t.no1);
 }
 
 template <int W>

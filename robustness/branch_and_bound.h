@@ -141,6 +141,40 @@ class BranchAndBound {
   // the final s.
   bool Propagate(State& s, Info& info) const;
 
+  // Propagate in rounds: each reads the domains s and writes those of the
+  // next round, t (a copy of s that the rules shrink), until t == s. What a
+  // round derives besides info: the undecided nodes and what each anchor
+  // needs (a of S1, b of S2).
+  struct Round {
+    B undecided;
+    Need need_a, need_b;
+  };
+  // The X sets and consistency: fills info's in and x sets from s (x also
+  // holding the decided nodes that cannot be T-nodes next to the other
+  // side's anchor) and round. False when a node has no value left, a node of
+  // not_t is surely a T-node, or an anchor is surely in X.
+  bool DeriveX(const State& s, Info& info, Round& round) const;
+  // The dominance rule: removes "neither" in t for every node with < r
+  // in-neighbours outside S1 or < r outside S2 (info's in sets).
+  void Dominance(const Info& info, State& t) const;
+  // The node costs and the per-node lower bound, from t after Dominance:
+  // fills base_, side1_ and side2_ for the undecided nodes (the cheapest
+  // value, the costs in S1 and S2; SideCost) and returns |x1| + |x2| plus
+  // every undecided node's cheapest value, or kNever when a node has none.
+  int NodeCostBound(const State& t, const Info& info, const Round& round) const;
+  // The tight bound's rule, with base_ and side_ from NodeCostBound: removes
+  // in t each value of an undecided node that costs more than its cheapest.
+  void CheapestValues(const B& undecided, State& t) const;
+  // The disjoint-supports rule for the T-nodes of S1 and S2 (the anchors,
+  // or when tight every decided node not in X): false when two of them
+  // cannot both be T-nodes; when their supports use every node of
+  // U_v u U_w, puts those nodes in their sets in t.
+  bool DisjointSupports(const State& s, const Info& info, const B& undecided, State& t) const;
+  // The pull rule: a T-node (the anchor, or when tight every decided node
+  // not in X) with exactly r-1 in-neighbours surely outside its set puts its
+  // other in-neighbours that may still join the set in it, in t.
+  void Pull(const State& s, const Info& info, State& t) const;
+
   // The slack core of one set (class comment): its possible T-nodes (not in
   // no, not_t or x) that survive peeling when |X| <= c, x = surely in X.
   // With an anchor, stops as soon as the anchor is peeled.
