@@ -104,6 +104,211 @@ long EstimatedClauses(const Digraph& g, int r, int bound) {
   return clauses;
 }
 
+// The membership variables, the formula's first 2n: a(v) says that agent v
+// is in S1, b(v) that it is in S2.
+struct Membership {
+  int n;
+  int a(int v) const { return 1 + v; }
+  int b(int v) const { return 1 + n + v; }
+};
+
+// The T-node literals of every agent for S1 and S2 and the cost literals y.
+struct PairLiterals {
+  std::vector<int> t1, t2, y;
+};
+
+// Adds the clauses of SatSearch's formula that both cases share (every
+// item of its comment but the symmetry breaking) and returns their
+// literals; with bound == 1 the T-node literals are the membership ones and
+// there is no y.
+PairLiterals AddPairClauses(const Digraph& g, int r, int bound, const Membership& m, Cnf& cnf) {
+  const int n = m.n;
+  PairLiterals lits;
+  std::vector<int>& t1 = lits.t1;
+  std::vector<int>& t2 = lits.t2;
+  t1.resize(n);
+  t2.resize(n);
+  for (int v = 0; v < n; ++v) {
+    cnf.Clause({-m.a(v), -m.b(v)});
+    if (bound == 1) {
+      t1[v] = m.a(v);
+      t2[v] = m.b(v);
+      continue;
+    }
+    t1[v] = cnf.NewVar();
+    t2[v] = cnf.NewVar();
+    int y1 = cnf.NewVar(), y2 = cnf.NewVar();
+    cnf.Clause({-t1[v], m.a(v)});
+    cnf.Clause({-t2[v], m.b(v)});
+    cnf.Clause({-m.a(v), t1[v], y1});
+    cnf.Clause({-m.b(v), t2[v], y2});
+    lits.y.push_back(y1);
+    lits.y.push_back(y2);
+  }
+  for (int v = 0; v < n; ++v) {
+    std::vector<int> out1, out2;
+    for (int u : g.in_neighbours(v)) {
+      out1.push_back(-m.a(u));
+      out2.push_back(-m.b(u));
+    }
+    cnf.AtMost(out1, r - 1, t1[v]);
+    cnf.AtMost(out2, r - 1, t2[v]);
+  }
+  cnf.Clause(t1);
+  cnf.Clause(t2);
+  return lits;
+}
+
+// S1 and S2 of the solver's model.
+std::pair<std::vector<int>, std::vector<int>> ModelPair(CaDiCaL::Solver& solver,
+                                                        const Membership& m) {
+  std::pair<std::vector<int>, std::vector<int>> pair;
+  for (int v = 0; v < m.n; ++v) {
+    if (solver.val(m.a(v)) > 0) pair.first.push_back(v);
+    if (solver.val(m.b(v)) > 0) pair.second.push_back(v);
+  }
+  return pair;
+}
+
+// The saturated formula's extra clauses (bound == 1): an agent v in neither
+// set with q_v in-neighbours in S1 could join S1 (it is closed there, and
+// the others only gain), so adding such agents to a pair until none is left
+// gives a pair, with the same anchor, in which every agent of neither set
+// has fewer than q_v in-neighbours in S1 and in S2; requiring that keeps
+// every answer, and the exclusions of SearchClosedPair stay sound (a
+// saturated pair never takes an agent that is in no pair). Measured: it
+// helps k-in digraphs with k <= 7 and slows k >= 8, so the portfolio runs it
+// next to the plain formula.
+void AddSaturationClauses(const Digraph& g, int r, const Membership& m, Cnf& cnf) {
+  for (int v = 0; v < m.n; ++v) {
+    const int q = g.in_degree(v) - r + 1;
+    if (q <= 0) {  // v is closed on its own: it joins any set
+      cnf.Clause({m.a(v), m.b(v)});
+      continue;
+    }
+    std::vector<int> in1, in2;
+    for (int u : g.in_neighbours(v)) {
+      in1.push_back(m.a(u));
+      in2.push_back(m.b(u));
+    }
+    const int neither = cnf.NewVar();
+    cnf.Clause({-neither, -m.a(v)});
+    cnf.Clause({-neither, -m.b(v)});
+    cnf.Clause({m.a(v), m.b(v), neither});
+    cnf.AtMost(in1, q - 1, neither);
+    cnf.AtMost(in2, q - 1, neither);
+  }
+}
+
+// The threshold search (bound == 1): two disjoint closed sets, one anchor at
+// a time (cube and conquer): "some pair has `best` in S1" unsatisfiable
+// means, by the swap symmetry, that no pair uses `best` at all, so it is
+// excluded for good and the solver keeps what it learnt. An agent with
+// fewer than q_v = d_v - r + 1 in-neighbours left cannot be in a closed set
+// (peeling). Anchors by most out-neighbours left: excluding them peels most.
+SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCaL::Solver& solver,
+                            Cnf& cnf) {
+  const int n = m.n;
+  SatOutcome result;
+  std::vector<std::vector<int>> out(n);
+  for (int v = 0; v < n; ++v) {
+    for (int u : g.in_neighbours(v)) out[u].push_back(v);
+  }
+  std::vector<char> excluded(n, 0);
+  std::vector<int> left(n);  // in-neighbours not excluded
+  for (int v = 0; v < n; ++v) left[v] = g.in_degree(v);
+  auto peelable = [&](int v) { return left[v] < g.in_degree(v) - r + 1; };
+  std::vector<int> queue;
+  auto mark = [&](int v) {
+    excluded[v] = 1;
+    cnf.Clause({-m.a(v)});
+    cnf.Clause({-m.b(v)});
+    queue.push_back(v);
+  };
+  // Excludes the marked agents' out-neighbours that become peelable.
+  auto peel = [&] {
+    while (!queue.empty()) {
+      int u = queue.back();
+      queue.pop_back();
+      for (int w : out[u]) {
+        --left[w];
+        if (!excluded[w] && peelable(w)) mark(w);
+      }
+    }
+  };
+  for (int v = 0; v < n; ++v) {
+    if (peelable(v)) mark(v);
+  }
+  peel();
+  for (;;) {
+    int best = -1, best_score = -1;
+    for (int v = 0; v < n; ++v) {
+      if (excluded[v]) continue;
+      int score = 0;
+      for (int w : out[v]) score += !excluded[w];
+      if (score > best_score) best = v, best_score = score;
+    }
+    if (best < 0) break;  // every agent excluded: no pair
+    solver.assume(m.a(best));
+    const int status = solver.solve();
+    if (status == 10) {
+      result.pair = ModelPair(solver, m);
+      break;
+    }
+    if (status != 20) {
+      result.complete = false;
+      break;
+    }
+    mark(best);
+    peel();
+  }
+  return result;
+}
+
+// The search with costs allowed (bound > 1): the lowest T-node of the pair
+// is in S1 (prefix variables p_v = "some t1_u with u < v" keep this linear
+// in n), and the cost is lowered after every model until the formula is
+// unsatisfiable.
+SatOutcome MinimiseCost(const Digraph& g, int r, int bound, bool first_only, SearchControl* control,
+                        const Membership& m, const PairLiterals& lits, CaDiCaL::Solver& solver,
+                        Cnf& cnf) {
+  SatOutcome result;
+  cnf.Clause({-lits.t2[0]});
+  int prefix = 0;  // p_v; none for v = 0 (no u < 0)
+  for (int v = 1; v < m.n; ++v) {
+    int p = cnf.NewVar();
+    cnf.Clause({-lits.t1[v - 1], p});
+    if (prefix) cnf.Clause({-prefix, p});
+    cnf.Clause({-lits.t2[v], p});
+    prefix = p;
+  }
+  // at_least[j]: sum y >= j + 1 (implied)
+  const std::vector<int> at_least = cnf.Totalizer(lits.y, bound);
+  cnf.Clause({-at_least[bound - 1]});
+  int current = bound;
+  for (;;) {
+    if (control && control->current_bound() < current) {
+      current = control->current_bound();
+      if (current <= 0) break;  // a pair of cost 0 is known: none is cheaper
+      cnf.Clause({-at_least[current - 1]});
+    }
+    const int status = solver.solve();
+    if (status == 20) break;  // unsatisfiable: no cheaper pair
+    if (status != 10) {
+      result.complete = false;
+      break;
+    }
+    result.pair = ModelPair(solver, m);
+    const int cost = static_cast<int>(ReachableSet(g, result.pair->first, r).size() +
+                                      ReachableSet(g, result.pair->second, r).size());
+    if (control) control->Offer(cost);
+    if (first_only || cost == 0) break;
+    current = cost;
+    cnf.Clause({-at_least[cost - 1]});  // from now on: sum y < cost
+  }
+  return result;
+}
+
 }  // namespace
 
 bool SatFits(const Digraph& g, int r, int bound) {
@@ -119,15 +324,15 @@ bool SatFits(const Digraph& g, int r, int bound) {
 //  * cost: y1_v >= a_v and not t1_v (likewise y2_v), and sum y < bound. A
 //    node of X^r_S1 cannot have t1_v, so sum y >= |X^r_S1| + |X^r_S2|, and
 //    any admissible pair satisfies the formula with y = its X sets;
-//  * the swap symmetry of S1 and S2 broken (see the two cases below).
+//  * the swap symmetry of S1 and S2 broken (SearchClosedPair and
+//    MinimiseCost, one for each case).
 // When bound == 1 no node may cost anything: t1_v is a_v itself, no y, and
 // the pair is two disjoint closed sets.
 SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
                      const std::optional<Clock::time_point>& deadline, SearchControl* control,
                      bool saturated) {
   const int n = g.num_agents();
-  SatOutcome result;
-  if (n < 2 || bound < 1) return result;
+  if (n < 2 || bound < 1) return {};
   if (const long clauses = EstimatedClauses(g, r, bound); clauses > kMaxSatClauses) {
     throw InputError("graph", fmt::format("the SAT formula for r = {} would hold about {} "
                                           "clauses (at most {}); try --algorithm bnb",
@@ -140,177 +345,17 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
   // Stable mode measured 5-10% faster on the closed-pair formulas (options
   // must be set before the first clause).
   if (bound == 1) solver.set("stabilizeonly", 1);
-  auto a = [](int v) { return 1 + v; };
-  auto b = [n](int v) { return 1 + n + v; };
+  const Membership m{n};
   Cnf cnf(solver, 2 * n);
-  std::vector<int> t1(n), t2(n), y;
-  for (int v = 0; v < n; ++v) {
-    cnf.Clause({-a(v), -b(v)});
-    if (bound == 1) {
-      t1[v] = a(v);
-      t2[v] = b(v);
-      continue;
-    }
-    t1[v] = cnf.NewVar();
-    t2[v] = cnf.NewVar();
-    int y1 = cnf.NewVar(), y2 = cnf.NewVar();
-    cnf.Clause({-t1[v], a(v)});
-    cnf.Clause({-t2[v], b(v)});
-    cnf.Clause({-a(v), t1[v], y1});
-    cnf.Clause({-b(v), t2[v], y2});
-    y.push_back(y1);
-    y.push_back(y2);
-  }
-  for (int v = 0; v < n; ++v) {
-    std::vector<int> out1, out2;
-    for (int u : g.in_neighbours(v)) {
-      out1.push_back(-a(u));
-      out2.push_back(-b(u));
-    }
-    cnf.AtMost(out1, r - 1, t1[v]);
-    cnf.AtMost(out2, r - 1, t2[v]);
-  }
-  cnf.Clause(t1);
-  cnf.Clause(t2);
+  const PairLiterals lits = AddPairClauses(g, r, bound, m, cnf);
   StopTerminator terminator(deadline, control);
   solver.connect_terminator(&terminator);
-  auto model_pair = [&] {
-    std::pair<std::vector<int>, std::vector<int>> pair;
-    for (int v = 0; v < n; ++v) {
-      if (solver.val(a(v)) > 0) pair.first.push_back(v);
-      if (solver.val(b(v)) > 0) pair.second.push_back(v);
-    }
-    return pair;
-  };
-
+  SatOutcome result;
   if (bound == 1) {
-    // Two disjoint closed sets, one anchor at a time (cube and conquer):
-    // "some pair has `best` in S1" unsatisfiable means, by the swap
-    // symmetry, that no pair uses `best` at all, so it is excluded for
-    // good and the solver keeps what it learnt. An agent with fewer than
-    // q_v = d_v - r + 1 in-neighbours left cannot be in a closed set
-    // (peeling). Anchors by most out-neighbours left: excluding them peels
-    // most.
-    //
-    // Saturated: an agent v in neither set with q_v in-neighbours in S1 could
-    // join S1 (it is closed there, and the others only gain), so adding such
-    // agents to a pair until none is left gives a pair, with the same
-    // anchor, in which every agent of neither set has fewer than q_v
-    // in-neighbours in S1 and in S2; requiring that keeps every answer, and
-    // the exclusions stay sound (a saturated pair never takes an agent that
-    // is in no pair). Measured: it helps k-in digraphs with k <= 7 and
-    // slows k >= 8, so the portfolio runs it next to the plain formula.
-    if (saturated) {
-      for (int v = 0; v < n; ++v) {
-        const int q = g.in_degree(v) - r + 1;
-        if (q <= 0) {  // v is closed on its own: it joins any set
-          cnf.Clause({a(v), b(v)});
-          continue;
-        }
-        std::vector<int> in1, in2;
-        for (int u : g.in_neighbours(v)) {
-          in1.push_back(a(u));
-          in2.push_back(b(u));
-        }
-        const int neither = cnf.NewVar();
-        cnf.Clause({-neither, -a(v)});
-        cnf.Clause({-neither, -b(v)});
-        cnf.Clause({a(v), b(v), neither});
-        cnf.AtMost(in1, q - 1, neither);
-        cnf.AtMost(in2, q - 1, neither);
-      }
-    }
-    std::vector<std::vector<int>> out(n);
-    for (int v = 0; v < n; ++v) {
-      for (int u : g.in_neighbours(v)) out[u].push_back(v);
-    }
-    std::vector<char> excluded(n, 0);
-    std::vector<int> left(n);  // in-neighbours not excluded
-    for (int v = 0; v < n; ++v) left[v] = g.in_degree(v);
-    auto peelable = [&](int v) { return left[v] < g.in_degree(v) - r + 1; };
-    std::vector<int> queue;
-    auto mark = [&](int v) {
-      excluded[v] = 1;
-      cnf.Clause({-a(v)});
-      cnf.Clause({-b(v)});
-      queue.push_back(v);
-    };
-    // Excludes the marked agents' out-neighbours that become peelable.
-    auto peel = [&] {
-      while (!queue.empty()) {
-        int u = queue.back();
-        queue.pop_back();
-        for (int w : out[u]) {
-          --left[w];
-          if (!excluded[w] && peelable(w)) mark(w);
-        }
-      }
-    };
-    for (int v = 0; v < n; ++v) {
-      if (peelable(v)) mark(v);
-    }
-    peel();
-    for (;;) {
-      int best = -1, best_score = -1;
-      for (int v = 0; v < n; ++v) {
-        if (excluded[v]) continue;
-        int score = 0;
-        for (int w : out[v]) score += !excluded[w];
-        if (score > best_score) best = v, best_score = score;
-      }
-      if (best < 0) break;  // every agent excluded: no pair
-      solver.assume(a(best));
-      const int status = solver.solve();
-      if (status == 10) {
-        result.pair = model_pair();
-        break;
-      }
-      if (status != 20) {
-        result.complete = false;
-        break;
-      }
-      mark(best);
-      peel();
-    }
-    solver.disconnect_terminator();
-    return result;
-  }
-
-  // Costs allowed: the lowest T-node of the pair is in S1 (prefix variables
-  // p_v = "some t1_u with u < v" keep this linear in n), and the cost is
-  // lowered after every model until the formula is unsatisfiable.
-  cnf.Clause({-t2[0]});
-  int prefix = 0;  // p_v; none for v = 0 (no u < 0)
-  for (int v = 1; v < n; ++v) {
-    int p = cnf.NewVar();
-    cnf.Clause({-t1[v - 1], p});
-    if (prefix) cnf.Clause({-prefix, p});
-    cnf.Clause({-t2[v], p});
-    prefix = p;
-  }
-  // at_least[j]: sum y >= j + 1 (implied)
-  const std::vector<int> at_least = cnf.Totalizer(y, bound);
-  cnf.Clause({-at_least[bound - 1]});
-  int current = bound;
-  for (;;) {
-    if (control && control->current_bound() < current) {
-      current = control->current_bound();
-      if (current <= 0) break;  // a pair of cost 0 is known: none is cheaper
-      cnf.Clause({-at_least[current - 1]});
-    }
-    const int status = solver.solve();
-    if (status == 20) break;  // unsatisfiable: no cheaper pair
-    if (status != 10) {
-      result.complete = false;
-      break;
-    }
-    result.pair = model_pair();
-    const int cost = static_cast<int>(ReachableSet(g, result.pair->first, r).size() +
-                                      ReachableSet(g, result.pair->second, r).size());
-    if (control) control->Offer(cost);
-    if (first_only || cost == 0) break;
-    current = cost;
-    cnf.Clause({-at_least[cost - 1]});  // from now on: sum y < cost
+    if (saturated) AddSaturationClauses(g, r, m, cnf);
+    result = SearchClosedPair(g, r, m, solver, cnf);
+  } else {
+    result = MinimiseCost(g, r, bound, first_only, control, m, lits, solver, cnf);
   }
   solver.disconnect_terminator();
   return result;
