@@ -10,6 +10,49 @@ namespace {
 // from a fresh random bisection.
 constexpr int64_t kRestartStepsPerAgent = 50;
 
+// Cores' working space, kept across calls: per agent its in-neighbours
+// outside its core and whether it has left the core; the agents to process.
+struct PeelScratch {
+  std::vector<int> outside;
+  std::vector<char> removed;
+  std::vector<int> queue;
+};
+
+// The two cores of the bisection (side[v]: v's half; other[v]: its
+// in-neighbours in the other half; out: out-neighbour lists), each half
+// peeled to its largest subset in which every agent has fewer than r
+// in-neighbours outside, if both are nonempty.
+std::optional<std::pair<std::vector<int>, std::vector<int>>> Cores(
+    const std::vector<std::vector<int>>& out, const std::vector<char>& side,
+    const std::vector<int>& other, int r, PeelScratch& scratch) {
+  const int n = static_cast<int>(side.size());
+  std::vector<int>& outside = scratch.outside;
+  std::vector<char>& removed = scratch.removed;
+  std::vector<int>& queue = scratch.queue;
+  queue.clear();
+  for (int v = 0; v < n; ++v) {
+    outside[v] = other[v];
+    removed[v] = outside[v] >= r;
+    if (removed[v]) queue.push_back(v);
+  }
+  while (!queue.empty()) {
+    const int u = queue.back();
+    queue.pop_back();
+    for (int w : out[u]) {
+      if (side[w] == side[u] && !removed[w] && ++outside[w] >= r) {
+        removed[w] = 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  std::pair<std::vector<int>, std::vector<int>> pair;
+  for (int v = 0; v < n; ++v) {
+    if (!removed[v]) (side[v] ? pair.second : pair.first).push_back(v);
+  }
+  if (pair.first.empty() || pair.second.empty()) return std::nullopt;
+  return pair;
+}
+
 }  // namespace
 
 // A tabu search over bisections (A, B) of the agents. The energy is the total
@@ -34,35 +77,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
   std::vector<char> side(n);
   std::vector<int> other(n);     // o_v
   std::vector<int64_t> tabu(n);  // v may flip from this step on
-  std::vector<int> outside(n);   // peeling: in-neighbours outside v's core
-  std::vector<char> removed(n);
-  std::vector<int> queue;
-
-  // The two cores of the current bisection, if both are nonempty.
-  auto peel = [&]() -> std::optional<std::pair<std::vector<int>, std::vector<int>>> {
-    queue.clear();
-    for (int v = 0; v < n; ++v) {
-      outside[v] = other[v];
-      removed[v] = outside[v] >= r;
-      if (removed[v]) queue.push_back(v);
-    }
-    while (!queue.empty()) {
-      const int u = queue.back();
-      queue.pop_back();
-      for (int w : out[u]) {
-        if (side[w] == side[u] && !removed[w] && ++outside[w] >= r) {
-          removed[w] = 1;
-          queue.push_back(w);
-        }
-      }
-    }
-    std::pair<std::vector<int>, std::vector<int>> pair;
-    for (int v = 0; v < n; ++v) {
-      if (!removed[v]) (side[v] ? pair.second : pair.first).push_back(v);
-    }
-    if (pair.first.empty() || pair.second.empty()) return std::nullopt;
-    return pair;
-  };
+  PeelScratch scratch{std::vector<int>(n), std::vector<char>(n), {}};
 
   const int64_t restart_steps = kRestartStepsPerAgent * n;
   int64_t step = 0;
@@ -82,7 +97,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
         return std::nullopt;
       }
       if (4 * in_excess <= n) {
-        if (auto pair = peel()) return pair;
+        if (auto pair = Cores(out, side, other, r, scratch)) return pair;
       }
       int move = -1, move_delta = 0, ties = 0;
       for (int v = 0; v < n; ++v) {
