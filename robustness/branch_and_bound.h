@@ -154,8 +154,9 @@ class BranchAndBound {
   // side's anchor) and round. False when a node has no value left, a node of
   // not_t is surely a T-node, or an anchor is surely in X.
   bool DeriveX(const State& s, Info& info, Round& round) const;
-  // The dominance rule: removes "neither" in t for every node with < r
-  // in-neighbours outside S1 or < r outside S2 (info's in sets).
+  // The dominance rule: removes "neither" in t for every node with fewer
+  // than r in-neighbours not surely in S1, or fewer than r not surely in S2
+  // (info's in sets).
   void Dominance(const Info& info, State& t) const;
   // The node costs and the per-node lower bound, from t after Dominance:
   // fills base_, side1_ and side2_ for the undecided nodes (the cheapest
@@ -168,11 +169,12 @@ class BranchAndBound {
   // The disjoint-supports rule for the T-nodes of S1 and S2 (the anchors,
   // or when tight every decided node not in X): false when two of them
   // cannot both be T-nodes; when their supports use every node of
-  // U_v u U_w, puts those nodes in their sets in t.
+  // U_v u U_w, removes "neither" for those nodes in t and puts U_v \ U_w in
+  // S1, U_w \ U_v in S2.
   bool DisjointSupports(const State& s, const Info& info, const B& undecided, State& t) const;
   // The pull rule: a T-node (the anchor, or when tight every decided node
-  // not in X) with exactly r-1 in-neighbours surely outside its set puts its
-  // other in-neighbours that may still join the set in it, in t.
+  // not in X) with exactly r-1 in-neighbours surely outside its set puts in
+  // t, in its set, every other in-neighbour that may still join it.
   void Pull(const State& s, const Info& info, State& t) const;
 
   // The slack core of one set (class comment): its possible T-nodes (not in
@@ -191,7 +193,7 @@ class BranchAndBound {
   int Tau(int v) const;
   // One set's part of the size bound: cost[sigma] for sigma = 0..hi, the
   // extra cost a set of size sigma forces beyond the per-node bound (base_,
-  // side_ = the node costs there, filled by Propagate), kNever when the
+  // side_ = the node costs there, filled by NodeCostBound), kNever when the
   // anchor cannot be a T-node at that size or the size is below the decided
   // members plus the supporters the anchor needs. Returns hi, the most
   // nodes the set can hold.
