@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A straightforward exact model of synchronous DP-MSR with Python's fractions.
 
-Written independently of the C++ engine, as the issue's yardstick: the
+Written independently of the C++ engine, as the exact engine's yardstick: the
 paper's synchronous example (Section `sect: simulations`: Fig. 1 graph,
 T = 0.3, alpha = 3.67, f = 1, agent 1 malicious and fixed at 10, weights
 1/(1 + kept)). Usage:

@@ -18,7 +18,8 @@ namespace dpmsr {
 // r <= ceil(n/2), 1 <= s <= n (Lemma `lemma:robust graphs` (v)).
 Digraph CompleteGraph(int n);
 
-// The five-agent graph of Fig. 1 (`fig:robustgraph`) as the issue gives it:
+// The five-agent graph of Fig. 1 (`fig:robustgraph`; the figure is not in
+// the LaTeX source, these in-neighbour lists stand for it):
 // N1={2,4}, N2={1,4}, N3={2,4,5}, N4={1,2}, N5={1,2,4} (1-based).
 Digraph Fig1Graph();
 

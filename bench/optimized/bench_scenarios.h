@@ -1,4 +1,4 @@
-// Benchmark scenarios for the fast engine (issue 4, item 5): random k-in
+// Benchmark scenarios for the fast engine: random k-in
 // graphs (model/graph_generator.h), DP-MSR with f = 2, dyadic gains
 // T = 1/4, alpha = 5, integer initial positions in [-1000, 1000], v0 = 0,
 // no malicious agents (the trimming runs all the same).

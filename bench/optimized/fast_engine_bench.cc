@@ -1,4 +1,4 @@
-// Benchmarks of the fast engine (issue 4, item 5), all reporting agent-steps
+// Benchmarks of the fast engine, all reporting agent-steps
 // per second as the counter `agent_steps_per_s`:
 //   BM_FastEngine/n/async   the engine at n = 10^3..10^6, in-degree 10, f = 2,
 //                           synchronous and asynchronous (tau = 5), with the

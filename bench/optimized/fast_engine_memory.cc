@@ -1,5 +1,5 @@
-// Peak memory of a large fast-engine run (issue 4, target: below 64 bytes
-// per edge at n = 10^6, tau = 5, graph generation included).
+// Peak memory of a large fast-engine run (target: below 64 bytes per edge
+// at n = 10^6, tau = 5, graph generation included).
 //   fast_engine_memory N ASYNC [STEPS]
 // builds BenchScenario(N, 10, ASYNC) (ASYNC = 1: tau = 5), moves it into a
 // FastEngine, runs STEPS steps (default 10) and prints the peak resident set

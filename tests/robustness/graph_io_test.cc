@@ -200,7 +200,7 @@ TEST(Formats, Dot) {
   EXPECT_EQ(ToDot(Digraph(2, {{0, 1}})), "digraph G {\n  1;\n  2;\n  1 -> 2;\n}\n");
 }
 
-// The statement of Fig. 1: N1={2,4}, N2={1,4}, N3={2,4,5},
+// Fig. 1 (`fig:robustgraph`) by its in-neighbour lists: N1={2,4}, N2={1,4}, N3={2,4,5},
 // N4={1,2}, N5={1,2,4}.
 TEST(Constructions, Fig1) {
   Digraph g = Fig1Graph();
