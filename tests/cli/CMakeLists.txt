@@ -4,4 +4,4 @@ add_test(NAME cli_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:dpmsr>
                  ${PROJECT_SOURCE_DIR}/examples
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 900)
+set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 300)

@@ -6,13 +6,15 @@ dpmsr_add_test(NAME robustness_test SOURCES robustness_test.cc
 dpmsr_add_test(NAME robustness_local_search_test SOURCES local_search_test.cc
                LABEL unit LIBS dpmsr::robustness)
 # Needs nauty-geng and nauty-directg (Debian package nauty) on PATH. The
-# 8-agent graphs run in the Release stage only (label full).
+# 8-agent graphs run in the Release stage only (label full). Measured alone
+# on the 2-core machine: 15 s Release and 92 s under ASan+UBSan for the
+# first run, 41 s Release for the 8-agent one.
 dpmsr_add_test(NAME robustness_nauty_agreement_test SOURCES nauty_agreement_test.cc
                LABEL unit LIBS dpmsr::robustness dpmsr::test_support
-               ARGS --gtest_filter=-NautyAgreement.AllGraphsOn8Agents TIMEOUT 900)
+               ARGS --gtest_filter=-NautyAgreement.AllGraphsOn8Agents TIMEOUT 600)
 dpmsr_add_test_run(NAME robustness_nauty_agreement_8_test BINARY robustness_nauty_agreement_test
                    LABEL unit full ARGS --gtest_filter=NautyAgreement.AllGraphsOn8Agents
-                   TIMEOUT 900)
+                   TIMEOUT 300)
 # Runs the dpmsr binary.
 dpmsr_add_test(NAME robustness_cli_test SOURCES robustness_cli_test.cc
                LABEL unit LIBS dpmsr::robustness dpmsr::test_support nlohmann_json::nlohmann_json
