@@ -42,6 +42,11 @@ bool Scenario::IsAsynchronous() const {
   return false;
 }
 
+bool Scenario::IsScripted() const {
+  return std::all_of(malicious.begin(), malicious.end(),
+                     [](const MaliciousAgent& m) { return m.IsScripted(); });
+}
+
 const Digraph& GraphAt(const Scenario& scenario, int64_t k) {
   if (scenario.edge_sets.empty()) return scenario.graph;
   const int64_t t = scenario.edge_set_period > 0 ? k % scenario.edge_set_period : k;

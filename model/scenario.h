@@ -49,21 +49,60 @@ struct EdgeDelay {
   int64_t At(int64_t k) const { return delays[static_cast<size_t>(k) % delays.size()]; }
 };
 
+// What the worst-case adversary maximises after its look-ahead
+// (adversaries/worst_case.h defines each).
+enum class AttackObjective { kSpread, kBias, kRate };
+
 // A malicious agent (Definition `normal node`): same double-integrator
 // dynamics, arbitrary input. Its strategy picks each next position and the
 // engine derives u exactly from `eqn: SecondOrderDynamicsDicrete`.
+//
+// kPositions is scripted: the engines run it directly. Every other strategy
+// is omniscient and adaptive (it looks at the whole exact state before each
+// step); the adversary library (adversaries/) runs it on the exact engine
+// and freezes the run into kPositions, which is what the engines accept.
 struct MaliciousAgent {
-  enum class Strategy { kPositions };
+  enum class Strategy {
+    kPositions,   // x_m[1], x_m[2], ... from `positions`, cycling
+    kConstant,    // held at `value` (its x0 when no value is given)
+    kRandom,      // seeded, uniform on a dyadic grid of [lo, hi]
+    kNecessity,   // held at its x0, as the X_S agents of the proof of NecSufSynch
+    kInsideTrim,  // just inside the kept range of its targets, toward `side`
+    kTwoFaced,    // inside the trim of each target at the times it samples,
+                  // toward that target's side (up_targets / down_targets)
+    kWorstCase,   // look-ahead search over candidate positions for `objective`
+  };
   int agent = 0;
   Strategy strategy = Strategy::kPositions;
   // kPositions: x_m[1], x_m[2], ... cycle through this list (x_m[0] is x0).
   std::vector<Rational> positions;
+  // kConstant: the position held (empty: x0).
+  std::optional<Rational> value;
+  // kRandom: x_m[k] = lo + (hi - lo) * u / 2^20, u uniform in 0..2^20 from
+  // the project's random source seeded by `seed`.
+  Rational lo, hi;
+  uint64_t seed = 0;
+  // kInsideTrim: +1 pulls the targets up, -1 down.
+  int side = 1;
+  // kInsideTrim: the normal agents attacked (empty: every normal
+  // out-neighbour). kTwoFaced: pulled up and pulled down (both empty: the
+  // normal out-neighbours above the median of the normal x0 go up, the
+  // others down).
+  std::vector<int> targets, up_targets, down_targets;
+  // kWorstCase: what is maximised, over how many steps of look-ahead.
+  AttackObjective objective = AttackObjective::kSpread;
+  int horizon = 1;
   // Times k at which this agent omits its transmission: a normal agent that
   // updates at such k receives nothing from it (omissive fault, Section
   // "Further Results"). Ascending, distinct.
   std::vector<int64_t> omit_times;
   bool OmitsAt(int64_t k) const;
+  bool IsScripted() const { return strategy == Strategy::kPositions; }
 };
+
+// The look-ahead of the worst-case search is at most this many steps (its
+// cost grows with candidates^agents * horizon per step).
+inline constexpr int kMaxAttackHorizon = 16;
 
 // One piece of a time-varying edge set G0[k] (Corollary `Cor: Time-varying`):
 // from time `from` on (until the next piece), E[k] = edges.
@@ -113,6 +152,9 @@ struct Scenario {
   // delay is nonzero: the asynchronous DP-MSR of Section
   // `Subsec: AsynchFormulation` then applies.
   bool IsAsynchronous() const;
+  // Whether every malicious agent is scripted (kPositions), as the engines
+  // require.
+  bool IsScripted() const;
 };
 
 // G0[k]: scenario.graph, or the piece of edge_sets in force at time k.

@@ -178,9 +178,80 @@ std::vector<std::vector<Rational>> ReadHistory(const json& h) {
   return out;
 }
 
-// {"m": {"strategy": "positions", "positions": [...], "omit": [...]}},
-// sorted by agent.
+// A list of distinct agent numbers 1..n (0-based, ascending).
+std::vector<int> ReadAgentList(const json& v, const std::string& field, int n) {
+  std::vector<int> out;
+  ExpectArray(v, field);
+  for (size_t q = 0; q < v.size(); ++q) {
+    out.push_back(static_cast<int>(ReadInt(v[q], IndexField(field, q), 1, n)) - 1);
+  }
+  std::sort(out.begin(), out.end());
+  if (std::adjacent_find(out.begin(), out.end()) != out.end()) {
+    throw InputError(field, "lists an agent twice");
+  }
+  return out;
+}
+
+// The parameters of one strategy (docs/scenario-format.md lists them); the
+// known keys depend on the strategy, "strategy" and "omit" are always known.
+void ReadStrategyParameters(const json& v, const std::string& field, int n, MaliciousAgent& agent) {
+  using S = MaliciousAgent::Strategy;
+  switch (agent.strategy) {
+    case S::kPositions:
+      ReadObject(v, field, {"strategy", "positions", "omit"}, {"positions"});
+      agent.positions = ReadRationals(v["positions"], field + ".positions");
+      return;
+    case S::kConstant:
+      ReadObject(v, field, {"strategy", "value", "omit"}, {});
+      if (v.contains("value")) agent.value = ReadRational(v["value"], field + ".value");
+      return;
+    case S::kRandom:
+      ReadObject(v, field, {"strategy", "lo", "hi", "seed", "omit"}, {"lo", "hi"});
+      agent.lo = ReadRational(v["lo"], field + ".lo");
+      agent.hi = ReadRational(v["hi"], field + ".hi");
+      if (agent.hi < agent.lo) {
+        throw InputError(field + ".hi", fmt::format("{} is below lo = {}", FormatExact(agent.hi),
+                                                    FormatExact(agent.lo)));
+      }
+      if (v.contains("seed")) {
+        agent.seed = static_cast<uint64_t>(ReadInt(v["seed"], field + ".seed", 0, INT64_MAX));
+      }
+      return;
+    case S::kNecessity:
+      ReadObject(v, field, {"strategy", "omit"}, {});
+      return;
+    case S::kInsideTrim:
+      ReadObject(v, field, {"strategy", "side", "targets", "omit"}, {});
+      if (v.contains("side")) {
+        agent.side = ReadChoice<int>(v["side"], field + ".side", {{"up", 1}, {"down", -1}});
+      }
+      if (v.contains("targets")) agent.targets = ReadAgentList(v["targets"], field + ".targets", n);
+      return;
+    case S::kTwoFaced:
+      ReadObject(v, field, {"strategy", "up", "down", "omit"}, {});
+      if (v.contains("up")) agent.up_targets = ReadAgentList(v["up"], field + ".up", n);
+      if (v.contains("down")) agent.down_targets = ReadAgentList(v["down"], field + ".down", n);
+      return;
+    case S::kWorstCase:
+      ReadObject(v, field, {"strategy", "objective", "horizon", "omit"}, {});
+      if (v.contains("objective")) {
+        agent.objective = ReadChoice<AttackObjective>(v["objective"], field + ".objective",
+                                                      {{"spread", AttackObjective::kSpread},
+                                                       {"bias", AttackObjective::kBias},
+                                                       {"rate", AttackObjective::kRate}});
+      }
+      if (v.contains("horizon")) {
+        agent.horizon =
+            static_cast<int>(ReadInt(v["horizon"], field + ".horizon", 1, kMaxAttackHorizon));
+      }
+      return;
+  }
+}
+
+// {"m": {"strategy": NAME, ...its parameters, "omit": [...]}}, sorted by
+// agent. Without "strategy", the strategy is "positions".
 std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
+  using S = MaliciousAgent::Strategy;
   std::vector<MaliciousAgent> out;
   ExpectObject(m, "malicious");
   for (const auto& [key, value] : m.items()) {
@@ -188,14 +259,17 @@ std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
     MaliciousAgent agent;
     agent.agent = ReadAgentKey(key, field, n);
     ExpectObject(value, field);
-    RejectUnknownKeys(value, field, {"strategy", "positions", "omit"});
     if (value.contains("strategy")) {
-      agent.strategy = ReadChoice<MaliciousAgent::Strategy>(
-          value["strategy"], field + ".strategy",
-          {{"positions", MaliciousAgent::Strategy::kPositions}});
+      agent.strategy = ReadChoice<S>(value["strategy"], field + ".strategy",
+                                     {{"positions", S::kPositions},
+                                      {"constant", S::kConstant},
+                                      {"random", S::kRandom},
+                                      {"necessity", S::kNecessity},
+                                      {"inside-trim", S::kInsideTrim},
+                                      {"two-faced", S::kTwoFaced},
+                                      {"worst-case", S::kWorstCase}});
     }
-    RequireKeys(value, field, {"positions"});
-    agent.positions = ReadRationals(value["positions"], field + ".positions");
+    ReadStrategyParameters(value, field, n, agent);
     if (value.contains("omit")) agent.omit_times = ReadTimes(value["omit"], field + ".omit");
     out.push_back(std::move(agent));
   }

@@ -23,6 +23,55 @@ json EdgesJson(const Digraph& g) {
   return out;
 }
 
+json AgentsJson(const std::vector<int>& agents) {
+  json out = json::array();
+  for (int a : agents) out.push_back(a + 1);
+  return out;
+}
+
+// One malicious agent's entry: the strategy by name (omitted for the
+// scripted "positions", the default) and the parameters it reads.
+json MaliciousJson(const MaliciousAgent& agent) {
+  using S = MaliciousAgent::Strategy;
+  json a = json::object();
+  switch (agent.strategy) {
+    case S::kPositions:
+      a["positions"] = RationalsJson(agent.positions);
+      break;
+    case S::kConstant:
+      a["strategy"] = "constant";
+      if (agent.value) a["value"] = RationalJson(*agent.value);
+      break;
+    case S::kRandom:
+      a = {{"strategy", "random"},
+           {"lo", RationalJson(agent.lo)},
+           {"hi", RationalJson(agent.hi)},
+           {"seed", agent.seed}};
+      break;
+    case S::kNecessity:
+      a["strategy"] = "necessity";
+      break;
+    case S::kInsideTrim:
+      a = {{"strategy", "inside-trim"}, {"side", agent.side > 0 ? "up" : "down"}};
+      if (!agent.targets.empty()) a["targets"] = AgentsJson(agent.targets);
+      break;
+    case S::kTwoFaced:
+      a["strategy"] = "two-faced";
+      if (!agent.up_targets.empty()) a["up"] = AgentsJson(agent.up_targets);
+      if (!agent.down_targets.empty()) a["down"] = AgentsJson(agent.down_targets);
+      break;
+    case S::kWorstCase:
+      a = {{"strategy", "worst-case"},
+           {"objective", agent.objective == AttackObjective::kSpread ? "spread"
+                         : agent.objective == AttackObjective::kBias ? "bias"
+                                                                     : "rate"},
+           {"horizon", agent.horizon}};
+      break;
+  }
+  if (!agent.omit_times.empty()) a["omit"] = agent.omit_times;
+  return a;
+}
+
 }  // namespace
 
 std::string ToJson(const Scenario& s) {
@@ -56,9 +105,7 @@ std::string ToJson(const Scenario& s) {
   if (!s.malicious.empty()) {
     json m = json::object();
     for (const MaliciousAgent& agent : s.malicious) {
-      json a = {{"positions", RationalsJson(agent.positions)}};
-      if (!agent.omit_times.empty()) a["omit"] = agent.omit_times;
-      m[std::to_string(agent.agent + 1)] = a;
+      m[std::to_string(agent.agent + 1)] = MaliciousJson(agent);
     }
     out["malicious"] = m;
   }

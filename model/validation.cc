@@ -65,7 +65,8 @@ void ValidateCounts(const Scenario& s) {
   }
 }
 
-// Distinct malicious agents with positions and no update schedule.
+// Distinct malicious agents with their strategies' parameters and no update
+// schedule.
 void ValidateMalicious(const Scenario& s) {
   const int n = s.num_agents();
   for (size_t m = 0; m < s.malicious.size(); ++m) {
@@ -74,7 +75,24 @@ void ValidateMalicious(const Scenario& s) {
     if (agent.agent < 0 || agent.agent >= n || (m > 0 && agent.agent <= s.malicious[m - 1].agent)) {
       throw InputError(field, "malicious agents must be distinct agents 1..n");
     }
-    if (agent.positions.empty()) throw InputError(field + ".positions", "the list is empty");
+    if (agent.IsScripted() && agent.positions.empty()) {
+      throw InputError(field + ".positions", "the list is empty");
+    }
+    for (const auto& [name, list] :
+         {std::pair{"targets", &agent.targets}, std::pair{"up", &agent.up_targets},
+          std::pair{"down", &agent.down_targets}}) {
+      for (int t : *list) {
+        if (t < 0 || t >= n || s.IsMalicious(t)) {
+          throw InputError(field + "." + name,
+                           fmt::format("agent {} is not a normal agent of the scenario", t + 1));
+        }
+      }
+    }
+    for (int t : agent.up_targets) {
+      if (std::binary_search(agent.down_targets.begin(), agent.down_targets.end(), t)) {
+        throw InputError(field + ".down", fmt::format("agent {} is also in \"up\"", t + 1));
+      }
+    }
     if (s.updates[agent.agent].kind != UpdateSchedule::Kind::kEveryStep) {
       throw InputError(fmt::format("updates.{}", agent.agent + 1),
                        "agent is malicious: its motion is given by its strategy, not a schedule");
@@ -247,6 +265,16 @@ std::vector<std::string> ModelWarnings(const Scenario& s) {
     }
   }
   return warnings;
+}
+
+void RequireScripted(const Scenario& s) {
+  for (const MaliciousAgent& agent : s.malicious) {
+    if (agent.IsScripted()) continue;
+    throw InputError(fmt::format("malicious.{}.strategy", agent.agent + 1),
+                     "an adaptive strategy chooses its positions as the run goes: run the "
+                     "scenario with dpmsr simulate or dpmsr attack, which run it on the exact "
+                     "engine and freeze it into positions, not on an engine directly");
+  }
 }
 
 }  // namespace dpmsr

@@ -19,6 +19,12 @@ namespace dpmsr {
 // edge sets that are subgraphs of the graph, steps >= 0.
 void Validate(const Scenario& scenario);
 
+// Throws InputError naming the first malicious agent whose strategy is not
+// scripted ("positions"): the engines run scripted agents only; the
+// adversary library (adversaries/) runs the adaptive strategies and freezes
+// them into positions.
+void RequireScripted(const Scenario& scenario);
+
 // Warnings that do not stop a run: more malicious agents than the model
 // allows (f-total: more than f in all; f-local: more than f among some
 // normal agent's in-neighbours), so the theorems make no promise.

@@ -59,6 +59,7 @@ double Hat(double x, double delta, const std::string& field) {
 FastEngine::FastEngine(Scenario scenario)
     : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
   Validate(scenario_);
+  RequireScripted(scenario_);
   SetGains();
   SetInitialState();
   SetMaliciousAgents();

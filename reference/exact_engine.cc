@@ -1,6 +1,7 @@
 #include "reference/exact_engine.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <gmp.h>
@@ -52,6 +53,7 @@ ExactEngine::ExactEngine(Scenario scenario)
       ignored_(n_),
       missed_(n_, 0) {
   Validate(scenario_);
+  RequireScripted(scenario_);
   delay_index_.assign(scenario_.graph.num_edges(), -1);
   for (size_t d = 0; d < scenario_.delays.size(); ++d) {
     const Edge& e = scenario_.delays[d].edge;
@@ -101,7 +103,7 @@ ExactEngine::LinearForm ExactEngine::V(int j) const {
 
 ExactEngine::LinearForm ExactEngine::Constant(const Rational& c) const { return {c, {}}; }
 
-int64_t ExactEngine::Delay(int j, int i, int64_t k) const {
+int64_t ExactEngine::delay(int j, int i, int64_t k) const {
   const int d = delay_index_[scenario_.graph.EdgeIndex(j, i)];
   return d < 0 ? 0 : scenario_.delays[d].At(k);
 }
@@ -133,7 +135,7 @@ void ExactEngine::SampleAndTrim(int i, const Digraph& graph) {
       continue;
     }
     received.push_back(j);
-    times.push_back(k_ - Delay(j, i, k_));
+    times.push_back(k_ - delay(j, i, k_));
   }
   // Relative positions x-hat_j[k - tau_ij] - x-hat_i[k]: numerators over the
   // common denominator D > 0 order exactly as the rationals do.
@@ -169,7 +171,20 @@ void ExactEngine::SampleAndTrim(int i, const Digraph& graph) {
 }
 
 void ExactEngine::Step() {
+  std::vector<Rational> scripted;
+  scripted.reserve(scenario_.malicious.size());
+  for (const MaliciousAgent& m : scenario_.malicious) {
+    scripted.push_back(m.positions[static_cast<size_t>(k_) % m.positions.size()]);
+  }
+  Step(scripted);
+}
+
+void ExactEngine::Step(const std::vector<Rational>& malicious_next) {
   const Scenario& s = scenario_;
+  if (malicious_next.size() != s.malicious.size()) {
+    throw std::invalid_argument(fmt::format("Step: {} malicious positions for {} malicious agents",
+                                            malicious_next.size(), s.malicious.size()));
+  }
   const Digraph& graph = GraphAt(s, k_);
   const Rational& T = s.T;
   const Rational& alpha = s.alpha;
@@ -181,8 +196,7 @@ void ExactEngine::Step() {
       // A malicious agent moves to the position its strategy chooses; its
       // input u follows from eqn: SecondOrderDynamicsDicrete, exactly:
       // u = (x[k+1] - x[k] - T v[k]) * 2 / T^2, v[k+1] = v[k] + T u.
-      const auto& positions = s.malicious[m].positions;
-      const Rational target = positions[static_cast<size_t>(k_) % positions.size()] - s.delta[i];
+      const Rational target = malicious_next[m] - s.delta[i];
       const LinearForm u = (1 / half_t2) * (Constant(target) - X(i, k_) - T * V(i));
       x_next[i] = Constant(target);
       v_next[i] = V(i) + T * u;

@@ -48,8 +48,15 @@ class ExactEngine {
   const Scenario& scenario() const { return scenario_; }
   int64_t k() const { return k_; }
 
-  // Advances from k to k + 1.
+  // Advances from k to k + 1, the malicious agents moving to their scripted
+  // positions.
   void Step();
+  // Advances from k to k + 1 with the malicious agents' next physical
+  // positions x_m[k+1] given, one per entry of scenario().malicious in its
+  // order, in place of their scripts: how an adaptive adversary
+  // (adversaries/) moves them. Throws std::invalid_argument on a size
+  // mismatch.
+  void Step(const std::vector<Rational>& malicious_next);
 
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
   Rational position(int i) const;
@@ -64,6 +71,9 @@ class ExactEngine {
   const std::vector<HeldSample>& used(int i) const { return held_[i]; }
   // Whether agent i sampled and trimmed at time k-1 (an update time).
   bool updated_last_step(int i) const { return updated_[i]; }
+  // tau_ji[k], the delay of edge (j, i) at time k (0 for unlisted edges);
+  // requires (j, i) to be an edge of the graph.
+  int64_t delay(int j, int i, int64_t k) const;
   // The neighbours agent i ignored at its last update (ascending), and the
   // number of values it missed then (omissive faults).
   const std::vector<int>& ignored(int i) const { return ignored_[i]; }
@@ -91,7 +101,6 @@ class ExactEngine {
   const BigInt& SlotValue(int slot) const;
 
   void SampleAndTrim(int i, const Digraph& graph);
-  int64_t Delay(int j, int i, int64_t k) const;
   void ReduceCommonFactor();
 
   Scenario scenario_;
