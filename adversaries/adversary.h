@@ -1,0 +1,29 @@
+// The interface of an omniscient adversary (Definition `normal node`: the
+// malicious agents move arbitrarily and know everything: the graph, every
+// state, every update time and delay). Before each step k -> k+1 an
+// adversary reads the exact engine and chooses x_m[k+1] for the malicious
+// agents it moves; the engine derives their inputs u exactly.
+#ifndef DPMSR_ADVERSARIES_ADVERSARY_H_
+#define DPMSR_ADVERSARIES_ADVERSARY_H_
+
+#include <vector>
+
+#include "model/rational.h"
+#include "reference/exact_engine.h"
+
+namespace dpmsr {
+
+class Adversary {
+ public:
+  virtual ~Adversary() = default;
+  // Sets next[m] = x_m[k+1] (physical) for each index m into
+  // engine.scenario().malicious that this adversary moves. On entry, next
+  // holds every agent's current position x_m[k] except those already chosen
+  // by adversaries called before this one (AttackRun calls the colluding
+  // worst-case search last, so it sees the others' choices).
+  virtual void Choose(const ExactEngine& engine, std::vector<Rational>& next) = 0;
+};
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_ADVERSARIES_ADVERSARY_H_

@@ -1,0 +1,123 @@
+#include "adversaries/attack_run.h"
+
+#include <utility>
+
+#include "adversaries/kept_range.h"
+#include "adversaries/scripted.h"
+#include "adversaries/worst_case.h"
+#include "model/validation.h"
+
+namespace dpmsr {
+namespace {
+
+// A scripted agent with the given positions and omissions.
+MaliciousAgent ScriptedAgent(int agent, std::vector<Rational> positions,
+                             std::vector<int64_t> omit_times) {
+  MaliciousAgent m;
+  m.agent = agent;
+  m.positions = std::move(positions);
+  m.omit_times = std::move(omit_times);
+  return m;
+}
+
+// The scenario the engine runs: every malicious agent scripted (at its x0,
+// never used: the adversaries give every position).
+Scenario Scripted(Scenario s) {
+  for (MaliciousAgent& m : s.malicious) {
+    const Rational x0 = s.x0[m.agent];
+    m = ScriptedAgent(m.agent, {x0}, m.omit_times);
+  }
+  return s;
+}
+
+std::vector<std::unique_ptr<Adversary>> MakeAdversaries(const Scenario& s) {
+  using S = MaliciousAgent::Strategy;
+  std::vector<std::unique_ptr<Adversary>> out;
+  std::vector<int> worst_case;
+  for (int index = 0; index < static_cast<int>(s.malicious.size()); ++index) {
+    const MaliciousAgent& m = s.malicious[index];
+    switch (m.strategy) {
+      case S::kPositions:
+        out.push_back(std::make_unique<ScriptedAdversary>(index, m.positions));
+        break;
+      case S::kConstant:
+        out.push_back(std::make_unique<ConstantAdversary>(index, m.value.value_or(s.x0[m.agent])));
+        break;
+      case S::kNecessity:
+        out.push_back(std::make_unique<ConstantAdversary>(index, s.x0[m.agent]));
+        break;
+      case S::kRandom:
+        out.push_back(std::make_unique<RandomAdversary>(index, m.lo, m.hi, m.seed));
+        break;
+      case S::kInsideTrim:
+        out.push_back(std::make_unique<KeptRangeAdversary>(
+            s, index, KeptRangeAdversary::InsideTrimSides(s, m)));
+        break;
+      case S::kTwoFaced:
+        out.push_back(std::make_unique<KeptRangeAdversary>(
+            s, index, KeptRangeAdversary::TwoFacedSides(s, m)));
+        break;
+      case S::kWorstCase:
+        worst_case.push_back(index);
+        break;
+    }
+  }
+  // Last, so that the search sees the others' choices.
+  if (!worst_case.empty()) out.push_back(std::make_unique<WorstCaseAdversary>(s, worst_case));
+  return out;
+}
+
+}  // namespace
+
+std::string StrategyName(MaliciousAgent::Strategy strategy) {
+  using S = MaliciousAgent::Strategy;
+  switch (strategy) {
+    case S::kPositions:
+      return "positions";
+    case S::kConstant:
+      return "constant";
+    case S::kRandom:
+      return "random";
+    case S::kNecessity:
+      return "necessity";
+    case S::kInsideTrim:
+      return "inside-trim";
+    case S::kTwoFaced:
+      return "two-faced";
+    case S::kWorstCase:
+      return "worst-case";
+  }
+  return "";
+}
+
+AttackRun::AttackRun(Scenario scenario)
+    : scenario_((Validate(scenario), std::move(scenario))),
+      engine_(Scripted(scenario_)),
+      adversaries_(MakeAdversaries(scenario_)),
+      trajectory_(scenario_.malicious.size()) {}
+
+void AttackRun::Step() {
+  std::vector<Rational> next;
+  for (const MaliciousAgent& m : scenario_.malicious) next.push_back(engine_.position(m.agent));
+  for (const auto& adversary : adversaries_) adversary->Choose(engine_, next);
+  engine_.Step(next);
+  for (size_t m = 0; m < next.size(); ++m) trajectory_[m].push_back(std::move(next[m]));
+}
+
+void AttackRun::Run() {
+  while (engine_.k() < scenario_.steps) Step();
+}
+
+Scenario AttackRun::Frozen() const {
+  Scenario s = scenario_;
+  for (size_t index = 0; index < s.malicious.size(); ++index) {
+    MaliciousAgent& m = s.malicious[index];
+    std::vector<Rational> positions = trajectory_[index];
+    if (positions.empty()) positions.push_back(s.x0[m.agent]);
+    m = ScriptedAgent(m.agent, std::move(positions), m.omit_times);
+  }
+  s.steps = engine_.k();
+  return s;
+}
+
+}  // namespace dpmsr

@@ -1,0 +1,116 @@
+#include "adversaries/attack_setup.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "adversaries/attack_run.h"
+#include "adversaries/measures.h"
+#include "model/input_error.h"
+#include "model/random.h"
+#include "model/validation.h"
+
+namespace dpmsr {
+namespace {
+
+constexpr int kUniformBits = 20;
+
+// C(n, k), or kMaxRatedSets + 1 once it exceeds kMaxRatedSets.
+long CappedBinomial(int n, int k) {
+  long c = 1;
+  for (int q = 1; q <= k; ++q) {
+    c = c * (n - k + q) / q;
+    if (c > kMaxRatedSets) return kMaxRatedSets + 1;
+  }
+  return c;
+}
+
+}  // namespace
+
+Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t steps,
+                        std::optional<int64_t> async_tau, uint64_t seed) {
+  const int n = g.num_agents();
+  Scenario s;
+  s.graph = g;
+  s.T = Rational(3, 10);
+  s.alpha = Rational(367, 100);
+  s.f = f;
+  s.model = model;
+  s.steps = steps;
+  Random random(seed);
+  const Rational step = Rational(10) / Rational(BigInt(1) << kUniformBits);
+  for (int i = 0; i < n; ++i) {
+    s.x0.push_back(step * Rational(random.Below((uint64_t{1} << kUniformBits) + 1)));
+  }
+  s.v0.assign(n, Rational(0));
+  s.delta.assign(n, Rational(0));
+  s.updates.assign(n, UpdateSchedule{});
+  if (async_tau && *async_tau > 0) {
+    s.tau = *async_tau;
+    for (int i = 0; i < n; ++i) {
+      s.updates[i].kind = UpdateSchedule::Kind::kPeriodic;
+      s.updates[i].period = *async_tau + 1;
+      s.updates[i].offset = i % (*async_tau + 1);
+    }
+  }
+  return s;
+}
+
+void SetMalicious(Scenario& s, const std::vector<int>& agents, const MaliciousAgent& strategy) {
+  s.malicious.clear();
+  std::vector<int> sorted = agents;
+  std::sort(sorted.begin(), sorted.end());
+  for (int m : sorted) {
+    MaliciousAgent a = strategy;
+    a.agent = m;
+    s.malicious.push_back(a);
+    s.updates[m] = UpdateSchedule{};
+  }
+}
+
+void CheckMaliciousModel(const Scenario& s, const std::string& field) {
+  for (const std::string& warning : ModelWarnings(s)) throw InputError(field, warning);
+}
+
+RatedSet WorstMaliciousSet(const Scenario& scenario, const MaliciousAgent& strategy,
+                           int64_t rating_steps, const std::string& field) {
+  const int n = scenario.num_agents();
+  const int f = std::min(scenario.f, n - 1);
+  const long count = CappedBinomial(n, f);
+  if (count > kMaxRatedSets) {
+    throw InputError(field, fmt::format("choosing the worst of the C({}, {}) sets of {} agents "
+                                        "would rate more than {}: give --malicious",
+                                        n, f, f, kMaxRatedSets));
+  }
+  RatedSet best;
+  std::vector<int> set(f);
+  for (int q = 0; q < f; ++q) set[q] = q;
+  bool first = true;
+  while (true) {
+    Scenario s = scenario;
+    SetMalicious(s, set, strategy);
+    s.steps = std::min(s.steps, rating_steps);
+    AttackRun run(std::move(s));
+    ExtremesWindow window(static_cast<int>(run.scenario().tau) + 2);
+    window.Push(NormalPositions(run.engine()));
+    while (run.engine().k() < run.scenario().steps) {
+      run.Step();
+      window.Push(NormalPositions(run.engine()));
+    }
+    ++best.sets_rated;
+    if (first || window.V() > best.rating) {
+      best.agents = set;
+      best.rating = window.V();
+      first = false;
+    }
+    // Next f-subset of 0..n-1 in lexicographic order.
+    int q = f - 1;
+    while (q >= 0 && set[q] == n - f + q) --q;
+    if (q < 0) break;
+    ++set[q];
+    for (int r = q + 1; r < f; ++r) set[r] = set[r - 1] + 1;
+  }
+  return best;
+}
+
+}  // namespace dpmsr

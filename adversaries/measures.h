@@ -1,0 +1,49 @@
+// The quantities of the proofs, on the normal agents of a run: the
+// second-order extremes of `eqn: SecondOrderVariables` (windowed over tau + 1
+// steps as in `eqn: DelayVarDefine`), their difference V of the proof of
+// Corollary `cor:Synch`, the spread and the largest speed.
+#ifndef DPMSR_ADVERSARIES_MEASURES_H_
+#define DPMSR_ADVERSARIES_MEASURES_H_
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "model/rational.h"
+#include "model/scenario.h"
+#include "reference/exact_engine.h"
+
+namespace dpmsr {
+
+// x-hat_i[k] of the normal agents (ascending agent order).
+std::vector<Rational> NormalPositions(const ExactEngine& engine);
+
+// max and min of one vector (requires it nonempty).
+Rational MaxOf(const std::vector<Rational>& values);
+Rational MinOf(const std::vector<Rational>& values);
+
+// Keeps the last `window` vectors of normal positions and reports
+//   x-bar[k] = max over them, x-under[k] = min over them, V = x-bar - x-under.
+// window = 2 gives `eqn: SecondOrderVariables` (x-hat^N[k], x-hat^N[k-1]),
+// window = tau + 2 gives `eqn: DelayVarDefine` (x-hat^N[k - tau - 1 .. k]).
+// Before the window is full it uses what it has (at k = 0: x-hat^N[0]).
+class ExtremesWindow {
+ public:
+  explicit ExtremesWindow(int window) : window_(window) {}
+  void Push(std::vector<Rational> normal_positions);
+  const Rational& upper() const { return upper_; }  // x-bar
+  const Rational& lower() const { return lower_; }  // x-under
+  Rational V() const { return upper_ - lower_; }
+
+ private:
+  int window_;
+  std::deque<std::vector<Rational>> history_;
+  Rational upper_, lower_;
+};
+
+// max_i |v_i[k]| over the normal agents.
+Rational MaxNormalSpeed(const ExactEngine& engine);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_ADVERSARIES_MEASURES_H_
