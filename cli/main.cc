@@ -6,6 +6,7 @@
 #include <fmt/ostream.h>
 #include <CLI/CLI.hpp>
 
+#include "cli/attack_command.h"
 #include "cli/graph_command.h"
 #include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   dpmsr::AddSimulateCommand(app);
   dpmsr::AddRobustnessCommand(app);
   dpmsr::AddGraphCommand(app);
+  dpmsr::AddAttackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

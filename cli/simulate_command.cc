@@ -12,6 +12,7 @@
 #include <fmt/ostream.h>
 #include <unistd.h>
 
+#include "adversaries/attack_run.h"
 #include "cli/embedded_examples.h"
 #include "model/scenario_json.h"
 #include "model/validation.h"
@@ -225,6 +226,15 @@ void RunSimulate(const SimulateOptions& o) {
   }
   Validate(scenario);
   for (const std::string& w : ModelWarnings(scenario)) fmt::print(std::cerr, "warning: {}\n", w);
+  if (!scenario.IsScripted()) {
+    // Adaptive adversaries read the exact state: they run on the exact
+    // engine, and the chosen engine reruns the frozen attack.
+    AttackRun attack(std::move(scenario));
+    attack.Run();
+    scenario = attack.Frozen();
+    fmt::print(std::cerr,
+               "malicious strategies ran on the exact engine and were frozen into positions\n");
+  }
 
   std::ostream* csv = nullptr;
   std::ofstream csv_file;

@@ -1,0 +1,366 @@
+#include "cli/attack_command.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "adversaries/attack_run.h"
+#include "adversaries/attack_setup.h"
+#include "adversaries/measures.h"
+#include "adversaries/necessity.h"
+#include "model/input_error.h"
+#include "model/scenario_json.h"
+#include "model/text_file.h"
+#include "model/validation.h"
+#include "reference/safety_interval.h"
+#include "robustness/graph_io.h"
+
+namespace dpmsr {
+namespace {
+
+using S = MaliciousAgent::Strategy;
+
+struct AttackOptions {
+  std::string path;
+  std::string format = "scenario";
+  std::optional<int> f;
+  std::string model = "f-total";
+  std::string strategy;
+  std::string malicious;
+  bool async = false;
+  std::optional<int64_t> tau;
+  std::string objective = "spread";
+  int horizon = 1;
+  std::string side = "up";
+  std::optional<int64_t> steps;
+  uint64_t seed = 1;
+  std::string out;
+  bool json = false;
+};
+
+// Steps of the runs that rate candidate malicious sets.
+constexpr int64_t kRatingSteps = 20;
+// Steps of an attack on a bare graph without --steps.
+constexpr int64_t kDefaultSteps = 100;
+
+template <typename E>
+E Choice(const std::string& field, const std::string& value,
+         const std::vector<std::pair<std::string, E>>& choices) {
+  std::string names;
+  for (const auto& [name, e] : choices) {
+    if (name == value) return e;
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  throw InputError(field, fmt::format("unknown value \"{}\" (known: {})", value, names));
+}
+
+// The strategy template: every malicious agent of the attack is a copy.
+MaliciousAgent StrategyOf(const AttackOptions& o) {
+  MaliciousAgent a;
+  a.strategy = Choice<S>("--strategy", o.strategy,
+                         {{"constant", S::kConstant},
+                          {"random", S::kRandom},
+                          {"necessity", S::kNecessity},
+                          {"inside-trim", S::kInsideTrim},
+                          {"two-faced", S::kTwoFaced},
+                          {"worst-case", S::kWorstCase}});
+  a.objective = Choice<AttackObjective>("--objective", o.objective,
+                                        {{"spread", AttackObjective::kSpread},
+                                         {"bias", AttackObjective::kBias},
+                                         {"rate", AttackObjective::kRate}});
+  a.side = Choice<int>("--side", o.side, {{"up", 1}, {"down", -1}});
+  if (o.horizon < 1 || o.horizon > kMaxAttackHorizon) {
+    throw InputError("--horizon",
+                     fmt::format("{} is outside [1, {}]", o.horizon, kMaxAttackHorizon));
+  }
+  a.horizon = o.horizon;
+  // The random attacker moves within the initial range of the bare-graph
+  // scenario, [0, 10], seeded by --seed.
+  a.lo = 0;
+  a.hi = 10;
+  a.seed = o.seed;
+  return a;
+}
+
+// "1,3,4" as 0-based agents of an n-agent graph.
+std::vector<int> ParseAgentList(const std::string& text, int n) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    int64_t value = -1;
+    if (!item.empty() && item.size() < 10 &&
+        std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      value = std::stoll(item);
+    }
+    if (value < 1 || value > n) {
+      throw InputError("--malicious",
+                       fmt::format("\"{}\" is not an agent of the graph (1..{})", item, n));
+    }
+    out.push_back(static_cast<int>(value - 1));
+  }
+  std::sort(out.begin(), out.end());
+  if (std::adjacent_find(out.begin(), out.end()) != out.end()) {
+    throw InputError("--malicious", "lists an agent twice");
+  }
+  return out;
+}
+
+// The graph, and the whole scenario when the input is one.
+struct Input {
+  Digraph graph;
+  std::optional<Scenario> scenario;
+};
+
+Input ReadInput(const AttackOptions& o) {
+  if (o.path.empty()) throw InputError("GRAPH", "give a graph or scenario file, or - for stdin");
+  const GraphFormat format = ParseGraphFormat(o.format);
+  if (format == GraphFormat::kScenario) {
+    Scenario s = LoadScenarioFile(o.path);
+    Digraph g = s.graph;
+    return {std::move(g), std::move(s)};
+  }
+  std::vector<Digraph> graphs = ReadGraphs(ReadTextFile(o.path), format, o.path);
+  if (graphs.size() != 1) {
+    throw InputError(o.path, fmt::format("holds {} graphs; attack takes one", graphs.size()));
+  }
+  return {std::move(graphs[0]), std::nullopt};
+}
+
+// Normal update schedules of --async --tau TAU (adversaries/attack_setup.h).
+void MakeAsynchronous(Scenario& s, int64_t tau) {
+  const Scenario staggered = AttackScenario(s.graph, s.f, s.model, s.steps, tau, /*seed=*/0);
+  s.tau = staggered.tau;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (!s.IsMalicious(i)) s.updates[i] = staggered.updates[i];
+  }
+}
+
+struct Outcome {
+  Rational initial_spread, final_spread, max_speed;
+  bool inside = true;
+  bool groups_frozen = true;
+};
+
+// Runs the attack to the end, watching the safety interval and (for the
+// necessity attack) whether S1 and S2 stay exactly at a and b.
+Outcome Watch(AttackRun& run, const std::optional<NecessityAttack>& necessity) {
+  const Scenario& s = run.scenario();
+  const bool asynchronous = s.IsAsynchronous() || s.tau > 0;
+  const Interval safe = asynchronous ? DelaySafetyInterval(s) : SafetyInterval(s);
+  Outcome out;
+  const std::vector<Rational> x0 = NormalPositions(run.engine());
+  out.initial_spread = MaxOf(x0) - MinOf(x0);
+  auto observe = [&] {
+    const ExactEngine& e = run.engine();
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (s.IsMalicious(i)) continue;
+      const Rational x = e.position_hat(i, e.k());
+      if (!safe.Contains(x)) out.inside = false;
+      if (necessity) {
+        const RobustnessPair& c = necessity->certificate;
+        if (std::count(c.s1.begin(), c.s1.end(), i) && x != necessity->a) out.groups_frozen = false;
+        if (std::count(c.s2.begin(), c.s2.end(), i) && x != necessity->b) out.groups_frozen = false;
+      }
+    }
+  };
+  observe();
+  while (run.engine().k() < s.steps) {
+    run.Step();
+    observe();
+  }
+  const std::vector<Rational> x = NormalPositions(run.engine());
+  out.final_spread = MaxOf(x) - MinOf(x);
+  out.max_speed = MaxNormalSpeed(run.engine());
+  return out;
+}
+
+std::string AgentsText(const std::vector<int>& agents) {
+  std::string out;
+  for (int a : agents) out += fmt::format("{}{}", out.empty() ? "" : ", ", a + 1);
+  return "{" + out + "}";
+}
+
+nlohmann::json AgentsJson(const std::vector<int>& agents) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int a : agents) out.push_back(a + 1);
+  return out;
+}
+
+void Report(const AttackOptions& o, const Scenario& s, const std::vector<int>& malicious,
+            const std::string& chosen_by, const Outcome& r,
+            const std::optional<NecessityAttack>& necessity) {
+  // Agreement as `dpmsr simulate` judges it: the final spread at most 1/1000
+  // of the initial one.
+  const bool agreed =
+      r.initial_spread > 0 ? r.final_spread * 1000 <= r.initial_spread : r.final_spread == 0;
+  const char* model = s.model == MaliciousModel::kFTotal ? "f-total" : "f-local";
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["strategy"] = o.strategy;
+    j["agents"] = s.num_agents();
+    j["f"] = s.f;
+    j["model"] = model;
+    j["malicious"] = AgentsJson(malicious);
+    j["chosen_by"] = chosen_by;
+    j["steps"] = s.steps;
+    j["initial_spread"] = ToDouble(r.initial_spread);
+    j["final_spread"] = ToDouble(r.final_spread);
+    j["final_max_speed"] = ToDouble(r.max_speed);
+    j["agreed"] = agreed;
+    j["inside_safety_interval"] = r.inside;
+    if (necessity) {
+      const RobustnessPair& c = necessity->certificate;
+      j["certificate"] = {{"r", c.r},
+                          {"s1", AgentsJson(c.s1)},
+                          {"s2", AgentsJson(c.s2)},
+                          {"x1", AgentsJson(c.x1)},
+                          {"x2", AgentsJson(c.x2)}};
+      j["groups_frozen_exactly"] = r.groups_frozen;
+    }
+    j["out"] = o.out.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.out);
+    fmt::print("{}\n", j.dump());
+    return;
+  }
+  fmt::print("attack: {} on {} agents, f = {} ({}), malicious {} ({})\n", o.strategy,
+             s.num_agents(), s.f, model, AgentsText(malicious), chosen_by);
+  if (necessity) {
+    const RobustnessPair& c = necessity->certificate;
+    fmt::print(
+        "certificate: not ({0},{0})-robust: S1 = {1}, S2 = {2}, X_S1 = {3}, X_S2 = {4}; "
+        "S1 starts at {5}, S2 at {6}\n",
+        c.r, AgentsText(c.s1), AgentsText(c.s2), AgentsText(c.x1), AgentsText(c.x2),
+        FormatExact(necessity->a), FormatExact(necessity->b));
+    fmt::print("normal agents of S1 and S2 stayed exactly at {} and {} for k = 0..{}: {}\n",
+               FormatExact(necessity->a), FormatExact(necessity->b), s.steps,
+               r.groups_frozen ? "yes" : "NO");
+  }
+  fmt::print("normal agents inside the safety interval at every step: {}\n",
+             r.inside ? "yes" : "NO");
+  fmt::print("after {} steps: spread {} (initial {}), max |v| {}\n", s.steps,
+             FormatSignificant(r.final_spread, 10), FormatSignificant(r.initial_spread, 10),
+             FormatSignificant(r.max_speed, 10));
+  fmt::print("outcome: normal agents {}\n",
+             agreed ? "agree to 1/1000 of their initial spread" : "do not agree");
+  if (!o.out.empty()) fmt::print("frozen scenario written to {}\n", o.out);
+}
+
+void RunAttack(const AttackOptions& o) {
+  if (!o.f) throw InputError("--f", "missing (required)");
+  if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
+  if (o.strategy.empty()) throw InputError("--strategy", "missing (required)");
+  const MaliciousAgent strategy = StrategyOf(o);
+  const MaliciousModel model = Choice<MaliciousModel>(
+      "--model", o.model,
+      {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
+  if (o.tau && !o.async) throw InputError("--tau", "needs --async");
+  if (o.async && (!o.tau || *o.tau < 1)) {
+    throw InputError("--tau", o.tau ? fmt::format("must be >= 1, got {}", *o.tau)
+                                    : std::string("--async needs --tau TAU (>= 1)"));
+  }
+  if (o.steps && *o.steps < 0) {
+    throw InputError("--steps", fmt::format("must be >= 0, got {}", *o.steps));
+  }
+  Input input = ReadInput(o);
+  const int n = input.graph.num_agents();
+  if (*o.f >= n) throw InputError("--f", fmt::format("must be below n = {}, got {}", n, *o.f));
+  int64_t steps = o.steps.value_or(kDefaultSteps);
+  if (!o.steps && input.scenario && input.scenario->steps != kStepsNotGiven) {
+    steps = input.scenario->steps;
+  }
+
+  Scenario s;
+  std::optional<NecessityAttack> necessity;
+  std::vector<int> malicious;
+  std::string chosen_by;
+  if (strategy.strategy == S::kNecessity) {
+    if (!o.malicious.empty()) {
+      throw InputError("--malicious",
+                       "the necessity attack takes X_S1 and X_S2 of its certificate");
+    }
+    const Rational T = input.scenario ? input.scenario->T : Rational(3, 10);
+    const Rational alpha = input.scenario ? input.scenario->alpha : Rational(367, 100);
+    necessity = BuildNecessityAttack(input.graph, *o.f, T, alpha, steps);
+    s = necessity->scenario;
+    s.model = model;
+    if (o.async) MakeAsynchronous(s, *o.tau);
+    for (const MaliciousAgent& m : s.malicious) malicious.push_back(m.agent);
+    chosen_by = "X_S1 and X_S2 of the certificate";
+  } else {
+    if (input.scenario) {
+      s = std::move(*input.scenario);
+      s.f = *o.f;
+      s.model = model;
+      s.steps = steps;
+      s.malicious.clear();
+      if (o.async) MakeAsynchronous(s, *o.tau);
+    } else {
+      s = AttackScenario(input.graph, *o.f, model, steps,
+                         o.async ? std::optional<int64_t>(*o.tau) : std::nullopt, o.seed);
+    }
+    if (!o.malicious.empty()) {
+      malicious = ParseAgentList(o.malicious, n);
+      chosen_by = "given";
+    } else {
+      const RatedSet worst = WorstMaliciousSet(s, strategy, kRatingSteps, "--malicious");
+      malicious = worst.agents;
+      chosen_by = fmt::format("rated worst of {} sets of {} agents by V after {} steps",
+                              worst.sets_rated, s.f, std::min(steps, kRatingSteps));
+    }
+    SetMalicious(s, malicious, strategy);
+    CheckMaliciousModel(s, "--malicious");
+  }
+  AttackRun run(s);
+  const Outcome outcome = Watch(run, necessity);
+  if (!o.out.empty()) {
+    std::ofstream file(o.out);
+    file << ToJson(run.Frozen()) << "\n";
+    if (!file) throw InputError("--out", fmt::format("cannot write \"{}\"", o.out));
+  }
+  Report(o, run.scenario(), malicious, chosen_by, outcome, necessity);
+}
+
+}  // namespace
+
+void AddAttackCommand(CLI::App& app) {
+  auto o = std::make_shared<AttackOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "attack", "Run an omniscient adversary on a graph or scenario and freeze the attack");
+  cmd->add_option("GRAPH", o->path, "graph or scenario file, or - for standard input");
+  cmd->add_option("--format", o->format, "scenario (default), edgelist, graph6, digraph6");
+  cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
+  cmd->add_option("--model", o->model, "f-total (default) or f-local");
+  cmd->add_option("--strategy", o->strategy,
+                  "constant, random, necessity, inside-trim, two-faced or worst-case (required)");
+  cmd->add_option("--malicious", o->malicious,
+                  "malicious agents, e.g. 1,4 (default: the necessity certificate's X sets, "
+                  "or the f agents the attack rates worst)");
+  cmd->add_flag("--async", o->async,
+                "staggered periodic updates with period TAU + 1, samples held in between");
+  cmd->add_option("--tau", o->tau, "with --async: the delay bound tau (>= 1)");
+  cmd->add_option("--objective", o->objective, "worst-case: spread (default), bias or rate");
+  cmd->add_option(
+      "--horizon", o->horizon,
+      fmt::format("worst-case: look-ahead steps, 1..{} (default 1)", kMaxAttackHorizon));
+  cmd->add_option("--side", o->side, "inside-trim: pull the targets up (default) or down");
+  cmd->add_option("--steps", o->steps,
+                  fmt::format("steps K (default: the scenario's, else {})", kDefaultSteps));
+  cmd->add_option("--seed", o->seed,
+                  "seed of the initial positions of a bare graph and of the random attacker "
+                  "(default 1)");
+  cmd->add_option("--out", o->out, "write the frozen scenario (explicit positions) to FILE");
+  cmd->add_flag("--json", o->json, "one JSON line");
+  cmd->callback([o] { RunAttack(*o); });
+}
+
+}  // namespace dpmsr
