@@ -1,8 +1,8 @@
 # RapidCheck property suites (ctest label property). Budgets are seeded and
 # fixed for CI; RC_PARAMS in the environment overrides them (README).
 dpmsr_add_library(NAME generators LAYER testing
-  SOURCES generators.cc
-  PUBLIC dpmsr::model rapidcheck)
+  SOURCES attack_generators.cc generators.cc
+  PUBLIC dpmsr::model rapidcheck PRIVATE dpmsr::robustness)
 
 # 1000 synchronous + 1000 asynchronous scenarios in CI.
 dpmsr_add_test(NAME matrix_forms_property SOURCES matrix_forms_property.cc LABEL property
@@ -16,3 +16,4 @@ dpmsr_add_test(NAME safety_property SOURCES safety_property.cc LABEL property
 
 add_subdirectory(robustness)
 add_subdirectory(optimized)
+add_subdirectory(adversaries)

@@ -1,0 +1,125 @@
+// The theorems of the paper as properties, checked under the omniscient
+// adversaries of adversaries/ on graphs whose robustness the exact
+// robustness library decided. Each property is named after its claim; a
+// failing one saves its scenario (with the strategy, rerunnable with
+// `dpmsr simulate`) as counterexample-<property>.json.
+//
+//  * Theorem `NecSufSynch`, sufficiency: on (f+1,f+1)-robust graphs, under
+//    every adversary, the normal agents stay in S and x-bar / x-under of
+//    `eqn: SecondOrderVariables` never increase / decrease.
+//  * Theorem `NecSufSynch`, necessity: on graphs that are not
+//    (f+1,f+1)-robust (many just below: one edge short of robust), the
+//    attack of the proof keeps S1 at a and S2 at b exactly.
+//  * Theorem `Theorem: DelaySuf`, sufficiency: on (2f+1)-robust graphs with
+//    staggered updates (tau up to 3), under every adversary, the normal
+//    agents stay in S_tau and the windowed x-bar_tau / x-under_tau of
+//    `eqn: DelayVarDefine` never increase / decrease.
+//  * The exact-versus-double differential check on frozen attacks of every
+//    strategy.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <string>
+
+#include "adversaries/attack_run.h"
+#include "adversaries/measures.h"
+#include "adversaries/necessity.h"
+#include "crosscheck/differential.h"
+#include "properties/attack_generators.h"
+#include "properties/generators.h"
+#include "reference/safety_interval.h"
+
+namespace dpmsr {
+namespace {
+
+constexpr int kMaxAgents = 7;
+
+// Runs the attack; at every step the normal agents are in `safe`, and the
+// extremes over the last `window` times are monotone (x-bar nonincreasing,
+// x-under nondecreasing) for k >= 1, as the proofs show: x-bar[k] <=
+// x-bar[k-1] for k >= 2 (at k = 1 the velocity term of S may carry an agent
+// beyond the initial range, which S allows).
+void CheckSafeAndMonotone(const Scenario& s, const Interval& safe, int window,
+                          const std::string& property) {
+  AttackRun run(s);
+  ExtremesWindow extremes(window);
+  // Times before 0 are z[0] (x0 repeated here: no history).
+  for (int w = 1; w < window; ++w) extremes.Push(NormalPositions(run.engine()));
+  extremes.Push(NormalPositions(run.engine()));
+  Rational upper, lower;
+  while (run.engine().k() < s.steps) {
+    run.Step();
+    const ExactEngine& e = run.engine();
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (s.IsMalicious(i)) continue;
+      const bool inside = safe.Contains(e.position_hat(i, e.k()));
+      if (!inside) RC_LOG() << "agent " << i + 1 << " leaves the safety interval at k = " << e.k();
+      DPMSR_RC_ASSERT_SCENARIO(inside, s, property);
+    }
+    extremes.Push(NormalPositions(e));
+    const bool monotone = e.k() == 1 || (extremes.upper() <= upper && extremes.lower() >= lower);
+    if (!monotone) RC_LOG() << "x-bar or x-under moves outward at k = " << e.k();
+    DPMSR_RC_ASSERT_SCENARIO(monotone, s, property);
+    upper = extremes.upper();
+    lower = extremes.lower();
+  }
+  RC_TAG(StrategyName(s.malicious.empty() ? MaliciousAgent::Strategy::kPositions
+                                          : s.malicious[0].strategy));
+}
+
+RC_GTEST_PROP(NecSufSynch, SufficiencyUnderEveryAdversary, ()) {
+  const int f = *rc::gen::inRange(1, 3);
+  const Digraph g = *genRobustDigraph(f, f + 1, f + 1, kMaxAgents);
+  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25});
+  CheckSafeAndMonotone(s, SafetyInterval(s), 2, "NecSufSynch-sufficiency");
+}
+
+RC_GTEST_PROP(NecSufSynch, NecessityAttackFreezesTheGroups, ()) {
+  const int f = *rc::gen::inRange(1, 3);
+  const Digraph g = *genJustBelowDigraph(f, kMaxAgents);
+  const int64_t steps = *rc::gen::inRange(1, 40);
+  const NecessityAttack attack = BuildNecessityAttack(g, f, Rational(1, 2), Rational(5, 2), steps);
+  AttackRun run(attack.scenario);
+  const RobustnessPair& c = attack.certificate;
+  while (run.engine().k() < steps) {
+    run.Step();
+    for (const auto& [set, value] : {std::pair{&c.s1, &attack.a}, std::pair{&c.s2, &attack.b}}) {
+      for (int i : *set) {
+        if (run.scenario().IsMalicious(i)) continue;
+        const bool frozen = run.engine().position(i) == *value;
+        if (!frozen) RC_LOG() << "agent " << i + 1 << " moved at k = " << run.engine().k();
+        DPMSR_RC_ASSERT_SCENARIO(frozen, run.scenario(), "NecSufSynch-necessity");
+      }
+    }
+  }
+  RC_TAG(c.cost() == 0 ? "no malicious agent needed" : "malicious X sets");
+}
+
+RC_GTEST_PROP(DelaySuf, SufficiencyUnderEveryAdversaryWithAsynchrony, ()) {
+  const int f = 1;
+  const Digraph g = *genRobustDigraph(f, 2 * f + 1, 1, kMaxAgents);
+  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25, .asynchronous = true});
+  CheckSafeAndMonotone(s, DelaySafetyInterval(s), static_cast<int>(s.tau) + 2,
+                       "DelaySuf-sufficiency");
+}
+
+// The frozen attack is an ordinary scenario: the fast engine must agree with
+// the exact one on it under the rule of crosscheck/differential.h.
+RC_GTEST_PROP(FrozenAttackDifferential, EveryStrategyAgreesAcrossEngines, ()) {
+  const int f = *rc::gen::inRange(1, 3);
+  const bool asynchronous = *rc::gen::arbitrary<bool>();
+  const Digraph g = *genDigraph(*rc::gen::inRange(2 * f + 1, kMaxAgents + 1));
+  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 20, .asynchronous = asynchronous});
+  AttackRun run(s);
+  run.Run();
+  const Scenario frozen = run.Frozen();
+  const DifferentialResult r = RunDifferential(frozen);
+  RC_CLASSIFY(r.outcome == DifferentialResult::Outcome::kNearTie, "near tie");
+  RC_LOG() << r.message << "\n";
+  DPMSR_RC_ASSERT_SCENARIO(r.outcome != DifferentialResult::Outcome::kMismatch, frozen,
+                           "frozen-attack-differential");
+  RC_TAG(StrategyName(s.malicious[0].strategy));
+}
+
+}  // namespace
+}  // namespace dpmsr

@@ -1,0 +1,46 @@
+// RapidCheck generators for the theorems' properties: graphs whose
+// robustness the exact robustness library has decided (robust ones, and
+// ones just below the threshold: one edge removed from a robust graph), the
+// adversaries of adversaries/ with their parameters, and scenarios that put
+// them together. Values are dyadic, as in properties/generators.h.
+#ifndef DPMSR_PROPERTIES_ATTACK_GENERATORS_H_
+#define DPMSR_PROPERTIES_ATTACK_GENERATORS_H_
+
+#include <ostream>
+
+#include <rapidcheck.h>
+
+#include "model/digraph.h"
+#include "model/scenario.h"
+
+namespace dpmsr {
+
+// A digraph on max(2f+2, 2r-1)..max_agents agents that is (r,s)-robust, decided
+// exactly: a dense random digraph, kept only when robust (else the draw is
+// discarded and retried).
+rc::Gen<Digraph> genRobustDigraph(int f, int r, int s, int max_agents);
+
+// A digraph that is not (f+1,f+1)-robust but becomes so when one edge is
+// added back: edges removed one by one from a robust dense digraph until
+// the property fails. Half the time an arbitrary sparse non-robust digraph
+// instead.
+rc::Gen<Digraph> genJustBelowDigraph(int f, int max_agents);
+
+// One of the strategies constant, random, inside-trim, two-faced and
+// worst-case (horizon 1, a random objective), with its parameters.
+rc::Gen<MaliciousAgent> genAdversary();
+
+struct AttackShape {
+  int f = 1;
+  int max_steps = 30;
+  bool asynchronous = false;  // staggered periodic updates, tau in 1..3
+};
+
+// A valid scenario on `g`: gains from the dyadic table of
+// properties/generators.h, dyadic x0 and v0, exactly f malicious agents
+// (f-total), all following one generated adversary.
+rc::Gen<Scenario> genAttackScenario(const Digraph& g, const AttackShape& shape);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_PROPERTIES_ATTACK_GENERATORS_H_

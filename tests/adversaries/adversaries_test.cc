@@ -1,0 +1,309 @@
+// Each adversary does what it claims, on scenarios small enough to follow
+// by hand: the frozen attack replays exactly, the inside-the-trim attacker
+// is never trimmed by its targets, the two-faced attacker shows different
+// positions to agents that sample it at different times, the worst-case
+// search does at least as much damage as the constant attacker, and the
+// necessity construction freezes its groups exactly.
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "adversaries/attack_run.h"
+#include "adversaries/attack_setup.h"
+#include "adversaries/kept_range.h"
+#include "adversaries/measures.h"
+#include "adversaries/necessity.h"
+#include "model/input_error.h"
+#include "model/scenario_json.h"
+#include "reference/exact_engine.h"
+#include "test_support/examples.h"
+
+namespace dpmsr {
+namespace {
+
+using S = MaliciousAgent::Strategy;
+
+Digraph Complete(int n) {
+  std::vector<Edge> edges;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (i != j) edges.push_back({j, i});
+    }
+  }
+  return Digraph(n, edges);
+}
+
+// The scenario of `dpmsr attack` on g with `agents` malicious.
+Scenario Attack(const Digraph& g, int f, const std::vector<int>& agents, MaliciousAgent strategy,
+                int64_t steps) {
+  Scenario s = AttackScenario(g, f, MaliciousModel::kFTotal, steps, std::nullopt, 1);
+  SetMalicious(s, agents, strategy);
+  return s;
+}
+
+MaliciousAgent Strategy(S kind, int agent = 0) {
+  MaliciousAgent a;
+  a.agent = agent;
+  a.strategy = kind;
+  return a;
+}
+
+// V at the end of the run (eqn: SecondOrderVariables).
+Rational FinalV(AttackRun& run) {
+  ExtremesWindow window(2);
+  window.Push(NormalPositions(run.engine()));
+  while (run.engine().k() < run.scenario().steps) {
+    run.Step();
+    window.Push(NormalPositions(run.engine()));
+  }
+  return window.V();
+}
+
+TEST(AttackRunTest, FrozenAttackReplaysExactlyOnTheEngine) {
+  for (S kind : {S::kConstant, S::kRandom, S::kInsideTrim, S::kTwoFaced, S::kWorstCase}) {
+    MaliciousAgent strategy = Strategy(kind);
+    strategy.lo = -5;
+    strategy.hi = 15;
+    AttackRun run(Attack(Complete(6), 2, {1, 4}, strategy, 12));
+    run.Run();
+    const Scenario frozen = run.Frozen();
+    ASSERT_TRUE(frozen.IsScripted());
+    // Through the file format, as a user reruns it.
+    ExactEngine replay(ParseScenario(ToJson(frozen), "frozen"));
+    ExactEngine original(frozen);
+    for (int64_t k = 0; k < 12; ++k) replay.Step();
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_EQ(replay.position(i), run.engine().position(i)) << StrategyName(kind) << " " << i;
+      EXPECT_EQ(replay.velocity(i), run.engine().velocity(i)) << StrategyName(kind) << " " << i;
+    }
+  }
+}
+
+TEST(AttackRunTest, ScriptedPositionsThroughTheRunnerMatchTheEngine) {
+  Scenario s = test::LoadExample("paper-sync-dpmsr");
+  s.steps = 30;
+  AttackRun run(s);
+  ExactEngine engine(s);
+  for (int k = 0; k < 30; ++k) {
+    run.Step();
+    engine.Step();
+  }
+  for (int i = 0; i < s.num_agents(); ++i) EXPECT_EQ(run.engine().position(i), engine.position(i));
+}
+
+TEST(AttackRunTest, EnginesRefuseAnAdaptiveStrategy) {
+  const Scenario s = Attack(Complete(4), 1, {0}, Strategy(S::kInsideTrim), 3);
+  try {
+    ExactEngine engine(s);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "malicious.1.strategy");
+  }
+}
+
+TEST(RandomAdversaryTest, StaysOnTheDyadicGridOfItsRangeAndRepeatsWithItsSeed) {
+  MaliciousAgent strategy = Strategy(S::kRandom);
+  strategy.lo = -2;
+  strategy.hi = 6;
+  strategy.seed = 7;
+  AttackRun a(Attack(Complete(4), 1, {2}, strategy, 40));
+  AttackRun b(Attack(Complete(4), 1, {2}, strategy, 40));
+  a.Run();
+  b.Run();
+  EXPECT_EQ(a.trajectory(0), b.trajectory(0));
+  std::set<Rational> distinct;
+  for (const Rational& x : a.trajectory(0)) {
+    EXPECT_GE(x, -2);
+    EXPECT_LE(x, 6);
+    const Rational grid = (x + 2) * (1 << 20) / 8;  // an integer on the grid
+    EXPECT_EQ(denominator(grid), 1) << FormatExact(x);
+    distinct.insert(x);
+  }
+  EXPECT_GT(distinct.size(), 30u);
+}
+
+// On the complete graph of 7 agents with f = 2 every normal agent receives
+// four normal values and the two attackers: a value between the second
+// smallest and the second largest of the others is always kept.
+TEST(InsideTrimAdversaryTest, IsNeverTrimmedByItsTargets) {
+  for (int side : {1, -1}) {
+    MaliciousAgent strategy = Strategy(S::kInsideTrim);
+    strategy.side = side;
+    AttackRun run(Attack(Complete(7), 2, {0, 3}, strategy, 40));
+    int updates = 0;
+    while (run.engine().k() < 40) {
+      run.Step();
+      for (int i = 0; i < 7; ++i) {
+        if (run.scenario().IsMalicious(i) || !run.engine().updated_last_step(i)) continue;
+        if (run.engine().k() == 1) continue;  // k = 0: x_m[0] is x0, chosen by nobody
+        ++updates;
+        const std::vector<int>& ignored = run.engine().ignored(i);
+        EXPECT_EQ(std::count(ignored.begin(), ignored.end(), 0), 0) << "k " << run.engine().k();
+        EXPECT_EQ(std::count(ignored.begin(), ignored.end(), 3), 0) << "k " << run.engine().k();
+      }
+    }
+    EXPECT_EQ(updates, 39 * 5);
+  }
+}
+
+// The control: a constant attacker far above everyone is trimmed at every
+// update, so the check above can fail.
+TEST(InsideTrimAdversaryTest, AConstantAttackerOutsideTheRangeIsTrimmed) {
+  MaliciousAgent strategy = Strategy(S::kConstant);
+  strategy.value = Rational(100);
+  AttackRun run(Attack(Complete(7), 2, {0, 3}, strategy, 5));
+  run.Step();
+  run.Step();
+  const std::vector<int>& ignored = run.engine().ignored(1);
+  EXPECT_EQ(std::count(ignored.begin(), ignored.end(), 0), 1);
+}
+
+// The inside-the-trim value pulls: attacking up leaves the normal agents
+// higher than attacking down.
+TEST(InsideTrimAdversaryTest, PullsTowardItsSide) {
+  Rational mean[2];
+  for (int q = 0; q < 2; ++q) {
+    MaliciousAgent strategy = Strategy(S::kInsideTrim);
+    strategy.side = q == 0 ? 1 : -1;
+    AttackRun run(Attack(Complete(7), 2, {0, 3}, strategy, 30));
+    run.Run();
+    for (const Rational& x : NormalPositions(run.engine())) mean[q] += x;
+  }
+  EXPECT_GT(mean[0], mean[1]);
+}
+
+// The asynchronous example of Section `sect: simulations`: agent 4 is
+// sampled by agents 1, 2, 3, 5 at their own update times (period 12,
+// offsets 6, 9, 11, 4). Two-faced with agents 2, 3 up and 1, 5 down, agent
+// 2 and 3 must see it higher than agents 1 and 5 do.
+TEST(TwoFacedAdversaryTest, ShowsDifferentFacesToAgentsSamplingAtDifferentTimes) {
+  Scenario s = test::LoadExample("paper-async-dpmsr");
+  s.steps = 120;
+  s.malicious[0] = Strategy(S::kTwoFaced, 3);
+  s.malicious[0].up_targets = {1, 2};
+  s.malicious[0].down_targets = {0, 4};
+  AttackRun run(s);
+  std::vector<Rational> seen_up, seen_down;
+  while (run.engine().k() < s.steps) {
+    run.Step();
+    for (int i : {0, 1, 2, 4}) {
+      if (!run.engine().updated_last_step(i) || run.engine().k() == 1) continue;
+      for (const HeldSample& h : run.engine().used(i)) {
+        if (h.neighbour != 3) continue;
+        const Rational x = run.trajectory(0)[h.time - 1];
+        (i == 1 || i == 2 ? seen_up : seen_down).push_back(x);
+      }
+    }
+  }
+  ASSERT_FALSE(seen_up.empty());
+  ASSERT_FALSE(seen_down.empty());
+  EXPECT_GT(*std::min_element(seen_up.begin(), seen_up.end()),
+            *std::max_element(seen_down.begin(), seen_down.end()));
+}
+
+TEST(TwoFacedAdversaryTest, DefaultSidesSplitTheTargetsAtTheMedian) {
+  Scenario s = test::LoadExample("paper-async-dpmsr");
+  const MaliciousAgent agent = Strategy(S::kTwoFaced, 3);
+  s.malicious[0] = agent;
+  // Normal x0: 4, 10, 8, 1 (agents 1, 2, 3, 5); median 6: 2 and 3 up.
+  const std::map<int, int> sides = KeptRangeAdversary::TwoFacedSides(s, agent);
+  EXPECT_EQ(sides, (std::map<int, int>{{0, -1}, {1, 1}, {2, 1}, {4, -1}}));
+}
+
+// The synchronous example with agent 1 malicious: the search of look-ahead
+// 2 leaves a larger V after 30 steps than the paper's constant attacker at 10.
+TEST(WorstCaseAdversaryTest, DoesAtLeastTheDamageOfTheConstantAttacker) {
+  Scenario s = test::LoadExample("paper-sync-dpmsr");
+  s.steps = 30;
+  AttackRun constant(s);
+  const Rational constant_v = FinalV(constant);
+  s.malicious[0] = Strategy(S::kWorstCase, 0);
+  s.malicious[0].horizon = 2;
+  AttackRun worst(s);
+  const Rational worst_v = FinalV(worst);
+  EXPECT_GE(worst_v, constant_v);
+  EXPECT_GT(worst_v, 0);
+}
+
+TEST(WorstCaseAdversaryTest, CollidingAgentsNeedOneObjective) {
+  Scenario s = Attack(Complete(5), 2, {0, 1}, Strategy(S::kWorstCase), 3);
+  s.malicious[1].objective = AttackObjective::kBias;
+  try {
+    AttackRun run(s);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "malicious.2");
+  }
+}
+
+// Fig. 1 without edge (2,5) (Section `sect: simulations`) is not
+// (2,2)-robust; the proof's scenario keeps S1 at a and S2 at b exactly.
+TEST(NecessityAttackTest, FreezesTheGroupsOfTheCertificateExactly) {
+  const Digraph g = test::LoadExample("paper-sync-not-robust").graph;
+  const NecessityAttack attack =
+      BuildNecessityAttack(g, 1, Rational(3, 10), Rational(367, 100), 60);
+  const RobustnessPair& c = attack.certificate;
+  EXPECT_EQ(CheckCertificate(g, 2, 2, c), "");
+  EXPECT_LE(c.cost(), 1);
+  AttackRun run(attack.scenario);
+  while (run.engine().k() < 60) {
+    run.Step();
+    for (int i : c.s1) {
+      if (!run.scenario().IsMalicious(i)) {
+        EXPECT_EQ(run.engine().position(i), attack.a);
+      }
+    }
+    for (int i : c.s2) {
+      if (!run.scenario().IsMalicious(i)) {
+        EXPECT_EQ(run.engine().position(i), attack.b);
+      }
+    }
+  }
+}
+
+TEST(NecessityAttackTest, DoesNotExistOnARobustGraph) {
+  const Digraph g = test::LoadExample("paper-sync-dpmsr").graph;  // (2,2)-robust
+  try {
+    BuildNecessityAttack(g, 1, Rational(3, 10), Rational(367, 100), 10);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "graph");
+  }
+}
+
+TEST(StrategyFormatTest, EveryStrategyRoundTripsThroughTheScenarioFormat) {
+  Scenario s = Attack(Complete(6), 2, {0, 1, 2, 3, 4}, Strategy(S::kConstant), 4);
+  s.malicious[0] = Strategy(S::kConstant, 0);
+  s.malicious[0].value = Rational(1, 3);
+  s.malicious[1] = Strategy(S::kRandom, 1);
+  s.malicious[1].lo = -1;
+  s.malicious[1].hi = 2;
+  s.malicious[1].seed = 9;
+  s.malicious[2] = Strategy(S::kInsideTrim, 2);
+  s.malicious[2].side = -1;
+  s.malicious[2].targets = {5};
+  s.malicious[3] = Strategy(S::kTwoFaced, 3);
+  s.malicious[3].up_targets = {5};
+  s.malicious[4] = Strategy(S::kWorstCase, 4);
+  s.malicious[4].objective = AttackObjective::kRate;
+  s.malicious[4].horizon = 3;
+  s.malicious[4].omit_times = {2};
+  const std::string text = ToJson(s);
+  const Scenario back = ParseScenario(text, "round trip");
+  EXPECT_EQ(ToJson(back), text);
+  EXPECT_EQ(back.malicious[0].value, Rational(1, 3));
+  EXPECT_EQ(back.malicious[1].seed, 9u);
+  EXPECT_EQ(back.malicious[2].side, -1);
+  EXPECT_EQ(back.malicious[2].targets, std::vector<int>{5});
+  EXPECT_EQ(back.malicious[3].up_targets, std::vector<int>{5});
+  EXPECT_EQ(back.malicious[4].objective, AttackObjective::kRate);
+  EXPECT_EQ(back.malicious[4].horizon, 3);
+  EXPECT_EQ(back.malicious[4].omit_times, std::vector<int64_t>{2});
+}
+
+}  // namespace
+}  // namespace dpmsr
