@@ -52,7 +52,9 @@ Scenario Random(int n, int64_t steps) {
   }
   s.delta.assign(n, Rational(0));
   s.updates.assign(n, UpdateSchedule{});
-  s.malicious.push_back({0, MaliciousAgent::Strategy::kPositions, {Rational(100)}, {}});
+  MaliciousAgent m;
+  m.positions = {Rational(100)};
+  s.malicious.push_back(m);
   s.steps = steps;
   return s;
 }
