@@ -1,6 +1,8 @@
 #include "adversaries/measures.h"
 
 #include <algorithm>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "model/debug_check.h"
@@ -35,6 +37,30 @@ void ExtremesWindow::Push(std::vector<Rational> normal_positions) {
     upper_ = std::max(upper_, MaxOf(row));
     lower_ = std::min(lower_, MinOf(row));
   }
+}
+
+Rational BetaLowerBound(const Scenario& s) {
+  if (s.weights == WeightPolicy::kExplicit) {
+    throw std::invalid_argument("BetaLowerBound: needs the kept or the degree weight policy");
+  }
+  const Rational half_t2 = s.T * s.T / 2;
+  int max_degree = 0;
+  for (int i = 0; i < s.num_agents(); ++i) max_degree = std::max(max_degree, s.graph.in_degree(i));
+  std::optional<Rational> beta;
+  auto consider = [&](const Rational& entry) {
+    if (entry != 0 && (!beta || entry < *beta)) beta = entry;
+  };
+  // sum_j a_ij for q neighbours weighted 1/(1 + w), w = q (kept) or the
+  // in-degree d >= q (degree policy): every q <= w <= max_degree.
+  for (int w = 0; w <= max_degree; ++w) {
+    for (int q = 0; q <= w; ++q) {
+      const Rational sum(q, w + 1);
+      if (q > 0) consider(half_t2 * Rational(1, w + 1));
+      consider(2 - s.alpha * s.T - half_t2 * sum);
+      consider(s.alpha * s.T - 1 - half_t2 * sum);
+    }
+  }
+  return *beta;
 }
 
 Rational MaxNormalSpeed(const ExactEngine& engine) {

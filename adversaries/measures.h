@@ -41,6 +41,17 @@ class ExtremesWindow {
   Rational upper_, lower_;
 };
 
+// A lower bound of beta of the proofs of Theorem `NecSufSynch` and
+// Corollary `cor:Synch`: the smallest nonzero entry of [Phi_1k Phi_2k]
+// (Lemma `lemmapositionupdates`) over every trimmed graph the run could
+// use, not only those it used. With weights a_ij (kept: 1/(1 + q) for q
+// kept neighbours, q <= in-degree; degree: 1/(1 + d_i)) the normal rows hold
+// T^2/2 a_ij off the diagonal, 2 - alpha T - T^2/2 sum_j a_ij[k] and
+// alpha T - 1 - T^2/2 sum_j a_ij[k-1] on it; the minimum is taken over
+// every value these can take. Requires the kept or the degree policy
+// (std::invalid_argument otherwise).
+Rational BetaLowerBound(const Scenario& scenario);
+
 // max_i |v_i[k]| over the normal agents.
 Rational MaxNormalSpeed(const ExactEngine& engine);
 

@@ -7,6 +7,8 @@
 //  * Theorem `NecSufSynch`, sufficiency: on (f+1,f+1)-robust graphs, under
 //    every adversary, the normal agents stay in S and x-bar / x-under of
 //    `eqn: SecondOrderVariables` never increase / decrease.
+//  * Corollary `cor:Synch`, from time 1: V contracts by 1 - beta^{n_N} eta
+//    every n_N steps.
 //  * Theorem `NecSufSynch`, necessity: on graphs that are not
 //    (f+1,f+1)-robust (many just below: one edge short of robust), the
 //    attack of the proof keeps S1 at a and S2 at b exactly.
@@ -72,6 +74,36 @@ RC_GTEST_PROP(NecSufSynch, SufficiencyUnderEveryAdversary, ()) {
   const Digraph g = *genRobustDigraph(f, f + 1, f + 1, kMaxAgents);
   const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25});
   CheckSafeAndMonotone(s, SafetyInterval(s), 2, "NecSufSynch-sufficiency");
+}
+
+// Corollary `cor:Synch` counted from time 1 (as printed, from time 0, it
+// fails when the initial velocities are not zero: docs/findings.md, finding
+// 7): V(1 + j n_N) <= (1 - beta^{n_N} eta)^j V(1) with eta = 1/2 and the
+// lower bound of beta over every trimmed graph (adversaries/measures.h).
+RC_GTEST_PROP(CorSynch, ExponentialRateFromTimeOneUnderEveryAdversary, ()) {
+  const int f = *rc::gen::inRange(1, 3);
+  const Digraph g = *genRobustDigraph(f, f + 1, f + 1, kMaxAgents);
+  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25});
+  const int n_normal = s.num_agents() - static_cast<int>(s.malicious.size());
+  Rational beta_power = 1;
+  for (int q = 0; q < n_normal; ++q) beta_power *= BetaLowerBound(s);
+  const Rational factor = 1 - beta_power / 2;
+  AttackRun run(s);
+  ExtremesWindow window(2);
+  window.Push(NormalPositions(run.engine()));
+  Rational v1, bound = 1;
+  while (run.engine().k() < s.steps) {
+    run.Step();
+    window.Push(NormalPositions(run.engine()));
+    const int64_t k = run.engine().k();
+    if (k == 1) v1 = window.V();
+    if (k > 1 && (k - 1) % n_normal == 0) {
+      bound *= factor;
+      const bool holds = window.V() <= bound * v1;
+      if (!holds) RC_LOG() << "V(" << k << ") exceeds the bound";
+      DPMSR_RC_ASSERT_SCENARIO(holds, s, "CorSynch-rate");
+    }
+  }
 }
 
 RC_GTEST_PROP(NecSufSynch, NecessityAttackFreezesTheGroups, ()) {

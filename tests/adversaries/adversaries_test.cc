@@ -17,6 +17,7 @@
 #include "adversaries/kept_range.h"
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
+#include "adversaries/proposition_attack.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "reference/exact_engine.h"
@@ -273,6 +274,85 @@ TEST(NecessityAttackTest, DoesNotExistOnARobustGraph) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "graph");
   }
+}
+
+// Proposition `Prop: Asynch2frobust`, the attack of its proof for f = 1, 2,
+// 3. What the proof claims: G3 sees the malicious G2 always at a, G4 always
+// at b, and "x-hat_i[k] = a and x-hat_j[k] = b for all i in V3 and j in V4".
+// What the exact engine shows: G3 and G1 never move (a and c), so there is
+// no agreement, but G4 does not stay at b: it receives all 4f agents of G1
+// at c and trims only f of them (docs/findings.md).
+TEST(PropositionAttackTest, NoAgreementButG4LeavesB) {
+  for (int f = 1; f <= 3; ++f) {
+    const Scenario s = PropositionAttackScenario(f, 30);
+    AttackRun run(s);
+    const int g2 = 4 * f, g3 = 5 * f, g4 = 6 * f, n = 7 * f;
+    while (run.engine().k() < 30) {
+      run.Step();
+      const ExactEngine& e = run.engine();
+      for (int i = 0; i < g2; ++i) EXPECT_EQ(e.position(i), 5) << "G1, f " << f;
+      for (int i = g3; i < g4; ++i) EXPECT_EQ(e.position(i), 0) << "G3, f " << f;
+      // The faces: every sample of G2 held by G3 is a, by G4 is b.
+      for (int i = g3; i < n; ++i) {
+        for (const HeldSample& h : e.used(i)) {
+          if (h.neighbour < g2 || h.neighbour >= g3) continue;
+          const Rational seen = h.time % 2 == 0 ? Rational(0) : Rational(10);
+          EXPECT_EQ(seen, i < g4 ? 0 : 10) << "agent " << i + 1 << " sampled time " << h.time;
+        }
+      }
+    }
+    for (int i = g4; i < n; ++i) {
+      EXPECT_LT(run.engine().position(i), 10) << "G4 leaves b, f " << f;
+      EXPECT_GT(run.engine().position(i), 5) << "G4 stays above c, f " << f;
+    }
+  }
+}
+
+// Corollary `cor:Synch` as printed, V(k n_N) <= (1 - beta^{n_N} eta)^k V(0),
+// on docs/evidence/cor-synch-initial-velocities.json: the normal agents
+// start together (V(0) = 0) with nonzero velocities, so V(n_N) > 0 refutes
+// it for every beta and eta (docs/findings.md, finding 7). From time 1,
+// where the quantities of `eqn: SecondOrderVariables` are monotone, the
+// contraction holds with the lower bound of beta.
+TEST(CorollarySynchTest, AsPrintedFailsWithInitialVelocitiesAndHoldsFromTimeOne) {
+  Scenario s =
+      LoadScenarioFile(DPMSR_SOURCE_DIR "/docs/evidence/cor-synch-initial-velocities.json");
+  const int n_normal = 3;
+  s.steps = 1 + 2 * n_normal;
+  AttackRun run(s);
+  ExtremesWindow window(2);
+  window.Push(NormalPositions(run.engine()));
+  window.Push(NormalPositions(run.engine()));
+  std::vector<Rational> v = {window.V()};
+  while (run.engine().k() < s.steps) {
+    run.Step();
+    window.Push(NormalPositions(run.engine()));
+    v.push_back(window.V());
+  }
+  EXPECT_EQ(v[0], 0);
+  EXPECT_GT(v[n_normal], 0);  // the printed bound says <= 0
+  const Rational beta = BetaLowerBound(s);
+  EXPECT_GT(beta, 0);
+  Rational beta_power = 1;
+  for (int q = 0; q < n_normal; ++q) beta_power *= beta;
+  const Rational step = 1 - beta_power / 2;  // eta = 1/2
+  Rational c = 1;
+  for (int j = 1; 1 + j * n_normal <= s.steps; ++j) {
+    c *= step;
+    EXPECT_LE(v[1 + j * n_normal], c * v[1]) << "j " << j;
+  }
+}
+
+// beta for the gains of Section `sect: simulations` on the complete graph
+// of 4 agents, by hand: T^2/2 = 0.045, alpha T = 1.101. Off-diagonal
+// 0.045/(1 + w), smallest 0.045/4 = 0.01125 (w = 3); diagonal of Phi_1:
+// 2 - 1.101 - 0.045 q/(w+1) >= 0.899 - 0.045 * 3/4; diagonal of Phi_2:
+// 1.101 - 1 - 0.045 q/(w+1), smallest 0.101 - 0.03375 = 0.06725. So
+// beta >= 0.01125.
+TEST(CorollarySynchTest, BetaLowerBoundByHand) {
+  Scenario s =
+      LoadScenarioFile(DPMSR_SOURCE_DIR "/docs/evidence/cor-synch-initial-velocities.json");
+  EXPECT_EQ(BetaLowerBound(s), Rational(45, 4000));
 }
 
 TEST(StrategyFormatTest, EveryStrategyRoundTripsThroughTheScenarioFormat) {
