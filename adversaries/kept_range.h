@@ -40,8 +40,6 @@ class KeptRangeAdversary : public Adversary {
   // x_m[k+1], holds x_m[k].
   void Choose(const ExactEngine& engine, std::vector<Rational>& next) override;
 
-  const std::map<int, int>& sides() const { return sides_; }
-
  private:
   int index_;
   int agent_;

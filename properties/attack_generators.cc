@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "model/validation.h"
 #include "properties/generators.h"
 #include "robustness/robustness.h"
 
@@ -23,6 +24,17 @@ Digraph Dense(int n, int percent) {
     }
   }
   return Digraph(n, edges);
+}
+
+// Ascending distinct times in 0..max_steps, each with probability 1/4.
+rc::Gen<std::vector<int64_t>> genOmitTimes(int max_steps) {
+  return rc::gen::exec([max_steps] {
+    std::vector<int64_t> times;
+    for (int64_t k = 0; k <= max_steps; ++k) {
+      if (*rc::gen::inRange(0, 4) == 0) times.push_back(k);
+    }
+    return times;
+  });
 }
 
 }  // namespace
@@ -114,15 +126,33 @@ rc::Gen<Scenario> genAttackScenario(const Digraph& g, const AttackShape& shape) 
     const MaliciousAgent strategy = *genAdversary();
     std::vector<int> agents(n);
     for (int i = 0; i < n; ++i) agents[i] = i;
-    const int count = std::min(shape.f, n - 1);
-    for (int q = 0; q < count; ++q) std::swap(agents[q], agents[*rc::gen::inRange(q, n)]);
-    std::vector<int> malicious(agents.begin(), agents.begin() + count);
-    std::sort(malicious.begin(), malicious.end());
+    for (int q = 0; q < n; ++q) std::swap(agents[q], agents[*rc::gen::inRange(q, n)]);
+    s.model = shape.model;
     s.malicious.clear();
-    for (int m : malicious) {
+    for (int m : agents) {
+      if (static_cast<int>(s.malicious.size()) == n - 1) break;
+      if (shape.model == MaliciousModel::kFTotal &&
+          static_cast<int>(s.malicious.size()) == shape.f) {
+        break;
+      }
       MaliciousAgent a = strategy;
       a.agent = m;
-      s.malicious.push_back(a);
+      if (shape.omissions) a.omit_times = *genOmitTimes(shape.max_steps);
+      Scenario trial = s;
+      trial.malicious.push_back(a);
+      std::sort(trial.malicious.begin(), trial.malicious.end(),
+                [](const MaliciousAgent& x, const MaliciousAgent& y) { return x.agent < y.agent; });
+      if (shape.model == MaliciousModel::kFLocal && !ModelWarnings(trial).empty()) continue;
+      s.malicious = std::move(trial.malicious);
+    }
+    if (shape.time_varying) {
+      const int h = *rc::gen::inRange(2, 4);
+      std::vector<std::vector<Edge>> pieces(h);
+      for (const Edge& e : g.edges()) pieces[*rc::gen::inRange(0, h)].push_back(e);
+      for (int p = 0; p < h; ++p) s.edge_sets.push_back({p, Digraph(n, pieces[p])});
+      s.edge_set_period = h;
+      s.tau = h;
+      return s;
     }
     if (shape.asynchronous) {
       s.tau = *rc::gen::inRange(1, 4);

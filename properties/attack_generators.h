@@ -34,11 +34,20 @@ struct AttackShape {
   int f = 1;
   int max_steps = 30;
   bool asynchronous = false;  // staggered periodic updates, tau in 1..3
+  // f-local: as many malicious agents as keep at most f in every normal
+  // agent's neighbourhood (often more than f in all); else f-total.
+  MaliciousModel model = MaliciousModel::kFTotal;
+  bool omissions = false;  // malicious agents omit at random times
+  // Jointly robust time-varying edge sets (Corollary `Cor: Time-varying`):
+  // the edges split at random into h = 2 or 3 pieces, G0[k] = piece k mod h,
+  // tau = h (the corollary's h <= tau), every normal agent updating at
+  // every step; the union over any h consecutive steps is the whole graph.
+  bool time_varying = false;
 };
 
 // A valid scenario on `g`: gains from the dyadic table of
-// properties/generators.h, dyadic x0 and v0, exactly f malicious agents
-// (f-total), all following one generated adversary.
+// properties/generators.h, dyadic x0 and v0, f malicious agents (f-total)
+// or a maximal random f-local set, all following one generated adversary.
 rc::Gen<Scenario> genAttackScenario(const Digraph& g, const AttackShape& shape);
 
 }  // namespace dpmsr

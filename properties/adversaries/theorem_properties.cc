@@ -16,12 +16,18 @@
 //    staggered updates (tau up to 3), under every adversary, the normal
 //    agents stay in S_tau and the windowed x-bar_tau / x-under_tau of
 //    `eqn: DelayVarDefine` never increase / decrease.
+//  * Corollary `Corollory: f-localAsycnronousSecond-Order` and the omissive
+//    faults of the further results: the same with maximal f-local sets and
+//    omissions.
+//  * Corollary `Cor: Time-varying`: the same with jointly robust edge sets.
 //  * The exact-versus-double differential check on frozen attacks of every
 //    strategy.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <string>
+
+#include <fmt/format.h>
 
 #include "adversaries/attack_run.h"
 #include "adversaries/measures.h"
@@ -30,6 +36,8 @@
 #include "properties/attack_generators.h"
 #include "properties/generators.h"
 #include "reference/safety_interval.h"
+#include "robustness/constructions.h"
+#include "robustness/robustness.h"
 
 namespace dpmsr {
 namespace {
@@ -130,9 +138,46 @@ RC_GTEST_PROP(NecSufSynch, NecessityAttackFreezesTheGroups, ()) {
 RC_GTEST_PROP(DelaySuf, SufficiencyUnderEveryAdversaryWithAsynchrony, ()) {
   const int f = 1;
   const Digraph g = *genRobustDigraph(f, 2 * f + 1, 1, kMaxAgents);
-  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25, .asynchronous = true});
+  const bool omissions = *rc::gen::arbitrary<bool>();
+  const Scenario s = *genAttackScenario(
+      g, {.f = f, .max_steps = 25, .asynchronous = true, .omissions = omissions});
   CheckSafeAndMonotone(s, DelaySafetyInterval(s), static_cast<int>(s.tau) + 2,
                        "DelaySuf-sufficiency");
+  RC_TAG(omissions ? "with omissions" : "no omissions");
+}
+
+// Corollary `Corollory: f-localAsycnronousSecond-Order`: the same with a
+// maximal f-local malicious set (at most f in every normal agent's
+// neighbourhood), with and without omissions, on the circulants C(14, 3) and
+// C(16, 3) (each agent receives i +- 1..3; 3-robust, decided exactly), where
+// agents 7 apart share no out-neighbour, so an f-local set holds more than f.
+RC_GTEST_PROP(FLocalAsynchronous, SufficiencyUnderEveryAdversary, ()) {
+  const int f = 1;
+  const Digraph g = CirculantGraph(*rc::gen::element(14, 16), 3);
+  RC_ASSERT(DecideRobustness(g, 2 * f + 1, 1).verdict == Verdict::kRobust);
+  const Scenario s = *genAttackScenario(g, {.f = f,
+                                            .max_steps = 25,
+                                            .asynchronous = true,
+                                            .model = MaliciousModel::kFLocal,
+                                            .omissions = *rc::gen::arbitrary<bool>()});
+  // The worst-case search of more than two colluders is too slow for the
+  // budget (candidates^agents combinations per step).
+  RC_PRE(s.malicious[0].strategy != MaliciousAgent::Strategy::kWorstCase ||
+         s.malicious.size() <= 2);
+  CheckSafeAndMonotone(s, DelaySafetyInterval(s), static_cast<int>(s.tau) + 2,
+                       "f-local-asynchronous");
+  RC_TAG(s.malicious.size() > static_cast<size_t>(f) ? "more than f in all" : "at most f in all");
+}
+
+// Corollary `Cor: Time-varying`: G0[k] cycles through h = 2 or 3 random
+// pieces of a 3-robust graph (jointly 3-robust with horizon h), tau = h:
+// S_tau and the windowed monotone quantities under every adversary.
+RC_GTEST_PROP(TimeVarying, SufficiencyUnderEveryAdversary, ()) {
+  const int f = 1;
+  const Digraph g = *genRobustDigraph(f, 2 * f + 1, 1, kMaxAgents);
+  const Scenario s = *genAttackScenario(g, {.f = f, .max_steps = 25, .time_varying = true});
+  CheckSafeAndMonotone(s, DelaySafetyInterval(s), static_cast<int>(s.tau) + 2, "time-varying");
+  RC_TAG(fmt::format("h = {}", s.edge_set_period));
 }
 
 // The frozen attack is an ordinary scenario: the fast engine must agree with
