@@ -74,6 +74,7 @@ case "${1:-}" in
     install_packages
     build release
     bench/run_benchmarks.sh build/release
+    bench/adversaries/attack_bench.sh build/release/cli/dpmsr
     ;;
   *)
     echo "usage: $0 main|test|bench|check-format" >&2

@@ -314,7 +314,7 @@ void RunAttack(const AttackOptions& o) {
     } else {
       const RatedSet worst = WorstMaliciousSet(s, strategy, kRatingSteps, "--malicious");
       malicious = worst.agents;
-      chosen_by = fmt::format("rated worst of {} sets of {} agents by V after {} steps",
+      chosen_by = fmt::format("rated worst of {} sets ({} agents each) by V after {} steps",
                               worst.sets_rated, s.f, std::min(steps, kRatingSteps));
     }
     SetMalicious(s, malicious, strategy);
