@@ -1,5 +1,6 @@
 // dpmsr: the command-line front end. Every error in the input is reported
-// as "error: FIELD: what is wrong" with exit status 2.
+// as "error: FIELD: what is wrong" with exit status 2 (an option CLI11
+// refuses as "error: " and CLI11's message, which names it, also status 2).
 #include <iostream>
 
 #include <fmt/format.h>
@@ -25,8 +26,18 @@ int main(int argc, char** argv) {
   dpmsr::AddAttackCommand(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Options CLI11 itself refuses (not a number, not a choice, unknown,
+    // missing): bad input like any other, exit 2. Its message names the
+    // option ("Could not convert: --steps = abc").
+    fmt::print(std::cerr, "error: {}\n", e.what());
+    return 2;
   } catch (const dpmsr::InputError& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 2;

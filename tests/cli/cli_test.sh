@@ -71,13 +71,23 @@ run simulate --example paper-sync-dpmsr --decimal 0 --csv -
 expect_error "--decimal 0" 2 "error: --decimal: must be >= 1, got 0"
 if [ -s "$work/out" ]; then fail "--decimal 0: wrote a CSV anyway"; fi
 
-# --- options CLI11 itself refuses: non-zero exit, the option named
-run simulate --example paper-sync-dpmsr --decimal abc
-if [ "$status" -eq 0 ]; then fail "--decimal abc: exit status 0"; fi
-if ! grep -qF -- "--decimal" "$work/err"; then fail "--decimal abc: stderr lacks --decimal"; fi
-run simulate --example paper-sync-dpmsr --engine double
-if [ "$status" -eq 0 ]; then fail "--engine double: exit status 0"; fi
-if ! grep -qF -- "--engine" "$work/err"; then fail "--engine double: stderr lacks --engine"; fi
+# --- options CLI11 itself refuses: exit 2, "error: ", the option named
+for args in "simulate --example paper-sync-dpmsr --decimal abc:--decimal" \
+            "simulate --example paper-sync-dpmsr --engine double:--engine" \
+            "simulate --example paper-sync-dpmsr --no-such-option:--no-such-option" \
+            "attack x --f 1 --strategy constant --horizon abc:--horizon" \
+            "robustness - --r x:--r"; do
+  option=${args##*:}
+  # shellcheck disable=SC2086
+  run ${args%:*} < /dev/null
+  if [ "$status" -ne 2 ]; then fail "${args%:*}: exit status $status, expected 2"; fi
+  if ! head -c 7 "$work/err" | grep -qF "error: "; then fail "${args%:*}: stderr lacks 'error: '"; fi
+  if ! grep -qF -- "$option" "$work/err"; then fail "${args%:*}: stderr lacks $option"; fi
+done
+run --version
+if [ "$status" -ne 0 ]; then fail "--version: exit status $status"; fi
+run simulate --help
+if [ "$status" -ne 0 ]; then fail "simulate --help: exit status $status"; fi
 
 # --- --steps overrides the scenario and is validated like it
 run simulate --example paper-sync-dpmsr --steps -3
