@@ -13,8 +13,6 @@
 namespace dpmsr {
 namespace {
 
-constexpr int kUniformBits = 20;
-
 // C(n, k), or kMaxRatedSets + 1 once it exceeds kMaxRatedSets.
 long CappedBinomial(int n, int k) {
   long c = 1;
@@ -38,22 +36,23 @@ Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t s
   s.model = model;
   s.steps = steps;
   Random random(seed);
-  const Rational step = Rational(10) / Rational(BigInt(1) << kUniformBits);
-  for (int i = 0; i < n; ++i) {
-    s.x0.push_back(step * Rational(random.Below((uint64_t{1} << kUniformBits) + 1)));
-  }
+  const DyadicUniform uniform(0, 10);
+  for (int i = 0; i < n; ++i) s.x0.push_back(uniform(random));
   s.v0.assign(n, Rational(0));
   s.delta.assign(n, Rational(0));
   s.updates.assign(n, UpdateSchedule{});
-  if (async_tau && *async_tau > 0) {
-    s.tau = *async_tau;
-    for (int i = 0; i < n; ++i) {
-      s.updates[i].kind = UpdateSchedule::Kind::kPeriodic;
-      s.updates[i].period = *async_tau + 1;
-      s.updates[i].offset = i % (*async_tau + 1);
-    }
-  }
+  if (async_tau && *async_tau > 0) StaggerUpdates(s, *async_tau);
   return s;
+}
+
+void StaggerUpdates(Scenario& s, int64_t tau) {
+  s.tau = tau;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (s.IsMalicious(i)) continue;
+    s.updates[i].kind = UpdateSchedule::Kind::kPeriodic;
+    s.updates[i].period = tau + 1;
+    s.updates[i].offset = i % (tau + 1);
+  }
 }
 
 void SetMalicious(Scenario& s, const std::vector<int>& agents, const MaliciousAgent& strategy) {

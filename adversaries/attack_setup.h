@@ -24,6 +24,11 @@ namespace dpmsr {
 Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t steps,
                         std::optional<int64_t> async_tau, uint64_t seed);
 
+// The staggered schedule of AttackScenario on an existing scenario: tau,
+// and every normal agent i updating every tau + 1 steps at offset
+// i mod (tau + 1). Requires tau >= 1.
+void StaggerUpdates(Scenario& scenario, int64_t tau);
+
 // Makes exactly `agents` (0-based) malicious, each a copy of `strategy`
 // with its agent number set.
 void SetMalicious(Scenario& scenario, const std::vector<int>& agents,

@@ -3,11 +3,6 @@
 #include <utility>
 
 namespace dpmsr {
-namespace {
-
-constexpr int kRandomBits = 20;
-
-}  // namespace
 
 void ScriptedAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
   next[index_] = positions_[static_cast<size_t>(engine.k()) % positions_.size()];
@@ -18,13 +13,10 @@ void ConstantAdversary::Choose(const ExactEngine&, std::vector<Rational>& next) 
 }
 
 RandomAdversary::RandomAdversary(int index, const Rational& lo, const Rational& hi, uint64_t seed)
-    : index_(index),
-      lo_(lo),
-      step_((hi - lo) / Rational(BigInt(1) << kRandomBits)),
-      random_(seed) {}
+    : index_(index), uniform_(lo, hi), random_(seed) {}
 
 void RandomAdversary::Choose(const ExactEngine&, std::vector<Rational>& next) {
-  next[index_] = lo_ + step_ * Rational(random_.Below((uint64_t{1} << kRandomBits) + 1));
+  next[index_] = uniform_(random_);
 }
 
 }  // namespace dpmsr

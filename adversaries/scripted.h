@@ -45,7 +45,7 @@ class RandomAdversary : public Adversary {
 
  private:
   int index_;
-  Rational lo_, step_;
+  DyadicUniform uniform_;
   Random random_;
 };
 

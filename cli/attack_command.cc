@@ -137,15 +137,6 @@ Input ReadInput(const AttackOptions& o) {
   return {std::move(graphs[0]), std::nullopt};
 }
 
-// Normal update schedules of --async --tau TAU (adversaries/attack_setup.h).
-void MakeAsynchronous(Scenario& s, int64_t tau) {
-  const Scenario staggered = AttackScenario(s.graph, s.f, s.model, s.steps, tau, /*seed=*/0);
-  s.tau = staggered.tau;
-  for (int i = 0; i < s.num_agents(); ++i) {
-    if (!s.IsMalicious(i)) s.updates[i] = staggered.updates[i];
-  }
-}
-
 struct Outcome {
   Rational initial_spread, final_spread, max_speed;
   bool inside = true;
@@ -293,7 +284,7 @@ void RunAttack(const AttackOptions& o) {
     necessity = BuildNecessityAttack(input.graph, *o.f, T, alpha, steps);
     s = necessity->scenario;
     s.model = model;
-    if (o.async) MakeAsynchronous(s, *o.tau);
+    if (o.async) StaggerUpdates(s, *o.tau);
     for (const MaliciousAgent& m : s.malicious) malicious.push_back(m.agent);
     chosen_by = "X_S1 and X_S2 of the certificate";
   } else {
@@ -303,7 +294,7 @@ void RunAttack(const AttackOptions& o) {
       s.model = model;
       s.steps = steps;
       s.malicious.clear();
-      if (o.async) MakeAsynchronous(s, *o.tau);
+      if (o.async) StaggerUpdates(s, *o.tau);
     } else {
       s = AttackScenario(input.graph, *o.f, model, steps,
                          o.async ? std::optional<int64_t>(*o.tau) : std::nullopt, o.seed);

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "model/debug_check.h"
+#include "model/rational.h"
 
 namespace dpmsr {
 
@@ -43,6 +44,23 @@ class Random {
 
  private:
   uint64_t state_;
+};
+
+// The dyadic grid of [lo, hi] that the "uniform" value generator of the
+// scenario format draws from: lo + (hi - lo) m / 2^20 with m uniform in
+// 0..2^20, exact, and dyadic when lo and hi are (so that the exact and the
+// double engine start from identical states). Requires lo <= hi.
+class DyadicUniform {
+ public:
+  static constexpr int kBits = 20;
+  DyadicUniform(const Rational& lo, const Rational& hi)
+      : lo_(lo), step_((hi - lo) / Rational(BigInt(1) << kBits)) {}
+  Rational operator()(Random& random) const {
+    return lo_ + step_ * Rational(random.Below((uint64_t{1} << kBits) + 1));
+  }
+
+ private:
+  Rational lo_, step_;
 };
 
 }  // namespace dpmsr

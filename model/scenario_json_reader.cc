@@ -34,11 +34,6 @@ using internal::RejectUnknownKeys;
 using internal::RequireKeys;
 using nlohmann::json;
 
-// Resolution of the "uniform" value generator: values are lo + (hi - lo) m /
-// 2^20 with m uniform in 0..2^20, exact rationals (dyadic when lo and hi are,
-// so both engines start from identical states).
-constexpr int kUniformBits = 20;
-
 // {"generator": "uniform", "lo": a, "hi": b, "seed": s} (seed >= 0) for n agents.
 std::vector<Rational> ReadUniformValues(const json& v, const std::string& field, int n) {
   ReadObject(v, field, {"generator", "lo", "hi", "seed"}, {"lo", "hi"});
@@ -50,9 +45,9 @@ std::vector<Rational> ReadUniformValues(const json& v, const std::string& field,
   }
   const int64_t seed = v.contains("seed") ? ReadInt(v["seed"], field + ".seed", 0, INT64_MAX) : 0;
   Random rng(static_cast<uint64_t>(seed));
-  const Rational step = (hi - lo) / Rational(BigInt(1) << kUniformBits);
+  const DyadicUniform uniform(lo, hi);
   std::vector<Rational> out(n);
-  for (Rational& x : out) x = lo + step * Rational(rng.Below((uint64_t{1} << kUniformBits) + 1));
+  for (Rational& x : out) x = uniform(rng);
   return out;
 }
 
