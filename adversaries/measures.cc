@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "model/debug_check.h"
 
 namespace dpmsr {
@@ -72,6 +74,16 @@ Rational MaxNormalSpeed(const ExactEngine& engine) {
     out = std::max(out, v < 0 ? Rational(-v) : v);
   }
   return out;
+}
+
+Rational SpeedBoundFactor(const Scenario& s) {
+  const Rational alpha_t = s.alpha * s.T;
+  if (alpha_t >= 2) {
+    throw std::invalid_argument(
+        fmt::format("SpeedBoundFactor: needs alpha T < 2, got {}", FormatExact(alpha_t)));
+  }
+  const Rational damping = alpha_t > 1 ? Rational(alpha_t - 1) : Rational(1 - alpha_t);
+  return (2 * damping + s.T * s.T) / (s.T * (2 - alpha_t));
 }
 
 }  // namespace dpmsr

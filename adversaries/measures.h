@@ -55,6 +55,22 @@ Rational BetaLowerBound(const Scenario& scenario);
 // max_i |v_i[k]| over the normal agents.
 Rational MaxNormalSpeed(const ExactEngine& engine);
 
+// The factor c of the speed bound max_i |v_i[k]| <= c V(k) for k >= 1, V of
+// ExtremesWindow over the times k - tau - 1 .. k (window tau + 2; for tau = 0
+// the V of `eqn: SecondOrderVariables`): what turns agreement of the
+// positions into agreement of the velocities. Derivation: with u_i[k-1] =
+// s_i - alpha v_i[k-1], s_i = sum_j a_ij (x-hat_j[t_j] - x-hat_i[k-1]) over
+// the kept samples, eliminating v_i[k-1] from the two rows of
+// `eqn: SecondOrderDynamicsDicrete` gives
+//   v_i[k] = (1 - alpha T) / (T (1 - alpha T / 2)) (x-hat_i[k] - x-hat_i[k-1])
+//            + T / (2 - alpha T) s_i.
+// Kept samples lie in the normal range of their times (the trimming removes
+// whatever lies beyond it) and sum_j a_ij <= 1, so |s_i| <= V(k), as is the
+// position difference; hence c = (2 |1 - alpha T| + T^2) / (T (2 - alpha T)).
+// Requires alpha T < 2, which `eqn:alpha_T` implies (std::invalid_argument
+// otherwise).
+Rational SpeedBoundFactor(const Scenario& scenario);
+
 }  // namespace dpmsr
 
 #endif  // DPMSR_ADVERSARIES_MEASURES_H_
