@@ -355,6 +355,34 @@ TEST(CorollarySynchTest, BetaLowerBoundByHand) {
   EXPECT_EQ(BetaLowerBound(s), Rational(45, 4000));
 }
 
+// The speed bound factor (2 |1 - alpha T| + T^2) / (T (2 - alpha T)) by
+// hand: the paper's gains T = 0.3, alpha = 3.67 give (0.202 + 0.09) /
+// (0.3 * 0.899) = 2920/2697; T = 1, alpha = 3/2 give (1 + 1) / (1/2) = 4.
+// And the bound itself on one step written out: two agents, no trimming
+// (f = 0), x-hat = (0, 1), v = (1, 0), T = 1, alpha = 3/2, kept weights
+// 1/2: u_1 = (1 - 0)/2 - 3/2 = -1, v_1[1] = 0, x_1[1] = 1 + 1/2 (-1) = 1/2;
+// u_2 = (0 - 1)/2 = -1/2, v_2[1] = -1/2, x_2[1] = 1 - 1/4 = 3/4. V(1) over
+// times 0 and 1 is 1 - 0 = 1 and max |v[1]| = 1/2 <= 4 V(1).
+TEST(SpeedBoundTest, FactorByHandAndOneStep) {
+  Scenario s =
+      LoadScenarioFile(DPMSR_SOURCE_DIR "/docs/evidence/cor-synch-initial-velocities.json");
+  EXPECT_EQ(SpeedBoundFactor(s), Rational(2920, 2697));
+  s = Attack(Complete(2), 0, {}, Strategy(S::kConstant), 1);
+  s.T = 1;
+  s.alpha = Rational(3, 2);
+  s.x0 = {Rational(0), Rational(1)};
+  s.v0 = {Rational(1), Rational(0)};
+  EXPECT_EQ(SpeedBoundFactor(s), Rational(4));
+  ExactEngine engine(s);
+  engine.Step();
+  EXPECT_EQ(engine.position(0), Rational(1, 2));
+  EXPECT_EQ(engine.position(1), Rational(3, 4));
+  EXPECT_EQ(engine.velocity(0), Rational(0));
+  EXPECT_EQ(engine.velocity(1), Rational(-1, 2));
+  s.alpha = 2;
+  EXPECT_THROW(SpeedBoundFactor(s), std::invalid_argument);
+}
+
 TEST(StrategyFormatTest, EveryStrategyRoundTripsThroughTheScenarioFormat) {
   Scenario s = Attack(Complete(6), 2, {0, 1, 2, 3, 4}, Strategy(S::kConstant), 4);
   s.malicious[0] = Strategy(S::kConstant, 0);
