@@ -22,6 +22,11 @@ class Adversary {
   // by adversaries called before this one (AttackRun calls the colluding
   // worst-case search last, so it sees the others' choices).
   virtual void Choose(const ExactEngine& engine, std::vector<Rational>& next) = 0;
+  // The update decisions and delays this adversary chose with its last
+  // Choose for the coming step, or nullptr when it leaves them to the
+  // scenario. At most one adversary of a run chooses them (the colluding
+  // worst-case search).
+  virtual const StepTiming* timing() const { return nullptr; }
 };
 
 }  // namespace dpmsr

@@ -1,5 +1,6 @@
 #include "adversaries/attack_run.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "adversaries/kept_range.h"
@@ -99,8 +100,17 @@ AttackRun::AttackRun(Scenario scenario)
 void AttackRun::Step() {
   std::vector<Rational> next;
   for (const MaliciousAgent& m : scenario_.malicious) next.push_back(engine_.position(m.agent));
-  for (const auto& adversary : adversaries_) adversary->Choose(engine_, next);
-  engine_.Step(next);
+  const StepTiming* timing = nullptr;
+  for (const auto& adversary : adversaries_) {
+    adversary->Choose(engine_, next);
+    if (adversary->timing()) timing = adversary->timing();
+  }
+  if (timing) {
+    engine_.Step(next, *timing);
+    timings_.push_back(*timing);
+  } else {
+    engine_.Step(next);
+  }
   for (size_t m = 0; m < next.size(); ++m) trajectory_[m].push_back(std::move(next[m]));
 }
 
@@ -117,6 +127,34 @@ Scenario AttackRun::Frozen() const {
     m = ScriptedAgent(m.agent, std::move(positions), m.omit_times);
   }
   s.steps = engine_.k();
+  if (timings_.empty()) return s;
+  const int64_t steps = s.steps;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (s.IsMalicious(i)) continue;
+    s.updates[i].kind = UpdateSchedule::Kind::kTimes;
+    s.updates[i].times.clear();
+    for (int64_t k = 0; k < steps; ++k) {
+      if (timings_[k].update[i]) s.updates[i].times.push_back(k);
+    }
+  }
+  s.delays.clear();
+  for (int e = 0; e < s.graph.num_edges(); ++e) {
+    const Edge& edge = s.graph.edges()[e];
+    if (s.IsMalicious(edge.to)) continue;
+    EdgeDelay delay{edge, std::vector<int64_t>(steps, 0)};
+    bool any = false;
+    for (int64_t k = 0; k < steps; ++k) {
+      // A value omitted at k was not received: its delay is left 0, so that
+      // the frozen effective delays are the ones the engine checked.
+      const int m = s.MaliciousIndex(edge.from);
+      const bool omitted = m >= 0 && s.malicious[m].OmitsAt(k);
+      if (timings_[k].update[edge.to] && !omitted) delay.delays[k] = timings_[k].delay[e];
+      any = any || delay.delays[k] != 0;
+    }
+    if (any) s.delays.push_back(std::move(delay));
+  }
+  std::sort(s.delays.begin(), s.delays.end(),
+            [](const EdgeDelay& a, const EdgeDelay& b) { return a.edge < b.edge; });
   return s;
 }
 

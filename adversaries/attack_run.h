@@ -42,8 +42,10 @@ class AttackRun {
   const std::vector<Rational>& trajectory(int m) const { return trajectory_[m]; }
 
   // The run so far as a scripted scenario: each malicious agent's positions
-  // are x_m[1..k] (x_m[0] when k = 0), steps = k, everything else as given.
-  // Rerunning it reproduces the run exactly for k steps.
+  // are x_m[1..k] (x_m[0] when k = 0), steps = k, and when the adversary
+  // chose the timing, each normal agent's update times (a list) and each
+  // edge's delays (one per step, 0 where its receiver held); everything
+  // else as given. Rerunning it reproduces the run exactly for k steps.
   Scenario Frozen() const;
 
  private:
@@ -51,6 +53,7 @@ class AttackRun {
   ExactEngine engine_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;
   std::vector<std::vector<Rational>> trajectory_;
+  std::vector<StepTiming> timings_;  // per step, when an adversary chose them
 };
 
 }  // namespace dpmsr

@@ -26,7 +26,7 @@ long CappedBinomial(int n, int k) {
 }  // namespace
 
 Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t steps,
-                        std::optional<int64_t> async_tau, uint64_t seed) {
+                        uint64_t seed) {
   const int n = g.num_agents();
   Scenario s;
   s.graph = g;
@@ -41,7 +41,6 @@ Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t s
   s.v0.assign(n, Rational(0));
   s.delta.assign(n, Rational(0));
   s.updates.assign(n, UpdateSchedule{});
-  if (async_tau && *async_tau > 0) StaggerUpdates(s, *async_tau);
   return s;
 }
 

@@ -5,7 +5,6 @@
 #define DPMSR_ADVERSARIES_ATTACK_SETUP_H_
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,16 +16,14 @@ namespace dpmsr {
 // The scenario of an attack on g: the paper's gains T = 0.3, alpha = 3.67
 // (Section `sect: simulations`), x0 uniform on the dyadic grid of [0, 10]
 // seeded by `seed` (the "uniform" value generator of the scenario format),
-// v0 = 0, no malicious agent yet. With `async_tau`, normal agent i updates
-// every tau + 1 steps at offset i mod (tau + 1) (staggered, so neighbours
-// sample at different times) and holds its samples in between, with no
-// transmission delay; the bound is tau.
+// v0 = 0, every agent updating at every step, no malicious agent yet.
 Scenario AttackScenario(const Digraph& g, int f, MaliciousModel model, int64_t steps,
-                        std::optional<int64_t> async_tau, uint64_t seed);
+                        uint64_t seed);
 
-// The staggered schedule of AttackScenario on an existing scenario: tau,
-// and every normal agent i updating every tau + 1 steps at offset
-// i mod (tau + 1). Requires tau >= 1.
+// The staggered schedule of an asynchronous attack: tau, and every normal
+// agent i updating every tau + 1 steps at offset i mod (tau + 1) (so
+// neighbours sample at different times), holding its samples in between,
+// with no transmission delay. Requires tau >= 1.
 void StaggerUpdates(Scenario& scenario, int64_t tau);
 
 // Makes exactly `agents` (0-based) malicious, each a copy of `strategy`

@@ -1,7 +1,9 @@
 #include "adversaries/worst_case.h"
 
 #include <algorithm>
+#include <iterator>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include <fmt/format.h>
@@ -29,13 +31,31 @@ WorstCaseAdversary::WorstCaseAdversary(const Scenario& s, std::vector<int> indic
   const MaliciousAgent& first = s.malicious[indices_.front()];
   objective_ = first.objective;
   horizon_ = first.horizon;
+  adversarial_timing_ = first.adversarial_timing;
   for (int index : indices_) {
     const MaliciousAgent& m = s.malicious[index];
-    if (m.objective != objective_ || m.horizon != horizon_) {
+    if (m.objective != objective_ || m.horizon != horizon_ ||
+        m.adversarial_timing != adversarial_timing_) {
       throw InputError(fmt::format("malicious.{}", m.agent + 1),
-                       fmt::format("the worst-case agents collude and need one objective and one "
-                                   "horizon; agent {} has others than agent {}",
+                       fmt::format("the worst-case agents collude and need one objective, one "
+                                   "horizon and one timing; agent {} has others than agent {}",
                                    m.agent + 1, first.agent + 1));
+    }
+  }
+  if (adversarial_timing_) {
+    const std::string field = fmt::format("malicious.{}.timing", first.agent + 1);
+    if (s.tau < 1) {
+      throw InputError(field, "adversarial timing chooses delays in [0, tau]: needs tau >= 1");
+    }
+    if (!s.delays.empty()) {
+      throw InputError(field, "adversarial timing chooses the delays; the scenario lists some");
+    }
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (!s.IsMalicious(i) && s.updates[i].kind != UpdateSchedule::Kind::kEveryStep) {
+        throw InputError(field, fmt::format("adversarial timing chooses the update times; the "
+                                            "scenario gives agent {} a schedule",
+                                            i + 1));
+      }
     }
   }
   const bool asynchronous = s.IsAsynchronous() || s.tau > 0;
@@ -85,8 +105,9 @@ std::vector<std::vector<Rational>> WorstCaseAdversary::Candidates(const ExactEng
 // The objective after holding `next` from `engine` until horizon_ steps
 // after it first acts: x_m[k+1] enters the normal agents' inputs at k+1, so
 // their positions feel it from k+2 on, and the copy runs horizon_ + 1 steps.
-Rational WorstCaseAdversary::Score(const ExactEngine& engine,
-                                   const std::vector<Rational>& next) const {
+std::pair<Rational, Rational> WorstCaseAdversary::Score(const ExactEngine& engine,
+                                                        const std::vector<Rational>& next,
+                                                        std::optional<TimingRule> rule) const {
   ExactEngine ahead = engine;
   ExtremesWindow window(window_);
   std::vector<Rational> before = NormalPositions(ahead);
@@ -94,36 +115,48 @@ Rational WorstCaseAdversary::Score(const ExactEngine& engine,
   Rational previous_v = window.V();
   Rational slowest = 1;
   for (int l = 0; l <= horizon_; ++l) {
-    ahead.Step(next);
+    if (rule) {
+      ahead.Step(next, MakeTiming(ahead, *rule));
+    } else {
+      ahead.Step(next);
+    }
     window.Push(NormalPositions(ahead));
     const Rational v = window.V();
     const Rational ratio = previous_v == 0 ? Rational(1) : v / previous_v;
     if (l == 0 || ratio < slowest) slowest = ratio;
     previous_v = v;
   }
+  const std::vector<Rational> last = NormalPositions(ahead);
+  const Rational last_spread = MaxOf(last) - MinOf(last);
   switch (objective_) {
     case AttackObjective::kSpread:
-      return window.V();
+      return {window.V(), last_spread};
     case AttackObjective::kBias:
-      return Abs(Mean(NormalPositions(ahead)) - initial_mean_);
+      return {Abs(Mean(last) - initial_mean_), last_spread};
     case AttackObjective::kRate:
-      return slowest;
+      return {slowest, last_spread};
   }
-  return 0;
+  return {0, 0};
 }
 
 void WorstCaseAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
   const std::vector<std::vector<Rational>> candidates = Candidates(engine);
+  std::vector<std::optional<TimingRule>> rules = {std::nullopt};
+  if (adversarial_timing_) rules.assign(std::begin(kTimingRules), std::end(kTimingRules));
   std::vector<size_t> at(indices_.size(), 0);
-  std::optional<Rational> best_score;
+  std::optional<std::pair<Rational, Rational>> best_score;
   std::vector<Rational> best = next;
+  std::optional<TimingRule> best_rule;
   std::vector<Rational> trial = next;
   while (true) {
     for (size_t a = 0; a < indices_.size(); ++a) trial[indices_[a]] = candidates[a][at[a]];
-    const Rational score = Score(engine, trial);
-    if (!best_score || score > *best_score) {
-      best_score = score;
-      best = trial;
+    for (const std::optional<TimingRule>& rule : rules) {
+      const std::pair<Rational, Rational> score = Score(engine, trial, rule);
+      if (!best_score || score > *best_score) {
+        best_score = score;
+        best = trial;
+        best_rule = rule;
+      }
     }
     // Next combination, the last agent's candidate varying fastest.
     size_t a = indices_.size();
@@ -131,6 +164,8 @@ void WorstCaseAdversary::Choose(const ExactEngine& engine, std::vector<Rational>
     if (a == 0) break;
   }
   next = std::move(best);
+  timing_.reset();
+  if (best_rule) timing_ = MakeTiming(engine, *best_rule);
 }
 
 }  // namespace dpmsr

@@ -22,15 +22,27 @@
 //   rate    min over l = k+1..t of V[l] / V[l-1] (1 when V[l-1] = 0): the
 //           fastest contraction of V in the look-ahead, which the attack
 //           keeps as slow as it can.
-// Ties go to the first combination in ascending candidate order.
+// A tie of the objective goes to the larger spread of x-hat^N[t] alone (the
+// windowed V is often set by the oldest times of its window, which the
+// choice cannot move: then the last positions still tell the combinations
+// apart), and a tie of both to the first combination in ascending candidate
+// order.
+//
+// With "timing": "adversarial" the search also tries every timing rule of
+// adversarial/timing.h for each combination (the rule applied again at
+// every step of the look-ahead) and the run takes the best pair: the
+// update times and delays become the adversary's, within tau.
 //
 // Needs to know: everything (it simulates the normal agents exactly).
 #ifndef DPMSR_ADVERSARIES_WORST_CASE_H_
 #define DPMSR_ADVERSARIES_WORST_CASE_H_
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "adversaries/adversary.h"
+#include "adversaries/timing.h"
 #include "model/scenario.h"
 
 namespace dpmsr {
@@ -43,14 +55,20 @@ inline constexpr long kMaxWorstCaseCombinations = 1'000'000;
 class WorstCaseAdversary : public Adversary {
  public:
   // Moves the malicious indices `indices` of `scenario` together (every one
-  // of strategy kWorstCase with the same objective and horizon, else
-  // InputError naming the agent).
+  // of strategy kWorstCase with the same objective, horizon and timing, else
+  // InputError naming the agent). Adversarial timing needs tau >= 1 and a
+  // scenario without update schedules or delays (InputError otherwise).
   WorstCaseAdversary(const Scenario& scenario, std::vector<int> indices);
   void Choose(const ExactEngine& engine, std::vector<Rational>& next) override;
+  const StepTiming* timing() const override { return timing_ ? &*timing_ : nullptr; }
 
  private:
   std::vector<std::vector<Rational>> Candidates(const ExactEngine& engine) const;
-  Rational Score(const ExactEngine& engine, const std::vector<Rational>& next) const;
+  // The objective after the look-ahead, under `rule` (nullopt: the
+  // scenario's timing), and the spread of x-hat^N at its end, which breaks
+  // ties of the objective.
+  std::pair<Rational, Rational> Score(const ExactEngine& engine, const std::vector<Rational>& next,
+                                      std::optional<TimingRule> rule) const;
 
   std::vector<int> indices_;
   AttackObjective objective_;
@@ -58,6 +76,8 @@ class WorstCaseAdversary : public Adversary {
   Rational safe_lo_, safe_hi_;
   Rational initial_mean_;
   int window_;
+  bool adversarial_timing_;
+  std::optional<StepTiming> timing_;  // chosen by the last Choose
 };
 
 }  // namespace dpmsr

@@ -41,6 +41,7 @@ struct AttackOptions {
   std::optional<int64_t> tau;
   std::string objective = "spread";
   int horizon = 1;
+  std::string timing = "scenario";
   std::string side = "up";
   std::optional<int64_t> steps;
   uint64_t seed = 1;
@@ -84,6 +85,11 @@ MaliciousAgent StrategyOf(const AttackOptions& o) {
                      fmt::format("{} is outside [1, {}]", o.horizon, kMaxAttackHorizon));
   }
   a.horizon = o.horizon;
+  a.adversarial_timing =
+      Choice<bool>("--timing", o.timing, {{"scenario", false}, {"adversarial", true}});
+  if (a.adversarial_timing && a.strategy != S::kWorstCase) {
+    throw InputError("--timing", "adversarial timing is an option of --strategy worst-case");
+  }
   // The random attacker moves within the initial range of the bare-graph
   // scenario, [0, 10], seeded by --seed.
   a.lo = 0;
@@ -209,6 +215,7 @@ void Report(const AttackOptions& o, const Scenario& s, const std::vector<int>& m
     j["final_spread"] = ToDouble(r.final_spread);
     j["final_max_speed"] = ToDouble(r.max_speed);
     j["agreed"] = agreed;
+    j["timing"] = o.timing;
     j["inside_safety_interval"] = r.inside;
     if (necessity) {
       const RobustnessPair& c = necessity->certificate;
@@ -259,6 +266,20 @@ void RunAttack(const AttackOptions& o) {
     throw InputError("--tau", o.tau ? fmt::format("must be >= 1, got {}", *o.tau)
                                     : std::string("--async needs --tau TAU (>= 1)"));
   }
+  if (strategy.adversarial_timing && !o.async) {
+    throw InputError("--timing",
+                     "adversarial timing chooses delays within tau: needs --async --tau");
+  }
+  // --async: the staggered schedule, or only the bound tau when the
+  // adversary chooses the timing.
+  auto make_asynchronous = [&](Scenario& s) {
+    if (!o.async) return;
+    if (strategy.adversarial_timing) {
+      s.tau = *o.tau;
+    } else {
+      StaggerUpdates(s, *o.tau);
+    }
+  };
   if (o.steps && *o.steps < 0) {
     throw InputError("--steps", fmt::format("must be >= 0, got {}", *o.steps));
   }
@@ -284,7 +305,7 @@ void RunAttack(const AttackOptions& o) {
     necessity = BuildNecessityAttack(input.graph, *o.f, T, alpha, steps);
     s = necessity->scenario;
     s.model = model;
-    if (o.async) StaggerUpdates(s, *o.tau);
+    make_asynchronous(s);
     for (const MaliciousAgent& m : s.malicious) malicious.push_back(m.agent);
     chosen_by = "X_S1 and X_S2 of the certificate";
   } else {
@@ -294,11 +315,10 @@ void RunAttack(const AttackOptions& o) {
       s.model = model;
       s.steps = steps;
       s.malicious.clear();
-      if (o.async) StaggerUpdates(s, *o.tau);
     } else {
-      s = AttackScenario(input.graph, *o.f, model, steps,
-                         o.async ? std::optional<int64_t>(*o.tau) : std::nullopt, o.seed);
+      s = AttackScenario(input.graph, *o.f, model, steps, o.seed);
     }
+    make_asynchronous(s);
     if (!o.malicious.empty()) {
       malicious = ParseAgentList(o.malicious, n);
       chosen_by = "given";
@@ -343,6 +363,9 @@ void AddAttackCommand(CLI::App& app) {
   cmd->add_option(
       "--horizon", o->horizon,
       fmt::format("worst-case: look-ahead steps, 1..{} (default 1)", kMaxAttackHorizon));
+  cmd->add_option("--timing", o->timing,
+                  "worst-case with --async: scenario (default: staggered updates) or adversarial "
+                  "(the search also chooses update times and delays within tau)");
   cmd->add_option("--side", o->side, "inside-trim: pull the targets up (default) or down");
   cmd->add_option("--steps", o->steps,
                   fmt::format("steps K (default: the scenario's, else {})", kDefaultSteps));

@@ -92,6 +92,10 @@ struct MaliciousAgent {
   // kWorstCase: what is maximised, over how many steps of look-ahead.
   AttackObjective objective = AttackObjective::kSpread;
   int horizon = 1;
+  // kWorstCase: the search also chooses every normal agent's update times
+  // and delays within tau (adversaries/timing.h) instead of taking the
+  // scenario's; the scenario then lists none and has tau >= 1.
+  bool adversarial_timing = false;
   // Times k at which this agent omits its transmission: a normal agent that
   // updates at such k receives nothing from it (omissive fault, Section
   // "Further Results"). Ascending, distinct.

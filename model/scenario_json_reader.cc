@@ -228,7 +228,7 @@ void ReadStrategyParameters(const json& v, const std::string& field, int n, Mali
       if (v.contains("down")) agent.down_targets = ReadAgentList(v["down"], field + ".down", n);
       return;
     case S::kWorstCase:
-      ReadObject(v, field, {"strategy", "objective", "horizon", "omit"}, {});
+      ReadObject(v, field, {"strategy", "objective", "horizon", "timing", "omit"}, {});
       if (v.contains("objective")) {
         agent.objective = ReadChoice<AttackObjective>(v["objective"], field + ".objective",
                                                       {{"spread", AttackObjective::kSpread},
@@ -238,6 +238,10 @@ void ReadStrategyParameters(const json& v, const std::string& field, int n, Mali
       if (v.contains("horizon")) {
         agent.horizon =
             static_cast<int>(ReadInt(v["horizon"], field + ".horizon", 1, kMaxAttackHorizon));
+      }
+      if (v.contains("timing")) {
+        agent.adversarial_timing = ReadChoice<bool>(v["timing"], field + ".timing",
+                                                    {{"scenario", false}, {"adversarial", true}});
       }
       return;
   }

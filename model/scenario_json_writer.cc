@@ -66,6 +66,7 @@ json MaliciousJson(const MaliciousAgent& agent) {
                          : agent.objective == AttackObjective::kBias ? "bias"
                                                                      : "rate"},
            {"horizon", agent.horizon}};
+      if (agent.adversarial_timing) a["timing"] = "adversarial";
       break;
   }
   if (!agent.omit_times.empty()) a["omit"] = agent.omit_times;

@@ -123,7 +123,12 @@ rc::Gen<Scenario> genAttackScenario(const Digraph& g, const AttackShape& shape) 
     s.updates.assign(n, UpdateSchedule{});
     s.delta.assign(n, Rational(0));
     s.steps = *rc::gen::inRange(1, shape.max_steps + 1);
-    const MaliciousAgent strategy = *genAdversary();
+    MaliciousAgent strategy = *genAdversary();
+    // Asynchronous worst-case searches choose the timing themselves half
+    // the time (then no schedule is drawn below).
+    if (shape.asynchronous && strategy.strategy == MaliciousAgent::Strategy::kWorstCase) {
+      strategy.adversarial_timing = *rc::gen::arbitrary<bool>();
+    }
     std::vector<int> agents(n);
     for (int i = 0; i < n; ++i) agents[i] = i;
     for (int q = 0; q < n; ++q) std::swap(agents[q], agents[*rc::gen::inRange(q, n)]);
@@ -156,6 +161,7 @@ rc::Gen<Scenario> genAttackScenario(const Digraph& g, const AttackShape& shape) 
     }
     if (shape.asynchronous) {
       s.tau = *rc::gen::inRange(1, 4);
+      if (strategy.adversarial_timing) return s;
       for (int i = 0; i < n; ++i) {
         if (s.IsMalicious(i)) continue;
         const int64_t period = *rc::gen::inRange<int64_t>(1, s.tau + 2);

@@ -33,7 +33,9 @@ rc::Gen<MaliciousAgent> genAdversary();
 struct AttackShape {
   int f = 1;
   int max_steps = 30;
-  bool asynchronous = false;  // staggered periodic updates, tau in 1..3
+  // Staggered periodic updates, tau in 1..3; a worst-case search chooses
+  // the update times and delays itself half the time.
+  bool asynchronous = false;
   // f-local: as many malicious agents as keep at most f in every normal
   // agent's neighbourhood (often more than f in all); else f-total.
   MaliciousModel model = MaliciousModel::kFTotal;

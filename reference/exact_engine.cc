@@ -51,7 +51,8 @@ ExactEngine::ExactEngine(Scenario scenario)
       held_(n_),
       updated_(n_, false),
       ignored_(n_),
-      missed_(n_, 0) {
+      missed_(n_, 0),
+      oldest_sample_(n_, 0) {
   Validate(scenario_);
   RequireScripted(scenario_);
   delay_index_.assign(scenario_.graph.num_edges(), -1);
@@ -124,10 +125,11 @@ Rational ExactEngine::velocity(int i) const { return Rational(velocity_[i], deno
 // Steps 1-2 of the (asynchronous) DP-MSR algorithm for normal agent i at an
 // update time k: sample x-hat_j[k - tau_ij[k]] of every neighbour in G0[k]
 // that transmitted, trim, and fix the weights a_ij[k] until the next update.
-void ExactEngine::SampleAndTrim(int i, const Digraph& graph) {
+void ExactEngine::SampleAndTrim(int i, const Digraph& graph, const StepTiming* timing) {
   std::vector<int> received;
   std::vector<int64_t> times;
   int missed = 0;
+  oldest_sample_[i] = k_;
   for (int j : graph.in_neighbours(i)) {
     const int m = scenario_.MaliciousIndex(j);
     if (m >= 0 && scenario_.malicious[m].OmitsAt(k_)) {
@@ -135,7 +137,9 @@ void ExactEngine::SampleAndTrim(int i, const Digraph& graph) {
       continue;
     }
     received.push_back(j);
-    times.push_back(k_ - delay(j, i, k_));
+    times.push_back(k_ -
+                    (timing ? timing->delay[scenario_.graph.EdgeIndex(j, i)] : delay(j, i, k_)));
+    oldest_sample_[i] = std::min(oldest_sample_[i], times.back());
   }
   // Relative positions x-hat_j[k - tau_ij] - x-hat_i[k]: numerators over the
   // common denominator D > 0 order exactly as the rationals do.
@@ -180,6 +184,43 @@ void ExactEngine::Step() {
 }
 
 void ExactEngine::Step(const std::vector<Rational>& malicious_next) {
+  Advance(malicious_next, nullptr);
+}
+
+void ExactEngine::Step(const std::vector<Rational>& malicious_next, const StepTiming& timing) {
+  CheckTiming(timing);
+  Advance(malicious_next, &timing);
+}
+
+void ExactEngine::CheckTiming(const StepTiming& timing) const {
+  const Scenario& s = scenario_;
+  if (static_cast<int>(timing.update.size()) != n_ ||
+      static_cast<int>(timing.delay.size()) != s.graph.num_edges()) {
+    throw std::invalid_argument(
+        fmt::format("Step: timing for {} agents and {} edges, the scenario has {} and {}",
+                    timing.update.size(), timing.delay.size(), n_, s.graph.num_edges()));
+  }
+  for (int e = 0; e < s.graph.num_edges(); ++e) {
+    if (timing.delay[e] < 0 || timing.delay[e] > s.tau) {
+      const Edge& edge = s.graph.edges()[e];
+      throw std::invalid_argument(
+          fmt::format("Step: delay {} of edge {} -> {} outside [0, tau = {}]", timing.delay[e],
+                      edge.from + 1, edge.to + 1, s.tau));
+    }
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (s.IsMalicious(i) || timing.update[i]) continue;
+    if (k_ == 0 || k_ - oldest_sample_[i] > s.tau) {
+      throw std::invalid_argument(
+          fmt::format("Step: agent {} holds at k = {} though {}", i + 1, k_,
+                      k_ == 0 ? std::string("every normal agent updates at k = 0")
+                              : fmt::format("its oldest sample is from time {} (tau = {})",
+                                            oldest_sample_[i], s.tau)));
+    }
+  }
+}
+
+void ExactEngine::Advance(const std::vector<Rational>& malicious_next, const StepTiming* timing) {
   const Scenario& s = scenario_;
   if (malicious_next.size() != s.malicious.size()) {
     throw std::invalid_argument(fmt::format("Step: {} malicious positions for {} malicious agents",
@@ -203,8 +244,8 @@ void ExactEngine::Step(const std::vector<Rational>& malicious_next) {
       updated_[i] = false;
       continue;
     }
-    updated_[i] = s.updates[i].IsUpdateTime(k_);
-    if (updated_[i]) SampleAndTrim(i, graph);
+    updated_[i] = timing ? static_cast<bool>(timing->update[i]) : s.updates[i].IsUpdateTime(k_);
+    if (updated_[i]) SampleAndTrim(i, graph, timing);
     // Control law eqn: DelayControl1 (eq3 when every delay is zero), over the
     // neighbours kept at the last update: u_i = sum_j a_ij (x_j - x_i) - alpha v_i.
     LinearForm u = (-alpha) * V(i);

@@ -38,6 +38,17 @@ struct HeldSample {
   Rational weight;
 };
 
+// One step's update decisions and delays, given in place of the scenario's
+// schedule and delays: the malicious agents of Section
+// `Subsec: AsynchFormulation` know both, and in the worst case they choose
+// them (adversaries/timing.h). update[i]: whether agent i samples and trims
+// at k (ignored for malicious agents); delay[e]: tau_ij[k] of graph edge
+// e = (j, i), in scenario().graph.edges() order, used where i updates.
+struct StepTiming {
+  std::vector<bool> update;
+  std::vector<int64_t> delay;
+};
+
 class ExactEngine {
  public:
   // Validates the scenario (throws InputError) and sets the state at k = 0
@@ -57,6 +68,13 @@ class ExactEngine {
   // (adversaries/) moves them. Throws std::invalid_argument on a size
   // mismatch.
   void Step(const std::vector<Rational>& malicious_next);
+  // The same with the update decisions and delays of this step given
+  // (ignoring the scenario's). Throws std::invalid_argument, naming the
+  // agent or edge, unless they stay within the model (`eqn:delay_tau`):
+  // update and delay sized n and num_edges, every delay in [0, tau], every
+  // normal agent updating at k = 0, and an agent holding only while its
+  // effective delay k - oldest_sample(i) is at most tau.
+  void Step(const std::vector<Rational>& malicious_next, const StepTiming& timing);
 
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
   Rational position(int i) const;
@@ -78,6 +96,10 @@ class ExactEngine {
   // number of values it missed then (omissive faults).
   const std::vector<int>& ignored(int i) const { return ignored_[i]; }
   int missed(int i) const { return missed_[i]; }
+  // The oldest sampling time among the positions agent i received at its
+  // last update (0 before the first step); while it holds, its effective
+  // delay at k is k - oldest_sample(i).
+  int64_t oldest_sample(int i) const { return oldest_sample_[i]; }
 
  private:
   // A linear form in the state: constant + sum of coefficient * slot, where
@@ -100,7 +122,10 @@ class ExactEngine {
   int Slot(int j, int64_t time) const;
   const BigInt& SlotValue(int slot) const;
 
-  void SampleAndTrim(int i, const Digraph& graph);
+  // Step with the scenario's timing (timing == nullptr) or the one given.
+  void Advance(const std::vector<Rational>& malicious_next, const StepTiming* timing);
+  void CheckTiming(const StepTiming& timing) const;
+  void SampleAndTrim(int i, const Digraph& graph, const StepTiming* timing);
   void ReduceCommonFactor();
 
   Scenario scenario_;
@@ -116,6 +141,7 @@ class ExactEngine {
   std::vector<bool> updated_;
   std::vector<std::vector<int>> ignored_;
   std::vector<int> missed_;
+  std::vector<int64_t> oldest_sample_;
 };
 
 }  // namespace dpmsr

@@ -51,6 +51,13 @@ namespace {
 
 constexpr int kMaxAgents = 7;
 
+// The strategy of the scenario's malicious agents, for the tags.
+std::string StrategyTag(const Scenario& s) {
+  if (s.malicious.empty()) return "none";
+  const MaliciousAgent& m = s.malicious[0];
+  return StrategyName(m.strategy) + (m.adversarial_timing ? ", adversarial timing" : "");
+}
+
 // Runs the attack; at every step the normal agents are in `safe`, and the
 // extremes over the last `window` times are monotone (x-bar nonincreasing,
 // x-under nondecreasing) for k >= 1, as the proofs show: x-bar[k] <=
@@ -80,8 +87,7 @@ void CheckSafeAndMonotone(const Scenario& s, const Interval& safe, int window,
     upper = extremes.upper();
     lower = extremes.lower();
   }
-  RC_TAG(StrategyName(s.malicious.empty() ? MaliciousAgent::Strategy::kPositions
-                                          : s.malicious[0].strategy));
+  RC_TAG(StrategyTag(s));
 }
 
 RC_GTEST_PROP(NecSufSynch, SufficiencyUnderEveryAdversary, ()) {
@@ -281,7 +287,7 @@ RC_GTEST_PROP(FrozenAttackDifferential, EveryStrategyAgreesAcrossEngines, ()) {
   RC_LOG() << r.message << "\n";
   DPMSR_RC_ASSERT_SCENARIO(r.outcome != DifferentialResult::Outcome::kMismatch, frozen,
                            "frozen-attack-differential");
-  RC_TAG(StrategyName(s.malicious[0].strategy));
+  RC_TAG(StrategyTag(s));
 }
 
 }  // namespace

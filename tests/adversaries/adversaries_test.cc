@@ -18,6 +18,7 @@
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
 #include "adversaries/proposition_attack.h"
+#include "adversaries/timing.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "reference/exact_engine.h"
@@ -41,7 +42,7 @@ Digraph Complete(int n) {
 // The scenario of `dpmsr attack` on g with `agents` malicious.
 Scenario Attack(const Digraph& g, int f, const std::vector<int>& agents, MaliciousAgent strategy,
                 int64_t steps) {
-  Scenario s = AttackScenario(g, f, MaliciousModel::kFTotal, steps, std::nullopt, 1);
+  Scenario s = AttackScenario(g, f, MaliciousModel::kFTotal, steps, 1);
   SetMalicious(s, agents, strategy);
   return s;
 }
@@ -241,6 +242,98 @@ TEST(WorstCaseAdversaryTest, CollidingAgentsNeedOneObjective) {
   }
 }
 
+// Each timing rule against the samples computed here from the engine's
+// window: high / low take, per edge, the smallest delay of the highest /
+// lowest x-hat_j[k - d] over d in [0, tau]; split does high above the lower
+// median of the normal positions and low at or below it; hold keeps every
+// agent that may. Every rule's timing is accepted by the engine.
+TEST(TimingTest, RulesPickTheExtremeSamplesWithinTau) {
+  MaliciousAgent at_seven = Strategy(S::kPositions);
+  at_seven.positions = {Rational(7)};
+  Scenario s = Attack(Complete(5), 1, {0}, at_seven, 6);
+  s.tau = 2;
+  s.v0 = {Rational(0), Rational(3), Rational(-2), Rational(1), Rational(-4)};
+  ExactEngine engine(s);
+  for (int k = 0; k < 4; ++k) {
+    if (k >= 1) {
+      std::vector<Rational> normal = NormalPositions(engine);
+      std::sort(normal.begin(), normal.end());
+      const Rational median = normal[(normal.size() - 1) / 2];
+      for (TimingRule rule : kTimingRules) {
+        const StepTiming timing = MakeTiming(engine, rule);
+        for (int i = 1; i < 5; ++i) {
+          if (rule == TimingRule::kHold) {
+            EXPECT_EQ(timing.update[i], k - engine.oldest_sample(i) > s.tau) << i;
+            continue;
+          }
+          EXPECT_TRUE(timing.update[i]);
+          const bool up = rule == TimingRule::kHigh ||
+                          (rule == TimingRule::kSplit && engine.position_hat(i, k) > median);
+          for (int j : s.graph.in_neighbours(i)) {
+            const int64_t d = timing.delay[s.graph.EdgeIndex(j, i)];
+            if (rule == TimingRule::kFresh) {
+              EXPECT_EQ(d, 0);
+              continue;
+            }
+            for (int64_t other = 0; other <= s.tau; ++other) {
+              const Rational here = engine.position_hat(j, k - d);
+              const Rational there = engine.position_hat(j, k - other);
+              EXPECT_TRUE(up ? here > there || (here == there && d <= other)
+                             : here < there || (here == there && d <= other))
+                  << TimingRuleName(rule) << " edge " << j + 1 << " -> " << i + 1;
+            }
+          }
+        }
+        ExactEngine copy = engine;
+        EXPECT_NO_THROW(copy.Step({Rational(7)}, timing)) << TimingRuleName(rule);
+      }
+    }
+    engine.Step({Rational(7)}, MakeTiming(engine, k % 2 ? TimingRule::kSplit : TimingRule::kHigh));
+  }
+}
+
+// With adversarial timing the search chooses update times and delays; the
+// frozen scenario lists them (times per agent, a delay per step) and
+// replays the run exactly through the file format.
+TEST(WorstCaseAdversaryTest, AdversarialTimingFreezesIntoTimesAndDelaysThatReplayExactly) {
+  MaliciousAgent strategy = Strategy(S::kWorstCase);
+  strategy.adversarial_timing = true;
+  Scenario s = Attack(Complete(5), 1, {0}, strategy, 15);
+  s.tau = 2;
+  AttackRun run(s);
+  run.Run();
+  const Scenario frozen = run.Frozen();
+  ASSERT_TRUE(frozen.IsScripted());
+  EXPECT_FALSE(frozen.delays.empty());
+  for (int i = 1; i < 5; ++i) EXPECT_EQ(frozen.updates[i].kind, UpdateSchedule::Kind::kTimes);
+  ExactEngine replay(ParseScenario(ToJson(frozen), "frozen"));
+  for (int64_t k = 0; k < 15; ++k) replay.Step();
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(replay.position(i), run.engine().position(i)) << i;
+    EXPECT_EQ(replay.velocity(i), run.engine().velocity(i)) << i;
+  }
+}
+
+TEST(WorstCaseAdversaryTest, AdversarialTimingNeedsTauAndNoScheduleOfItsOwn) {
+  MaliciousAgent strategy = Strategy(S::kWorstCase);
+  strategy.adversarial_timing = true;
+  const Scenario base = Attack(Complete(5), 1, {0}, strategy, 3);
+  Scenario no_tau = base;
+  Scenario with_delays = base;
+  with_delays.tau = 1;
+  with_delays.delays.push_back({Edge{1, 2}, {1}});
+  Scenario with_schedule = base;
+  StaggerUpdates(with_schedule, 1);
+  for (const Scenario& s : {no_tau, with_delays, with_schedule}) {
+    try {
+      AttackRun run(s);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "malicious.1.timing");
+    }
+  }
+}
+
 // Fig. 1 without edge (2,5) (Section `sect: simulations`) is not
 // (2,2)-robust; the proof's scenario keeps S1 at a and S2 at b exactly.
 TEST(NecessityAttackTest, FreezesTheGroupsOfTheCertificateExactly) {
@@ -399,6 +492,7 @@ TEST(StrategyFormatTest, EveryStrategyRoundTripsThroughTheScenarioFormat) {
   s.malicious[4] = Strategy(S::kWorstCase, 4);
   s.malicious[4].objective = AttackObjective::kRate;
   s.malicious[4].horizon = 3;
+  s.malicious[4].adversarial_timing = true;
   s.malicious[4].omit_times = {2};
   const std::string text = ToJson(s);
   const Scenario back = ParseScenario(text, "round trip");
@@ -410,6 +504,7 @@ TEST(StrategyFormatTest, EveryStrategyRoundTripsThroughTheScenarioFormat) {
   EXPECT_EQ(back.malicious[3].up_targets, std::vector<int>{5});
   EXPECT_EQ(back.malicious[4].objective, AttackObjective::kRate);
   EXPECT_EQ(back.malicious[4].horizon, 3);
+  EXPECT_TRUE(back.malicious[4].adversarial_timing);
   EXPECT_EQ(back.malicious[4].omit_times, std::vector<int64_t>{2});
 }
 

@@ -104,6 +104,27 @@ TEST(AttackCliTest, FrozenWorstCaseAttackRerunsOnBothEngines) {
   }
 }
 
+// With --timing adversarial the frozen file carries the chosen update
+// times and delays, and reruns on both engines to the reported spread.
+TEST(AttackCliTest, FrozenAttackWithAdversarialTimingRerunsOnBothEngines) {
+  const std::string out = testing::TempDir() + "timing.json";
+  const nlohmann::json j = Attack({K(5), "--format", "edgelist", "--f", "1", "--strategy",
+                                   "worst-case", "--malicious", "1", "--async", "--tau", "2",
+                                   "--timing", "adversarial", "--steps", "15", "--out", out});
+  EXPECT_EQ(j["timing"], "adversarial");
+  std::ifstream file(out);
+  const nlohmann::json frozen = nlohmann::json::parse(file);
+  EXPECT_EQ(frozen["tau"], 2);
+  EXPECT_TRUE(frozen.contains("updates"));
+  const std::string spread = fmt::format("{:.6e}", j["final_spread"].get<double>());
+  for (const char* engine : {"exact", "fast"}) {
+    const std::string summary = Simulate(out, engine);
+    const size_t at = summary.find("final spread of normal positions at k = 15: ");
+    ASSERT_NE(at, std::string::npos) << summary;
+    EXPECT_EQ(fmt::format("{:.6e}", std::stod(summary.substr(at + 44))), spread) << engine;
+  }
+}
+
 TEST(AttackCliTest, WithoutMaliciousTheWorstRatedSetIsChosenAndNamed) {
   const nlohmann::json j =
       Attack({K(5), "--format", "edgelist", "--f", "1", "--strategy", "inside-trim"});
@@ -136,6 +157,15 @@ TEST(AttackCliTest, BadInputNamesTheOption) {
       "--horizon");
   ExpectError({k5, "--format", "edgelist", "--f", "1", "--strategy", "constant", "--tau", "2"},
               "--tau");
+  ExpectError({k5, "--format", "edgelist", "--f", "1", "--strategy", "worst-case", "--timing",
+               "adversarial"},
+              "--timing");
+  ExpectError({k5, "--format", "edgelist", "--f", "1", "--strategy", "constant", "--async", "--tau",
+               "1", "--timing", "adversarial"},
+              "--timing");
+  ExpectError(
+      {k5, "--format", "edgelist", "--f", "1", "--strategy", "worst-case", "--timing", "often"},
+      "--timing");
   ExpectError({k5, "--format", "edgelist", "--f", "5", "--strategy", "constant"}, "--f");
   ExpectError({k5, "--format", "edgelist", "--strategy", "constant"}, "--f");
   ExpectError(

@@ -108,6 +108,37 @@ TEST(ExactEngineTest, AsynchronousHoldAndDelayByHand) {
   EXPECT_EQ(e.position(1), Q("4"));
 }
 
+// The timing given step by step (as an adversary gives it) in place of the
+// schedule and delays of AsynchronousHoldAndDelayByHand spelled out: the
+// same values, by the same hand arithmetic. Then the model's limits.
+TEST(ExactEngineTest, GivenTimingEqualsTheScheduleItSpellsOut) {
+  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
+      "x0": [0, 4, 8], "v0": [0, 0, 0], "tau": 2, "steps": 3})",
+                                   "test");
+  const int edge_21 = s.graph.EdgeIndex(1, 0);
+  StepTiming first{{true, true, true}, std::vector<int64_t>(s.graph.num_edges(), 0)};
+  first.delay[edge_21] = 1;
+  StepTiming second{{false, true, true}, std::vector<int64_t>(s.graph.num_edges(), 0)};
+  ExactEngine e(s);
+  EXPECT_THROW(e.Step({}, second), std::invalid_argument);  // holds at k = 0
+  StepTiming too_late = first;
+  too_late.delay[edge_21] = 3;
+  EXPECT_THROW(e.Step({}, too_late), std::invalid_argument);  // beyond tau = 2
+  e.Step({}, first);
+  EXPECT_EQ(e.used(0)[0].time, -1);
+  EXPECT_EQ(e.oldest_sample(0), -1);
+  EXPECT_EQ(e.position(0), Q("1/2"));
+  EXPECT_EQ(e.velocity(0), Q("2"));
+  e.Step({}, second);
+  EXPECT_FALSE(e.updated_last_step(0));
+  EXPECT_EQ(e.position(0), Q("29/24"));
+  EXPECT_EQ(e.velocity(0), Q("5/6"));
+  EXPECT_EQ(e.position(1), Q("4"));
+  // At k = 2 agent 1 would use x2[-1]: effective delay 3 > tau.
+  EXPECT_THROW(e.Step({}, second), std::invalid_argument);
+  EXPECT_THROW(e.Step({}, StepTiming{{true, true}, first.delay}), std::invalid_argument);
+}
+
 TEST(ExactEngineTest, OmissiveFaultTrimsFMinusMissed) {
   // Complete graph on 4 agents, f = 1, agent 4 malicious at 100 omitting at
   // k = 0. Agent 3 (x = 2) receives 1 (-2) and 2 (-1) only: m = 1, so it
