@@ -29,9 +29,11 @@
 // order.
 //
 // With "timing": "adversarial" the search also tries every timing rule of
-// adversarial/timing.h for each combination (the rule applied again at
+// adversaries/timing.h for each combination (the rule applied again at
 // every step of the look-ahead) and the run takes the best pair: the
-// update times and delays become the adversary's, within tau.
+// update times and delays become the adversary's, within tau. The
+// candidates stay those of the scenario's timing (fresh samples at every
+// step).
 //
 // Needs to know: everything (it simulates the normal agents exactly).
 #ifndef DPMSR_ADVERSARIES_WORST_CASE_H_

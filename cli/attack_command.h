@@ -1,13 +1,14 @@
 // `dpmsr attack GRAPH|SCENARIO [--format scenario|edgelist|graph6|digraph6]
 //  --f F [--model f-total|f-local] --strategy NAME [--malicious LIST]
 //  [--async --tau TAU] [--objective spread|bias|rate] [--horizon L]
-//  [--side up|down] [--steps K] [--seed S] [--out FILE] [--json]`:
+//  [--timing scenario|adversarial] [--side up|down] [--steps K] [--seed S]
+//  [--out FILE] [--json]`:
 // builds an attack (docs/adversaries.md), runs it on the exact engine,
 // writes the frozen scenario (explicit positions, rerunnable with
 // `dpmsr simulate` on both engines) to FILE, and prints what happened; with
 // --json one line {"strategy", "agents", "f", "model", "malicious",
 // "chosen_by", "steps", "initial_spread", "final_spread", "final_max_speed",
-// "agreed", "inside_safety_interval", "out"} plus, for the necessity attack,
+// "agreed", "timing", "inside_safety_interval", "out"} plus, for the necessity attack,
 // "certificate" and "groups_frozen_exactly".
 //
 // A scenario input keeps its gains, states, schedules and delays; a graph

@@ -11,7 +11,14 @@
 # DPMSR_RC_PARAMS, so a seed printed by a failing run replays with
 # RC_PARAMS="seed=..." ctest -R <name>. TIMEOUT (seconds, default 300) is at
 # least 3x the run's time on an idle machine under the slowest preset that
-# runs it.
+# runs it, times DPMSR_TIMEOUT_SCALE (default 1): an enlarged property
+# budget needs it raised by the same factor (ctest --timeout does not
+# override a test's own TIMEOUT).
+set(DPMSR_TIMEOUT_SCALE 1 CACHE STRING
+    "Multiplies every test's timeout (for enlarged property budgets)")
+if(NOT DPMSR_TIMEOUT_SCALE MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "DPMSR_TIMEOUT_SCALE: need a positive integer, got '${DPMSR_TIMEOUT_SCALE}'")
+endif()
 function(dpmsr_add_test)
   cmake_parse_arguments(T "" "NAME;RC_PARAMS;TIMEOUT" "SOURCES;LIBS;LABEL;ARGS" ${ARGN})
   dpmsr_add_executable(NAME ${T_NAME} SOURCES ${T_SOURCES}
@@ -42,5 +49,6 @@ function(dpmsr_add_test_run)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${DPMSR_TIMEOUT_SCALE}")
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
 endfunction()
