@@ -9,6 +9,8 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #              optimized/   double engine
 #              robustness/  (r,s)-robustness, graph formats, constructions
 #   analyses   crosscheck/  the exact-versus-double differential check
+#              adversaries/ omniscient malicious strategies, frozen attacks
+#   studies    verification/ the theorems checked over whole graph families
 #   testing    test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
 # Tests: tests/ (unit), properties/ (RapidCheck); benchmarks: bench/; docs/.
@@ -72,6 +74,7 @@ add_subdirectory(optimized)
 add_subdirectory(robustness)
 add_subdirectory(crosscheck)
 add_subdirectory(adversaries)
+add_subdirectory(verification)
 add_subdirectory(cli)
 if(DPMSR_BUILD_TESTS OR DPMSR_BUILD_BENCHMARKS)
   add_subdirectory(test_support)

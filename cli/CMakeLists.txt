@@ -21,9 +21,10 @@ add_custom_target(dpmsr_version_file
 
 dpmsr_add_library(NAME cli LAYER cli
   SOURCES attack_command.cc graph_command.cc robustness_command.cc simulate_command.cc
+          verify_command.cc
           ${DPMSR_EMBEDDED} ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
-  PRIVATE dpmsr::adversaries dpmsr::reference dpmsr::optimized dpmsr::robustness
+  PRIVATE dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
           nlohmann_json::nlohmann_json
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)

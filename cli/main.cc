@@ -11,6 +11,7 @@
 #include "cli/graph_command.h"
 #include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
+#include "cli/verify_command.h"
 #include "cli/version.h"
 #include "model/input_error.h"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   dpmsr::AddRobustnessCommand(app);
   dpmsr::AddGraphCommand(app);
   dpmsr::AddAttackCommand(app);
+  dpmsr::AddVerifyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

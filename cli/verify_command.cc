@@ -1,0 +1,268 @@
+#include "cli/verify_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "model/input_error.h"
+#include "model/scenario_json.h"
+#include "model/text_file.h"
+#include "robustness/graph_io.h"
+#include "verification/verify.h"
+
+namespace dpmsr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct VerifyCliOptions {
+  std::string path;
+  std::string theorem;
+  std::optional<int> f;
+  std::string format = "graph6";
+  int64_t steps = 400;
+  std::string shard = "0/1";
+  std::string counterexamples = ".";
+  bool json = false;
+  std::vector<std::string> summarize;
+};
+
+struct Shard {
+  long index = 0, count = 1;
+};
+
+// "I/N" with 0 <= I < N.
+Shard ParseShard(const std::string& text) {
+  Shard s;
+  const size_t slash = text.find('/');
+  try {
+    size_t used = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    s.index = std::stol(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    s.count = std::stol(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("count");
+  } catch (const std::logic_error&) {
+    throw InputError("--shard", fmt::format("expected I/N, got \"{}\"", text));
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw InputError("--shard", fmt::format("need 0 <= I < N, got {}/{}", s.index, s.count));
+  }
+  return s;
+}
+
+// One graph of the input: its text as given (a graph6 / digraph6 line, or
+// the file name of an edge list) and its line number (1 for an edge list).
+struct GraphInput {
+  std::string text;
+  int line = 1;
+  Digraph graph;
+};
+
+// The graphs of the input with index = shard.index mod shard.count, parsed
+// (InputError naming the input and the line at fault).
+std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard) {
+  const GraphFormat format = ParseGraphFormat(o.format);
+  if (format == GraphFormat::kScenario) {
+    throw InputError("--format", "verify reads graph6, digraph6 or edgelist");
+  }
+  const std::string text = ReadTextFile(o.path);
+  std::vector<GraphInput> out;
+  if (format == GraphFormat::kEdgeList) {
+    out.push_back({o.path, 1, ParseEdgeList(text, o.path)});
+    return out;
+  }
+  long index = 0;
+  int line = 0;
+  for (size_t at = 0; at < text.size();) {
+    size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string_view raw(text.data() + at, end - at);
+    at = end + 1;
+    ++line;
+    while (!raw.empty() && (raw.back() == '\r' || raw.back() == ' ')) raw.remove_suffix(1);
+    if (raw.empty() || raw.starts_with(">>")) continue;
+    if (index++ % shard.count != shard.index) continue;
+    const std::string where = fmt::format("{}:{}", o.path, line);
+    out.push_back(
+        {std::string(raw), line,
+         format == GraphFormat::kGraph6 ? ParseGraph6(raw, where) : ParseDigraph6(raw, where)});
+  }
+  if (index == 0) throw InputError(o.path, fmt::format("no {} graph in the input", o.format));
+  return out;
+}
+
+// The counts of a run, or of the per-graph lines of several.
+struct Summary {
+  long graphs = 0;
+  std::map<std::string, long> classes;
+  long runs = 0;
+  long violations = 0;
+  double seconds = 0;
+
+  void Add(const std::string& graph_class, long graph_runs, bool holds, double graph_seconds) {
+    ++graphs;
+    ++classes[graph_class];
+    runs += graph_runs;
+    violations += holds ? 0 : 1;
+    seconds += graph_seconds;
+  }
+  void Print(bool json) const {
+    if (json) {
+      nlohmann::ordered_json j;
+      j["graphs"] = graphs;
+      j["classes"] = classes;
+      j["runs"] = runs;
+      j["violations"] = violations;
+      j["seconds"] = seconds;
+      fmt::print("{}\n", nlohmann::ordered_json{{"summary", j}}.dump());
+      return;
+    }
+    std::string counts;
+    for (const auto& [name, count] : classes) {
+      counts += fmt::format("{}{}: {}", counts.empty() ? "" : ", ", name, count);
+    }
+    fmt::print("verified {} graphs ({}), {} runs, {} violations, {:.1f} s\n", graphs, counts, runs,
+               violations, seconds);
+  }
+};
+
+// The summary of the per-graph JSON lines in `paths` (summary lines skipped).
+Summary SummarizeFiles(const std::vector<std::string>& paths) {
+  Summary summary;
+  for (const std::string& path : paths) {
+    const std::string text = ReadTextFile(path);
+    int line = 0;
+    for (size_t at = 0; at < text.size();) {
+      size_t end = text.find('\n', at);
+      if (end == std::string::npos) end = text.size();
+      const std::string raw = text.substr(at, end - at);
+      at = end + 1;
+      ++line;
+      if (raw.empty()) continue;
+      const std::string where = fmt::format("{}:{}", path, line);
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(raw);
+        if (j.contains("summary")) continue;
+        summary.Add(j.at("class").get<std::string>(), j.at("runs").get<long>(),
+                    j.at("holds").get<bool>(), j.at("seconds").get<double>());
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(where, fmt::format("not a line of dpmsr verify --json: {}", e.what()));
+      }
+    }
+  }
+  return summary;
+}
+
+void RunVerify(const VerifyCliOptions& o) {
+  if (!o.summarize.empty()) {
+    SummarizeFiles(o.summarize).Print(o.json);
+    return;
+  }
+  if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
+  if (o.theorem != "sync") {
+    throw InputError("--theorem", fmt::format("unknown value \"{}\" (known: sync)", o.theorem));
+  }
+  if (!o.f) throw InputError("--f", "missing (required)");
+  if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
+  if (o.steps < 1) throw InputError("--steps", fmt::format("must be >= 1, got {}", o.steps));
+  if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
+  const Shard shard = ParseShard(o.shard);
+  const std::vector<GraphInput> inputs = ReadShard(o, shard);
+  for (const GraphInput& in : inputs) {
+    if (*o.f + 1 > in.graph.num_agents()) {
+      throw InputError("--f", fmt::format("f = {} needs at least {} agents; the graph on line {} "
+                                          "has {}",
+                                          *o.f, *o.f + 1, in.line, in.graph.num_agents()));
+    }
+  }
+  const bool progress = isatty(STDERR_FILENO);
+  const auto start = Clock::now();
+  auto last_report = start;
+  Summary summary;
+  VerifyOptions options;
+  options.f = *o.f;
+  options.max_steps = o.steps;
+  for (const GraphInput& in : inputs) {
+    const auto graph_start = Clock::now();
+    const GraphVerdict v = VerifySynchronous(in.graph, options);
+    const double seconds = std::chrono::duration<double>(Clock::now() - graph_start).count();
+    std::optional<std::string> file;
+    if (v.counterexample) {
+      file = fmt::format("{}/verify-{}.json", o.counterexamples, in.line);
+      std::ofstream out(*file);
+      out << ToJson(*v.counterexample) << "\n";
+      if (!out) throw InputError("--counterexamples", fmt::format("cannot write \"{}\"", *file));
+    }
+    const std::string class_name = GraphClassName(v.graph_class, *o.f);
+    summary.Add(class_name, v.checks, v.holds, seconds);
+    if (o.json) {
+      nlohmann::ordered_json j;
+      j["graph"] = in.text;
+      j["line"] = in.line;
+      j["agents"] = in.graph.num_agents();
+      j["class"] = class_name;
+      j["checked"] =
+          v.graph_class == GraphClass::kNeither
+              ? nlohmann::ordered_json::array({"necessity"})
+              : nlohmann::ordered_json::array({"safety", "monotone", "speed bound", "agreement"});
+      j["runs"] = v.checks;
+      j["holds"] = v.holds;
+      j["violation"] =
+          v.holds ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v.violation);
+      j["counterexample"] = file ? nlohmann::ordered_json(*file) : nlohmann::ordered_json(nullptr);
+      j["seconds"] = seconds;
+      fmt::print("{}\n", j.dump());
+    } else if (!v.holds) {
+      fmt::print("line {} ({}): {}: {}{}\n", in.line, in.text, class_name, v.violation,
+                 file ? ", counterexample " + *file : std::string());
+    }
+    const auto now = Clock::now();
+    if (progress && now - last_report >= std::chrono::seconds(1)) {
+      last_report = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      fmt::print(std::cerr, "\r{}/{} graphs, {} violations, {:.3g} graphs/s   ", summary.graphs,
+                 inputs.size(), summary.violations, summary.graphs / elapsed);
+    }
+  }
+  if (progress && last_report != start) fmt::print(std::cerr, "\n");
+  summary.Print(o.json);
+}
+
+}  // namespace
+
+void AddVerifyCommand(CLI::App& app) {
+  auto o = std::make_shared<VerifyCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Check Theorem NecSufSynch on every graph of a file (nauty's graph6 / digraph6)");
+  cmd->add_option("GRAPHS", o->path, "graph file, or - for standard input");
+  cmd->add_option("--theorem", o->theorem, "sync: Theorem NecSufSynch (required)");
+  cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
+  cmd->add_option("--format", o->format, "graph6 (default), digraph6 or edgelist");
+  cmd->add_option("--steps", o->steps, "step cap of every run (default 400)");
+  cmd->add_option("--shard", o->shard,
+                  "I/N: only the graphs with index = I mod N, 0-based (default 0/1)");
+  cmd->add_option("--counterexamples", o->counterexamples,
+                  "folder for the frozen attacks of violations (default: .)");
+  cmd->add_flag("--json", o->json, "one JSON line per graph and a summary line");
+  cmd->add_option("--summarize", o->summarize,
+                  "print the summary of the per-graph lines of these --json outputs")
+      ->expected(1, -1);
+  cmd->callback([o] { RunVerify(*o); });
+}
+
+}  // namespace dpmsr

@@ -1,0 +1,127 @@
+// `dpmsr verify` end to end through the built binary, on every undirected
+// graph on 4 agents (tests/verification/geng4.g6, `nauty-geng -q 4`): each
+// graph's class as the exhaustive robustness search (an algorithm the
+// verification does not use) decides it, no violation, the summary of three
+// concatenated shards equal to that of one run, a violation's frozen attack
+// rerunning with `dpmsr simulate` on both engines, and exit status 2 naming
+// the option or line for every kind of bad input.
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/text_file.h"
+#include "robustness/graph_io.h"
+#include "robustness/robustness.h"
+#include "test_support/child_process.h"
+
+namespace dpmsr {
+namespace {
+
+std::vector<nlohmann::json> JsonLines(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+std::string Verify(std::vector<std::string> args) {
+  args.insert(args.begin(), {DPMSR_BINARY, "verify"});
+  const test::ProcessResult r = test::RunProgram(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out;
+}
+
+void ExpectError(std::vector<std::string> args, const std::string& field) {
+  args.insert(args.begin(), {DPMSR_BINARY, "verify"});
+  const test::ProcessResult r = test::RunProgram(args);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err.rfind("error: " + field + ":", 0), 0u) << r.err;
+}
+
+bool Exhaustive(const Digraph& g, int r, int s) {
+  RobustnessOptions options;
+  options.algorithm = RobustnessAlgorithm::kExhaustive;
+  return DecideRobustness(g, r, s, options).verdict == Verdict::kRobust;
+}
+
+// The summary without its wall time.
+nlohmann::json Counts(nlohmann::json summary) {
+  summary["summary"].erase("seconds");
+  return summary;
+}
+
+TEST(VerifyCliTest, EveryGraphOnFourAgentsClassifiedAsTheExhaustiveSearchSaysWithoutViolation) {
+  const std::vector<nlohmann::json> lines =
+      JsonLines(Verify({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json"}));
+  ASSERT_EQ(lines.size(), 12u);
+  const std::vector<Digraph> graphs =
+      ReadGraphs(ReadTextFile(DPMSR_GENG4), GraphFormat::kGraph6, "geng4");
+  for (size_t q = 0; q < graphs.size(); ++q) {
+    const char* expected = Exhaustive(graphs[q], 3, 1)   ? "3-robust"
+                           : Exhaustive(graphs[q], 2, 2) ? "(2,2)-robust only"
+                                                         : "neither";
+    EXPECT_EQ(lines[q]["class"], expected) << lines[q];
+    EXPECT_EQ(lines[q]["holds"], true) << lines[q];
+    EXPECT_EQ(lines[q]["line"], q + 1);
+  }
+  const nlohmann::json& summary = lines.back()["summary"];
+  EXPECT_EQ(summary["graphs"], 11);
+  EXPECT_EQ(summary["violations"], 0);
+}
+
+TEST(VerifyCliTest, ConcatenatedShardsSummarizeLikeOneRun) {
+  const std::vector<nlohmann::json> one =
+      JsonLines(Verify({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json"}));
+  const std::string concatenated = testing::TempDir() + "shards.jsonl";
+  {
+    std::ofstream out(concatenated);
+    for (int i = 0; i < 3; ++i) {
+      out << Verify({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json", "--shard",
+                     fmt::format("{}/3", i)});
+    }
+  }
+  const std::vector<nlohmann::json> summarized =
+      JsonLines(Verify({"--summarize", concatenated, "--json"}));
+  ASSERT_EQ(summarized.size(), 1u);
+  EXPECT_EQ(Counts(summarized[0]), Counts(one.back()));
+}
+
+// A step cap too short for agreement: the violation's file reruns.
+TEST(VerifyCliTest, AViolationsCounterexampleRerunsOnBothEngines) {
+  const std::string graph = testing::TempDir() + "k4.txt";
+  std::ofstream(graph) << "1 2\n1 3\n1 4\n2 1\n2 3\n2 4\n3 1\n3 2\n3 4\n4 1\n4 2\n4 3\n";
+  const std::vector<nlohmann::json> lines =
+      JsonLines(Verify({graph, "--format", "edgelist", "--theorem", "sync", "--f", "1", "--steps",
+                        "2", "--counterexamples", testing::TempDir(), "--json"}));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["holds"], false);
+  EXPECT_EQ(lines[1]["summary"]["violations"], 1);
+  const std::string file = lines[0]["counterexample"];
+  for (const char* engine : {"exact", "fast"}) {
+    const test::ProcessResult r =
+        test::RunProgram({DPMSR_BINARY, "simulate", file, "--engine", engine});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+}
+
+TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
+  const std::string bad = testing::TempDir() + "bad.g6";
+  std::ofstream(bad) << "C~\nC!!\n";
+  ExpectError({bad, "--theorem", "sync", "--f", "1"}, bad + ":2");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--shard", "3/3"}, "--shard");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--shard", "x"}, "--shard");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "4"}, "--f");
+  ExpectError({DPMSR_GENG4, "--theorem", "sometimes", "--f", "1"}, "--theorem");
+  ExpectError({DPMSR_GENG4, "--f", "1"}, "--theorem");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync"}, "--f");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--format", "scenario"}, "--format");
+}
+
+}  // namespace
+}  // namespace dpmsr
