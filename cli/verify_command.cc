@@ -94,7 +94,9 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
     at = end + 1;
     ++line;
     while (!raw.empty() && (raw.back() == '\r' || raw.back() == ' ')) raw.remove_suffix(1);
-    if (raw.empty() || raw.starts_with(">>")) continue;
+    // (A >>graph6<< / >>digraph6<< header prefixes the first graph's line;
+    // the parsers strip it.)
+    if (raw.empty()) continue;
     if (index++ % shard.count != shard.index) continue;
     const std::string where = fmt::format("{}:{}", o.path, line);
     out.push_back(

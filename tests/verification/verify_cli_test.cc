@@ -92,6 +92,19 @@ TEST(VerifyCliTest, ConcatenatedShardsSummarizeLikeOneRun) {
   EXPECT_EQ(Counts(summarized[0]), Counts(one.back()));
 }
 
+// nauty's -h puts the header in front of the first graph, on its line: that
+// graph is read, not skipped.
+TEST(VerifyCliTest, AHeaderLineStillHoldsTheFirstGraph) {
+  const std::string headed = testing::TempDir() + "headed.g6";
+  std::ofstream(headed) << ">>graph6<<C^\nC~\n";
+  const std::vector<nlohmann::json> lines =
+      JsonLines(Verify({headed, "--theorem", "sync", "--f", "1", "--json"}));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0]["graph"], ">>graph6<<C^");
+  EXPECT_EQ(lines[0]["class"], "(2,2)-robust only");
+  EXPECT_EQ(lines[2]["summary"]["graphs"], 2);
+}
+
 // A step cap too short for agreement: the violation's file reruns.
 TEST(VerifyCliTest, AViolationsCounterexampleRerunsOnBothEngines) {
   const std::string graph = testing::TempDir() + "k4.txt";
