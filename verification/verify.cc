@@ -161,11 +161,12 @@ GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& o) {
     return verdict;
   }
   const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
-  const Interval safe = SafetyInterval(base);
   for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
     for (const NamedAdversary& adversary : Adversaries()) {
       Scenario s = base;
       SetMalicious(s, set, adversary.strategy);
+      // S of the normal agents of this run (eqn: SafetyInterval).
+      const Interval safe = SafetyInterval(s);
       AttackRun run(s);
       ++verdict.checks;
       const std::string failure = RunSufficiency(run, safe, o.max_steps);
