@@ -114,19 +114,20 @@ std::pair<Rational, Rational> WorstCaseAdversary::Score(const ExactEngine& engin
   window.Push(before);
   Rational previous_v = window.V();
   Rational slowest = 1;
+  std::vector<Rational> last;
   for (int l = 0; l <= horizon_; ++l) {
     if (rule) {
       ahead.Step(next, MakeTiming(ahead, *rule));
     } else {
       ahead.Step(next);
     }
-    window.Push(NormalPositions(ahead));
+    last = NormalPositions(ahead);
+    window.Push(last);
     const Rational v = window.V();
     const Rational ratio = previous_v == 0 ? Rational(1) : v / previous_v;
     if (l == 0 || ratio < slowest) slowest = ratio;
     previous_v = v;
   }
-  const std::vector<Rational> last = NormalPositions(ahead);
   const Rational last_spread = MaxOf(last) - MinOf(last);
   switch (objective_) {
     case AttackObjective::kSpread:

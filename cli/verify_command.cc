@@ -64,6 +64,18 @@ Shard ParseShard(const std::string& text) {
   return s;
 }
 
+// The lines of `text` (without their '\n'), numbered from 1.
+std::vector<std::string_view> SplitLines(std::string_view text) {
+  std::vector<std::string_view> out;
+  for (size_t at = 0; at < text.size();) {
+    size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) end = text.size();
+    out.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
 // One graph of the input: its text as given (a graph6 / digraph6 line, or
 // the file name of an edge list) and its line number (1 for an edge list).
 struct GraphInput {
@@ -87,11 +99,7 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
   }
   long index = 0;
   int line = 0;
-  for (size_t at = 0; at < text.size();) {
-    size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    std::string_view raw(text.data() + at, end - at);
-    at = end + 1;
+  for (std::string_view raw : SplitLines(text)) {
     ++line;
     while (!raw.empty() && (raw.back() == '\r' || raw.back() == ' ')) raw.remove_suffix(1);
     // (A >>graph6<< / >>digraph6<< header prefixes the first graph's line;
@@ -148,11 +156,7 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     const std::string text = ReadTextFile(path);
     int line = 0;
-    for (size_t at = 0; at < text.size();) {
-      size_t end = text.find('\n', at);
-      if (end == std::string::npos) end = text.size();
-      const std::string raw = text.substr(at, end - at);
-      at = end + 1;
+    for (std::string_view raw : SplitLines(text)) {
       ++line;
       if (raw.empty()) continue;
       const std::string where = fmt::format("{}:{}", path, line);
