@@ -59,12 +59,19 @@ StepTiming MakeTiming(const ExactEngine& engine, TimingRule rule) {
   std::nth_element(normal.begin(), normal.begin() + static_cast<long>((normal.size() - 1) / 2),
                    normal.end());
   const Rational median = normal[(normal.size() - 1) / 2];
+  // A neighbour's extreme delays do not depend on who samples it: once per
+  // agent, not once per edge (this runs at every look-ahead step).
+  std::vector<int64_t> highest(n), lowest(n);
+  for (int j = 0; j < n; ++j) {
+    highest[j] = ExtremeDelay(engine, j, true);
+    lowest[j] = ExtremeDelay(engine, j, false);
+  }
   for (int i = 0; i < n; ++i) {
     if (s.IsMalicious(i)) continue;
     const bool up = rule == TimingRule::kHigh ||
                     (rule == TimingRule::kSplit && engine.position_hat(i, k) > median);
     for (int j : s.graph.in_neighbours(i)) {
-      timing.delay[s.graph.EdgeIndex(j, i)] = ExtremeDelay(engine, j, up);
+      timing.delay[s.graph.EdgeIndex(j, i)] = up ? highest[j] : lowest[j];
     }
   }
   return timing;
