@@ -4,6 +4,6 @@
 # a robustness certificate.
 dpmsr_add_library(NAME adversaries LAYER analyses
   SOURCES attack_run.cc attack_setup.cc kept_range.cc measures.cc necessity.cc sampling.cc scripted.cc
-          proposition_attack.cc timing.cc worst_case.cc
+          gap_attack.cc proposition_attack.cc timing.cc worst_case.cc
   PUBLIC dpmsr::model dpmsr::reference dpmsr::robustness
   PRIVATE fmt::fmt)

@@ -41,6 +41,35 @@ void ExtremesWindow::Push(std::vector<Rational> normal_positions) {
   }
 }
 
+ConsensusWatch::ConsensusWatch(const ExactEngine& engine, Interval safe, int window)
+    : safe_(std::move(safe)),
+      speed_factor_(SpeedBoundFactor(engine.scenario())),
+      c_(std::max(speed_factor_, Rational(1))),
+      extremes_(window) {
+  for (int w = 0; w < window; ++w) extremes_.Push(NormalPositions(engine));
+}
+
+std::string ConsensusWatch::Observe(const ExactEngine& e) {
+  const Scenario& s = e.scenario();
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (!s.IsMalicious(i) && !safe_.Contains(e.position_hat(i, e.k()))) {
+      return fmt::format("agent {} leaves the safety interval at k = {}", i + 1, e.k());
+    }
+  }
+  extremes_.Push(NormalPositions(e));
+  if (e.k() >= 2 && (extremes_.upper() > upper_ || extremes_.lower() < lower_)) {
+    return fmt::format("x-bar or x-under moves outward at k = {}", e.k());
+  }
+  upper_ = extremes_.upper();
+  lower_ = extremes_.lower();
+  if (MaxNormalSpeed(e) > speed_factor_ * extremes_.V()) {
+    return fmt::format("a speed exceeds the speed bound at k = {}", e.k());
+  }
+  if (e.k() == 1) eps_ = extremes_.V() / 64;
+  agreed_ = e.k() >= 1 && c_ * extremes_.V() <= eps_;
+  return "";
+}
+
 Rational BetaLowerBound(const Scenario& s) {
   if (s.weights == WeightPolicy::kExplicit) {
     throw std::invalid_argument("BetaLowerBound: needs the kept or the degree weight policy");

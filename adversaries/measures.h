@@ -12,6 +12,7 @@
 #include "model/rational.h"
 #include "model/scenario.h"
 #include "reference/exact_engine.h"
+#include "reference/safety_interval.h"
 
 namespace dpmsr {
 
@@ -39,6 +40,36 @@ class ExtremesWindow {
   int window_;
   std::deque<std::vector<Rational>> history_;
   Rational upper_, lower_;
+};
+
+// Watches a run, one step at a time, for what Theorems `NecSufSynch` and
+// `Theorem: DelaySuf` promise the normal agents on a graph that meets their
+// condition, and for the derived speed bound:
+//   safety     every normal x-hat_i[k] in `safe` (S of `eqn: SafetyInterval`
+//              or S_tau of `eqn: DelaySafetyInterval`);
+//   monotone   x-bar and x-under over the last `window` times never move
+//              outward from k = 1 on (at k = 1 the velocity term of S may
+//              carry an agent beyond the initial range, which S allows);
+//   speed      max_i |v_i[k]| <= SpeedBoundFactor * V(k);
+//   agreement  c V(k) <= V(1) / 64, c = max(1, SpeedBoundFactor): positions
+//              and speeds agree to V(1) / 64, and stay so (V never grows).
+// Times before 0 count as z[0] (x-hat[0] repeated: the window ignores a
+// scenario's history).
+class ConsensusWatch {
+ public:
+  // `engine` at k = 0; window 2 (synchronous) or tau + 2 (`eqn: DelayVarDefine`).
+  ConsensusWatch(const ExactEngine& engine, Interval safe, int window);
+  // After each step: the first check that fails at this step, worded for a
+  // report ("agent 3 leaves the safety interval at k = 7"), or empty.
+  std::string Observe(const ExactEngine& engine);
+  bool agreed() const { return agreed_; }
+
+ private:
+  Interval safe_;
+  Rational speed_factor_, c_;
+  ExtremesWindow extremes_;
+  Rational upper_, lower_, eps_;
+  bool agreed_ = false;
 };
 
 // A lower bound of beta of the proofs of Theorem `NecSufSynch` and

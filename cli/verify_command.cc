@@ -34,6 +34,7 @@ struct VerifyCliOptions {
   std::optional<int> f;
   std::string format = "graph6";
   int64_t steps = 400;
+  int tau_max = 3;
   std::string shard = "0/1";
   std::string counterexamples = ".";
   bool json = false;
@@ -119,13 +120,16 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
 struct Summary {
   long graphs = 0;
   std::map<std::string, long> classes;
+  std::map<std::string, long> gap;  // outcome of the gap search (async)
   long runs = 0;
   long violations = 0;
   double seconds = 0;
 
-  void Add(const std::string& graph_class, long graph_runs, bool holds, double graph_seconds) {
+  void Add(const std::string& graph_class, const std::optional<std::string>& gap_outcome,
+           long graph_runs, bool holds, double graph_seconds) {
     ++graphs;
     ++classes[graph_class];
+    if (gap_outcome) ++gap[*gap_outcome];
     runs += graph_runs;
     violations += holds ? 0 : 1;
     seconds += graph_seconds;
@@ -135,6 +139,7 @@ struct Summary {
       nlohmann::ordered_json j;
       j["graphs"] = graphs;
       j["classes"] = classes;
+      if (!gap.empty()) j["gap"] = gap;
       j["runs"] = runs;
       j["violations"] = violations;
       j["seconds"] = seconds;
@@ -145,8 +150,12 @@ struct Summary {
     for (const auto& [name, count] : classes) {
       counts += fmt::format("{}{}: {}", counts.empty() ? "" : ", ", name, count);
     }
-    fmt::print("verified {} graphs ({}), {} runs, {} violations, {:.1f} s\n", graphs, counts, runs,
-               violations, seconds);
+    std::string gaps;
+    for (const auto& [name, count] : gap) {
+      gaps += fmt::format("{}{}: {}", gaps.empty() ? "; gap: " : ", ", name, count);
+    }
+    fmt::print("verified {} graphs ({}{}), {} runs, {} violations, {:.1f} s\n", graphs, counts,
+               gaps, runs, violations, seconds);
   }
 };
 
@@ -164,7 +173,9 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
       try {
         j = nlohmann::json::parse(raw);
         if (j.contains("summary")) continue;
-        summary.Add(j.at("class").get<std::string>(), j.at("runs").get<long>(),
+        std::optional<std::string> gap;
+        if (j.contains("gap")) gap = j.at("gap").at("outcome").get<std::string>();
+        summary.Add(j.at("class").get<std::string>(), gap, j.at("runs").get<long>(),
                     j.at("holds").get<bool>(), j.at("seconds").get<double>());
       } catch (const nlohmann::json::exception& e) {
         throw InputError(where, fmt::format("not a line of dpmsr verify --json: {}", e.what()));
@@ -180,8 +191,13 @@ void RunVerify(const VerifyCliOptions& o) {
     return;
   }
   if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
-  if (o.theorem != "sync") {
-    throw InputError("--theorem", fmt::format("unknown value \"{}\" (known: sync)", o.theorem));
+  if (o.theorem != "sync" && o.theorem != "async") {
+    throw InputError("--theorem",
+                     fmt::format("unknown value \"{}\" (known: sync, async)", o.theorem));
+  }
+  const bool async = o.theorem == "async";
+  if (o.tau_max < 1) {
+    throw InputError("--tau-max", fmt::format("must be >= 1, got {}", o.tau_max));
   }
   if (!o.f) throw InputError("--f", "missing (required)");
   if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
@@ -203,29 +219,43 @@ void RunVerify(const VerifyCliOptions& o) {
   VerifyOptions options;
   options.f = *o.f;
   options.max_steps = o.steps;
+  options.tau_max = o.tau_max;
   for (const GraphInput& in : inputs) {
     const auto graph_start = Clock::now();
-    const GraphVerdict v = VerifySynchronous(in.graph, options);
+    const GraphVerdict v =
+        async ? VerifyAsynchronous(in.graph, options) : VerifySynchronous(in.graph, options);
     const double seconds = std::chrono::duration<double>(Clock::now() - graph_start).count();
+    // The frozen run of a violation, else of the gap search's finding.
+    const std::optional<Scenario>& frozen =
+        v.counterexample ? v.counterexample : v.gap.counterexample;
     std::optional<std::string> file;
-    if (v.counterexample) {
-      file = fmt::format("{}/verify-{}.json", o.counterexamples, in.line);
+    if (frozen) {
+      file = fmt::format("{}/{}-{}.json", o.counterexamples, v.counterexample ? "verify" : "gap",
+                         in.line);
       std::ofstream out(*file);
-      out << ToJson(*v.counterexample) << "\n";
+      out << ToJson(*frozen) << "\n";
       if (!out) throw InputError("--counterexamples", fmt::format("cannot write \"{}\"", *file));
     }
     const std::string class_name = GraphClassName(v.graph_class, *o.f);
-    summary.Add(class_name, v.checks, v.holds, seconds);
+    const bool searched = v.gap.outcome != GapOutcome::kNotSearched;
+    summary.Add(class_name,
+                searched ? std::optional<std::string>(GapOutcomeName(v.gap.outcome)) : std::nullopt,
+                v.checks, v.holds, seconds);
     if (o.json) {
       nlohmann::ordered_json j;
       j["graph"] = in.text;
       j["line"] = in.line;
       j["agents"] = in.graph.num_agents();
       j["class"] = class_name;
-      j["checked"] =
-          v.graph_class == GraphClass::kNeither
-              ? nlohmann::ordered_json::array({"necessity"})
-              : nlohmann::ordered_json::array({"safety", "monotone", "speed bound", "agreement"});
+      j["checked"] = v.checked;
+      if (searched) {
+        nlohmann::ordered_json gap;
+        gap["outcome"] = GapOutcomeName(v.gap.outcome);
+        gap["tau"] = v.gap.tau > 0 ? nlohmann::ordered_json(v.gap.tau) : nullptr;
+        gap["how"] =
+            v.gap.how.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v.gap.how);
+        j["gap"] = gap;
+      }
       j["runs"] = v.checks;
       j["holds"] = v.holds;
       j["violation"] =
@@ -236,6 +266,9 @@ void RunVerify(const VerifyCliOptions& o) {
     } else if (!v.holds) {
       fmt::print("line {} ({}): {}: {}{}\n", in.line, in.text, class_name, v.violation,
                  file ? ", counterexample " + *file : std::string());
+    } else if (v.gap.counterexample) {
+      fmt::print("line {} ({}): {}: {} at tau = {} ({}), {}\n", in.line, in.text, class_name,
+                 GapOutcomeName(v.gap.outcome), v.gap.tau, v.gap.how, *file);
     }
     const auto now = Clock::now();
     if (progress && now - last_report >= std::chrono::seconds(1)) {
@@ -254,16 +287,21 @@ void RunVerify(const VerifyCliOptions& o) {
 void AddVerifyCommand(CLI::App& app) {
   auto o = std::make_shared<VerifyCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "verify", "Check Theorem NecSufSynch on every graph of a file (nauty's graph6 / digraph6)");
+      "verify",
+      "Check Theorem NecSufSynch or DelaySuf on every graph of a file (nauty's graph6 / "
+      "digraph6)");
   cmd->add_option("GRAPHS", o->path, "graph file, or - for standard input");
-  cmd->add_option("--theorem", o->theorem, "sync: Theorem NecSufSynch (required)");
+  cmd->add_option("--theorem", o->theorem,
+                  "sync: Theorem NecSufSynch; async: Theorem DelaySuf and the search of the gap "
+                  "(required)");
   cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
   cmd->add_option("--format", o->format, "graph6 (default), digraph6 or edgelist");
   cmd->add_option("--steps", o->steps, "step cap of every run (default 400)");
+  cmd->add_option("--tau-max", o->tau_max, "async: every delay bound tau = 1..this (default 3)");
   cmd->add_option("--shard", o->shard,
                   "I/N: only the graphs with index = I mod N, 0-based (default 0/1)");
   cmd->add_option("--counterexamples", o->counterexamples,
-                  "folder for the frozen attacks of violations (default: .)");
+                  "folder for the frozen attacks of violations and gap findings (default: .)");
   cmd->add_flag("--json", o->json, "one JSON line per graph and a summary line");
   cmd->add_option("--summarize", o->summarize,
                   "print the summary of the per-graph lines of these --json outputs")

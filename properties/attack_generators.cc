@@ -10,12 +10,6 @@
 namespace dpmsr {
 namespace {
 
-bool IsRobust(const Digraph& g, int r, int s) {
-  RobustnessOptions options;
-  options.algorithm = RobustnessAlgorithm::kBranchAndBound;
-  return DecideRobustness(g, r, s, options).verdict == Verdict::kRobust;
-}
-
 Digraph Dense(int n, int percent) {
   std::vector<Edge> edges;
   for (int i = 0; i < n; ++i) {

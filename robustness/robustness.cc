@@ -134,6 +134,12 @@ RobustnessDecision DecideRobustness(const Digraph& g, int r, int s, const Robust
   return d;
 }
 
+bool IsRobust(const Digraph& g, int r, int s) {
+  RobustnessOptions options;
+  options.algorithm = RobustnessAlgorithm::kBranchAndBound;
+  return DecideRobustness(g, r, s, options).verdict == Verdict::kRobust;
+}
+
 MinCostResult MinAdmissibleCost(const Digraph& g, int r, const RobustnessOptions& o) {
   if (r < 1) throw InputError("r", fmt::format("must be >= 1, got {}", r));
   CheckSize(g, o.algorithm);

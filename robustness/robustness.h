@@ -107,6 +107,11 @@ struct RobustnessDecision {
 RobustnessDecision DecideRobustness(const Digraph& g, int r, int s,
                                     const RobustnessOptions& options = {});
 
+// Whether g is (r,s)-robust, decided by the branch and bound alone (no
+// threads, no time limit: always decided; for the small graphs of loops
+// over whole families). Preconditions as DecideRobustness.
+bool IsRobust(const Digraph& g, int r, int s);
+
 // m_r as defined above, with the time limit: `lower <= m_r <= upper`, exact
 // iff lower == upper. `witness` is a cheapest admissible pair found (its
 // cost is `upper`), absent when upper == n.

@@ -1,12 +1,14 @@
 #include "verification/verify.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "adversaries/attack_run.h"
 #include "adversaries/attack_setup.h"
+#include "adversaries/gap_attack.h"
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
 #include "model/input_error.h"
@@ -15,12 +17,6 @@
 
 namespace dpmsr {
 namespace {
-
-bool IsRobust(const Digraph& g, int r, int s) {
-  RobustnessOptions options;
-  options.algorithm = RobustnessAlgorithm::kBranchAndBound;
-  return DecideRobustness(g, r, s, options).verdict == Verdict::kRobust;
-}
 
 std::string AgentsText(const std::vector<int>& agents) {
   std::string out;
@@ -45,37 +41,151 @@ std::vector<std::vector<int>> MaliciousSets(int n, int f) {
   return out;
 }
 
-// Runs the attack to agreement (or the cap); returns what failed, empty
-// when every check holds.
-std::string RunSufficiency(AttackRun& run, const Interval& safe, int64_t cap) {
+// Runs the attack to agreement (or the cap) under ConsensusWatch with the
+// safety interval and window of the scenario's tau (S and 2, or S_tau and
+// tau + 2); returns what failed, empty when every check holds.
+// `unagreed` (when given) receives the failure to agree instead of the
+// return value, for the runs where the theorem does not promise agreement.
+std::string RunSufficiency(AttackRun& run, int64_t cap, bool* unagreed = nullptr) {
   const Scenario& s = run.scenario();
-  const Rational speed_factor = SpeedBoundFactor(s);
-  const Rational c = std::max(speed_factor, Rational(1));
-  ExtremesWindow extremes(2);
-  extremes.Push(NormalPositions(run.engine()));
-  extremes.Push(NormalPositions(run.engine()));
-  Rational upper, lower, eps;
+  const bool delayed = s.tau > 0;
+  ConsensusWatch watch(run.engine(), delayed ? DelaySafetyInterval(s) : SafetyInterval(s),
+                       static_cast<int>(s.tau) + 2);
   while (run.engine().k() < cap) {
     run.Step();
-    const ExactEngine& e = run.engine();
-    for (int i = 0; i < s.num_agents(); ++i) {
-      if (!s.IsMalicious(i) && !safe.Contains(e.position_hat(i, e.k()))) {
-        return fmt::format("agent {} leaves the safety interval S at k = {}", i + 1, e.k());
-      }
-    }
-    extremes.Push(NormalPositions(e));
-    if (e.k() >= 2 && (extremes.upper() > upper || extremes.lower() < lower)) {
-      return fmt::format("x-bar or x-under moves outward at k = {}", e.k());
-    }
-    upper = extremes.upper();
-    lower = extremes.lower();
-    if (MaxNormalSpeed(e) > speed_factor * extremes.V()) {
-      return fmt::format("a speed exceeds the speed bound at k = {}", e.k());
-    }
-    if (e.k() == 1) eps = extremes.V() / 64;
-    if (c * extremes.V() <= eps) return "";
+    std::string failure = watch.Observe(run.engine());
+    if (!failure.empty()) return failure;
+    if (watch.agreed()) return "";
+  }
+  if (unagreed != nullptr) {
+    *unagreed = true;
+    return "";
   }
   return fmt::format("no agreement to V(1)/64 within {} steps", cap);
+}
+
+// The first normal agent of `set` not at `value`, or -1.
+int Moved(const AttackRun& run, const std::vector<int>& set, const Rational& value) {
+  for (int i : set) {
+    if (!run.scenario().IsMalicious(i) && run.engine().position(i) != value) return i;
+  }
+  return -1;
+}
+
+// Not (f+1,f+1)-robust: the necessity attack must freeze S1 at a and S2 at
+// b for the whole run.
+void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) {
+  NecessityAttack attack =
+      BuildNecessityAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.max_steps);
+  AttackRun run(attack.scenario);
+  verdict.checked = {"necessity"};
+  verdict.checks = 1;
+  const RobustnessPair& c = attack.certificate;
+  while (run.engine().k() < o.max_steps) {
+    run.Step();
+    int i = Moved(run, c.s1, attack.a);
+    if (i < 0) i = Moved(run, c.s2, attack.b);
+    if (i >= 0) {
+      verdict.holds = false;
+      verdict.violation =
+          fmt::format("necessity attack (S1 = {}, S2 = {}): agent {} moves at k = {}",
+                      AgentsText(c.s1), AgentsText(c.s2), i + 1, run.engine().k());
+      verdict.counterexample = run.Frozen();
+      return;
+    }
+  }
+}
+
+// Runs `s` under the sufficiency checks; on a failure records the violation
+// and returns false.
+bool Sufficient(Scenario s, const std::string& what, int64_t cap, GraphVerdict& verdict) {
+  AttackRun run(std::move(s));
+  ++verdict.checks;
+  const std::string failure = RunSufficiency(run, cap);
+  if (failure.empty()) return true;
+  verdict.holds = false;
+  verdict.violation = fmt::format("{}: {}", what, failure);
+  verdict.counterexample = run.Frozen();
+  return false;
+}
+
+// The worst-case search (spread, look-ahead 1) choosing update times and
+// delays within tau too.
+MaliciousAgent AdversarialTiming() {
+  MaliciousAgent a;
+  a.strategy = MaliciousAgent::Strategy::kWorstCase;
+  a.objective = AttackObjective::kSpread;
+  a.horizon = 1;
+  a.adversarial_timing = true;
+  return a;
+}
+
+// The gap: the gap attack when it applies (a proof of non-consensus), else
+// the worst-case search with adversarial timing for every malicious set and
+// tau. Safety, monotonicity and the speed bound hold on every graph, so
+// their failure is a violation; not agreeing is the search's finding.
+void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) {
+  GapSearch& gap = verdict.gap;
+  if (std::optional<GapAttack> attack =
+          BuildGapAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.max_steps)) {
+    const RobustnessPair& c = attack->certificate;
+    const std::string how =
+        fmt::format("gap attack, malicious {}, S1 = {}, S2 = {}", AgentsText(attack->malicious),
+                    AgentsText(c.s1), AgentsText(c.s2));
+    AttackRun run(attack->scenario);
+    verdict.checked = {"gap attack"};
+    verdict.checks = 1;
+    while (run.engine().k() < o.max_steps) {
+      run.Step();
+      int i = Moved(run, c.s1, attack->a);
+      if (i < 0) i = Moved(run, c.s2, attack->b);
+      if (i >= 0) {
+        // The construction's induction failed: a defect of the construction
+        // or of the engine, never silently a "nothing found".
+        verdict.holds = false;
+        verdict.violation =
+            fmt::format("{}: agent {} moves at k = {}", how, i + 1, run.engine().k());
+        verdict.counterexample = run.Frozen();
+        return;
+      }
+    }
+    gap.outcome = GapOutcome::kSplit;
+    gap.tau = 1;
+    gap.how = how;
+    gap.counterexample = run.Frozen();
+    return;
+  }
+  const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
+  verdict.checked = {"safety", "monotone", "speed bound", "adversarial timing search"};
+  gap.outcome = GapOutcome::kNothing;
+  for (int64_t tau = 1; tau <= o.tau_max; ++tau) {
+    for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
+      Scenario s = base;
+      s.tau = tau;
+      SetMalicious(s, set, AdversarialTiming());
+      AttackRun run(s);
+      ++verdict.checks;
+      bool unagreed = false;
+      const std::string failure = RunSufficiency(run, o.max_steps, &unagreed);
+      const std::string how = fmt::format(
+          "worst-case spread with adversarial timing, tau = {}, "
+          "malicious {}",
+          tau, AgentsText(set));
+      if (!failure.empty()) {
+        verdict.holds = false;
+        verdict.violation = fmt::format("{}: {}", how, failure);
+        verdict.counterexample = run.Frozen();
+        return;
+      }
+      if (unagreed) {
+        gap.outcome = GapOutcome::kUnagreed;
+        gap.tau = tau;
+        gap.how = how;
+        gap.counterexample = run.Frozen();
+        return;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -128,53 +238,109 @@ std::vector<NamedAdversary> Adversaries() {
   return out;
 }
 
+std::string GapOutcomeName(GapOutcome outcome) {
+  switch (outcome) {
+    case GapOutcome::kNotSearched:
+      return "not searched";
+    case GapOutcome::kSplit:
+      return "split";
+    case GapOutcome::kUnagreed:
+      return "no agreement within the cap";
+    case GapOutcome::kNothing:
+      return "nothing found";
+  }
+  return "";
+}
+
+std::vector<NamedSchedule> Schedules(const Digraph& g, int64_t tau) {
+  if (tau < 1) throw std::invalid_argument(fmt::format("Schedules: tau = {} < 1", tau));
+  const int n = g.num_agents();
+  NamedSchedule staggered{.name = "staggered", .updates = {}, .delays = {}};
+  for (int i = 0; i < n; ++i) {
+    UpdateSchedule u;
+    u.kind = UpdateSchedule::Kind::kPeriodic;
+    u.period = tau + 1;
+    u.offset = i % (tau + 1);
+    staggered.updates.push_back(u);
+  }
+  NamedSchedule delayed{
+      .name = "delayed", .updates = std::vector<UpdateSchedule>(n, UpdateSchedule{}), .delays = {}};
+  for (const Edge& e : g.edges()) {  // ascending
+    EdgeDelay d{.edge = e, .delays = {}};
+    for (int64_t q = 0; q <= tau; ++q) d.delays.push_back((e.to + e.from + q) % (tau + 1));
+    delayed.delays.push_back(std::move(d));
+  }
+  return {staggered, delayed};
+}
+
 GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& o) {
   GraphVerdict verdict;
   verdict.graph_class = Classify(g, o.f);
   if (verdict.graph_class == GraphClass::kNeither) {
-    NecessityAttack attack =
-        BuildNecessityAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.max_steps);
-    AttackRun run(attack.scenario);
-    verdict.checks = 1;
-    const RobustnessPair& c = attack.certificate;
-    // The first normal agent of S1 (S2) not at a (b), or -1.
-    auto moved = [&] {
-      for (const auto& [set, value] : {std::pair{&c.s1, &attack.a}, std::pair{&c.s2, &attack.b}}) {
-        for (int i : *set) {
-          if (!run.scenario().IsMalicious(i) && run.engine().position(i) != *value) return i;
-        }
-      }
-      return -1;
-    };
-    while (run.engine().k() < o.max_steps) {
-      run.Step();
-      const int i = moved();
-      if (i >= 0) {
-        verdict.holds = false;
-        verdict.violation =
-            fmt::format("necessity attack (S1 = {}, S2 = {}): agent {} moves at k = {}",
-                        AgentsText(c.s1), AgentsText(c.s2), i + 1, run.engine().k());
-        verdict.counterexample = run.Frozen();
-        break;
-      }
-    }
+    CheckNecessity(g, o, verdict);
     return verdict;
   }
+  verdict.checked = {"safety", "monotone", "speed bound", "agreement"};
   const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
   for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
     for (const NamedAdversary& adversary : Adversaries()) {
       Scenario s = base;
       SetMalicious(s, set, adversary.strategy);
-      // S of the normal agents of this run (eqn: SafetyInterval).
-      const Interval safe = SafetyInterval(s);
-      AttackRun run(s);
-      ++verdict.checks;
-      const std::string failure = RunSufficiency(run, safe, o.max_steps);
-      if (!failure.empty()) {
-        verdict.holds = false;
-        verdict.violation =
-            fmt::format("{}, malicious {}: {}", adversary.name, AgentsText(set), failure);
-        verdict.counterexample = run.Frozen();
+      if (!Sufficient(std::move(s),
+                      fmt::format("{}, malicious {}", adversary.name, AgentsText(set)), o.max_steps,
+                      verdict)) {
+        return verdict;
+      }
+    }
+  }
+  return verdict;
+}
+
+GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
+  if (o.tau_max < 1) {
+    throw InputError("tau_max", fmt::format("must be >= 1, got {}", o.tau_max));
+  }
+  GraphVerdict verdict;
+  verdict.graph_class = Classify(g, o.f);
+  switch (verdict.graph_class) {
+    case GraphClass::kNeither:
+      CheckNecessity(g, o, verdict);
+      return verdict;
+    case GraphClass::kSyncRobustOnly:
+      SearchGap(g, o, verdict);
+      return verdict;
+    case GraphClass::kAsyncRobust:
+      break;
+  }
+  verdict.checked = {
+      "safety",           "monotone",          "speed bound", "agreement", "staggered schedule",
+      "delayed schedule", "adversarial timing"};
+  const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
+  for (int64_t tau = 1; tau <= o.tau_max; ++tau) {
+    for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
+      for (const NamedSchedule& schedule : Schedules(g, tau)) {
+        for (const NamedAdversary& adversary : Adversaries()) {
+          Scenario s = base;
+          s.tau = tau;
+          s.updates = schedule.updates;
+          s.delays = schedule.delays;
+          SetMalicious(s, set, adversary.strategy);
+          if (!Sufficient(std::move(s),
+                          fmt::format("{}, {} schedule, tau = {}, malicious {}", adversary.name,
+                                      schedule.name, tau, AgentsText(set)),
+                          o.max_steps, verdict)) {
+            return verdict;
+          }
+        }
+      }
+      Scenario s = base;
+      s.tau = tau;
+      SetMalicious(s, set, AdversarialTiming());
+      if (!Sufficient(std::move(s),
+                      fmt::format("worst-case spread with adversarial timing, tau = {}, "
+                                  "malicious {}",
+                                  tau, AgentsText(set)),
+                      o.max_steps, verdict)) {
         return verdict;
       }
     }

@@ -1,19 +1,32 @@
-// Small-scope exhaustive checking of Theorem `NecSufSynch` (`dpmsr
-// verify`, docs/verification.md): one graph at a time, the graph's class
-// decided exactly by the robustness library, then the checks the theorem
-// implies for that class, run on the exact engine against the adversary
-// library:
+// Small-scope exhaustive checking of Theorems `NecSufSynch` and
+// `Theorem: DelaySuf` (`dpmsr verify`, docs/verification.md): one graph at a
+// time, the graph's class decided exactly by the robustness library, then
+// the checks each theorem implies for that class, run on the exact engine
+// against the adversary library.
 //
+// Synchronous (VerifySynchronous):
 //   (f+1,f+1)-robust  for every malicious set of 1..f agents (f-total: all
 //                     of them, not a sample) and every adversary of
-//                     Adversaries(): the normal agents stay in S, x-bar
-//                     never increases and x-under never decreases from
-//                     k = 1 on (`eqn: SecondOrderVariables`), and positions
-//                     and speeds agree to V(1)/64 (adversaries/measures.h)
+//                     Adversaries(): the checks of ConsensusWatch
+//                     (adversaries/measures.h: S, monotone extremes from
+//                     k = 1 on, the speed bound) and agreement to V(1)/64
 //                     within the step cap;
 //   not robust        the necessity attack of the proof
 //                     (adversaries/necessity.h) keeps S1 at a and S2 at b
 //                     exactly for the whole run: no consensus.
+// Asynchronous (VerifyAsynchronous), for every tau = 1..tau_max:
+//   (2f+1)-robust     as the robust synchronous case, with S_tau and the
+//                     window tau + 2, every adversary under two schedules
+//                     (Schedules()), and the worst-case search choosing
+//                     update times and delays too (adversaries/timing.h);
+//   the gap           the theorem claims nothing; the search for a run
+//                     without consensus (GapSearch) tries the gap attack
+//                     (adversaries/gap_attack.h), which proves non-consensus
+//                     when it applies, and else the worst-case search with
+//                     adversarial timing, checking what holds on every
+//                     graph (S_tau, monotone extremes, the speed bound);
+//   not robust        the necessity attack, as above (the synchronous run
+//                     is one of the asynchronous model, tau = 0).
 //
 // A violation is the first check that fails, with its frozen attack (an
 // ordinary scenario that `dpmsr simulate` reruns). Not agreeing within the
@@ -49,6 +62,7 @@ GraphClass Classify(const Digraph& g, int f);
 struct VerifyOptions {
   int f = 1;
   int64_t max_steps = 400;  // cap of the agreement runs and the necessity run
+  int tau_max = 3;          // asynchronous: every tau = 1..tau_max
 };
 
 // One adversary of the verification, by name as the scenario format spells
@@ -62,16 +76,56 @@ struct NamedAdversary {
 // [0, 10], inside-trim up and down, two-faced, worst-case (spread, horizon 1).
 std::vector<NamedAdversary> Adversaries();
 
+// A fixed asynchronous timing within tau for the adversaries that do not
+// choose one: a scenario's updates and delays.
+struct NamedSchedule {
+  std::string name;
+  std::vector<UpdateSchedule> updates;  // per agent
+  std::vector<EdgeDelay> delays;        // ascending by edge
+};
+
+// "staggered": agent i updates with period tau + 1 at offset i mod (tau + 1)
+// (as in Section `sect: simulations`), no delay, so each holds its samples
+// for up to tau steps; "delayed": every agent updates at every step and edge
+// (j, i) has the delays (i + j + q) mod (tau + 1), q = 0, 1, ..., so every
+// delay 0..tau occurs on every edge. Requires tau >= 1.
+std::vector<NamedSchedule> Schedules(const Digraph& g, int64_t tau);
+
+// What the search for an asynchronous run without consensus found on a
+// graph of the gap.
+enum class GapOutcome {
+  kNotSearched,  // not a graph of the gap
+  kSplit,        // the gap attack split the normal agents: a proof
+  kUnagreed,     // a run had not agreed within the cap: evidence, no proof
+  kNothing,      // every run agreed within the cap
+};
+
+// "not searched", "split", "no agreement within the cap", "nothing found".
+std::string GapOutcomeName(GapOutcome outcome);
+
+struct GapSearch {
+  GapOutcome outcome = GapOutcome::kNotSearched;
+  int64_t tau = 0;                         // the smallest tau of the split or unagreed run
+  std::string how;                         // the attack, malicious set and groups, for a report
+  std::optional<Scenario> counterexample;  // the run, frozen
+};
+
 struct GraphVerdict {
   GraphClass graph_class = GraphClass::kNeither;
-  int checks = 0;  // runs made
+  std::vector<std::string> checked;  // what was checked, for a report
+  int checks = 0;                    // runs made
   bool holds = true;
   std::string violation;                   // empty when holds
   std::optional<Scenario> counterexample;  // the frozen run of the violation
+  GapSearch gap;                           // asynchronous, the gap only
 };
 
 // The checks above on g (Theorem `NecSufSynch`, f-total).
 GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& options);
+
+// The asynchronous checks above on g (Theorem `Theorem: DelaySuf`, f-total).
+// Requires tau_max >= 1 (InputError("tau_max") otherwise).
+GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& options);
 
 }  // namespace dpmsr
 

@@ -58,34 +58,19 @@ std::string StrategyTag(const Scenario& s) {
   return StrategyName(m.strategy) + (m.adversarial_timing ? ", adversarial timing" : "");
 }
 
-// Runs the attack; at every step the normal agents are in `safe`, and the
-// extremes over the last `window` times are monotone (x-bar nonincreasing,
-// x-under nondecreasing) for k >= 1, as the proofs show: x-bar[k] <=
-// x-bar[k-1] for k >= 2 (at k = 1 the velocity term of S may carry an agent
-// beyond the initial range, which S allows).
+// Runs the attack to s.steps under the checks of ConsensusWatch
+// (adversaries/measures.h): the normal agents stay in `safe`, the extremes
+// over the last `window` times never move outward from k = 1 on, as the
+// proofs show, and the speeds obey the speed bound.
 void CheckSafeAndMonotone(const Scenario& s, const Interval& safe, int window,
                           const std::string& property) {
   AttackRun run(s);
-  ExtremesWindow extremes(window);
-  // Times before 0 are z[0] (x0 repeated here: no history).
-  for (int w = 1; w < window; ++w) extremes.Push(NormalPositions(run.engine()));
-  extremes.Push(NormalPositions(run.engine()));
-  Rational upper, lower;
+  ConsensusWatch watch(run.engine(), safe, window);
   while (run.engine().k() < s.steps) {
     run.Step();
-    const ExactEngine& e = run.engine();
-    for (int i = 0; i < s.num_agents(); ++i) {
-      if (s.IsMalicious(i)) continue;
-      const bool inside = safe.Contains(e.position_hat(i, e.k()));
-      if (!inside) RC_LOG() << "agent " << i + 1 << " leaves the safety interval at k = " << e.k();
-      DPMSR_RC_ASSERT_SCENARIO(inside, s, property);
-    }
-    extremes.Push(NormalPositions(e));
-    const bool monotone = e.k() == 1 || (extremes.upper() <= upper && extremes.lower() >= lower);
-    if (!monotone) RC_LOG() << "x-bar or x-under moves outward at k = " << e.k();
-    DPMSR_RC_ASSERT_SCENARIO(monotone, s, property);
-    upper = extremes.upper();
-    lower = extremes.lower();
+    const std::string failure = watch.Observe(run.engine());
+    if (!failure.empty()) RC_LOG() << failure;
+    DPMSR_RC_ASSERT_SCENARIO(failure.empty(), s, property);
   }
   RC_TAG(StrategyTag(s));
 }
@@ -142,31 +127,22 @@ RC_GTEST_PROP(CorSynch, ExponentialRateFromTimeOneUnderEveryAdversary, ()) {
 constexpr int64_t kAgreementCap = 3000;
 
 // Runs s until the normal agents agree to eps = V(1) / 64 in positions and
-// speeds: c V(k) <= eps with c = max(1, SpeedBoundFactor), V over `window`
-// times. At every step k >= 1 it checks the speed bound max_i |v_i[k]| <=
-// SpeedBoundFactor * V(k) itself. V never increases from k = 1 on (the
-// sufficiency properties check that), so from the step returned on the
-// spread (<= V) and every speed stay below eps. Fails the property when the
-// agents have not agreed after `budget` steps; returns the step of agreement.
+// speeds (ConsensusWatch::agreed, V over `window` times), checking the
+// watch's safety (S, or S_tau when window > 2), monotonicity and speed
+// bound at every step. Fails the property when a check fails or the agents
+// have not agreed after `budget` steps; returns the step of agreement.
 int64_t StepsToAgreement(Scenario s, int window, int64_t budget, const std::string& property) {
   s.steps = budget;
-  const Rational speed_factor = SpeedBoundFactor(s);
-  const Rational c = std::max(speed_factor, Rational(1));
+  const Interval safe = window > 2 ? DelaySafetyInterval(s) : SafetyInterval(s);
   AttackRun run(std::move(s));
-  ExtremesWindow extremes(window);
-  // Times before 0 are z[0] (x0 repeated here: no history).
-  for (int w = 0; w < window; ++w) extremes.Push(NormalPositions(run.engine()));
-  Rational eps;
+  ConsensusWatch watch(run.engine(), safe, window);
   while (true) {
     run.Step();
-    const ExactEngine& e = run.engine();
-    extremes.Push(NormalPositions(e));
-    const bool bounded = MaxNormalSpeed(e) <= speed_factor * extremes.V();
-    if (!bounded) RC_LOG() << "a speed exceeds the speed bound at k = " << e.k();
-    DPMSR_RC_ASSERT_SCENARIO(bounded, run.scenario(), property);
-    if (e.k() == 1) eps = extremes.V() / 64;
-    if (c * extremes.V() <= eps) return e.k();
-    if (e.k() >= budget) {
+    const std::string failure = watch.Observe(run.engine());
+    if (!failure.empty()) RC_LOG() << failure;
+    DPMSR_RC_ASSERT_SCENARIO(failure.empty(), run.scenario(), property);
+    if (watch.agreed()) return run.engine().k();
+    if (run.engine().k() >= budget) {
       RC_LOG() << "no agreement to V(1)/64 within " << budget << " steps";
       DPMSR_RC_ASSERT_SCENARIO(false, run.scenario(), property);
     }

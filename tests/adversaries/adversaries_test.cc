@@ -14,6 +14,7 @@
 
 #include "adversaries/attack_run.h"
 #include "adversaries/attack_setup.h"
+#include "adversaries/gap_attack.h"
 #include "adversaries/kept_range.h"
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
@@ -22,6 +23,7 @@
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "reference/exact_engine.h"
+#include "robustness/constructions.h"
 #include "test_support/examples.h"
 
 namespace dpmsr {
@@ -367,6 +369,89 @@ TEST(NecessityAttackTest, DoesNotExistOnARobustGraph) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "graph");
   }
+}
+
+// Whether the normal agents of S1 stay exactly at a and those of S2 at b for
+// `steps` steps of the exact engine.
+bool GroupsStay(const GapAttack& attack, int64_t steps) {
+  AttackRun run(attack.scenario);
+  while (run.engine().k() < steps) {
+    run.Step();
+    for (int i : attack.certificate.s1) {
+      if (run.engine().position(i) != attack.a) return false;
+    }
+    for (int i : attack.certificate.s2) {
+      if (run.engine().position(i) != attack.b) return false;
+    }
+  }
+  return true;
+}
+
+// Fig. 1 (Section `sect: simulations`, (2,2)-robust): in-neighbours
+// N2 = {1, 4}, N3 = {2, 4, 5}, N4 = {1, 2}, N5 = {1, 2, 4}. Without agent 1,
+// S1 = {3, 4, 5} and S2 = {2} each have at most one in-neighbour outside
+// (agent 2 for 3, 4, 5; agent 4 for 2), so G - {1} is not 2-robust: by
+// hand, the first F of the search. Two-faced through the delays, agent 1
+// holds them at 0 and 10 exactly.
+TEST(GapAttackTest, SplitsFig1WithTheGroupsFoundByHand) {
+  const Digraph g = test::LoadExample("paper-sync-dpmsr").graph;
+  const std::optional<GapAttack> attack =
+      BuildGapAttack(g, 1, Rational(3, 10), Rational(367, 100), 200);
+  ASSERT_TRUE(attack);
+  EXPECT_EQ(attack->malicious, std::vector<int>{0});
+  EXPECT_EQ(attack->certificate.s1, (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(attack->certificate.s2, std::vector<int>{1});
+  EXPECT_EQ(attack->scenario.tau, 1);
+  EXPECT_TRUE(GroupsStay(*attack, 200));
+}
+
+// With agent 4 removed instead (the paper's malicious agent), N1 = {2},
+// N2 = {1}, N3 = {2, 5}, N5 = {1, 2}: {1, 5} and {2, 3} each have one
+// in-neighbour outside, the two groups of Fig. `fig:asyncposnotrobust`
+// (agents 2, 3 near 9, agents 1, 5 near 3.7). The robustness library's
+// checker confirms the pair on G - {4} (agents 1, 2, 3, 5 renumbered 0..3).
+TEST(GapAttackTest, WithoutAgentFourFig1SplitsIntoThePapersGroups) {
+  const Digraph g = test::LoadExample("paper-sync-dpmsr").graph;
+  const std::vector<int> renumber = {0, 1, 2, -1, 3};
+  std::vector<Edge> edges;
+  for (const Edge& e : g.edges()) {
+    if (renumber[e.from] >= 0 && renumber[e.to] >= 0) {
+      edges.push_back({renumber[e.from], renumber[e.to]});
+    }
+  }
+  const Digraph without4(4, edges);
+  RobustnessPair pair;
+  pair.r = 2;
+  pair.s1 = {0, 3};
+  pair.s2 = {1, 2};
+  EXPECT_EQ(CheckCertificate(without4, 2, 1, pair), "");
+}
+
+// The control: with the delays of S1 and S2 exchanged, agent 1 shows b to
+// S1 and a to S2, and the groups move (the check above can fail).
+TEST(GapAttackTest, ExchangedDelaysLetTheGroupsMove) {
+  const Digraph g = test::LoadExample("paper-sync-dpmsr").graph;
+  std::optional<GapAttack> attack = BuildGapAttack(g, 1, Rational(3, 10), Rational(367, 100), 20);
+  ASSERT_TRUE(attack);
+  for (EdgeDelay& d : attack->scenario.delays) std::swap(d.delays[0], d.delays[1]);
+  EXPECT_FALSE(GroupsStay(*attack, 20));
+}
+
+// Removing f agents from a (2f+1)-robust graph leaves it (f+1)-robust, so
+// the attack does not exist on K5 (3-robust); and the graph of Proposition
+// `Prop: Asynch2frobust`, which the proposition says fails under
+// asynchrony, is split for f = 1, 2.
+TEST(GapAttackTest, AbsentOnA3RobustGraphPresentOnThePropositionGraphs) {
+  EXPECT_FALSE(BuildGapAttack(Complete(5), 1, Rational(3, 10), Rational(367, 100), 10));
+  for (int f = 1; f <= 2; ++f) {
+    const Digraph g = PropositionGraph(f, LiteralPropositionWiring(f));
+    const std::optional<GapAttack> attack =
+        BuildGapAttack(g, f, Rational(3, 10), Rational(367, 100), 60);
+    ASSERT_TRUE(attack) << "f = " << f;
+    EXPECT_LE(static_cast<int>(attack->malicious.size()), f);
+    EXPECT_TRUE(GroupsStay(*attack, 60)) << "f = " << f;
+  }
+  EXPECT_THROW(BuildGapAttack(Complete(3), 3, Rational(3, 10), Rational(367, 100), 10), InputError);
 }
 
 // Proposition `Prop: Asynch2frobust`, the attack of its proof for f = 1, 2,

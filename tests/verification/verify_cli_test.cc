@@ -123,6 +123,84 @@ TEST(VerifyCliTest, AViolationsCounterexampleRerunsOnBothEngines) {
   }
 }
 
+// Asynchronous on every graph on 4 agents: none is 3-robust (that needs
+// 5 agents), the gap graphs are searched, and the shards still summarize
+// like one run, gap outcomes included.
+TEST(VerifyCliTest, AsynchronousShardsSummarizeLikeOneRunGapOutcomesIncluded) {
+  const std::vector<nlohmann::json> one =
+      JsonLines(Verify({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "1", "--json",
+                        "--counterexamples", testing::TempDir()}));
+  ASSERT_EQ(one.size(), 12u);
+  long gap_graphs = 0;
+  for (size_t q = 0; q + 1 < one.size(); ++q) {
+    EXPECT_EQ(one[q]["holds"], true) << one[q];
+    EXPECT_NE(one[q]["class"], "3-robust");
+    const bool gap = one[q]["class"] == "(2,2)-robust only";
+    EXPECT_EQ(one[q].contains("gap"), gap) << one[q];
+    gap_graphs += gap;
+  }
+  long outcomes = 0;
+  for (const auto& [name, count] : one.back()["summary"]["gap"].items())
+    outcomes += count.get<long>();
+  EXPECT_EQ(outcomes, gap_graphs);
+  EXPECT_EQ(one.back()["summary"]["classes"]["(2,2)-robust only"], gap_graphs);
+  const std::string concatenated = testing::TempDir() + "async-shards.jsonl";
+  {
+    std::ofstream out(concatenated);
+    for (int i = 0; i < 2; ++i) {
+      out << Verify({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "1", "--json",
+                     "--counterexamples", testing::TempDir(), "--shard", fmt::format("{}/2", i)});
+    }
+  }
+  const std::vector<nlohmann::json> summarized =
+      JsonLines(Verify({"--summarize", concatenated, "--json"}));
+  ASSERT_EQ(summarized.size(), 1u);
+  EXPECT_EQ(Counts(summarized[0]), Counts(one.back()));
+}
+
+// Fig. 1 of the paper as an edge list (in-neighbours N1 = {2, 4},
+// N2 = {1, 4}, N3 = {2, 4, 5}, N4 = {1, 2}, N5 = {1, 2, 4}): the gap attack
+// splits it at tau = 1, and its file reruns on both engines without
+// agreement.
+TEST(VerifyCliTest, Fig1SplitsAsynchronouslyAndTheFileRerunsOnBothEngines) {
+  const std::string graph = testing::TempDir() + "fig1.txt";
+  std::ofstream(graph) << "2 1\n4 1\n1 2\n4 2\n2 3\n4 3\n5 3\n1 4\n2 4\n1 5\n2 5\n4 5\n";
+  const std::string folder = testing::TempDir();
+  const std::vector<nlohmann::json> lines =
+      JsonLines(Verify({graph, "--format", "edgelist", "--theorem", "async", "--f", "1",
+                        "--counterexamples", folder, "--json"}));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["class"], "(2,2)-robust only");
+  EXPECT_EQ(lines[0]["holds"], true);
+  EXPECT_EQ(lines[0]["gap"]["outcome"], "split");
+  EXPECT_EQ(lines[0]["gap"]["tau"], 1);
+  EXPECT_EQ(lines[1]["summary"]["gap"]["split"], 1);
+  const std::string file = lines[0]["counterexample"];
+  EXPECT_EQ(file, folder + "/gap-1.json");
+  for (const char* engine : {"exact", "fast"}) {
+    const test::ProcessResult r =
+        test::RunProgram({DPMSR_BINARY, "simulate", file, "--engine", engine});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("do not agree at k = 400 (spread 10.0"), std::string::npos) << r.err;
+  }
+}
+
+// Every 64th digraph on 5 agents (tests/verification/digraphs5.d6,
+// `nauty-geng -q 5 | nauty-directg -q`, shard 0/64: 151 graphs), both
+// theorems: the counts per class, of runs, of gap outcomes and violations
+// equal those of the family's recorded runs (docs/verification.md; the
+// file holds the counts of their lines of this shard).
+TEST(VerifyFamilyTest, FiveAgentDigraphShardMatchesTheRecordedCounts) {
+  const nlohmann::json recorded = nlohmann::json::parse(ReadTextFile(DPMSR_DIGRAPHS5_COUNTS));
+  for (const char* theorem : {"sync", "async"}) {
+    const std::vector<nlohmann::json> lines =
+        JsonLines(Verify({DPMSR_DIGRAPHS5, "--format", "digraph6", "--theorem", theorem, "--f", "1",
+                          "--shard", "0/64", "--json", "--counterexamples", testing::TempDir()}));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(Counts(lines.back()), recorded.at(theorem)) << theorem;
+  }
+}
+
 TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   const std::string bad = testing::TempDir() + "bad.g6";
   std::ofstream(bad) << "C~\nC!!\n";
@@ -134,6 +212,7 @@ TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   ExpectError({DPMSR_GENG4, "--f", "1"}, "--theorem");
   ExpectError({DPMSR_GENG4, "--theorem", "sync"}, "--f");
   ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--format", "scenario"}, "--format");
+  ExpectError({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "0"}, "--tau-max");
 }
 
 }  // namespace

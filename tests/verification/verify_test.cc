@@ -1,4 +1,4 @@
-// The verification of Theorem `NecSufSynch` on graphs whose class is known
+// The verification of Theorems `NecSufSynch` and `Theorem: DelaySuf` on graphs whose class is known
 // by hand or from the paper: the complete graphs K4 ((2,2)-robust, not
 // 3-robust: r <= ceil(n/2)) and K5 (3-robust), the path on 4 agents
 // (neither), Fig. 1 ((2,2)-robust but not 3-robust, Section
@@ -6,6 +6,10 @@
 // the runs each class implies; and a violation, forced by a step cap too
 // short for agreement, reported with a frozen attack that replays.
 #include "verification/verify.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +72,68 @@ TEST(VerifySynchronousTest, AViolationComesWithAFrozenAttackThatReplays) {
   replay.Step();
   replay.Step();
   EXPECT_EQ(replay.k(), 2);
+}
+
+// Asynchronous: the gap graph Fig. 1 is split by the gap attack at tau = 1
+// (the paper's own example fails at tau = 11, Section `sect: simulations`),
+// and its frozen run replays; a graph that is not (2,2)-robust gets the
+// necessity attack, as synchronously.
+TEST(VerifyAsynchronousTest, Fig1IsSplitAtTauOne) {
+  const GraphVerdict v =
+      VerifyAsynchronous(test::LoadExample("paper-sync-dpmsr").graph, VerifyOptions{});
+  EXPECT_TRUE(v.holds) << v.violation;
+  EXPECT_EQ(v.graph_class, GraphClass::kSyncRobustOnly);
+  EXPECT_EQ(v.gap.outcome, GapOutcome::kSplit);
+  EXPECT_EQ(v.gap.tau, 1);
+  EXPECT_EQ(v.gap.how, "gap attack, malicious {1}, S1 = {3,4,5}, S2 = {2}");
+  ASSERT_TRUE(v.gap.counterexample);
+  ExactEngine replay(ParseScenario(ToJson(*v.gap.counterexample), "frozen"));
+  for (int k = 0; k < 400; ++k) replay.Step();
+  EXPECT_EQ(replay.position(1), Rational(10));
+  EXPECT_EQ(replay.position(2), Rational(0));
+
+  const GraphVerdict n = VerifyAsynchronous(Fig1WithoutEdge25(), VerifyOptions{});
+  EXPECT_TRUE(n.holds) << n.violation;
+  EXPECT_EQ(n.checked, std::vector<std::string>{"necessity"});
+  EXPECT_EQ(n.gap.outcome, GapOutcome::kNotSearched);
+}
+
+// On a 3-robust graph every run must agree; two steps are too few, so the
+// first run (constant 0, staggered schedule, tau = 1) is the violation.
+TEST(VerifyAsynchronousTest, ThreeRobustGraphDemandsAgreement) {
+  VerifyOptions o;
+  o.max_steps = 2;
+  const GraphVerdict v = VerifyAsynchronous(CompleteGraph(5), o);
+  EXPECT_FALSE(v.holds);
+  EXPECT_EQ(v.violation,
+            "constant 0, staggered schedule, tau = 1, malicious {1}: no agreement to V(1)/64 "
+            "within 2 steps");
+  EXPECT_EQ(v.gap.outcome, GapOutcome::kNotSearched);
+  o.tau_max = 0;
+  EXPECT_THROW(VerifyAsynchronous(CompleteGraph(5), o), InputError);
+}
+
+// The schedules stay within tau: the staggered one holds each agent for at
+// most tau steps after an update, the delayed one uses every delay 0..tau.
+TEST(SchedulesTest, StayWithinTau) {
+  const Digraph g = CompleteGraph(4);
+  for (int64_t tau = 1; tau <= 3; ++tau) {
+    const std::vector<NamedSchedule> s = Schedules(g, tau);
+    ASSERT_EQ(s.size(), 2u);
+    for (int i = 0; i < 4; ++i) {
+      int64_t last = 0;
+      for (int64_t k = 0; k < 20; ++k) {
+        if (s[0].updates[i].IsUpdateTime(k)) last = k;
+        EXPECT_LE(k - last, tau) << "agent " << i << " k " << k;
+      }
+    }
+    for (const EdgeDelay& d : s[1].delays) {
+      std::vector<int64_t> sorted = d.delays;
+      std::sort(sorted.begin(), sorted.end());
+      for (int64_t q = 0; q <= tau; ++q) EXPECT_EQ(sorted[q], q);
+    }
+  }
+  EXPECT_THROW(Schedules(g, 0), std::invalid_argument);
 }
 
 }  // namespace
