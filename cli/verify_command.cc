@@ -33,7 +33,8 @@ struct VerifyCliOptions {
   std::string theorem;
   std::optional<int> f;
   std::string format = "graph6";
-  int64_t steps = 400;
+  int64_t steps = 3000;
+  int64_t freeze_steps = 400;
   int tau_max = 3;
   std::string shard = "0/1";
   std::string counterexamples = ".";
@@ -202,6 +203,9 @@ void RunVerify(const VerifyCliOptions& o) {
   if (!o.f) throw InputError("--f", "missing (required)");
   if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
   if (o.steps < 1) throw InputError("--steps", fmt::format("must be >= 1, got {}", o.steps));
+  if (o.freeze_steps < 1) {
+    throw InputError("--freeze-steps", fmt::format("must be >= 1, got {}", o.freeze_steps));
+  }
   if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
   const Shard shard = ParseShard(o.shard);
   const std::vector<GraphInput> inputs = ReadShard(o, shard);
@@ -219,6 +223,7 @@ void RunVerify(const VerifyCliOptions& o) {
   VerifyOptions options;
   options.f = *o.f;
   options.max_steps = o.steps;
+  options.freeze_steps = o.freeze_steps;
   options.tau_max = o.tau_max;
   for (const GraphInput& in : inputs) {
     const auto graph_start = Clock::now();
@@ -296,7 +301,11 @@ void AddVerifyCommand(CLI::App& app) {
                   "(required)");
   cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
   cmd->add_option("--format", o->format, "graph6 (default), digraph6 or edgelist");
-  cmd->add_option("--steps", o->steps, "step cap of every run (default 400)");
+  cmd->add_option("--steps", o->steps,
+                  "step cap of the runs that must agree; they stop at agreement (default 3000)");
+  cmd->add_option("--freeze-steps", o->freeze_steps,
+                  "length of the necessity and gap-attack runs, whose groups must stay frozen "
+                  "(default 400)");
   cmd->add_option("--tau-max", o->tau_max, "async: every delay bound tau = 1..this (default 3)");
   cmd->add_option("--shard", o->shard,
                   "I/N: only the graphs with index = I mod N, 0-based (default 0/1)");

@@ -76,12 +76,12 @@ int Moved(const AttackRun& run, const std::vector<int>& set, const Rational& val
 // b for the whole run.
 void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) {
   NecessityAttack attack =
-      BuildNecessityAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.max_steps);
+      BuildNecessityAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.freeze_steps);
   AttackRun run(attack.scenario);
   verdict.checked = {"necessity"};
   verdict.checks = 1;
   const RobustnessPair& c = attack.certificate;
-  while (run.engine().k() < o.max_steps) {
+  while (run.engine().k() < o.freeze_steps) {
     run.Step();
     int i = Moved(run, c.s1, attack.a);
     if (i < 0) i = Moved(run, c.s2, attack.b);
@@ -127,7 +127,7 @@ MaliciousAgent AdversarialTiming() {
 void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) {
   GapSearch& gap = verdict.gap;
   if (std::optional<GapAttack> attack =
-          BuildGapAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.max_steps)) {
+          BuildGapAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.freeze_steps)) {
     const RobustnessPair& c = attack->certificate;
     const std::string how =
         fmt::format("gap attack, malicious {}, S1 = {}, S2 = {}", AgentsText(attack->malicious),
@@ -135,7 +135,7 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
     AttackRun run(attack->scenario);
     verdict.checked = {"gap attack"};
     verdict.checks = 1;
-    while (run.engine().k() < o.max_steps) {
+    while (run.engine().k() < o.freeze_steps) {
       run.Step();
       int i = Moved(run, c.s1, attack->a);
       if (i < 0) i = Moved(run, c.s2, attack->b);

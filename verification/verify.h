@@ -61,8 +61,13 @@ GraphClass Classify(const Digraph& g, int f);
 
 struct VerifyOptions {
   int f = 1;
-  int64_t max_steps = 400;  // cap of the agreement runs and the necessity run
-  int tau_max = 3;          // asynchronous: every tau = 1..tau_max
+  // Cap of the runs that must agree (they stop at agreement, so a large cap
+  // costs only where agreement is slow).
+  int64_t max_steps = 3000;
+  // Length of the runs whose groups must stay frozen (necessity, gap
+  // attack); the freeze holds for ever by the induction of their proofs.
+  int64_t freeze_steps = 400;
+  int tau_max = 3;  // asynchronous: every tau = 1..tau_max
 };
 
 // One adversary of the verification, by name as the scenario format spells

@@ -213,6 +213,8 @@ TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   ExpectError({DPMSR_GENG4, "--theorem", "sync"}, "--f");
   ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--format", "scenario"}, "--format");
   ExpectError({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "0"}, "--tau-max");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--freeze-steps", "0"},
+              "--freeze-steps");
 }
 
 }  // namespace
