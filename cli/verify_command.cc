@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -275,6 +276,9 @@ void RunVerify(const VerifyCliOptions& o) {
       fmt::print("line {} ({}): {}: {} at tau = {} ({}), {}\n", in.line, in.text, class_name,
                  GapOutcomeName(v.gap.outcome), v.gap.tau, v.gap.how, *file);
     }
+    // Whole lines reach the output as each graph ends: a run stopped early
+    // keeps every graph it finished.
+    std::fflush(stdout);
     const auto now = Clock::now();
     if (progress && now - last_report >= std::chrono::seconds(1)) {
       last_report = now;
