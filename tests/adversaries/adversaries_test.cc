@@ -427,6 +427,26 @@ TEST(GapAttackTest, WithoutAgentFourFig1SplitsIntoThePapersGroups) {
   EXPECT_EQ(CheckCertificate(without4, 2, 1, pair), "");
 }
 
+// An agent i with at most 2f in-neighbours is enough: F = f of them,
+// S1 = {i}, S2 = the rest (each of whose agents has only i outside S2 and
+// F). Checked on K6 with the edges into agent 1 cut to 2 (f = 1) and to 4
+// (f = 2).
+TEST(GapAttackTest, AnAgentWithAtMostTwoFInNeighboursIsEnough) {
+  for (int f = 1; f <= 2; ++f) {
+    const Digraph complete = Complete(6);
+    std::vector<Edge> edges;
+    for (const Edge& e : complete.edges()) {
+      if (e.to != 0 || e.from <= 2 * f) edges.push_back(e);
+    }
+    const Digraph g(6, edges);
+    ASSERT_EQ(g.in_degree(0), 2 * f);
+    const std::optional<GapAttack> attack =
+        BuildGapAttack(g, f, Rational(3, 10), Rational(367, 100), 40);
+    ASSERT_TRUE(attack) << "f = " << f;
+    EXPECT_TRUE(GroupsStay(*attack, 40)) << "f = " << f;
+  }
+}
+
 // The control: with the delays of S1 and S2 exchanged, agent 1 shows b to
 // S1 and a to S2, and the groups move (the check above can fail).
 TEST(GapAttackTest, ExchangedDelaysLetTheGroupsMove) {
