@@ -64,12 +64,28 @@ std::string RunSufficiency(AttackRun& run, int64_t cap, bool* unagreed = nullptr
   return fmt::format("no agreement to V(1)/64 within {} steps", cap);
 }
 
-// The first normal agent of `set` not at `value`, or -1.
-int Moved(const AttackRun& run, const std::vector<int>& set, const Rational& value) {
-  for (int i : set) {
-    if (!run.scenario().IsMalicious(i) && run.engine().position(i) != value) return i;
+// Runs a frozen-groups attack for `steps` steps; returns empty when every
+// normal agent of S1 stays at a and of S2 at b at every step, else which
+// agent moved first and when.
+std::string GroupsMove(AttackRun& run, const RobustnessPair& c, const Rational& a,
+                       const Rational& b, int64_t steps) {
+  while (run.engine().k() < steps) {
+    run.Step();
+    for (const auto& [set, value] : {std::pair{&c.s1, &a}, std::pair{&c.s2, &b}}) {
+      for (int i : *set) {
+        if (!run.scenario().IsMalicious(i) && run.engine().position(i) != *value) {
+          return fmt::format("agent {} moves at k = {}", i + 1, run.engine().k());
+        }
+      }
+    }
   }
-  return -1;
+  return "";
+}
+
+// The worst-case search with adversarial timing, for a report.
+std::string AdversarialTimingName(int64_t tau, const std::vector<int>& set) {
+  return fmt::format("worst-case spread with adversarial timing, tau = {}, malicious {}", tau,
+                     AgentsText(set));
 }
 
 // Not (f+1,f+1)-robust: the necessity attack must freeze S1 at a and S2 at
@@ -81,18 +97,12 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
   verdict.checked = {"necessity"};
   verdict.checks = 1;
   const RobustnessPair& c = attack.certificate;
-  while (run.engine().k() < o.freeze_steps) {
-    run.Step();
-    int i = Moved(run, c.s1, attack.a);
-    if (i < 0) i = Moved(run, c.s2, attack.b);
-    if (i >= 0) {
-      verdict.holds = false;
-      verdict.violation =
-          fmt::format("necessity attack (S1 = {}, S2 = {}): agent {} moves at k = {}",
-                      AgentsText(c.s1), AgentsText(c.s2), i + 1, run.engine().k());
-      verdict.counterexample = run.Frozen();
-      return;
-    }
+  const std::string moved = GroupsMove(run, c, attack.a, attack.b, o.freeze_steps);
+  if (!moved.empty()) {
+    verdict.holds = false;
+    verdict.violation = fmt::format("necessity attack (S1 = {}, S2 = {}): {}", AgentsText(c.s1),
+                                    AgentsText(c.s2), moved);
+    verdict.counterexample = run.Frozen();
   }
 }
 
@@ -135,19 +145,14 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
     AttackRun run(attack->scenario);
     verdict.checked = {"gap attack"};
     verdict.checks = 1;
-    while (run.engine().k() < o.freeze_steps) {
-      run.Step();
-      int i = Moved(run, c.s1, attack->a);
-      if (i < 0) i = Moved(run, c.s2, attack->b);
-      if (i >= 0) {
-        // The construction's induction failed: a defect of the construction
-        // or of the engine, never silently a "nothing found".
-        verdict.holds = false;
-        verdict.violation =
-            fmt::format("{}: agent {} moves at k = {}", how, i + 1, run.engine().k());
-        verdict.counterexample = run.Frozen();
-        return;
-      }
+    const std::string moved = GroupsMove(run, c, attack->a, attack->b, o.freeze_steps);
+    if (!moved.empty()) {
+      // The construction's induction failed: a defect of the construction
+      // or of the engine, never silently a "nothing found".
+      verdict.holds = false;
+      verdict.violation = fmt::format("{}: {}", how, moved);
+      verdict.counterexample = run.Frozen();
+      return;
     }
     gap.outcome = GapOutcome::kSplit;
     gap.tau = 1;
@@ -167,10 +172,7 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
       ++verdict.checks;
       bool unagreed = false;
       const std::string failure = RunSufficiency(run, o.max_steps, &unagreed);
-      const std::string how = fmt::format(
-          "worst-case spread with adversarial timing, tau = {}, "
-          "malicious {}",
-          tau, AgentsText(set));
+      const std::string how = AdversarialTimingName(tau, set);
       if (!failure.empty()) {
         verdict.holds = false;
         verdict.violation = fmt::format("{}: {}", how, failure);
@@ -317,8 +319,9 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
       "delayed schedule", "adversarial timing"};
   const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
   for (int64_t tau = 1; tau <= o.tau_max; ++tau) {
+    const std::vector<NamedSchedule> schedules = Schedules(g, tau);
     for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
-      for (const NamedSchedule& schedule : Schedules(g, tau)) {
+      for (const NamedSchedule& schedule : schedules) {
         for (const NamedAdversary& adversary : Adversaries()) {
           Scenario s = base;
           s.tau = tau;
@@ -336,11 +339,7 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
       Scenario s = base;
       s.tau = tau;
       SetMalicious(s, set, AdversarialTiming());
-      if (!Sufficient(std::move(s),
-                      fmt::format("worst-case spread with adversarial timing, tau = {}, "
-                                  "malicious {}",
-                                  tau, AgentsText(set)),
-                      o.max_steps, verdict)) {
+      if (!Sufficient(std::move(s), AdversarialTimingName(tau, set), o.max_steps, verdict)) {
         return verdict;
       }
     }

@@ -75,21 +75,29 @@ TEST(VerifyCliTest, EveryGraphOnFourAgentsClassifiedAsTheExhaustiveSearchSaysWit
   EXPECT_EQ(summary["violations"], 0);
 }
 
-TEST(VerifyCliTest, ConcatenatedShardsSummarizeLikeOneRun) {
-  const std::vector<nlohmann::json> one =
-      JsonLines(Verify({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json"}));
-  const std::string concatenated = testing::TempDir() + "shards.jsonl";
+// The --summarize line of the outputs of `args` run as shards 0/N .. N-1/N,
+// concatenated into one file named `name`.
+nlohmann::json SummaryOfShards(const std::vector<std::string>& args, int shards,
+                               const std::string& name) {
+  const std::string concatenated = testing::TempDir() + name;
   {
     std::ofstream out(concatenated);
-    for (int i = 0; i < 3; ++i) {
-      out << Verify({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json", "--shard",
-                     fmt::format("{}/3", i)});
+    for (int i = 0; i < shards; ++i) {
+      std::vector<std::string> shard = args;
+      shard.insert(shard.end(), {"--shard", fmt::format("{}/{}", i, shards)});
+      out << Verify(shard);
     }
   }
   const std::vector<nlohmann::json> summarized =
       JsonLines(Verify({"--summarize", concatenated, "--json"}));
-  ASSERT_EQ(summarized.size(), 1u);
-  EXPECT_EQ(Counts(summarized[0]), Counts(one.back()));
+  EXPECT_EQ(summarized.size(), 1u);
+  return summarized.empty() ? nlohmann::json() : summarized[0];
+}
+
+TEST(VerifyCliTest, ConcatenatedShardsSummarizeLikeOneRun) {
+  const std::vector<std::string> args = {DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--json"};
+  const std::vector<nlohmann::json> one = JsonLines(Verify(args));
+  EXPECT_EQ(Counts(SummaryOfShards(args, 3, "shards.jsonl")), Counts(one.back()));
 }
 
 // nauty's -h puts the header in front of the first graph, on its line: that
@@ -127,9 +135,10 @@ TEST(VerifyCliTest, AViolationsCounterexampleRerunsOnBothEngines) {
 // 5 agents), the gap graphs are searched, and the shards still summarize
 // like one run, gap outcomes included.
 TEST(VerifyCliTest, AsynchronousShardsSummarizeLikeOneRunGapOutcomesIncluded) {
-  const std::vector<nlohmann::json> one =
-      JsonLines(Verify({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "1", "--json",
-                        "--counterexamples", testing::TempDir()}));
+  const std::vector<std::string> args = {
+      DPMSR_GENG4, "--theorem",         "async",           "--f", "1", "--tau-max", "1",
+      "--json",    "--counterexamples", testing::TempDir()};
+  const std::vector<nlohmann::json> one = JsonLines(Verify(args));
   ASSERT_EQ(one.size(), 12u);
   long gap_graphs = 0;
   for (size_t q = 0; q + 1 < one.size(); ++q) {
@@ -144,18 +153,7 @@ TEST(VerifyCliTest, AsynchronousShardsSummarizeLikeOneRunGapOutcomesIncluded) {
     outcomes += count.get<long>();
   EXPECT_EQ(outcomes, gap_graphs);
   EXPECT_EQ(one.back()["summary"]["classes"]["(2,2)-robust only"], gap_graphs);
-  const std::string concatenated = testing::TempDir() + "async-shards.jsonl";
-  {
-    std::ofstream out(concatenated);
-    for (int i = 0; i < 2; ++i) {
-      out << Verify({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "1", "--json",
-                     "--counterexamples", testing::TempDir(), "--shard", fmt::format("{}/2", i)});
-    }
-  }
-  const std::vector<nlohmann::json> summarized =
-      JsonLines(Verify({"--summarize", concatenated, "--json"}));
-  ASSERT_EQ(summarized.size(), 1u);
-  EXPECT_EQ(Counts(summarized[0]), Counts(one.back()));
+  EXPECT_EQ(Counts(SummaryOfShards(args, 2, "async-shards.jsonl")), Counts(one.back()));
 }
 
 // Fig. 1 of the paper as an edge list (in-neighbours N1 = {2, 4},
