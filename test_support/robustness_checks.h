@@ -1,6 +1,7 @@
-// Checks of robustness profiles shared by the exhaustive agreement test
-// (tests/robustness/nauty_agreement_test.cc) and the robustness properties.
-// Each returns the empty string when the check holds, else what is wrong.
+// The witness check of robustness profiles shared by the exhaustive
+// agreement test (tests/robustness/nauty_agreement_test.cc) and the
+// robustness properties: the empty string when it holds, else what is wrong.
+// (The Lemma's implications between profile entries: robustness/profile_lemmas.h.)
 #ifndef DPMSR_TEST_SUPPORT_ROBUSTNESS_CHECKS_H_
 #define DPMSR_TEST_SUPPORT_ROBUSTNESS_CHECKS_H_
 
@@ -16,15 +17,6 @@ namespace dpmsr::test {
 // promise: none when s_max(r) = n, else a pair of cost s_max(r) that
 // CheckCertificate accepts against (r, s_max(r) + 1)-robustness.
 std::string CheckProfileWitnesses(const Digraph& g, const RobustnessProfile& profile);
-
-// The implications of Lemma `lemma:robust graphs` between entries of
-// s_max (s_max[r-1] = the largest s with (r,s)-robustness, n agents):
-//   (i)   (r,s) implies (r',s') for r' <= r, s' <= s: s_max non-increasing;
-//   (ii)  (r,s) implies (r-1, s+1), s+1 capped at n;
-//   and "(r+s-1)-robust implies (r,s)-robust".
-std::string CheckLemmaIMonotone(const std::vector<int>& s_max);
-std::string CheckLemmaIITradeRForS(const std::vector<int>& s_max, int n);
-std::string CheckRPlusSMinusOneImpliesRS(const std::vector<int>& s_max);
 
 }  // namespace dpmsr::test
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "robustness/constructions.h"
+#include "robustness/profile_lemmas.h"
 #include "robustness/robustness.h"
 #include "test_support/algorithm_variants.h"
 #include "test_support/robustness_checks.h"
@@ -121,13 +122,13 @@ RC_GTEST_PROP(RobustnessProperties, DecisionMatchesProfile, ()) {
 // Lemma (i): (r,s) implies (r',s') for r' <= r, s' <= s.
 RC_GTEST_PROP(RobustnessProperties, LemmaIMonotone, ()) {
   Sample s = *GenSample(10, false);
-  RC_ASSERT(test::CheckLemmaIMonotone(s.exhaustive.s_upper) == "");
+  RC_ASSERT(CheckLemmaIMonotone(s.exhaustive.s_upper) == "");
 }
 
 // Lemma (ii): (r,s) implies (r-1,s+1) (s+1 capped at n).
 RC_GTEST_PROP(RobustnessProperties, LemmaIITradeRForS, ()) {
   Sample s = *GenSample(10, false);
-  RC_ASSERT(test::CheckLemmaIITradeRForS(s.exhaustive.s_upper, s.g.num_agents()) == "");
+  RC_ASSERT(CheckLemmaIITradeRForS(s.exhaustive.s_upper, s.g.num_agents()) == "");
 }
 
 // Lemma (iii) for undirected graphs: r-robust implies r-connected.
@@ -173,7 +174,7 @@ RC_GTEST_PROP(RobustnessProperties, LemmaVBound, ()) {
 // "A graph is (r,s)-robust if it is (r+s-1)-robust."
 RC_GTEST_PROP(RobustnessProperties, RPlusSMinusOneRobustImpliesRS, ()) {
   Sample s = *GenSample(10, false);
-  RC_ASSERT(test::CheckRPlusSMinusOneImpliesRS(s.exhaustive.s_upper) == "");
+  RC_ASSERT(CheckRPlusSMinusOneImpliesRS(s.exhaustive.s_upper) == "");
 }
 
 // LeBlanc's growth keeps r-robustness.

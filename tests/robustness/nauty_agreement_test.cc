@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "robustness/graph_io.h"
+#include "robustness/profile_lemmas.h"
 #include "robustness/robustness.h"
 #include "test_support/algorithm_variants.h"
 #include "test_support/child_process.h"
@@ -50,9 +51,9 @@ int CheckAll(const std::string& command, GraphFormat format) {
     }
     // Lemma `lemma:robust graphs` on every graph.
     const std::vector<int>& p = profiles.front().s_upper;
-    EXPECT_EQ(test::CheckLemmaIMonotone(p), "") << command << " graph " << index;
-    EXPECT_EQ(test::CheckLemmaIITradeRForS(p, g.num_agents()), "") << command << " graph " << index;
-    EXPECT_EQ(test::CheckRPlusSMinusOneImpliesRS(p), "") << command << " graph " << index;
+    EXPECT_EQ(CheckLemmaIMonotone(p), "") << command << " graph " << index;
+    EXPECT_EQ(CheckLemmaIITradeRForS(p, g.num_agents()), "") << command << " graph " << index;
+    EXPECT_EQ(CheckRPlusSMinusOneImpliesRS(p), "") << command << " graph " << index;
     if (testing::Test::HasFailure()) break;
   }
   return static_cast<int>(graphs.size());
