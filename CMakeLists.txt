@@ -11,6 +11,7 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   analyses   crosscheck/  the exact-versus-double differential check
 #              adversaries/ omniscient malicious strategies, frozen attacks
 #   studies    verification/ the theorems checked over whole graph families
+#   claims     claims/      every claim of the paper, its check, the report
 #   testing    test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
 # Tests: tests/ (unit), properties/ (RapidCheck); benchmarks: bench/; docs/.
@@ -75,6 +76,7 @@ add_subdirectory(robustness)
 add_subdirectory(crosscheck)
 add_subdirectory(adversaries)
 add_subdirectory(verification)
+add_subdirectory(claims)
 add_subdirectory(cli)
 if(DPMSR_BUILD_TESTS OR DPMSR_BUILD_BENCHMARKS)
   add_subdirectory(test_support)

@@ -3,6 +3,10 @@
 # installs the Debian packages that are missing, configures and builds, and
 # runs what it is asked:
 #   ./run.sh main    the main job: the paper's example, then the reproduction
+#                    of every claim of the paper (dpmsr reproduce, quick
+#                    budget) into results/reproduction/
+#   ./run.sh reproduction-docs   the full budget into docs/reproduction/ and
+#                    its report into docs/reproduction.md (after the marker)
 #   ./run.sh test    the whole test suite (ctest: unit, property, reproduce)
 #                    and the unit tests under ASan + UBSan
 #   ./run.sh bench   the benchmarks, results to bench/results/
@@ -56,6 +60,32 @@ case "${1:-}" in
     build/release/cli/dpmsr simulate --example paper-sync-dpmsr --verify-matrices \
       --csv results/paper-sync-dpmsr.csv
     echo "== trajectory written to results/paper-sync-dpmsr.csv"
+    echo "== Every claim of the paper (dpmsr reproduce, quick budget)"
+    build/release/cli/dpmsr reproduce --budget quick --out results/reproduction
+    echo "== report: results/reproduction/report.md (table, findings, figures) and report.json"
+    echo "== figures: results/reproduction/figures/*.png and *.svg; counterexamples and"
+    echo "   scenarios: results/reproduction/evidence/ (each reruns with dpmsr simulate or"
+    echo "   dpmsr robustness); the committed full-budget report is docs/reproduction.md"
+    ;;
+  reproduction-docs)
+    install_packages
+    build release
+    rm -rf docs/reproduction
+    build/release/cli/dpmsr reproduce --budget full --out docs/reproduction
+    # docs/reproduction.md keeps its discussion up to the marker line; the
+    # report follows it, its links made relative to docs/.
+    python3 - <<'PY'
+import re
+marker = "<!-- The report of the full budget follows; ./run.sh reproduction-docs rewrites it. -->"
+doc = open("docs/reproduction.md", encoding="utf-8").read()
+head = doc.split(marker)[0]
+report = open("docs/reproduction/report.md", encoding="utf-8").read()
+report = report.split("\n", 1)[1]  # its title: the document has one
+report = re.sub(r"\]\((figures|evidence)/", r"](reproduction/\1/", report)
+open("docs/reproduction.md", "w", encoding="utf-8").write(head + marker + "\n" + report)
+PY
+    rm docs/reproduction/report.md
+    echo "== docs/reproduction.md and docs/reproduction/ rewritten"
     ;;
   test)
     install_packages
@@ -77,7 +107,7 @@ case "${1:-}" in
     bench/adversaries/attack_bench.sh build/release/cli/dpmsr
     ;;
   *)
-    echo "usage: $0 main|test|bench|check-format" >&2
+    echo "usage: $0 main|test|bench|check-format|reproduction-docs" >&2
     exit 2
     ;;
 esac

@@ -1,5 +1,6 @@
-# Writes OUTPUT, a C++ source defining dpmsr::EmbeddedExamples(): every
-# examples/*.json as a raw string, so the binary runs them without files.
+# Writes OUTPUT, a C++ source defining the accessors of claims/embedded_data.h:
+# every examples/*.json and the claims registry (claims/registry.json) as raw
+# strings, so the binary runs them without files.
 file(GLOB files "${EXAMPLES_DIR}/*.json")
 list(SORT files)
 set(body "")
@@ -8,8 +9,9 @@ foreach(f ${files})
   file(READ ${f} text)
   string(APPEND body "      {\"${name}\", R\"dpmsr_json(${text})dpmsr_json\"},\n")
 endforeach()
-file(WRITE ${OUTPUT}.tmp "// Generated from examples/*.json by cli/embed_examples.cmake.
-#include \"cli/embedded_examples.h\"
+file(READ ${REGISTRY} registry)
+file(WRITE ${OUTPUT}.tmp "// Generated from examples/*.json and claims/registry.json by claims/embed_data.cmake.
+#include \"claims/embedded_data.h\"
 
 namespace dpmsr {
 
@@ -17,6 +19,10 @@ const std::vector<EmbeddedExample>& EmbeddedExamples() {
   static const std::vector<EmbeddedExample> examples = {
 ${body}  };
   return examples;
+}
+
+std::string_view EmbeddedRegistry() {
+  return R\"dpmsr_json(${registry})dpmsr_json\";
 }
 
 }  // namespace dpmsr

@@ -1,7 +1,8 @@
-// The scenarios of examples/ compiled into the binary, so that
-// `dpmsr simulate --example NAME` runs the paper's examples anywhere.
-#ifndef DPMSR_CLI_EMBEDDED_EXAMPLES_H_
-#define DPMSR_CLI_EMBEDDED_EXAMPLES_H_
+// The data compiled into the binary, so that `dpmsr simulate --example NAME`
+// and `dpmsr reproduce` run anywhere: the scenarios of examples/ and the
+// claims registry claims/registry.json, as their file texts.
+#ifndef DPMSR_CLAIMS_EMBEDDED_DATA_H_
+#define DPMSR_CLAIMS_EMBEDDED_DATA_H_
 
 #include <string_view>
 #include <vector>
@@ -15,6 +16,9 @@ struct EmbeddedExample {
 
 const std::vector<EmbeddedExample>& EmbeddedExamples();
 
+// The text of claims/registry.json.
+std::string_view EmbeddedRegistry();
+
 }  // namespace dpmsr
 
-#endif  // DPMSR_CLI_EMBEDDED_EXAMPLES_H_
+#endif  // DPMSR_CLAIMS_EMBEDDED_DATA_H_

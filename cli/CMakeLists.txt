@@ -1,15 +1,7 @@
 # The dpmsr command: every subcommand in dpmsr::cli, main.cc alone in the
-# executable. The examples are compiled in (cli/embed_examples.cmake); the
-# version and git revision come from cli/version.cmake at build time.
-set(DPMSR_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cc)
-file(GLOB DPMSR_EXAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.json)
-add_custom_command(
-  OUTPUT ${DPMSR_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
-          -DOUTPUT=${DPMSR_EMBEDDED} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_examples.cmake
-  DEPENDS ${DPMSR_EXAMPLE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_examples.cmake
-  COMMENT "Embedding examples/*.json")
-
+# executable. The examples are compiled in by the claims library
+# (claims/embed_data.cmake); the version and git revision come from
+# cli/version.cmake at build time.
 # Rewritten at every build (only if the revision changed), so that
 # `dpmsr --version` names the commit the binary was built from.
 set(DPMSR_VERSION_CC ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
@@ -21,10 +13,9 @@ add_custom_target(dpmsr_version_file
 
 dpmsr_add_library(NAME cli LAYER cli
   SOURCES attack_command.cc graph_command.cc robustness_command.cc simulate_command.cc
-          verify_command.cc
-          ${DPMSR_EMBEDDED} ${DPMSR_VERSION_CC}
+          reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
-  PRIVATE dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
+  PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
           nlohmann_json::nlohmann_json
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)

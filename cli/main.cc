@@ -9,6 +9,7 @@
 
 #include "cli/attack_command.h"
 #include "cli/graph_command.h"
+#include "cli/reproduce_command.h"
 #include "cli/robustness_command.h"
 #include "cli/simulate_command.h"
 #include "cli/verify_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   dpmsr::AddGraphCommand(app);
   dpmsr::AddAttackCommand(app);
   dpmsr::AddVerifyCommand(app);
+  dpmsr::AddReproduceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "adversaries/attack_run.h"
-#include "cli/embedded_examples.h"
+#include "claims/embedded_data.h"
 #include "model/scenario_json.h"
 #include "model/validation.h"
 #include "optimized/fast_engine.h"

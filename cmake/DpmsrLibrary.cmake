@@ -8,7 +8,7 @@
 # `#include "<folder>/x.h"` compiles only in targets that link the library.
 # The layering check (cmake/check_layering.py, ctest test layering_check)
 # reads what this helper records.
-set(DPMSR_LAYERS model engines analyses studies testing cli)
+set(DPMSR_LAYERS model engines analyses studies claims testing cli)
 
 function(dpmsr_add_library)
   cmake_parse_arguments(L "INTERFACE" "NAME;LAYER" "SOURCES;PUBLIC;PRIVATE" ${ARGN})

@@ -1,4 +1,4 @@
-# Unit tests (label unit) and the paper's numerical example (label reproduce).
+# Unit tests (label unit) and `dpmsr reproduce` end to end (label reproduce).
 add_subdirectory(model)
 add_subdirectory(reference)
 add_subdirectory(reproduce)
@@ -7,3 +7,4 @@ add_subdirectory(optimized)
 add_subdirectory(cli)
 add_subdirectory(adversaries)
 add_subdirectory(verification)
+add_subdirectory(claims)

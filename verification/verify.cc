@@ -214,6 +214,15 @@ GraphClass Classify(const Digraph& g, int f) {
   return GraphClass::kSyncRobustOnly;
 }
 
+AgreementRun RunToAgreement(Scenario scenario, int64_t cap) {
+  AttackRun run(std::move(scenario));
+  AgreementRun result;
+  result.failure = RunSufficiency(run, cap);
+  result.steps = run.engine().k();
+  if (!result.failure.empty()) result.counterexample = run.Frozen();
+  return result;
+}
+
 std::vector<NamedAdversary> Adversaries() {
   using S = MaliciousAgent::Strategy;
   std::vector<NamedAdversary> out;

@@ -125,6 +125,20 @@ struct GraphVerdict {
   GapSearch gap;                           // asynchronous, the gap only
 };
 
+// A run that must agree: `scenario` (any strategies, f-total or f-local,
+// any timing) stepped on the exact engine under the checks of
+// ConsensusWatch (S, or S_tau when tau > 0, with the window tau + 2) until
+// the normal agents agree or `cap` steps have passed. `failure` is the
+// first check that failed, or "no agreement to V(1)/64 within CAP steps",
+// or empty when the run agreed with every check holding; `counterexample`
+// is the frozen run when it failed.
+struct AgreementRun {
+  std::string failure;
+  int64_t steps = 0;
+  std::optional<Scenario> counterexample;
+};
+AgreementRun RunToAgreement(Scenario scenario, int64_t cap);
+
 // The checks above on g (Theorem `NecSufSynch`, f-total).
 GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& options);
 

@@ -93,8 +93,8 @@ Rational BetaPower(const Scenario& s) {
 }
 
 // Corollary `cor:Synch` counted from time 1 (as printed, from time 0, it
-// fails when the initial velocities are not zero: docs/findings.md, finding
-// 7): V(1 + j n_N) <= (1 - beta^{n_N})^j V(1), eta = 1 (the limit of the
+// fails when the initial velocities are not zero: docs/reproduction.md,
+// finding 4): V(1 + j n_N) <= (1 - beta^{n_N})^j V(1), eta = 1 (the limit of the
 // corollary's arbitrary eta < 1), beta bounded below over every trimmed
 // graph (adversaries/measures.h).
 RC_GTEST_PROP(CorSynch, ExponentialRateFromTimeOneUnderEveryAdversary, ()) {

@@ -479,7 +479,7 @@ TEST(GapAttackTest, AbsentOnA3RobustGraphPresentOnThePropositionGraphs) {
 // at b, and "x-hat_i[k] = a and x-hat_j[k] = b for all i in V3 and j in V4".
 // What the exact engine shows: G3 and G1 never move (a and c), so there is
 // no agreement, but G4 does not stay at b: it receives all 4f agents of G1
-// at c and trims only f of them (docs/findings.md).
+// at c and trims only f of them (docs/reproduction.md, finding 7).
 TEST(PropositionAttackTest, NoAgreementButG4LeavesB) {
   for (int f = 1; f <= 3; ++f) {
     const Scenario s = PropositionAttackScenario(f, 30);
@@ -509,7 +509,7 @@ TEST(PropositionAttackTest, NoAgreementButG4LeavesB) {
 // Corollary `cor:Synch` as printed, V(k n_N) <= (1 - beta^{n_N} eta)^k V(0),
 // on docs/evidence/cor-synch-initial-velocities.json: the normal agents
 // start together (V(0) = 0) with nonzero velocities, so V(n_N) > 0 refutes
-// it for every beta and eta (docs/findings.md, finding 7). From time 1,
+// it for every beta and eta (docs/reproduction.md, finding 4). From time 1,
 // where the quantities of `eqn: SecondOrderVariables` are monotone, the
 // contraction holds with the lower bound of beta.
 TEST(CorollarySynchTest, AsPrintedFailsWithInitialVelocitiesAndHoldsFromTimeOne) {

@@ -26,8 +26,6 @@ dpmsr_add_test(NAME robustness_graph_io_test SOURCES graph_io_test.cc
 # Needs the cbc binary (Debian package coinor-cbc) on PATH.
 dpmsr_add_test(NAME robustness_milp_test SOURCES milp_test.cc
                LABEL unit LIBS dpmsr::robustness dpmsr::test_support)
-dpmsr_add_test(NAME robustness_paper_claims_test SOURCES paper_claims_test.cc
-               LABEL unit LIBS dpmsr::robustness dpmsr::test_support)
 # Needs the clasp binary (Debian package clasp) on PATH.
 dpmsr_add_test(NAME robustness_opb_test SOURCES opb_test.cc
                LABEL unit LIBS dpmsr::robustness dpmsr::test_support)

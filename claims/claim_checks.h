@@ -1,0 +1,56 @@
+// Inside the claims library: the table from label to check, filled by one
+// function per subject (robustness_claims.cc, matrix_claims.cc,
+// theorem_claims.cc, simulation_claims.cc), and helpers they share.
+#ifndef DPMSR_CLAIMS_CLAIM_CHECKS_H_
+#define DPMSR_CLAIMS_CLAIM_CHECKS_H_
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "claims/checks.h"
+#include "model/digraph.h"
+#include "model/scenario.h"
+#include "verification/verify.h"
+
+namespace dpmsr {
+
+using ClaimCheck = std::function<ClaimResult(ClaimContext&)>;
+using CheckTable = std::map<std::string, ClaimCheck>;
+
+void AddRobustnessChecks(CheckTable& table);
+void AddMatrixChecks(CheckTable& table);
+void AddTheoremChecks(CheckTable& table);
+void AddSimulationChecks(CheckTable& table);
+
+// The verification of one theorem over one family, graph by graph.
+struct FamilyRun {
+  std::string family;  // "every digraph on 4 agents", ...
+  std::vector<Digraph> graphs;
+  std::vector<GraphVerdict> verdicts;  // one per graph
+  double seconds = 0;
+};
+
+// Runs shared by several claims (sufficiency, necessity and the safety
+// interval come from the same runs), computed on first use.
+struct FamilyRuns {
+  std::optional<std::vector<FamilyRun>> synchronous, asynchronous;
+};
+
+// Every 3-robust digraph on 5 agents up to isomorphism (robustness_claims.cc).
+std::vector<Digraph> ThreeRobustDigraphsOnFive();
+
+// The scenario of examples/NAME.json (compiled in).
+Scenario EmbeddedScenario(const std::string& name);
+
+// A result with its status and evidence.
+ClaimResult Result(ClaimStatus status, std::string evidence);
+
+// The file name form of a label: "fig:syncposrobust" -> "fig-syncposrobust".
+std::string Slug(const std::string& label);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_CLAIMS_CLAIM_CHECKS_H_

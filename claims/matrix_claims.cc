@@ -1,0 +1,188 @@
+// The matrix lemmas: Lemma `lemmapositionupdates` (synchronous) and Lemma
+// `Lemma: DelayFinalEqu` (delays), checked step by step by the reference's
+// MatrixFormVerifier (reference/matrix_forms.h) on the paper's examples and
+// on seeded random scenarios that vary T and alpha over the ends and the
+// middle of `eqn:alpha_T`, the graph, f, the malicious motion, the initial
+// velocities and (for the delayed lemma) tau, the update times and the
+// delays.
+#include <fmt/format.h>
+
+#include "adversaries/attack_setup.h"
+#include "claims/claim_checks.h"
+#include "model/random.h"
+#include "model/scenario_json.h"
+#include "reference/exact_engine.h"
+#include "reference/matrix_forms.h"
+#include "robustness/constructions.h"
+
+namespace dpmsr {
+namespace {
+
+// A random scenario of the lemmas' hypotheses: n in 4..7 agents, an
+// Erdos-Renyi digraph, f in 1..2 with f malicious agents moving on a dyadic
+// grid of [-5, 15], T in {1/4, 1/2, 3/4, 1} with alpha T at the lower end,
+// the upper end or the middle of `eqn:alpha_T`, dyadic x0 in [0, 10] and v0
+// in [-2, 2]; with tau > 0, staggered updates (even seeds) or updates at
+// every step with delays cycling through 0..tau on every edge (odd seeds).
+Scenario RandomScenario(uint64_t seed, int64_t tau, int64_t steps) {
+  Random random(seed);
+  const int n = 4 + static_cast<int>(random.Below(4));
+  const int f = 1 + static_cast<int>(random.Below(2));
+  const Digraph g = ErdosRenyiDigraph(n, 0.6, random.Next());
+  Scenario s = AttackScenario(g, f, MaliciousModel::kFTotal, steps, random.Next());
+  const Rational Ts[] = {Rational(1, 4), Rational(1, 2), Rational(3, 4), Rational(1)};
+  s.T = Ts[random.Below(4)];
+  const Rational low = 1 + s.T * s.T / 2, high = 2 - s.T * s.T / 2;
+  const Rational alpha_T[] = {low, high, (low + high) / 2};
+  s.alpha = alpha_T[random.Below(3)] / s.T;
+  const DyadicUniform velocity(Rational(-2), Rational(2)), motion(Rational(-5), Rational(15));
+  for (Rational& v : s.v0) v = velocity(random);
+  for (int m = 0; m < f; ++m) {
+    MaliciousAgent a;
+    a.agent = static_cast<int>(random.Below(n));
+    a.strategy = MaliciousAgent::Strategy::kPositions;
+    for (int64_t k = 0; k < steps; ++k) a.positions.push_back(motion(random));
+    bool taken = false;
+    for (const MaliciousAgent& b : s.malicious) taken = taken || b.agent == a.agent;
+    if (!taken) s.malicious.push_back(a);
+  }
+  std::sort(s.malicious.begin(), s.malicious.end(),
+            [](const MaliciousAgent& a, const MaliciousAgent& b) { return a.agent < b.agent; });
+  if (tau > 0 && seed % 2 == 0) {
+    StaggerUpdates(s, tau);
+  } else if (tau > 0) {
+    s.tau = tau;
+    for (const Edge& e : s.graph.edges()) {
+      EdgeDelay d{e, {}};
+      for (int64_t q = 0; q <= tau; ++q) d.delays.push_back((e.from + e.to + q) % (tau + 1));
+      s.delays.push_back(d);
+    }
+  }
+  return s;
+}
+
+struct MatrixTally {
+  int scenarios = 0;
+  int64_t steps = 0, lemma_checks = 0, printed_mismatches = 0, negative_rows = 0;
+  std::string first_failure, failing_scenario;
+  std::string printed_scenario, negative_scenario;  // the first with a mismatch / a negative row
+};
+
+void Observe(const Scenario& s, const std::string& name, MatrixTally& tally, bool delayed) {
+  ExactEngine engine(s);
+  MatrixFormVerifier verifier(engine.scenario());
+  verifier.Observe(engine);
+  while (engine.k() < s.steps) {
+    engine.Step();
+    verifier.Observe(engine);
+  }
+  ++tally.scenarios;
+  tally.steps += verifier.steps_checked();
+  tally.lemma_checks += delayed ? verifier.lemma_checks() : verifier.phi_checks();
+  tally.printed_mismatches += verifier.printed_lambda2_mismatches();
+  tally.negative_rows += verifier.negative_malicious_rows();
+  if (!verifier.failures().empty() && tally.first_failure.empty()) {
+    tally.first_failure = name + ": " + verifier.failures().front();
+    tally.failing_scenario = ToJson(s);
+  }
+  if (verifier.printed_lambda2_mismatches() > 0 && tally.printed_scenario.empty())
+    tally.printed_scenario = name;
+  if (verifier.negative_malicious_rows() > 0 && tally.negative_scenario.empty())
+    tally.negative_scenario = name;
+}
+
+// The examples of one kind, then `count` random scenarios.
+MatrixTally Tally(const ClaimContext& context, bool delayed) {
+  MatrixTally tally;
+  const std::vector<std::string> examples =
+      delayed ? std::vector<std::string>{"paper-async-dpmsr", "paper-async-complete"}
+              : std::vector<std::string>{"paper-sync-dpmsr", "paper-sync-not-robust"};
+  for (const std::string& name : examples)
+    Observe(EmbeddedScenario(name), "examples/" + name + ".json", tally, delayed);
+  const int count = context.full() ? 200 : 20;
+  for (int i = 0; i < count; ++i) {
+    const uint64_t seed = 20261217 + i;
+    const int64_t tau = delayed ? 1 + static_cast<int64_t>(i % 3) : 0;
+    Observe(RandomScenario(seed, tau, 12), fmt::format("random scenario seed {}", seed), tally,
+            delayed);
+  }
+  return tally;
+}
+
+std::string Counts(const MatrixTally& t, const std::string& lemma) {
+  return fmt::format(
+      "{} scenarios (the paper's examples and seeded random ones varying T, alpha "
+      "over `eqn:alpha_T`, graph, f, malicious motion and initial velocities), "
+      "{} steps; {} checks of Lemma {}",
+      t.scenarios, t.steps, t.lemma_checks, lemma);
+}
+
+ClaimResult Holds(ClaimContext& context, bool delayed) {
+  const MatrixTally t = Tally(context, delayed);
+  const std::string lemma =
+      delayed ? "`Lemma: DelayFinalEqu` (with L_tau^N[k-1])" : "`lemmapositionupdates`";
+  if (!t.first_failure.empty()) {
+    ClaimResult r = Result(ClaimStatus::kRefuted,
+                           fmt::format("{}. First failure: {}", Counts(t, lemma), t.first_failure));
+    r.files.push_back(context.Write(
+        fmt::format("evidence/{}-failure.json", delayed ? "delay-final-equ" : "position-updates"),
+        t.failing_scenario));
+    return r;
+  }
+  ClaimResult r = Result(ClaimStatus::kReproduced,
+                         fmt::format("{}: the matrix form equals the engine's step exactly, and "
+                                     "the first n_N rows are nonnegative with unit sums, at every "
+                                     "step.",
+                                     Counts(t, lemma)));
+  r.values["lemma checks"] = std::to_string(t.lemma_checks);
+  return r;
+}
+
+ClaimResult EveryRow(ClaimContext& context) {
+  const MatrixTally t = Tally(context, false);
+  ClaimResult r;
+  r.values["malicious rows with negative entries"] = std::to_string(t.negative_rows);
+  if (t.negative_rows == 0)
+    return Result(ClaimStatus::kReproduced, fmt::format("{}: no row has a negative entry.",
+                                                        Counts(t, "lemmapositionupdates")));
+  r.status = ClaimStatus::kRefuted;
+  r.evidence = fmt::format(
+      "{}: the rows of the malicious agents contain -1 at {} steps (first in {}), so [Phi_1k "
+      "Phi_2k] as a whole is not nonnegative. The first n_N rows are, and the proofs use only "
+      "those: read the claim for the normal rows (claim `lemmapositionupdates`). Rerun: `dpmsr "
+      "simulate examples/paper-sync-dpmsr.json --verify-matrices`.",
+      Counts(t, "lemmapositionupdates"), t.negative_rows, t.negative_scenario);
+  r.files.push_back(context.Write("evidence/paper-sync-dpmsr.json",
+                                  ToJson(EmbeddedScenario("paper-sync-dpmsr"))));
+  return r;
+}
+
+ClaimResult PrintedIndex(ClaimContext& context) {
+  const MatrixTally t = Tally(context, true);
+  ClaimResult r;
+  r.values["steps where the printed Lambda_2k differs"] = std::to_string(t.printed_mismatches);
+  if (t.printed_mismatches == 0)
+    return Result(ClaimStatus::kReproduced,
+                  "The printed Lambda_2k agreed with the direct step at every step.");
+  r.status = ClaimStatus::kDiffers;
+  r.evidence = fmt::format(
+      "{}: Lambda_2k built from L_tau^N[k], as printed, differs from the direct step at {} "
+      "steps (first in {}); built from L_tau^N[k-1] it equals it at every step (claim "
+      "`Lemma: DelayFinalEqu`). An index typo: the theorems are unaffected (docs/matrix-forms.md). "
+      "Rerun: `dpmsr simulate examples/paper-async-dpmsr.json --verify-matrices`.",
+      Counts(t, "`Lemma: DelayFinalEqu`"), t.printed_mismatches, t.printed_scenario);
+  r.files.push_back(context.Write("evidence/paper-async-dpmsr.json",
+                                  ToJson(EmbeddedScenario("paper-async-dpmsr"))));
+  return r;
+}
+
+}  // namespace
+
+void AddMatrixChecks(CheckTable& t) {
+  t["lemmapositionupdates"] = [](ClaimContext& c) { return Holds(c, false); };
+  t["lemmapositionupdates (every row)"] = EveryRow;
+  t["Lemma: DelayFinalEqu"] = [](ClaimContext& c) { return Holds(c, true); };
+  t["Lemma: DelayFinalEqu (printed index)"] = PrintedIndex;
+}
+
+}  // namespace dpmsr

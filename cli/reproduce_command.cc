@@ -1,0 +1,69 @@
+#include "cli/reproduce_command.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "claims/checks.h"
+#include "claims/registry.h"
+#include "claims/report.h"
+#include "cli/version.h"
+
+namespace dpmsr {
+namespace {
+
+struct ReproduceCliOptions {
+  std::string out = "reproduction";
+  std::string budget = "quick";
+  std::string claim;
+};
+
+// Exits the process with 1 when some check did not complete.
+void RunReproduce(const ReproduceCliOptions& o) {
+  const Budget budget = ParseBudget(o.budget);
+  std::vector<Claim> claims;
+  if (o.claim.empty()) {
+    claims = Registry();
+  } else {
+    claims.push_back(FindClaim(o.claim));
+  }
+  ClaimContext context(budget, o.out);
+  const std::vector<ClaimReport> reports = RunClaims(
+      claims, context,
+      [&](size_t i, const Claim& c) {
+        fmt::print(std::cerr, "[{}/{}] {} ...\n", i + 1, claims.size(), c.label);
+      },
+      [](const ClaimReport& r) {
+        fmt::print(std::cerr, "        {} ({:.1f} s){}\n", ClaimStatusName(r.result.status),
+                   r.seconds, r.completed ? "" : ": " + r.result.evidence);
+      });
+  WriteReport(context, reports, fmt::format("dpmsr {} (git {})", kVersion, kRevision));
+  int incomplete = 0;
+  for (const ClaimReport& r : reports) incomplete += !r.completed;
+  fmt::print(std::cerr, "report: {}/report.md and {}/report.json; figures in {}/figures/\n", o.out,
+             o.out, o.out);
+  if (incomplete > 0) {
+    fmt::print(std::cerr, "error: {} of {} checks did not complete\n", incomplete, reports.size());
+    std::exit(1);
+  }
+}
+
+}  // namespace
+
+void AddReproduceCommand(CLI::App& app) {
+  auto o = std::make_shared<ReproduceCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce",
+      "Check every claim of the paper (the registry) and write the report with figures");
+  cmd->add_option("--out", o->out, "output folder (default: reproduction)");
+  cmd->add_option("--budget", o->budget,
+                  "quick (small families, under 5 minutes) or full (the exhaustive checks)");
+  cmd->add_option("--claim", o->claim, "check only the claim with this label");
+  cmd->callback([o] { RunReproduce(*o); });
+}
+
+}  // namespace dpmsr

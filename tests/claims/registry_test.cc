@@ -1,0 +1,141 @@
+// The registry is complete (every claim has a check and every check a
+// claim), names the paper's labels, and refuses bad input; the small-graph
+// families have the known counts.
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "claims/checks.h"
+#include "claims/registry.h"
+#include "claims/small_graphs.h"
+#include "model/input_error.h"
+
+namespace dpmsr {
+namespace {
+
+TEST(RegistryTest, EveryClaimHasACheckAndEveryCheckAClaim) {
+  std::set<std::string> registry, checked;
+  for (const Claim& c : Registry()) registry.insert(c.label);
+  for (const std::string& label : CheckedLabels()) checked.insert(label);
+  EXPECT_EQ(registry, checked);
+  EXPECT_GE(registry.size(), 40u);
+}
+
+// The registry covers what the reproduction promises: the definition, every
+// item of the robustness lemma, both lemmas, both directions of both
+// theorems, the corollaries, the proposition, the remarks, the safety
+// intervals and the figures of Section `sect: simulations`.
+TEST(RegistryTest, CoversTheRequiredClaims) {
+  std::set<std::string> labels;
+  for (const Claim& c : Registry()) labels.insert(c.label);
+  for (const char* required : {"(def:robustgraph)",
+                               "lemma:robust graphs (i)",
+                               "lemma:robust graphs (ii)",
+                               "lemma:robust graphs (iii) r-connected",
+                               "lemma:robust graphs (iv)",
+                               "lemma:robust graphs (v) bound",
+                               "lemma:robust graphs (v) complete",
+                               "fig:robustgraph",
+                               "lemmapositionupdates",
+                               "Lemma: DelayFinalEqu",
+                               "NecSufSynch (sufficiency)",
+                               "NecSufSynch (necessity)",
+                               "cor:Synch",
+                               "Theorem: DelaySuf (sufficiency)",
+                               "Prop: Asynch2frobust",
+                               "Prop: Asynch2frobust (2f-robust)",
+                               "Corollory: f-localAsycnronousSecond-Order",
+                               "Cor: Time-varying",
+                               "remark: omissive faults",
+                               "remark: added links",
+                               "eqn:  SafetyInterval",
+                               "eqn:  DelaySafetyInterval",
+                               "fig:syncposconventional",
+                               "fig:syncposrobust",
+                               "fig:syncposnotrobust",
+                               "fig:asyncposnotrobust",
+                               "fig:asyncposrobust"}) {
+    EXPECT_TRUE(labels.count(required)) << required;
+  }
+}
+
+#ifdef DPMSR_PAPER_TEX
+// Every label is a \label of the paper (the part before " (" when the label
+// covers several statements), except the remarks of the unlabelled
+// subsection "Further Results and Discussions", whose title must be there.
+TEST(RegistryTest, LabelsAreThePapersLabels) {
+  std::ifstream file(DPMSR_PAPER_TEX);
+  ASSERT_TRUE(file) << DPMSR_PAPER_TEX;
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string tex = text.str();
+  for (const Claim& c : Registry()) {
+    std::string base = c.label;
+    if (base.starts_with("remark: ")) {
+      EXPECT_EQ(c.section, "Further Results and Discussions") << c.label;
+    } else {
+      const size_t cut = base.find(" (");
+      if (cut != std::string::npos && base != "(def:robustgraph)") base = base.substr(0, cut);
+      EXPECT_NE(tex.find("\\label{" + base + "}"), std::string::npos) << c.label;
+    }
+    if (c.section != "Further Results and Discussions") {
+      EXPECT_NE(tex.find("\\label{" + c.section + "}"), std::string::npos) << c.section;
+    } else {
+      EXPECT_NE(tex.find("\\subsection{Further Results and Discussions}"), std::string::npos);
+    }
+  }
+}
+#endif
+
+TEST(RegistryTest, UnknownLabelAndBudgetAreInputErrors) {
+  try {
+    FindClaim("fig:nothing");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--claim");
+    EXPECT_NE(std::string(e.what()).find("fig:nothing"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("fig:syncposrobust"), std::string::npos);
+  }
+  EXPECT_EQ(ParseBudget("quick"), Budget::kQuick);
+  EXPECT_EQ(ParseBudget("full"), Budget::kFull);
+  try {
+    ParseBudget("huge");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--budget");
+  }
+}
+
+TEST(RegistryTest, UnwritableOutputFolderIsAnInputError) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "dpmsr-claims-file";
+  std::ofstream(file) << "x";
+  try {
+    ClaimContext context(Budget::kQuick, file / "out");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--out");
+  }
+  std::filesystem::remove(file);
+}
+
+// OEIS A000273 (digraphs) and A000088 (graphs) on 1..4 and 1..6 agents.
+TEST(SmallGraphsTest, FamiliesHaveTheKnownCounts) {
+  const size_t digraphs[] = {1, 3, 16, 218};
+  for (int n = 1; n <= 4; ++n) EXPECT_EQ(AllDigraphs(n).size(), digraphs[n - 1]) << n;
+  const size_t graphs[] = {1, 2, 4, 11, 34, 156};
+  for (int n = 1; n <= 6; ++n) EXPECT_EQ(AllGraphs(n).size(), graphs[n - 1]) << n;
+}
+
+TEST(SmallGraphsTest, CanonicalFormIdentifiesIsomorphicGraphsOnly) {
+  const Digraph path(3, {{0, 1}, {1, 2}}), relabelled(3, {{2, 0}, {0, 1}}),
+      star(3, {{0, 1}, {0, 2}});
+  EXPECT_EQ(CanonicalForm(path), CanonicalForm(relabelled));
+  EXPECT_NE(CanonicalForm(path), CanonicalForm(star));
+  EXPECT_THROW(CanonicalForm(Digraph(7, {})), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dpmsr
