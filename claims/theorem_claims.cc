@@ -245,15 +245,14 @@ ClaimResult Proposition(ClaimContext& context, bool proof_step) {
     std::string moved;
     while (e.k() < steps) {
       e.Step();
+      for (int i = 0; i < 4 * f; ++i) g1_at_c = g1_at_c && e.position(i) == 5;  // G1, c = 5
       for (int i = 0; i < f; ++i) {
-        g1_at_c = g1_at_c && e.position(i) == 5;  // G1 agents 0..4f-1, c = 5
         g3_at_a = g3_at_a && e.position(5 * f + i) == 0;
         if (moved.empty() && e.position(6 * f + i) != 10)
           moved = fmt::format("agent {} of G4 at {} at k = {}", 6 * f + i + 1,
                               FormatSignificant(e.position(6 * f + i), 6), e.k());
       }
     }
-    for (int i = 0; i < 4 * f; ++i) g1_at_c = g1_at_c && e.position(i) == 5;
     outcomes.push_back(fmt::format("f = {}: G3 {} at a = 0, G1 {} at c = 5 for all {} steps{}", f,
                                    g3_at_a ? "stays exactly" : "does NOT stay",
                                    g1_at_c ? "stays exactly" : "does NOT stay", steps,
