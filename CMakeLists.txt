@@ -9,6 +9,7 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #              optimized/   double engine
 #              robustness/  (r,s)-robustness, graph formats, constructions
 #   analyses   crosscheck/  the exact-versus-double differential check
+#              proofs/      symbolic proofs of the matrix lemmas (Z3)
 #              adversaries/ omniscient malicious strategies, frozen attacks
 #   studies    verification/ the theorems checked over whole graph families
 #   claims     claims/      every claim of the paper, its check, the report
@@ -74,6 +75,7 @@ add_subdirectory(reference)
 add_subdirectory(optimized)
 add_subdirectory(robustness)
 add_subdirectory(crosscheck)
+add_subdirectory(proofs)
 add_subdirectory(adversaries)
 add_subdirectory(verification)
 add_subdirectory(claims)

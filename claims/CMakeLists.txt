@@ -1,7 +1,8 @@
 # The claims layer (docs/reproduction.md): the registry of every checkable
 # claim of the paper (registry.json, compiled in with the examples by
 # embed_data.cmake), the check of each claim written once (checks.h) on the
-# engines, the robustness library, the adversaries and the verification,
+# engines, the robustness library, the adversaries, the symbolic proofs and
+# the verification,
 # the figures (gnuplot) and the report of `dpmsr reproduce`.
 set(DPMSR_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cc)
 file(GLOB DPMSR_EXAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.json)
@@ -18,5 +19,5 @@ dpmsr_add_library(NAME claims LAYER claims
   SOURCES checks.cc figures.cc matrix_claims.cc registry.cc report.cc robustness_claims.cc
           simulation_claims.cc small_graphs.cc theorem_claims.cc ${DPMSR_EMBEDDED}
   PUBLIC dpmsr::model
-  PRIVATE dpmsr::verification dpmsr::adversaries dpmsr::reference dpmsr::robustness
+  PRIVATE dpmsr::verification dpmsr::adversaries dpmsr::proofs dpmsr::reference dpmsr::robustness
           nlohmann_json::nlohmann_json fmt::fmt)

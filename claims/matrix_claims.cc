@@ -6,12 +6,13 @@
 // velocities and (for the delayed lemma) tau, the update times and the
 // delays.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "adversaries/attack_setup.h"
 #include "claims/claim_checks.h"
 #include "model/random.h"
 #include "model/scenario_json.h"
-#include "reference/exact_engine.h"
+#include "proofs/matrix_proofs.h"
 #include "reference/matrix_forms.h"
 #include "robustness/constructions.h"
 
@@ -69,25 +70,19 @@ struct MatrixTally {
 };
 
 void Observe(const Scenario& s, const std::string& name, MatrixTally& tally, bool delayed) {
-  ExactEngine engine(s);
-  MatrixFormVerifier verifier(engine.scenario());
-  verifier.Observe(engine);
-  while (engine.k() < s.steps) {
-    engine.Step();
-    verifier.Observe(engine);
-  }
+  const MatrixFormRun run = VerifyMatrixForms(s);
   ++tally.scenarios;
-  tally.steps += verifier.steps_checked();
-  tally.lemma_checks += delayed ? verifier.lemma_checks() : verifier.phi_checks();
-  tally.printed_mismatches += verifier.printed_lambda2_mismatches();
-  tally.negative_rows += verifier.negative_malicious_rows();
-  if (!verifier.failures().empty() && tally.first_failure.empty()) {
-    tally.first_failure = name + ": " + verifier.failures().front();
+  tally.steps += run.steps_checked;
+  tally.lemma_checks += delayed ? run.lemma_checks : run.phi_checks;
+  tally.printed_mismatches += run.printed_lambda2_mismatches;
+  tally.negative_rows += run.negative_malicious_rows;
+  if (!run.failures.empty() && tally.first_failure.empty()) {
+    tally.first_failure = name + ": " + run.failures.front();
     tally.failing_scenario = ToJson(s);
   }
-  if (verifier.printed_lambda2_mismatches() > 0 && tally.printed_scenario.empty())
+  if (run.printed_lambda2_mismatches > 0 && tally.printed_scenario.empty())
     tally.printed_scenario = name;
-  if (verifier.negative_malicious_rows() > 0 && tally.negative_scenario.empty())
+  if (run.negative_malicious_rows > 0 && tally.negative_scenario.empty())
     tally.negative_scenario = name;
 }
 
@@ -117,7 +112,29 @@ std::string Counts(const MatrixTally& t, const std::string& lemma) {
       t.scenarios, t.steps, t.lemma_checks, lemma);
 }
 
+// The Z3 proofs about the closed-form entries (proofs/matrix_proofs.h), in
+// a sentence, and whether each gave its expected answer.
+std::string ProofText(const std::vector<ProofResult>& proofs, bool* all_passed) {
+  std::vector<std::string> parts;
+  *all_passed = true;
+  for (const ProofResult& p : proofs) {
+    *all_passed = *all_passed && p.passed();
+    parts.push_back(fmt::format("{}: {} ({:.0f} ms{})", p.name, p.answer, p.milliseconds,
+                                p.passed() ? "" : ", expected " + p.expected));
+  }
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
+
+// The symbolic proofs for all parameters, then the runs showing that the
+// matrices the code builds have those closed-form entries and reproduce
+// the direct step.
 ClaimResult Holds(ClaimContext& context, bool delayed) {
+  std::vector<ProofResult> proofs = PositionUpdatesProofs();
+  if (delayed) {
+    for (ProofResult& p : DelayFinalEquProofs()) proofs.push_back(std::move(p));
+  }
+  bool proved = true;
+  const std::string proof_text = ProofText(proofs, &proved);
   const MatrixTally t = Tally(context, delayed);
   const std::string lemma =
       delayed ? "`Lemma: DelayFinalEqu` (with L_tau^N[k-1])" : "`lemmapositionupdates`";
@@ -129,12 +146,22 @@ ClaimResult Holds(ClaimContext& context, bool delayed) {
         t.failing_scenario));
     return r;
   }
-  ClaimResult r = Result(ClaimStatus::kReproduced,
-                         fmt::format("{}: the matrix form equals the engine's step exactly, and "
-                                     "the first n_N rows are nonnegative with unit sums, at every "
-                                     "step.",
-                                     Counts(t, lemma)));
+  ClaimResult r;
   r.values["lemma checks"] = std::to_string(t.lemma_checks);
+  r.values["Z3 proofs"] = fmt::format("{}", proofs.size());
+  if (!proved) {
+    r.status = ClaimStatus::kNotCheckable;
+    r.evidence = fmt::format("A symbolic proof did not give its expected answer: {}", proof_text);
+    return r;
+  }
+  r.status = ClaimStatus::kReproduced;
+  r.evidence = fmt::format(
+      "Proved for all T > 0 and alpha under `eqn:alpha_T`, all weight sums in [0, 1] and "
+      "weights >= 0, about the closed-form entries of reference/matrix_entries.h (Z3, "
+      "docs/proofs.md): {}. Tied to the code on {}: at every step the matrices built by the "
+      "paper's products have exactly those entries, equal the engine's step, and their first n_N "
+      "rows are nonnegative with unit sums.",
+      proof_text, Counts(t, lemma));
   return r;
 }
 
@@ -164,13 +191,20 @@ ClaimResult PrintedIndex(ClaimContext& context) {
   if (t.printed_mismatches == 0)
     return Result(ClaimStatus::kReproduced,
                   "The printed Lambda_2k agreed with the direct step at every step.");
+  bool as_expected = true;
+  const std::string proof_text = ProofText(PrintedIndexProofs(), &as_expected);
   r.status = ClaimStatus::kDiffers;
   r.evidence = fmt::format(
       "{}: Lambda_2k built from L_tau^N[k], as printed, differs from the direct step at {} "
       "steps (first in {}); built from L_tau^N[k-1] it equals it at every step (claim "
       "`Lemma: DelayFinalEqu`). An index typo: the theorems are unaffected (docs/matrix-forms.md). "
-      "Rerun: `dpmsr simulate examples/paper-async-dpmsr.json --verify-matrices`.",
-      Counts(t, "`Lemma: DelayFinalEqu`"), t.printed_mismatches, t.printed_scenario);
+      "Z3 on the printed entries for all parameters under `eqn:alpha_T` ({}): {}. Rerun: `dpmsr "
+      "simulate examples/paper-async-dpmsr.json --verify-matrices`.",
+      Counts(t, "`Lemma: DelayFinalEqu`"), t.printed_mismatches, t.printed_scenario,
+      as_expected ? "they differ from the derived ones, are never negative, and their rows sum "
+                    "to one: the typo breaks the equation, not the lemma's conclusions"
+                  : "not every answer was the expected one",
+      proof_text);
   r.files.push_back(context.Write("evidence/paper-async-dpmsr.json",
                                   ToJson(EmbeddedScenario("paper-async-dpmsr"))));
   return r;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "reference/matrix_entries.h"
+
 namespace dpmsr {
 namespace {
 
@@ -71,13 +73,17 @@ StepMatrices MatrixFormVerifier::BuildStep(const ExactEngine& engine) const {
   m.synchronous = true;
   const Eigen::Index cols = static_cast<Eigen::Index>(tau_ + 1) * n_;
   m.L_tau = Zeros(n_, cols);
+  m.d.assign(n_normal_, Rational(0));
+  m.weights.resize(n_normal_);
   for (int p = 0; p < n_normal_; ++p) {
     const int i = order_[p];
-    Rational d = 0;  // d_i[k] = sum_j a_ij[k], the entry of D[k]
+    Rational& d = m.d[p];  // d_i[k] = sum_j a_ij[k], the entry of D[k]
     for (const HeldSample& h : engine.used(i)) {
       const int64_t ell = m.k - h.time;  // (A_ell[k])_ij = a_ij[k] when tau_ij[k] = ell
       if (ell != 0) m.synchronous = false;
-      m.L_tau(p, ell * n_ + position_[h.neighbour]) -= h.weight;
+      const Eigen::Index column = ell * n_ + position_[h.neighbour];
+      m.L_tau(p, column) -= h.weight;
+      m.weights[p].push_back({column, h.weight});
       d += h.weight;
     }
     m.L_tau(p, p) += d;
@@ -111,6 +117,27 @@ void MatrixFormVerifier::CheckStochasticRows(const RationalMatrix& m, const std:
       }
     } else if (negative) {
       ++negative_malicious_rows_;
+    }
+  }
+}
+
+void MatrixFormVerifier::CheckClosedForms(const RationalMatrix& m, Eigen::Index width,
+                                          const StepMatrices& now, const StepMatrices& previous,
+                                          const std::string& name, int64_t k) {
+  const Rational& T = scenario_.T;
+  const Rational& alpha = scenario_.alpha;
+  for (int p = 0; p < n_normal_; ++p) {
+    RationalVector expected = RationalVector::Constant(2 * width, Rational(0));
+    expected(p) = PhiOwnNow(T, alpha, now.d[p]);
+    expected(width + p) = PhiOwnPrevious(T, alpha, previous.d[p]);
+    for (const auto& [column, weight] : now.weights[p]) expected(column) += PhiNeighbour(T, weight);
+    for (const auto& [column, weight] : previous.weights[p])
+      expected(width + column) += PhiNeighbour(T, weight);
+    if (m.row(p).transpose() != expected) {
+      Fail(
+          fmt::format("k = {}: the row of normal agent {} of {} differs from the closed forms "
+                      "(reference/matrix_entries.h)",
+                      k, order_[p] + 1, name));
     }
   }
 }
@@ -159,6 +186,8 @@ void MatrixFormVerifier::Observe(const ExactEngine& engine) {
   const RationalVector u_sum = half_t2_ * (B_ * (uM + MaliciousInput(k - 1)));
   RationalMatrix lambda(n_, 2 * cols);
   lambda << lambda1, lambda2_derived;
+  CheckClosedForms(lambda, cols, cur, prev, "[Lambda_1k Lambda_2k]", k);
+  last_lambda_ = lambda;
   ++lemma_checks_;
   if (lambda1 * z + lambda2_derived * z_prev + u_sum != x_next) {
     Fail(fmt::format(
@@ -178,7 +207,9 @@ void MatrixFormVerifier::Observe(const ExactEngine& engine) {
     }
     RationalMatrix phi(n_, 2 * n_);
     phi << phi1, phi2;
+    CheckClosedForms(phi, n_, cur, prev, "[Phi_1k Phi_2k]", k);
     CheckStochasticRows(phi, "[Phi_1k Phi_2k]", k);
+    last_phi_ = phi;
   }
 }
 
@@ -189,6 +220,26 @@ std::string MatrixFormVerifier::Summary() const {
       "the direct step at {} steps; malicious rows with negative entries: {}\n",
       steps_checked_, lemma_checks_, phi_checks_, failures_.size(), printed_lambda2_mismatches_,
       negative_malicious_rows_);
+}
+
+MatrixFormRun VerifyMatrixForms(const Scenario& scenario) {
+  ExactEngine engine(scenario);
+  MatrixFormVerifier verifier(engine.scenario());
+  verifier.Observe(engine);
+  while (engine.k() < engine.scenario().steps) {
+    engine.Step();
+    verifier.Observe(engine);
+  }
+  MatrixFormRun run;
+  run.failures = verifier.failures();
+  run.steps_checked = verifier.steps_checked();
+  run.lemma_checks = verifier.lemma_checks();
+  run.phi_checks = verifier.phi_checks();
+  run.printed_lambda2_mismatches = verifier.printed_lambda2_mismatches();
+  run.negative_malicious_rows = verifier.negative_malicious_rows();
+  run.last_phi = verifier.last_phi();
+  run.last_lambda = verifier.last_lambda();
+  return run;
 }
 
 }  // namespace dpmsr

@@ -20,6 +20,7 @@
 #define DPMSR_REFERENCE_MATRIX_FORMS_H_
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -40,6 +41,11 @@ struct StepMatrices {
   RationalMatrix L_tau;      // n x (tau+1)n: [L_tau^N[k]; 0]
   RationalMatrix Gamma;      // n x (tau+1)n
   bool synchronous = false;  // every sample used at k was taken at k
+  // Normal row p: d_p = sum of the weights a_ij[k] kept at k, and each kept
+  // sample's column in the L_tau layout (ell n + neighbour) with its weight,
+  // from the engine's record of what it used.
+  std::vector<Rational> d;
+  std::vector<std::vector<std::pair<Eigen::Index, Rational>>> weights;
 };
 
 class MatrixFormVerifier {
@@ -61,6 +67,11 @@ class MatrixFormVerifier {
   const RationalMatrix& Q() const { return Q_; }
   const RationalMatrix& R() const { return R_; }
   const std::vector<int>& paper_order() const { return order_; }  // paper index -> agent
+  // The last [Phi_1k Phi_2k] (n x 2n, after a synchronous step k >= 1) and
+  // [Lambda_1k Lambda_2k] (n x 2(tau+1)n, after any step k >= 1), paper
+  // order; empty before.
+  const RationalMatrix& last_phi() const { return last_phi_; }
+  const RationalMatrix& last_lambda() const { return last_lambda_; }
 
  private:
   StepMatrices BuildStep(const ExactEngine& engine) const;
@@ -69,6 +80,11 @@ class MatrixFormVerifier {
   void Fail(const std::string& what);
   // Nonnegativity of the first n_N rows and their unit row sums.
   void CheckStochasticRows(const RationalMatrix& m, const std::string& name, int64_t k);
+  // The normal rows of [first second] against the closed forms of
+  // reference/matrix_entries.h for the weights of `now` (first) and
+  // `previous` (second), each `width` columns.
+  void CheckClosedForms(const RationalMatrix& m, Eigen::Index width, const StepMatrices& now,
+                        const StepMatrices& previous, const std::string& name, int64_t k);
 
   const Scenario& scenario_;
   int n_, n_normal_, tau_;
@@ -79,10 +95,24 @@ class MatrixFormVerifier {
   std::vector<RationalVector> x_hat_;  // x-hat[t] for t = -tau .. current, paper order
   std::vector<RationalVector> v_;      // v[t] for t = 0 .. current
   std::vector<StepMatrices> steps_;    // matrices of steps 0 .. current-1
+  RationalMatrix last_phi_, last_lambda_;
   std::vector<std::string> failures_;
   int64_t steps_checked_ = 0, lemma_checks_ = 0, phi_checks_ = 0;
   int64_t printed_lambda2_mismatches_ = 0, negative_malicious_rows_ = 0;
 };
+
+// What a verifier found over a whole run.
+struct MatrixFormRun {
+  std::vector<std::string> failures;
+  int64_t steps_checked = 0, lemma_checks = 0, phi_checks = 0;
+  int64_t printed_lambda2_mismatches = 0, negative_malicious_rows = 0;
+  RationalMatrix last_phi, last_lambda;
+};
+
+// Runs `scenario` (scripted malicious agents, validated by the engine:
+// InputError otherwise) on the exact engine from k = 0 to its last step,
+// observed by a MatrixFormVerifier at every step.
+MatrixFormRun VerifyMatrixForms(const Scenario& scenario);
 
 }  // namespace dpmsr
 

@@ -1,4 +1,5 @@
-# Unit tests (label unit) and `dpmsr reproduce` end to end (label reproduce).
+# Unit tests (label unit), `dpmsr reproduce` end to end (label reproduce) and
+# the symbolic proofs (label proof).
 add_subdirectory(model)
 add_subdirectory(reference)
 add_subdirectory(reproduce)
@@ -8,3 +9,4 @@ add_subdirectory(cli)
 add_subdirectory(adversaries)
 add_subdirectory(verification)
 add_subdirectory(claims)
+add_subdirectory(proofs)
