@@ -4,6 +4,7 @@
 #ifndef DPMSR_CLAIMS_CLAIM_CHECKS_H_
 #define DPMSR_CLAIMS_CLAIM_CHECKS_H_
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -33,10 +34,21 @@ struct FamilyRun {
   double seconds = 0;
 };
 
+// What the matrix-form runs of one kind (synchronous or delayed) found
+// (matrix_claims.cc).
+struct MatrixTally {
+  int scenarios = 0;
+  int64_t steps = 0, lemma_checks = 0, printed_mismatches = 0, negative_rows = 0;
+  std::string first_failure, failing_scenario;
+  std::string printed_scenario, negative_scenario;  // the first with a mismatch / a negative row
+};
+
 // Runs shared by several claims (sufficiency, necessity and the safety
-// interval come from the same runs), computed on first use.
+// interval come from the same runs; each lemma and its as-printed reading
+// from the same matrix-form runs), computed on first use.
 struct FamilyRuns {
   std::optional<std::vector<FamilyRun>> synchronous, asynchronous;
+  std::optional<MatrixTally> matrices[2];  // [0] synchronous, [1] delayed
 };
 
 // Every 3-robust digraph on 5 agents up to isomorphism (robustness_claims.cc).

@@ -62,13 +62,6 @@ Scenario RandomScenario(uint64_t seed, int64_t tau, int64_t steps) {
   return s;
 }
 
-struct MatrixTally {
-  int scenarios = 0;
-  int64_t steps = 0, lemma_checks = 0, printed_mismatches = 0, negative_rows = 0;
-  std::string first_failure, failing_scenario;
-  std::string printed_scenario, negative_scenario;  // the first with a mismatch / a negative row
-};
-
 void Observe(const Scenario& s, const std::string& name, MatrixTally& tally, bool delayed) {
   const MatrixFormRun run = VerifyMatrixForms(s);
   ++tally.scenarios;
@@ -86,9 +79,12 @@ void Observe(const Scenario& s, const std::string& name, MatrixTally& tally, boo
     tally.negative_scenario = name;
 }
 
-// The examples of one kind, then `count` random scenarios.
-MatrixTally Tally(const ClaimContext& context, bool delayed) {
-  MatrixTally tally;
+// The examples of one kind, then `count` random scenarios; computed once
+// per context for each kind (two claims use each).
+const MatrixTally& Tally(ClaimContext& context, bool delayed) {
+  std::optional<MatrixTally>& cached = context.families().matrices[delayed ? 1 : 0];
+  if (cached) return *cached;
+  MatrixTally tally;  // cached only when complete
   const std::vector<std::string> examples =
       delayed ? std::vector<std::string>{"paper-async-dpmsr", "paper-async-complete"}
               : std::vector<std::string>{"paper-sync-dpmsr", "paper-sync-not-robust"};
@@ -101,7 +97,8 @@ MatrixTally Tally(const ClaimContext& context, bool delayed) {
     Observe(RandomScenario(seed, tau, 12), fmt::format("random scenario seed {}", seed), tally,
             delayed);
   }
-  return tally;
+  cached = std::move(tally);
+  return *cached;
 }
 
 std::string Counts(const MatrixTally& t, const std::string& lemma) {
@@ -135,7 +132,7 @@ ClaimResult Holds(ClaimContext& context, bool delayed) {
   }
   bool proved = true;
   const std::string proof_text = ProofText(proofs, &proved);
-  const MatrixTally t = Tally(context, delayed);
+  const MatrixTally& t = Tally(context, delayed);
   const std::string lemma =
       delayed ? "`Lemma: DelayFinalEqu` (with L_tau^N[k-1])" : "`lemmapositionupdates`";
   if (!t.first_failure.empty()) {
@@ -166,7 +163,7 @@ ClaimResult Holds(ClaimContext& context, bool delayed) {
 }
 
 ClaimResult EveryRow(ClaimContext& context) {
-  const MatrixTally t = Tally(context, false);
+  const MatrixTally& t = Tally(context, false);
   ClaimResult r;
   r.values["malicious rows with negative entries"] = std::to_string(t.negative_rows);
   if (t.negative_rows == 0)
@@ -185,7 +182,7 @@ ClaimResult EveryRow(ClaimContext& context) {
 }
 
 ClaimResult PrintedIndex(ClaimContext& context) {
-  const MatrixTally t = Tally(context, true);
+  const MatrixTally& t = Tally(context, true);
   ClaimResult r;
   r.values["steps where the printed Lambda_2k differs"] = std::to_string(t.printed_mismatches);
   if (t.printed_mismatches == 0)

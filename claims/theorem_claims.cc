@@ -6,6 +6,7 @@
 // Proposition `Prop: Asynch2frobust` run as its proof describes, and the
 // f-local, time-varying and omissive variants run to agreement
 // (RunToAgreement) against the adversary library.
+#include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>

@@ -1,8 +1,8 @@
 #include "cli/reproduce_command.h"
 
-#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
@@ -22,7 +22,8 @@ struct ReproduceCliOptions {
   std::string claim;
 };
 
-// Exits the process with 1 when some check did not complete.
+// Throws std::runtime_error (exit 1) when some check did not complete, after
+// writing the report.
 void RunReproduce(const ReproduceCliOptions& o) {
   const Budget budget = ParseBudget(o.budget);
   std::vector<Claim> claims;
@@ -46,10 +47,9 @@ void RunReproduce(const ReproduceCliOptions& o) {
   for (const ClaimReport& r : reports) incomplete += !r.completed;
   fmt::print(std::cerr, "report: {}/report.md and {}/report.json; figures in {}/figures/\n", o.out,
              o.out, o.out);
-  if (incomplete > 0) {
-    fmt::print(std::cerr, "error: {} of {} checks did not complete\n", incomplete, reports.size());
-    std::exit(1);
-  }
+  if (incomplete > 0)
+    throw std::runtime_error(
+        fmt::format("{} of {} checks did not complete", incomplete, reports.size()));
 }
 
 }  // namespace

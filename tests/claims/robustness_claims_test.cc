@@ -6,6 +6,7 @@
 
 #include "claims/checks.h"
 #include "claims/registry.h"
+#include "claims_fixture.h"
 #include "robustness/constructions.h"
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
@@ -14,12 +15,7 @@
 namespace dpmsr {
 namespace {
 
-class RobustnessClaimsTest : public ::testing::Test {
- protected:
-  ClaimResult Check(const std::string& label) { return CheckClaim(FindClaim(label), context_); }
-  ClaimContext context_{Budget::kQuick,
-                        std::filesystem::temp_directory_path() / "dpmsr-claims-test"};
-};
+class RobustnessClaimsTest : public ClaimsTest {};
 
 TEST_F(RobustnessClaimsTest, Fig1) {
   const ClaimResult r = Check("fig:robustgraph");

@@ -7,22 +7,12 @@
 
 #include "claims/checks.h"
 #include "claims/registry.h"
+#include "claims_fixture.h"
 
 namespace dpmsr {
 namespace {
 
-class SimulationClaimsTest : public ::testing::Test {
- protected:
-  ClaimResult Check(const std::string& label) { return CheckClaim(FindClaim(label), context_); }
-  bool Wrote(const ClaimResult& r, const std::string& file) {
-    for (const std::string& f : r.files) {
-      if (f == file) return std::filesystem::exists(context_.out() / f);
-    }
-    return false;
-  }
-  ClaimContext context_{Budget::kQuick,
-                        std::filesystem::temp_directory_path() / "dpmsr-claims-test"};
-};
+class SimulationClaimsTest : public ClaimsTest {};
 
 TEST_F(SimulationClaimsTest, SynchronousSafetyIntervalIsThePrintedOne) {
   // Normal agents 2-5: x = 4, 2.5, 1, 8; v = -6, -5, 1, 4:
