@@ -477,6 +477,9 @@ void FastEngine::Step() {
       // schedule (48 bytes per agent) need not be streamed through cache.
       updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
       if (updated_[i]) SampleAndTrim(i, omp_get_thread_num(), row_now);
+#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
+      if (!updated_[i]) held_sum_[i] = held_weight_[i] = 0;
+#endif
       // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
       const double u = held_sum_[i] - held_weight_[i] * x - alpha_ * v;
       xn = x + T_ * v + half_t2_ * u;

@@ -84,7 +84,11 @@ struct TrimThresholds {
   // With t = 2 one entry is beyond the threshold iff the two largest
   // differ. The thresholds are >= x_i (resp. <= x_i), so an entry beyond or
   // at a threshold is on that side.
+#if defined(DPMSR_MUTANT_FAST_THRESHOLD_OFF_BY_ONE)
+  thresholds.upper = up2;
+#else
   thresholds.upper = trim == 1 ? up1 : up2;
+#endif
   thresholds.lower = trim == 1 ? lo1 : lo2;
   thresholds.upper_ties = trim - (trim == 2 && up1 > up2);
   thresholds.lower_ties = trim - (trim == 2 && lo1 < lo2);

@@ -1,5 +1,6 @@
-# Unit tests (label unit), `dpmsr reproduce` end to end (label reproduce) and
-# the symbolic proofs (label proof).
+# Unit tests (label unit), `dpmsr reproduce` end to end (label reproduce),
+# the symbolic proofs (label proof) and the mutation harness's CI subset
+# (label mutation).
 add_subdirectory(model)
 add_subdirectory(reference)
 add_subdirectory(reproduce)
@@ -10,3 +11,4 @@ add_subdirectory(adversaries)
 add_subdirectory(verification)
 add_subdirectory(claims)
 add_subdirectory(proofs)
+add_subdirectory(mutation)
