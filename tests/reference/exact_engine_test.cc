@@ -82,6 +82,23 @@ TEST(ExactEngineTest, PaperSafetyIntervalByHand) {
 constexpr const char* kTriangle =
     R"("agents": 3, "edges": [[1,2],[1,3],[2,1],[2,3],[3,1],[3,2]], "T": "1/2", "alpha": 3)";
 
+TEST(ExactEngineTest, SafetyIntervalsSpanOnlyTheNormalAgentsByHand) {
+  // T - alpha T^2/2 = 1/2 - 3/8 = 1/8; times the normal v0 (2, -1): 1/4 and
+  // -1/8. Agent 3 is malicious, far outside, with the largest velocity.
+  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 1, "tau": 1,
+      "x0": [1, 2, 50], "v0": [2, -1, 7], "history": [[0, 3, -40]],
+      "malicious": {"3": {"positions": [100]}}, "steps": 1})",
+                                   "test");
+  // S: the normal x0 span [1, 2], widened to [1 - 1/8, 2 + 1/4].
+  const Interval sync = SafetyInterval(s);
+  EXPECT_EQ(sync.lo, Q("7/8"));
+  EXPECT_EQ(sync.hi, Q("9/4"));
+  // S_tau: the normal x0 and x[-1] (1, 0 and 2, 3) span [0, 3].
+  const Interval delayed = DelaySafetyInterval(s);
+  EXPECT_EQ(delayed.lo, Q("-1/8"));
+  EXPECT_EQ(delayed.hi, Q("13/4"));
+}
+
 TEST(ExactEngineTest, AsynchronousHoldAndDelayByHand) {
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
       "x0": [0, 4, 8], "v0": [0, 0, 0], "updates": {"1": {"times": [0, 2]}},
