@@ -19,6 +19,7 @@
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
 #include "adversaries/proposition_attack.h"
+#include "adversaries/sampling.h"
 #include "adversaries/timing.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
@@ -128,6 +129,28 @@ TEST(RandomAdversaryTest, StaysOnTheDyadicGridOfItsRangeAndRepeatsWithItsSeed) {
     distinct.insert(x);
   }
   EXPECT_GT(distinct.size(), 30u);
+}
+
+// The kept range counts the colluders at the agent's value, in their places
+// of the tie order. The target at 0 receives agent 2 at 1; colluder 1 and
+// agent 4 stand together; one value per side is trimmed. At 1 the tie order
+// 1, 2, 4 drops the colluder, so the stack is kept only strictly below 1
+// (1/1024 of the gap inside); alone, agent 4 at 1 is kept (agent 2 goes
+// first), the control.
+TEST(KeptRangeTest, ColludersStandWithTheAgentInTheTieOrder) {
+  SampleEvent event;
+  event.own = 0;
+  event.other_agents = {1};
+  event.others = {Rational(1)};
+  event.colluders = {0};
+  event.trim = 1;
+  EXPECT_FALSE(Kept(event, 3, Rational(1)));
+  EXPECT_TRUE(Kept(event, 3, Rational(1023, 1024)));
+  EXPECT_EQ(KeptEnd(event, 3, 1), Rational(1023, 1024));
+  SampleEvent alone = event;
+  alone.colluders.clear();
+  EXPECT_TRUE(Kept(alone, 3, Rational(1)));
+  EXPECT_EQ(KeptEnd(alone, 3, 1), Rational(1));
 }
 
 // On the complete graph of 7 agents with f = 2 every normal agent receives
