@@ -228,9 +228,18 @@ def write_report(path, records, command, seconds):
             if t not in r["results"]:
                 cells.append("")
             else:
-                cells.append(". " if r["results"][t][0] else "K")
+                cells.append("." if r["results"][t][0] else "K")
         lines.append(f"| `{r['name']}` | {r['file']} | " + " | ".join(cells) +
                      f" | {r['build_seconds']:.0f} | {r['test_seconds']:.0f} |")
+    kills = []
+    for t in tests:
+        ran = [r for r in records if t in r["results"]]
+        kills.append(f"{sum(1 for r in ran if not r['results'][t][0])}/{len(ran)}")
+    lines.append("| killed / run | | " + " | ".join(kills) + " | | |")
+    ci = [f"`{r['name']}` ({', '.join(r.get('ci_tests', r['tests']))})" for r in records
+          if r.get("ci")]
+    if ci:
+        lines += ["", "The CI subset (`ctest -L mutation`): " + ", ".join(ci) + "."]
     lines += ["", "## The mutants", ""]
     for r in records:
         verdict = ("killed by " + ", ".join(f"`{t}`" for t in r["killed_by"])

@@ -1,7 +1,8 @@
 # The mutation harness's CI subset (label mutation): the mutants of
 # mutation/mutants.json marked ci, each built in its own tree under
 # <build>/mutants/ and run against its ci_tests; fails when one survives.
-# Measured on the 2-core machine from empty trees: see docs/mutation.md.
+# Measured on the idle 2-core machine: 86 s from empty trees, 2 s when
+# they are up to date.
 add_test(NAME mutation_subset
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/mutation/run_mutants.py --ci
                  --no-baseline --jobs 2 --build-root ${PROJECT_BINARY_DIR}/mutants)
