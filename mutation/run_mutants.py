@@ -217,7 +217,9 @@ def write_report(path, records, command, seconds):
         "",
         f"**{killed} of {len(records)} mutants killed.**",
         "",
-        "K: the test failed on the mutant (killed it); .: it ran and passed; blank: not run.",
+        "K: the test failed on the mutant (killed it); .: it ran and passed; blank: not run. "
+        "build s, tests s: this run's wall times (a build is incremental when the mutant's tree "
+        "existed; a killing test often stops at its first failure).",
         "",
         "| mutant | file | " + " | ".join(f"`{t}`" for t in tests) + " | build s | tests s |",
         "|---|---|" + "---|" * len(tests) + "---:|---:|",
