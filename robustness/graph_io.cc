@@ -1,9 +1,13 @@
 #include "robustness/graph_io.h"
 
+#include <algorithm>
 #include <charconv>
+#include <map>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "model/input_error.h"
 #include "model/scenario_json.h"
@@ -133,6 +137,42 @@ GraphFormat ParseGraphFormat(std::string_view name) {
                                          name));
 }
 
+std::string_view GraphFormatName(GraphFormat format) {
+  switch (format) {
+    case GraphFormat::kScenario:
+      return "scenario";
+    case GraphFormat::kEdgeList:
+      return "edgelist";
+    case GraphFormat::kGraph6:
+      return "graph6";
+    case GraphFormat::kDigraph6:
+      return "digraph6";
+  }
+  return "";
+}
+
+GraphFormat GuessGraphFormat(std::string_view text, std::string_view source) {
+  for (std::string_view raw : Lines(text)) {
+    const std::string_view line = Trim(raw);
+    if (line.empty()) continue;
+    if (line.front() == '{') return GraphFormat::kScenario;
+    if (line.front() == '#' || line.starts_with("agents") ||
+        (line.front() >= '0' && line.front() <= '9')) {
+      return GraphFormat::kEdgeList;
+    }
+    if (line.front() == '&' || line.starts_with(">>digraph6<<")) return GraphFormat::kDigraph6;
+    // (':' and ';' start sparse6, which the graph6 reader names and refuses.)
+    if (line.starts_with(">>graph6<<") || line.front() == ':' || line.front() == ';' ||
+        std::all_of(line.begin(), line.end(), [](char c) { return c >= 63 && c <= 126; })) {
+      return GraphFormat::kGraph6;
+    }
+    break;
+  }
+  throw InputError("--format", fmt::format("cannot tell the format of {} from its first line; "
+                                           "give --format scenario, edgelist, graph6 or digraph6",
+                                           source));
+}
+
 Digraph ParseGraph6(std::string_view line, std::string_view source) {
   const std::string field(source);
   line = Trim(line);
@@ -180,8 +220,11 @@ Digraph ParseDigraph6(std::string_view line, std::string_view source) {
   return Build(d.n, std::move(edges), field);
 }
 
-Digraph ParseEdgeList(std::string_view text, std::string_view source) {
+Digraph ParseEdgeList(std::string_view text, std::string_view source,
+                      const GraphReadOptions& options) {
   std::vector<Edge> edges;
+  // The line of each edge read, by (from, to), for the duplicate error.
+  std::map<std::pair<int, int>, int> edge_line;
   int declared = -1, largest = 0, lineno = 0;
   for (std::string_view raw : Lines(text)) {
     ++lineno;
@@ -224,25 +267,66 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source) {
       throw OutOfRange(field, fmt::format("agent {}", std::max(i, j)), 1, declared,
                        fmt::format("the line 'agents {}'", declared));
     }
+    if (i == j) throw InputError(field, fmt::format("agent {} has a self-loop", i));
     largest = std::max({largest, i, j});
-    edges.push_back({j - 1, i - 1});
+    auto add = [&](int from, int to) {
+      const auto [at, added] = edge_line.emplace(std::pair{from, to}, lineno);
+      if (!added) {
+        throw InputError(
+            field,
+            fmt::format(
+                "edge {} {} repeats line {}{}", from, to, at->second,
+                options.undirected ? " (with --undirected each line is both directions)" : ""));
+      }
+      edges.push_back({from - 1, to - 1});
+    };
+    add(j, i);
+    if (options.undirected) add(i, j);
   }
   int n = declared >= 0 ? declared : largest;
   if (n < 1) {
     throw InputError(std::string(source), "no agents in the edge list: give edges or 'agents N'");
   }
+  if (options.warnings) {
+    if (!options.undirected && edges.size() > 1 &&
+        std::none_of(edges.begin(), edges.end(), [&](const Edge& e) {
+          return edge_line.contains({e.to + 1, e.from + 1});
+        })) {
+      options.warnings->push_back(fmt::format(
+          "{}: no edge has its reverse; read as a digraph (each line 'j i': agent i receives "
+          "j); if each line is an undirected edge, give --undirected",
+          source));
+    }
+    if (declared < 0) {
+      std::vector<bool> named(n + 1, false);
+      for (const Edge& e : edges) named[e.from + 1] = named[e.to + 1] = true;
+      std::vector<int> unnamed;
+      for (int v = 1; v <= n; ++v) {
+        if (!named[v]) unnamed.push_back(v);
+      }
+      std::string gaps;
+      if (!unnamed.empty()) {
+        gaps = fmt::format("; no edge names agent{} {}", unnamed.size() == 1 ? "" : "s",
+                           fmt::join(unnamed, ", "));
+      }
+      options.warnings->push_back(fmt::format(
+          "{}: no 'agents N' line, so the agents are 1..{}, the highest named (an agent above {} "
+          "with no edge would be missing: add 'agents N'){}",
+          source, n, n, gaps));
+    }
+  }
   return Build(n, std::move(edges), std::string(source));
 }
 
-std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format,
-                                std::string_view source) {
+std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format, std::string_view source,
+                                const GraphReadOptions& options) {
   std::vector<Digraph> graphs;
   switch (format) {
     case GraphFormat::kScenario:
       graphs.push_back(ParseScenario(text, source).graph);
       break;
     case GraphFormat::kEdgeList:
-      graphs.push_back(ParseEdgeList(text, source));
+      graphs.push_back(ParseEdgeList(text, source, options));
       break;
     case GraphFormat::kGraph6:
     case GraphFormat::kDigraph6: {

@@ -71,6 +71,81 @@ TEST(Formats, EdgeListDetails) {
   EXPECT_THROW(ParseEdgeList("agents 2\n1 3\n", "t"), InputError);
 }
 
+TEST(Formats, UndirectedEdgeLists) {
+  const GraphReadOptions undirected{.undirected = true};
+  const Digraph path = ParseEdgeList("1 2\n2 3\n", "t", undirected);
+  EXPECT_EQ(path.num_edges(), 4);
+  EXPECT_EQ(ToGraph6(path), "Bg");  // bits 01, 02, 12 = 1 0 1: 101000 + 63 = 'g'
+  try {
+    ParseEdgeList("1 2\n2 1\n", "t", undirected);
+    ADD_FAILURE() << "the reverse of an undirected edge was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("repeats line 1"), std::string::npos) << e.what();
+  }
+}
+
+// Every refusal names its line: a duplicate edge both lines, a self-loop its own.
+TEST(Formats, EdgeListErrorsNameTheirLines) {
+  auto message = [](const char* text) {
+    try {
+      ParseEdgeList(text, "t");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string duplicate = message("1 2\n3 1\n1 2\n");
+  EXPECT_EQ(duplicate.substr(0, 4), "t:3:") << duplicate;
+  EXPECT_NE(duplicate.find("repeats line 1"), std::string::npos) << duplicate;
+  const std::string loop = message("1 2\n2 2\n");
+  EXPECT_EQ(loop.substr(0, 4), "t:2:") << loop;
+  EXPECT_NE(loop.find("self-loop"), std::string::npos) << loop;
+}
+
+TEST(Formats, EdgeListWarnings) {
+  auto warnings = [](const char* text, bool undirected = false) {
+    std::vector<std::string> out;
+    ParseEdgeList(text, "t", {undirected, &out});
+    return out;
+  };
+  // A path written once: no edge has its reverse, and the count is inferred.
+  const std::vector<std::string> path = warnings("1 2\n2 3\n");
+  ASSERT_EQ(path.size(), 2u);
+  EXPECT_NE(path[0].find("no edge has its reverse"), std::string::npos) << path[0];
+  EXPECT_NE(path[0].find("--undirected"), std::string::npos) << path[0];
+  EXPECT_NE(path[1].find("agents are 1..3"), std::string::npos) << path[1];
+  // Declared and symmetric: nothing to say; one edge alone is no pattern.
+  EXPECT_TRUE(warnings("agents 3\n1 2\n2 1\n").empty());
+  EXPECT_TRUE(warnings("agents 2\n1 2\n").empty());
+  EXPECT_TRUE(warnings("agents 3\n1 2\n2 3\n", true).empty());
+  // Agents that no edge names, below the highest one.
+  const std::vector<std::string> gaps = warnings("1 2\n2 1\n5 1\n1 5\n");
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_NE(gaps[0].find("no edge names agents 3, 4"), std::string::npos) << gaps[0];
+}
+
+TEST(Formats, GuessesTheFormatFromTheContent) {
+  EXPECT_EQ(GuessGraphFormat("  {\"agents\": 2}", "t"), GraphFormat::kScenario);
+  EXPECT_EQ(GuessGraphFormat("# a comment\n1 2\n", "t"), GraphFormat::kEdgeList);
+  EXPECT_EQ(GuessGraphFormat("\nagents 3\n", "t"), GraphFormat::kEdgeList);
+  EXPECT_EQ(GuessGraphFormat("12 3\n", "t"), GraphFormat::kEdgeList);
+  EXPECT_EQ(GuessGraphFormat("Bw\nBg\n", "t"), GraphFormat::kGraph6);
+  EXPECT_EQ(GuessGraphFormat(">>graph6<<Bw\n", "t"), GraphFormat::kGraph6);
+  EXPECT_EQ(GuessGraphFormat(":Fa@x^\n", "t"), GraphFormat::kGraph6);  // sparse6: refused later
+  EXPECT_EQ(GuessGraphFormat("&B?\n", "t"), GraphFormat::kDigraph6);
+  EXPECT_EQ(GuessGraphFormat(">>digraph6<<&B?\n", "t"), GraphFormat::kDigraph6);
+  for (const char* text : {"", "\n\n", "hello world\n", "digraph G { 1 -> 2; }\n"}) {
+    try {
+      GuessGraphFormat(text, "t");
+      ADD_FAILURE() << "guessed a format for '" << text << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).substr(0, 8), "--format") << e.what();
+      EXPECT_NE(std::string(e.what()).find("edgelist, graph6 or digraph6"), std::string::npos);
+    }
+  }
+}
+
 TEST(Formats, MalformedNautyStrings) {
   EXPECT_THROW(ParseGraph6("B", "t"), InputError);    // no data byte
   EXPECT_THROW(ParseGraph6("Bww", "t"), InputError);  // one too many
