@@ -12,7 +12,7 @@ add_custom_target(dpmsr_version_file
   COMMENT "Recording the git revision")
 
 dpmsr_add_library(NAME cli LAYER cli
-  SOURCES attack_command.cc graph_command.cc robustness_command.cc simulate_command.cc
+  SOURCES attack_command.cc graph_command.cc graph_input.cc robustness_command.cc simulate_command.cc
           reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
   PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness

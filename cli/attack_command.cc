@@ -18,6 +18,7 @@
 #include "adversaries/attack_setup.h"
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
+#include "cli/graph_input.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
@@ -32,7 +33,7 @@ using S = MaliciousAgent::Strategy;
 
 struct AttackOptions {
   std::string path;
-  std::string format = "scenario";
+  GraphInputOptions input;
   std::optional<int> f;
   std::string model = "f-total";
   std::string strategy;
@@ -130,13 +131,14 @@ struct Input {
 
 Input ReadInput(const AttackOptions& o) {
   if (o.path.empty()) throw InputError("GRAPH", "give a graph or scenario file, or - for stdin");
-  const GraphFormat format = ParseGraphFormat(o.format);
+  const std::string text = ReadTextFile(o.path);
+  const GraphFormat format = ResolveGraphFormat(o.input, text, o.path);
   if (format == GraphFormat::kScenario) {
-    Scenario s = LoadScenarioFile(o.path);
+    Scenario s = ParseScenario(text, o.path);
     Digraph g = s.graph;
     return {std::move(g), std::move(s)};
   }
-  std::vector<Digraph> graphs = ReadGraphs(ReadTextFile(o.path), format, o.path);
+  std::vector<Digraph> graphs = ReadGraphText(o.input, text, format, o.path);
   if (graphs.size() != 1) {
     throw InputError(o.path, fmt::format("holds {} graphs; attack takes one", graphs.size()));
   }
@@ -348,7 +350,7 @@ void AddAttackCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "attack", "Run an omniscient adversary on a graph or scenario and freeze the attack");
   cmd->add_option("GRAPH", o->path, "graph or scenario file, or - for standard input");
-  cmd->add_option("--format", o->format, "scenario (default), edgelist, graph6, digraph6");
+  AddGraphInputOptions(cmd, &o->input, "scenario, edgelist, graph6 or digraph6");
   cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
   cmd->add_option("--model", o->model, "f-total (default) or f-local");
   cmd->add_option("--strategy", o->strategy,

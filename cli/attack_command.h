@@ -1,4 +1,4 @@
-// `dpmsr attack GRAPH|SCENARIO [--format scenario|edgelist|graph6|digraph6]
+// `dpmsr attack GRAPH|SCENARIO [--format scenario|edgelist|graph6|digraph6] [--undirected]
 //  --f F [--model f-total|f-local] --strategy NAME [--malicious LIST]
 //  [--async --tau TAU] [--objective spread|bias|rate] [--horizon L]
 //  [--timing scenario|adversarial] [--side up|down] [--steps K] [--seed S]

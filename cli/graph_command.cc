@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/graph_input.h"
 #include "model/input_error.h"
 #include "model/text_file.h"
 #include "robustness/constructions.h"
@@ -26,7 +27,7 @@ struct GraphOptions {
   std::optional<int> agents, k, r, f;
   std::optional<double> p;
   std::optional<uint64_t> seed;
-  std::optional<std::string> format;
+  GraphInputOptions input;
   std::string to = "edgelist";
 };
 
@@ -119,7 +120,10 @@ void Run(const GraphOptions& o) {
   if (o.path.empty() == o.construction.empty()) {
     throw InputError("--construction", "give either a graph FILE or --construction NAME");
   }
-  if (o.format && o.path.empty()) throw InputError("--format", "only with a graph FILE");
+  if (o.input.format && o.path.empty()) throw InputError("--format", "only with a graph FILE");
+  if (o.input.undirected && o.path.empty()) {
+    throw InputError("--undirected", "only with a graph FILE");
+  }
   if (o.to != "edgelist" && o.to != "graph6" && o.to != "digraph6" && o.to != "dot") {
     throw InputError("--to", fmt::format("unknown '{}' (edgelist, graph6, digraph6, dot)", o.to));
   }
@@ -127,8 +131,7 @@ void Run(const GraphOptions& o) {
   if (!o.construction.empty()) {
     graphs.push_back(Construct(o));
   } else {
-    graphs =
-        ReadGraphs(ReadTextFile(o.path), ParseGraphFormat(o.format.value_or("scenario")), o.path);
+    graphs = ReadGraphFile(o.input, o.path);
   }
   if ((o.to == "edgelist" || o.to == "dot") && graphs.size() != 1) {
     throw InputError("--to", fmt::format("{} holds one graph, the input has {}; use graph6 "
@@ -168,8 +171,7 @@ void AddGraphCommand(CLI::App& app) {
   cmd->add_option("--r", o->r, "the robustness the growth keeps (attachment)");
   cmd->add_option("--f", o->f, "malicious agents the proposition's graph is built for");
   cmd->add_option("--seed", o->seed, "seed of the random constructions (default 1)");
-  cmd->add_option("--format", o->format,
-                  "with FILE: scenario (default), edgelist, graph6, digraph6");
+  AddGraphInputOptions(cmd, &o->input, "with FILE: scenario, edgelist, graph6 or digraph6");
   cmd->add_option("--to", o->to, "edgelist (default), graph6, digraph6 or dot");
   cmd->callback([o] { Run(*o); });
 }

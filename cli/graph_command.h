@@ -1,5 +1,5 @@
 // `dpmsr graph (--construction NAME [--agents N] [--k K] [--p P] [--r R]
-//  [--f F] [--seed S] | FILE|- [--format F]) [--to edgelist|graph6|digraph6|dot]`:
+//  [--f F] [--seed S] | FILE|- [--format F] [--undirected]) [--to edgelist|graph6|digraph6|dot]`:
 // writes a construction of robustness/constructions.h, or converts the graphs
 // of a file, to standard output (edge list by default), e.g.
 //   dpmsr graph --construction kin --agents 100 --k 9 --seed 1 |

@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/graph_input.h"
 #include "model/input_error.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
@@ -25,7 +26,7 @@ struct CliOptions {
   std::string path;
   std::optional<int> r, s;
   bool profile = false;
-  std::string format = "scenario";
+  GraphInputOptions input;
   bool certificate = false;
   std::string algorithm = "portfolio";
   std::optional<double> time_limit;
@@ -179,8 +180,7 @@ void Run(const CliOptions& o) {
     throw InputError("--time-limit", fmt::format("must be > 0, got {}", *o.time_limit));
   }
   ParseRobustnessAlgorithm(o.algorithm);
-  GraphFormat format = ParseGraphFormat(o.format);
-  std::vector<Digraph> graphs = ReadGraphs(ReadTextFile(o.path), format, o.path);
+  std::vector<Digraph> graphs = ReadGraphFile(o.input, o.path);
   for (const Digraph& g : graphs) {
     if (o.s && *o.s > g.num_agents()) {
       throw InputError("--s", fmt::format("must be <= n = {}, got {}", g.num_agents(), *o.s));
@@ -226,7 +226,7 @@ void AddRobustnessCommand(CLI::App& app) {
   cmd->add_option("--s", o->s, "with --r: the s to decide (1..n, default 1)");
   cmd->add_flag("--profile", o->profile,
                 "largest s for each r = 1..ceil(n/2) and the largest r (default)");
-  cmd->add_option("--format", o->format, "scenario (default), edgelist, graph6, digraph6");
+  AddGraphInputOptions(cmd, &o->input, "scenario, edgelist, graph6 or digraph6");
   cmd->add_flag("--certificate", o->certificate,
                 "print a violating pair (S1, S2) with X^r_S1, X^r_S2");
   cmd->add_option("--algorithm", o->algorithm,

@@ -1,4 +1,4 @@
-// `dpmsr robustness FILE|- [--r R [--s S] | --profile] [--format F]
+// `dpmsr robustness FILE|- [--r R [--s S] | --profile] [--format F] [--undirected]
 //  [--certificate] [--algorithm portfolio|bnb|sat|exhaustive]
 //  [--time-limit SEC] [--json] [--export-lp PATH | --export-opb PATH]`:
 // exact (r,s)-robustness of one or many graphs, or the export of one graph's

@@ -18,6 +18,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/graph_input.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
@@ -33,7 +34,7 @@ struct VerifyCliOptions {
   std::string path;
   std::string theorem;
   std::optional<int> f;
-  std::string format = "graph6";
+  GraphInputOptions input;
   int64_t steps = 3000;
   int64_t freeze_steps = 400;
   int tau_max = 3;
@@ -90,14 +91,14 @@ struct GraphInput {
 // The graphs of the input with index = shard.index mod shard.count, parsed
 // (InputError naming the input and the line at fault).
 std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard) {
-  const GraphFormat format = ParseGraphFormat(o.format);
+  const std::string text = ReadTextFile(o.path);
+  const GraphFormat format = ResolveGraphFormat(o.input, text, o.path);
   if (format == GraphFormat::kScenario) {
     throw InputError("--format", "verify reads graph6, digraph6 or edgelist");
   }
-  const std::string text = ReadTextFile(o.path);
   std::vector<GraphInput> out;
   if (format == GraphFormat::kEdgeList) {
-    out.push_back({o.path, 1, ParseEdgeList(text, o.path)});
+    out.push_back({o.path, 1, ReadGraphText(o.input, text, format, o.path)[0]});
     return out;
   }
   long index = 0;
@@ -114,7 +115,8 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
         {std::string(raw), line,
          format == GraphFormat::kGraph6 ? ParseGraph6(raw, where) : ParseDigraph6(raw, where)});
   }
-  if (index == 0) throw InputError(o.path, fmt::format("no {} graph in the input", o.format));
+  if (index == 0)
+    throw InputError(o.path, fmt::format("no {} graph in the input", GraphFormatName(format)));
   return out;
 }
 
@@ -304,7 +306,7 @@ void AddVerifyCommand(CLI::App& app) {
                   "sync: Theorem NecSufSynch; async: Theorem DelaySuf and the search of the gap "
                   "(required)");
   cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
-  cmd->add_option("--format", o->format, "graph6 (default), digraph6 or edgelist");
+  AddGraphInputOptions(cmd, &o->input, "graph6, digraph6 or edgelist");
   cmd->add_option("--steps", o->steps,
                   "step cap of the runs that must agree; they stop at agreement (default 3000)");
   cmd->add_option("--freeze-steps", o->freeze_steps,

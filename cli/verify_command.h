@@ -1,4 +1,4 @@
-// `dpmsr verify GRAPHS --theorem sync --f F [--format graph6|digraph6|edgelist]
+// `dpmsr verify GRAPHS --theorem sync --f F [--format graph6|digraph6|edgelist] [--undirected]
 //  [--steps K] [--shard I/N] [--counterexamples DIR] [--json]` and
 // `dpmsr verify --summarize FILE...`: Theorem `NecSufSynch` checked on every
 // graph of a file or of standard input ("-"; graph6 / digraph6: one graph

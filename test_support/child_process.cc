@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -18,6 +19,15 @@ void Check(bool ok, const char* what) {
 }
 
 }  // namespace
+
+std::string ProcessResult::ErrorLine() const {
+  for (size_t begin = 0; begin < err.size();) {
+    const size_t end = std::min(err.find('\n', begin), err.size());
+    if (err.compare(begin, 7, "error: ") == 0) return err.substr(begin, end - begin);
+    begin = end + 1;
+  }
+  return "";
+}
 
 ProcessResult RunProgram(const std::vector<std::string>& argv, std::string_view input) {
   if (argv.empty()) throw std::invalid_argument("RunProgram needs a program name");

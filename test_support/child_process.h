@@ -16,6 +16,11 @@ struct ProcessResult {
   int exit_code = -1;
   std::string out;  // standard output
   std::string err;  // standard error
+
+  // The first line of `err` that starts with "error: " (how the CLI reports
+  // bad input, after any note or warning lines), without its newline; empty
+  // when there is none.
+  std::string ErrorLine() const;
 };
 
 // Runs argv[0] (looked up on PATH) with the arguments argv[1..], writing

@@ -43,8 +43,7 @@ void ExpectError(std::vector<std::string> args, const std::string& field,
   const test::ProcessResult result = test::RunProgram(args);
   EXPECT_EQ(result.exit_code, 2) << "expected an error about " << field
                                  << "; stderr: " << result.err;
-  const std::string prefix = "error: " + field;
-  EXPECT_EQ(result.err.substr(0, prefix.size()), prefix) << result.err;
+  EXPECT_EQ(result.ErrorLine().rfind("error: " + field, 0), 0u) << result.err;
 }
 
 std::string ReadFile(const std::string& path) {
@@ -148,6 +147,33 @@ TEST(RobustnessCli, BadInput) {
   ExpectError({Temp("big21.txt", big), "--format", "edgelist", "--algorithm", "exhaustive"},
               "graph");
   ExpectError({Temp("bad.json", "{\"graph\": 3}"), "--format", "scenario"}, "");
+}
+
+// Without --format the content decides, and the guess is announced; an
+// undirected edge list with --undirected reads as the same graph as its
+// graph6 (the path 1 - 2 - 3 is "Bg", encoded by hand in graph_io_test.cc);
+// the directed path draws the two warnings.
+TEST(RobustnessCli, GuessedFormatsUndirectedEdgeListsAndWarnings) {
+  const std::string path = Temp("path3-guess.txt", kPath);
+  const test::ProcessResult guessed = test::RunProgram({DPMSR_BINARY, "robustness", path});
+  EXPECT_EQ(guessed.exit_code, 0) << guessed.err;
+  EXPECT_EQ(guessed.out, RunCli({path, "--format", "edgelist"}));
+  EXPECT_NE(guessed.err.find("note: " + path + " read as edgelist"), std::string::npos)
+      << guessed.err;
+  EXPECT_NE(guessed.err.find("warning: " + path + ": no edge has its reverse"), std::string::npos)
+      << guessed.err;
+  EXPECT_NE(guessed.err.find("agents are 1..3"), std::string::npos) << guessed.err;
+  const std::string g6 = Temp("path3.g6", "Bg\n");
+  const test::ProcessResult undirected =
+      test::RunProgram({DPMSR_BINARY, "robustness", path, "--undirected", "--format", "edgelist"});
+  EXPECT_EQ(undirected.exit_code, 0) << undirected.err;
+  EXPECT_EQ(undirected.out, RunCli({g6, "--format", "graph6"}));
+  EXPECT_EQ(undirected.err.find("no edge has its reverse"), std::string::npos) << undirected.err;
+  EXPECT_EQ(RunCli({path, "--undirected", "--to", "graph6"}, "graph"), "Bg\n");
+  ExpectError({g6, "--undirected"}, "--undirected");
+  ExpectError({Temp("odd.txt", "hello world\n")}, "--format");
+  const std::string twice = Temp("twice.txt", "1 2\n2 1\n");
+  ExpectError({twice, "--undirected"}, twice + ":2");
 }
 
 // The path 1 -> 2 -> 3, r = 1: 3 disjointness rows, closed rows for agents 2

@@ -41,7 +41,7 @@ void ExpectError(std::vector<std::string> args, const std::string& field) {
   args.insert(args.begin(), {DPMSR_BINARY, "verify"});
   const test::ProcessResult r = test::RunProgram(args);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_EQ(r.err.rfind("error: " + field + ":", 0), 0u) << r.err;
+  EXPECT_EQ(r.ErrorLine().rfind("error: " + field + ":", 0), 0u) << r.err;
 }
 
 bool Exhaustive(const Digraph& g, int r, int s) {
