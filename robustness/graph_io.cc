@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
-#include <map>
+#include <numeric>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -223,8 +224,7 @@ Digraph ParseDigraph6(std::string_view line, std::string_view source) {
 Digraph ParseEdgeList(std::string_view text, std::string_view source,
                       const GraphReadOptions& options) {
   std::vector<Edge> edges;
-  // The line of each edge read, by (from, to), for the duplicate error.
-  std::map<std::pair<int, int>, int> edge_line;
+  std::vector<int> edge_line;  // the line of each edge, for the repeat error
   int declared = -1, largest = 0, lineno = 0;
   for (std::string_view raw : Lines(text)) {
     ++lineno;
@@ -269,29 +269,56 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
     }
     if (i == j) throw InputError(field, fmt::format("agent {} has a self-loop", i));
     largest = std::max({largest, i, j});
-    auto add = [&](int from, int to) {
-      const auto [at, added] = edge_line.emplace(std::pair{from, to}, lineno);
-      if (!added) {
-        throw InputError(
-            field,
-            fmt::format(
-                "edge {} {} repeats line {}{}", from, to, at->second,
-                options.undirected ? " (with --undirected each line is both directions)" : ""));
-      }
-      edges.push_back({from - 1, to - 1});
-    };
-    add(j, i);
-    if (options.undirected) add(i, j);
+    edges.push_back({j - 1, i - 1});
+    edge_line.push_back(lineno);
+    if (options.undirected) {
+      edges.push_back({i - 1, j - 1});
+      edge_line.push_back(lineno);
+    }
   }
   int n = declared >= 0 ? declared : largest;
   if (n < 1) {
     throw InputError(std::string(source), "no agents in the edge list: give edges or 'agents N'");
   }
+  // Repeats and reverses through the edges sorted by (from, to, line): a
+  // map of a million edges took seconds, the sort a tenth of that.
+  std::vector<int> order(edges.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](int q) { return std::tuple(edges[q].from, edges[q].to, edge_line[q]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  auto same_edge = [&](int a, int b) {
+    return edges[a].from == edges[b].from && edges[a].to == edges[b].to;
+  };
+  // The first repeat in file order and the line it repeats: in each run of
+  // one edge, order[q] is its first line and order[q + 1] its first repeat.
+  int repeat = -1, repeated = -1;
+  for (size_t q = 0; q < order.size();) {
+    size_t end = q + 1;
+    while (end < order.size() && same_edge(order[end], order[q])) ++end;
+    if (end > q + 1 && (repeat < 0 || edge_line[order[q + 1]] < edge_line[repeat])) {
+      repeat = order[q + 1];
+      repeated = order[q];
+    }
+    q = end;
+  }
+  if (repeat >= 0) {
+    const Edge& e = edges[repeat];
+    throw InputError(
+        LineField(source, edge_line[repeat]),
+        fmt::format("edge {} {} repeats line {}{}", e.from + 1, e.to + 1, edge_line[repeated],
+                    options.undirected ? " (with --undirected each line is both directions)" : ""));
+  }
   if (options.warnings) {
+    auto has = [&](int from, int to) {
+      const auto it = std::lower_bound(order.begin(), order.end(), std::pair(from, to),
+                                       [&](int q, const std::pair<int, int>& k) {
+                                         return std::pair(edges[q].from, edges[q].to) < k;
+                                       });
+      return it != order.end() && edges[*it].from == from && edges[*it].to == to;
+    };
     if (!options.undirected && edges.size() > 1 &&
-        std::none_of(edges.begin(), edges.end(), [&](const Edge& e) {
-          return edge_line.contains({e.to + 1, e.from + 1});
-        })) {
+        std::none_of(edges.begin(), edges.end(),
+                     [&](const Edge& e) { return has(e.to, e.from); })) {
       options.warnings->push_back(fmt::format(
           "{}: no edge has its reverse; read as a digraph (each line 'j i': agent i receives "
           "j); if each line is an undirected edge, give --undirected",
