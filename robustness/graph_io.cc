@@ -127,11 +127,18 @@ std::string EncodeBits(const std::vector<bool>& bits) {
 
 }  // namespace
 
+// Each format with its name, the one table ParseGraphFormat and
+// GraphFormatName read.
+constexpr std::pair<GraphFormat, std::string_view> kFormatNames[] = {
+    {GraphFormat::kScenario, "scenario"},
+    {GraphFormat::kEdgeList, "edgelist"},
+    {GraphFormat::kGraph6, "graph6"},
+    {GraphFormat::kDigraph6, "digraph6"}};
+
 GraphFormat ParseGraphFormat(std::string_view name) {
-  if (name == "scenario") return GraphFormat::kScenario;
-  if (name == "edgelist") return GraphFormat::kEdgeList;
-  if (name == "graph6") return GraphFormat::kGraph6;
-  if (name == "digraph6") return GraphFormat::kDigraph6;
+  for (const auto& [format, format_name] : kFormatNames) {
+    if (name == format_name) return format;
+  }
   throw InputError("format", fmt::format("unknown format '{}' (expected "
                                          "scenario, edgelist, graph6 or "
                                          "digraph6)",
@@ -139,15 +146,8 @@ GraphFormat ParseGraphFormat(std::string_view name) {
 }
 
 std::string_view GraphFormatName(GraphFormat format) {
-  switch (format) {
-    case GraphFormat::kScenario:
-      return "scenario";
-    case GraphFormat::kEdgeList:
-      return "edgelist";
-    case GraphFormat::kGraph6:
-      return "graph6";
-    case GraphFormat::kDigraph6:
-      return "digraph6";
+  for (const auto& [f, name] : kFormatNames) {
+    if (f == format) return name;
   }
   return "";
 }
@@ -289,17 +289,15 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
   auto same_edge = [&](int a, int b) {
     return edges[a].from == edges[b].from && edges[a].to == edges[b].to;
   };
-  // The first repeat in file order and the line it repeats: in each run of
-  // one edge, order[q] is its first line and order[q + 1] its first repeat.
+  // The first repeat in file order and the line it repeats: the earliest
+  // second line of an edge, which sorts right after the edge's first line.
   int repeat = -1, repeated = -1;
-  for (size_t q = 0; q < order.size();) {
-    size_t end = q + 1;
-    while (end < order.size() && same_edge(order[end], order[q])) ++end;
-    if (end > q + 1 && (repeat < 0 || edge_line[order[q + 1]] < edge_line[repeat])) {
-      repeat = order[q + 1];
-      repeated = order[q];
+  for (size_t q = 1; q < order.size(); ++q) {
+    if (same_edge(order[q], order[q - 1]) &&
+        (repeat < 0 || edge_line[order[q]] < edge_line[repeat])) {
+      repeat = order[q];
+      repeated = order[q - 1];
     }
-    q = end;
   }
   if (repeat >= 0) {
     const Edge& e = edges[repeat];
@@ -367,8 +365,7 @@ std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format, std::
       }
       if (graphs.empty()) {
         throw InputError(std::string(source),
-                         fmt::format("no {} graph in the input",
-                                     format == GraphFormat::kGraph6 ? "graph6" : "digraph6"));
+                         fmt::format("no {} graph in the input", GraphFormatName(format)));
       }
       break;
     }
