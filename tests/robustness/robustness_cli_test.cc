@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ std::string RunCli(std::vector<std::string> args, const std::string& command = "
   const test::ProcessResult result = test::RunProgram(args);
   EXPECT_EQ(result.exit_code, 0) << result.err;
   return result.out;
+}
+
+// The text output without its timings "(0.001 s)", which vary between runs.
+std::string WithoutTimes(const std::string& out) {
+  static const std::regex kTime(R"(\([0-9]+\.[0-9]+ s\))");
+  return std::regex_replace(out, kTime, "(time)");
 }
 
 // Expects exit status 2 and the message "error: FIELD..." on stderr.
@@ -157,7 +164,7 @@ TEST(RobustnessCli, GuessedFormatsUndirectedEdgeListsAndWarnings) {
   const std::string path = Temp("path3-guess.txt", kPath);
   const test::ProcessResult guessed = test::RunProgram({DPMSR_BINARY, "robustness", path});
   EXPECT_EQ(guessed.exit_code, 0) << guessed.err;
-  EXPECT_EQ(guessed.out, RunCli({path, "--format", "edgelist"}));
+  EXPECT_EQ(WithoutTimes(guessed.out), WithoutTimes(RunCli({path, "--format", "edgelist"})));
   EXPECT_NE(guessed.err.find("note: " + path + " read as edgelist"), std::string::npos)
       << guessed.err;
   EXPECT_NE(guessed.err.find("warning: " + path + ": no edge has its reverse"), std::string::npos)
@@ -167,7 +174,7 @@ TEST(RobustnessCli, GuessedFormatsUndirectedEdgeListsAndWarnings) {
   const test::ProcessResult undirected =
       test::RunProgram({DPMSR_BINARY, "robustness", path, "--undirected", "--format", "edgelist"});
   EXPECT_EQ(undirected.exit_code, 0) << undirected.err;
-  EXPECT_EQ(undirected.out, RunCli({g6, "--format", "graph6"}));
+  EXPECT_EQ(WithoutTimes(undirected.out), WithoutTimes(RunCli({g6, "--format", "graph6"})));
   EXPECT_EQ(undirected.err.find("no edge has its reverse"), std::string::npos) << undirected.err;
   EXPECT_EQ(RunCli({path, "--undirected", "--to", "graph6"}, "graph"), "Bg\n");
   ExpectError({g6, "--undirected"}, "--undirected");
