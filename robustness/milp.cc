@@ -1,5 +1,7 @@
 #include "robustness/milp.h"
 
+#include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -86,6 +88,7 @@ std::string MinCostLp(const Digraph& g, int r) {
 }
 
 std::optional<double> ParseCbcSolution(const std::string& text) {
+  const std::string field = "CBC solution";
   std::string first = text.substr(0, text.find('\n'));
   if (first.starts_with("Infeasible") || first.starts_with("Integer infeasible")) {
     return std::nullopt;
@@ -93,9 +96,21 @@ std::optional<double> ParseCbcSolution(const std::string& text) {
   const std::string key = "objective value";
   size_t at = first.find(key);
   if (!first.starts_with("Optimal") || at == std::string::npos) {
-    throw std::runtime_error(fmt::format("CBC did not prove optimality: '{}'", first));
+    throw InputError(field, fmt::format("CBC did not prove optimality: '{}'", first));
   }
-  return std::stod(first.substr(at + key.size()));
+  // The value: one finite number, then nothing but blanks.
+  const std::string rest = first.substr(at + key.size());
+  const size_t begin = rest.find_first_not_of(" \t");
+  double value = 0;
+  const char* const end = rest.data() + rest.size();
+  const auto [stop, error] = begin == std::string::npos
+                                 ? std::from_chars_result{rest.data(), std::errc::invalid_argument}
+                                 : std::from_chars(rest.data() + begin, end, value);
+  if (error != std::errc() || !std::isfinite(value) ||
+      std::string_view(stop, end).find_first_not_of(" \t\r") != std::string_view::npos) {
+    throw InputError(field, fmt::format("expected a finite objective value, got '{}'", first));
+  }
+  return value;
 }
 
 }  // namespace dpmsr

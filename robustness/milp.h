@@ -32,7 +32,8 @@ std::string MinCostLp(const Digraph& g, int r);
 // Optimal objective value from a CBC solution file (`cbc f.lp solve solu
 // out`): the value, or nullopt when CBC reports the problem infeasible
 // ("Infeasible" or "Integer infeasible").
-// Throws std::runtime_error for any other status (e.g. stopped on time).
+// Throws InputError ("CBC solution") for any other status (e.g. stopped on
+// time) and for a value that is not one finite number.
 std::optional<double> ParseCbcSolution(const std::string& text);
 
 }  // namespace dpmsr

@@ -44,32 +44,56 @@ std::string ClosedPairsOpb(const Digraph& g, int r) {
 }
 
 std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, int r) {
+  const std::string field = "PB solver answer";
   std::istringstream lines(text);
   std::string line, status;
   RobustnessPair pair;
   pair.r = r;
+  // named[v] for the variable xv: 0 not in the model, 1 true, -1 false.
+  std::vector<int> named(2 * n + 1, 0);
+  int lineno = 0;
   while (std::getline(lines, line)) {
-    if (line.starts_with("s ")) status = line.substr(2);
+    ++lineno;
+    if (line.starts_with("s ")) {
+      if (!status.empty()) throw InputError(LineField(field, lineno), "a second 's' line");
+      status = line.substr(2);
+    }
     if (!line.starts_with("v ")) continue;
     std::istringstream literals(line.substr(2));
     std::string lit;
     while (literals >> lit) {
-      if (lit.starts_with("-") || !lit.starts_with("x")) continue;
+      const bool negated = lit.starts_with("-");
+      const std::string_view name = std::string_view(lit).substr(negated ? 1 : 0);
+      if (name == "0") continue;  // the end of the model
       int var = 0;
-      const auto [end, error] = std::from_chars(lit.data() + 1, lit.data() + lit.size(), var);
-      if (error != std::errc() || end != lit.data() + lit.size() || var < 1 || var > 2 * n) {
-        throw std::runtime_error(
-            fmt::format("model literal '{}' is not one of x1..x{}", lit, 2 * n));
+      const char* const digits = name.data() + 1;
+      const auto [end, error] = std::from_chars(digits, name.data() + name.size(), var);
+      if (!name.starts_with("x") || error != std::errc() || end != name.data() + name.size() ||
+          var < 1 || var > 2 * n) {
+        throw InputError(LineField(field, lineno),
+                         fmt::format("literal '{}' is not one of x1..x{}", lit, 2 * n));
       }
-      (var <= n ? pair.s1 : pair.s2).push_back((var - 1) % n);
+      if (named[var] != 0) {
+        throw InputError(LineField(field, lineno), fmt::format("x{} is assigned twice", var));
+      }
+      named[var] = negated ? -1 : 1;
+      if (!negated) (var <= n ? pair.s1 : pair.s2).push_back((var - 1) % n);
     }
   }
   if (status == "UNSATISFIABLE") return std::nullopt;
   if (status != "SATISFIABLE") {
-    throw std::runtime_error(fmt::format("the PB solver reports '{}'", status));
+    throw InputError(field, status.empty() ? std::string("no 's' line")
+                                           : fmt::format("the PB solver reports '{}'", status));
   }
   if (pair.s1.empty() || pair.s2.empty()) {
-    throw std::runtime_error("the model leaves S1 or S2 empty (no 'v' lines?)");
+    throw InputError(field, "the model leaves S1 or S2 empty (no 'v' lines?)");
+  }
+  for (int v = 1; v <= n; ++v) {
+    if (named[v] == 1 && named[v + n] == 1) {
+      throw InputError(field, fmt::format("the model puts agent {} in both S1 (x{}) and S2 (x{}), "
+                                          "which the formula forbids",
+                                          v, v, v + n));
+    }
   }
   std::sort(pair.s1.begin(), pair.s1.end());
   std::sort(pair.s2.begin(), pair.s2.end());

@@ -34,9 +34,11 @@ std::string ClosedPairsOpb(const Digraph& g, int r);
 // n agents ("s SATISFIABLE" with "v" lines listing the literals, or
 // "s UNSATISFIABLE"): nullopt when unsatisfiable (g is r-robust), else the
 // pair of the model (r set, X sets empty; check it with CheckCertificate).
-// Throws std::runtime_error for any other status (e.g. UNKNOWN on a time
-// limit), a literal that is not one of x1..x(2n), or a model that names no
-// agent of one of the sets.
+// Throws InputError ("PB solver answer", with the line where there is one)
+// for any other status (e.g. UNKNOWN on a time limit) or none, a second
+// status, a literal that is not one of x1..x(2n) (or 0), a variable
+// assigned twice, a model that names no agent of one of the sets or puts
+// an agent in both.
 std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, int r);
 
 }  // namespace dpmsr

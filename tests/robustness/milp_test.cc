@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/input_error.h"
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
 #include "test_support/solvers.h"
@@ -45,7 +46,18 @@ TEST(Milp, ParsesCbcStatus) {
   EXPECT_EQ(ParseCbcSolution("Optimal - objective value 3.00000000\n      0 t 3 0\n"), 3.0);
   EXPECT_FALSE(ParseCbcSolution("Infeasible - objective value 0.0\n").has_value());
   EXPECT_FALSE(ParseCbcSolution("Integer infeasible - objective value 0.0\n").has_value());
-  EXPECT_THROW(ParseCbcSolution("Stopped on time - objective value 4\n"), std::runtime_error);
+  EXPECT_THROW(ParseCbcSolution("Stopped on time - objective value 4\n"), InputError);
+}
+
+// The value must be one finite number: std::stod took "nan", "1e999"
+// (out_of_range, not an InputError) and "3 junk".
+TEST(Milp, RefusesObjectiveValuesThatAreNoNumber) {
+  for (const char* text : {"Optimal - objective value nan\n", "Optimal - objective value 1e999\n",
+                           "Optimal - objective value 3 junk\n", "Optimal - objective value\n",
+                           "Optimal - objective value inf\n"}) {
+    EXPECT_THROW(ParseCbcSolution(text), InputError) << text;
+  }
+  EXPECT_EQ(ParseCbcSolution("Optimal - objective value -2.5e1 \r\n"), -25.0);
 }
 
 }  // namespace

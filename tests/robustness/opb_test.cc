@@ -80,10 +80,31 @@ TEST(Opb, ParsesSolverStatus) {
   EXPECT_EQ(pair->s1, std::vector<int>{1});
   EXPECT_EQ(pair->s2, std::vector<int>{0});
   EXPECT_EQ(pair->r, 1);
-  EXPECT_THROW(ParseOpbSolution("s UNKNOWN\n", 2, 1), std::runtime_error);
-  EXPECT_THROW(ParseOpbSolution("s SATISFIABLE\n", 2, 1), std::runtime_error);
-  EXPECT_THROW(ParseOpbSolution("v x5\ns SATISFIABLE\n", 2, 1), std::runtime_error);
-  EXPECT_THROW(ParseOpbSolution("v x1 xb\ns SATISFIABLE\n", 2, 1), std::runtime_error);
+  EXPECT_THROW(ParseOpbSolution("s UNKNOWN\n", 2, 1), InputError);
+  EXPECT_THROW(ParseOpbSolution("s SATISFIABLE\n", 2, 1), InputError);
+  EXPECT_THROW(ParseOpbSolution("v x5\ns SATISFIABLE\n", 2, 1), InputError);
+  EXPECT_THROW(ParseOpbSolution("v x1 xb\ns SATISFIABLE\n", 2, 1), InputError);
+}
+
+// A model that would mean a wrong pair is refused, naming the line where
+// there is one: a variable given twice (S1 would list agent 1 twice), an
+// agent in both sets (x1 and x3 with n = 2), no status, two statuses.
+TEST(Opb, RefusesModelsThatAreNoPair) {
+  auto message = [](const std::string& text) {
+    try {
+      ParseOpbSolution(text, 2, 1);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("v x1 x4\nv x1\ns SATISFIABLE\n"), "PB solver answer:2: x1 is assigned twice");
+  EXPECT_EQ(message("v x1 -x1 x4\ns SATISFIABLE\n"), "PB solver answer:1: x1 is assigned twice");
+  EXPECT_EQ(message("v x1 x3\ns SATISFIABLE\n"),
+            "PB solver answer: the model puts agent 1 in both S1 (x1) and S2 (x3), which the "
+            "formula forbids");
+  EXPECT_EQ(message("v x1 x4\n"), "PB solver answer: no 's' line");
+  EXPECT_EQ(message("s SATISFIABLE\ns UNSATISFIABLE\n"), "PB solver answer:2: a second 's' line");
 }
 
 }  // namespace
