@@ -1,12 +1,37 @@
 #include "model/input_error.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 namespace dpmsr {
 
 std::string KeyField(std::string_view parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  std::string shown;
+  if (plain) {
+    shown = key;
+  } else {
+    // Quoted as a JSON string, so that "", "a.b" or "x[0]" cannot read as
+    // another path.
+    shown = "\"";
+    for (const char c : key) {
+      if (c == '"' || c == '\\') {
+        shown += '\\';
+        shown += c;
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        shown += fmt::format("\\u{:04x}", static_cast<int>(c));
+      } else {
+        shown += c;
+      }
+    }
+    shown += '"';
+  }
+  return parent.empty() ? shown : fmt::format("{}.{}", parent, shown);
 }
 
 std::string IndexField(std::string_view parent, size_t index) {

@@ -39,6 +39,8 @@ class InputError : public std::runtime_error {
 // The field paths: `key` inside `parent` ("parent.key", or "key" at the top
 // level, where `parent` is empty), entry `index` of the list `parent`
 // ("parent[index]"), and line `line` of the file `source` ("source:line").
+// A key that is empty or holds other than letters, digits, '_' and '-' is
+// shown as a JSON string ("", "a.b"), so that it cannot read as a path.
 std::string KeyField(std::string_view parent, std::string_view key);
 std::string IndexField(std::string_view parent, size_t index);
 std::string LineField(std::string_view source, int64_t line);

@@ -81,6 +81,11 @@ const BadScenario kReaderErrors[] = {
     // Unknown keys (case-sensitive).
     {"UnknownKeyTopLevel", Set(Base, "/stpes", "3"), "stpes", "unknown key"},
     {"UnknownKeyCaseSensitive", Set(Base, "/Alpha", R"("3.67")"), "Alpha", "unknown key"},
+    // A key that would not read as one path step is quoted (the fuzz
+    // target's first finding: "" gave the empty field ": unknown key").
+    {"UnknownEmptyKeyQuoted", Set(Base, "/", "1"), R"("")", "unknown key"},
+    {"UnknownKeyWithAPointQuoted", Set(Base, "/malicious/1/a.b", "1"), R"(malicious.1."a.b")",
+     "unknown key"},
     {"UnknownKeyInMaliciousAgent", Set(Base, "/malicious/1/bogus", "1"), "malicious.1.bogus",
      "unknown key"},
     {"UnknownKeyInUpdate", Set(Base, "/updates", R"({"2": {"period": 2, "phase": 1}})"),
@@ -165,8 +170,9 @@ const BadScenario kReaderErrors[] = {
      "malicious.x", "\"x\" is not an agent number in 1..5"},
     {"MaliciousKeyNegative", Set(Base, "/malicious", R"({"-1": {"positions": ["10"]}})"),
      "malicious.-1", "\"-1\" is not an agent number in 1..5"},
+    // The key is quoted: malicious.1.0 would read as key 0 inside key 1.
     {"MaliciousKeyDecimal", Set(Base, "/malicious", R"({"1.0": {"positions": ["10"]}})"),
-     "malicious.1.0", "\"1.0\" is not an agent number in 1..5"},
+     R"(malicious."1.0")", "\"1.0\" is not an agent number in 1..5"},
     // "01" would name agent 1 a second time.
     {"MaliciousKeyWithLeadingZero", Set(Base, "/malicious/01", R"({"positions": ["9"]})"),
      "malicious.01", "not an agent number"},
