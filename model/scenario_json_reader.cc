@@ -122,12 +122,16 @@ Digraph ReadGraph(const json& v, const std::string& field, int n, bool undirecte
 
 // "graph" (generated), or "agents" and "edges"; "undirected" adds the
 // reverse of every edge.
-Digraph ReadGraphSection(const json& root, bool undirected) {
+Digraph ReadGraphSection(const json& root, bool undirected, const ScenarioLimits& limits) {
   if (root.contains("graph")) {
-    Digraph g = GenerateGraph(ParseGraphGenerator(root["graph"]));
+    const GraphGeneratorSpec spec = ParseGraphGenerator(root["graph"]);
+    if (spec.agents > limits.max_agents) {
+      throw OutOfRange("graph.agents", spec.agents, 2, limits.max_agents, "the reader's limit");
+    }
+    Digraph g = GenerateGraph(spec);
     return undirected ? g.Symmetrized() : g;
   }
-  const int n = static_cast<int>(ReadInt(root["agents"], "agents", 2, 100000000));
+  const int n = static_cast<int>(ReadInt(root["agents"], "agents", 2, limits.max_agents));
   return ReadGraph(root["edges"], "edges", n, undirected);
 }
 
@@ -411,12 +415,13 @@ void ReadLaw(const json& root, Scenario& s) {
 
 }  // namespace
 
-Scenario ParseScenario(std::string_view text, std::string_view source) {
+Scenario ParseScenario(std::string_view text, std::string_view source,
+                       const ScenarioLimits& limits) {
   const json root = internal::ParseExactJson(text, source);
   ReadTopLevelKeys(root, source);
   Scenario s;
   const bool undirected = root.contains("undirected") && ReadBool(root["undirected"], "undirected");
-  s.graph = ReadGraphSection(root, undirected);
+  s.graph = ReadGraphSection(root, undirected, limits);
   const int n = s.graph.num_agents();
   ReadLaw(root, s);
   if (root.contains("weights")) ReadWeights(root["weights"], s);

@@ -244,8 +244,8 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
       if (ec == std::errc::invalid_argument || p != w.data() + w.size()) {
         throw WrongType(field, "an agent number", fmt::format("'{}'", w));
       }
-      if (ec != std::errc() || v < 1 || v > 1000000) {
-        throw OutOfRange(field, fmt::format("agent {}", w), 1, 1000000);
+      if (ec != std::errc() || v < 1 || v > options.max_agents) {
+        throw OutOfRange(field, fmt::format("agent {}", w), 1, options.max_agents);
       }
       return static_cast<int>(v);
     };

@@ -45,6 +45,11 @@ struct GraphReadOptions {
   // undirected graph written once, read as a digraph?), and an agent count
   // taken from the highest agent named, with the agents no edge names.
   std::vector<std::string>* warnings = nullptr;
+  // Edge lists: the largest agent number (and "agents N") accepted; the
+  // reader allocates in proportion to it. graph6 and digraph6 hold at most
+  // 100,000 agents and must carry the data their size announces, so their
+  // memory is bounded by the input's length.
+  int max_agents = 1'000'000;
 };
 
 // All graphs in `text` (one for scenario and edge lists, one per line for
