@@ -12,7 +12,8 @@ add_custom_target(dpmsr_version_file
   COMMENT "Recording the git revision")
 
 dpmsr_add_library(NAME cli LAYER cli
-  SOURCES attack_command.cc graph_command.cc graph_input.cc robustness_command.cc simulate_command.cc
+  SOURCES attack_command.cc graph_command.cc graph_input.cc robustness_command.cc run_dpmsr.cc
+          simulate_command.cc
           reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
   PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
@@ -20,4 +21,4 @@ dpmsr_add_library(NAME cli LAYER cli
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)
 
-dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::model)
+dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli)

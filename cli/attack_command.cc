@@ -48,6 +48,7 @@ struct AttackOptions {
   uint64_t seed = 1;
   std::string out;
   bool json = false;
+  CommandMode mode = CommandMode::kRun;
 };
 
 // Steps of the runs that rate candidate malicious sets.
@@ -293,15 +294,18 @@ void RunAttack(const AttackOptions& o) {
     steps = input.scenario->steps;
   }
 
+  if (strategy.strategy == S::kNecessity && !o.malicious.empty()) {
+    throw InputError("--malicious", "the necessity attack takes X_S1 and X_S2 of its certificate");
+  }
+  const std::vector<int> given =
+      o.malicious.empty() ? std::vector<int>{} : ParseAgentList(o.malicious, n);
+  BeginWork(o.mode);
+
   Scenario s;
   std::optional<NecessityAttack> necessity;
   std::vector<int> malicious;
   std::string chosen_by;
   if (strategy.strategy == S::kNecessity) {
-    if (!o.malicious.empty()) {
-      throw InputError("--malicious",
-                       "the necessity attack takes X_S1 and X_S2 of its certificate");
-    }
     const Rational T = input.scenario ? input.scenario->T : Rational(3, 10);
     const Rational alpha = input.scenario ? input.scenario->alpha : Rational(367, 100);
     necessity = BuildNecessityAttack(input.graph, *o.f, T, alpha, steps);
@@ -321,8 +325,8 @@ void RunAttack(const AttackOptions& o) {
       s = AttackScenario(input.graph, *o.f, model, steps, o.seed);
     }
     make_asynchronous(s);
-    if (!o.malicious.empty()) {
-      malicious = ParseAgentList(o.malicious, n);
+    if (!given.empty()) {
+      malicious = given;
       chosen_by = "given";
     } else {
       const RatedSet worst = WorstMaliciousSet(s, strategy, kRatingSteps, "--malicious");
@@ -345,8 +349,9 @@ void RunAttack(const AttackOptions& o) {
 
 }  // namespace
 
-void AddAttackCommand(CLI::App& app) {
+void AddAttackCommand(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<AttackOptions>();
+  o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "attack", "Run an omniscient adversary on a graph or scenario and freeze the attack");
   cmd->add_option("GRAPH", o->path, "graph or scenario file, or - for standard input");

@@ -29,6 +29,7 @@ struct GraphOptions {
   std::optional<uint64_t> seed;
   GraphInputOptions input;
   std::string to = "edgelist";
+  CommandMode mode = CommandMode::kRun;
 };
 
 // The parameters each construction takes (--seed is optional where listed).
@@ -49,6 +50,13 @@ template <typename T>
 T Require(const std::optional<T>& value, const char* flag, const std::string& name) {
   if (!value) throw InputError(flag, fmt::format("the {} construction needs it", name));
   return *value;
+}
+
+// Builds the checked construction: the work of the command (BeginWork).
+template <typename Build>
+Digraph Built(CommandMode mode, Build build) {
+  BeginWork(mode);
+  return build();
 }
 
 Digraph Construct(const GraphOptions& o) {
@@ -76,15 +84,15 @@ Digraph Construct(const GraphOptions& o) {
       throw InputError("--agents", fmt::format("must be in 1..{}, got {}", kMaxGraphAgents, n));
     }
   }
-  if (name == "complete") return CompleteGraph(n);
-  if (name == "fig1") return Fig1Graph();
+  if (name == "complete") return Built(o.mode, [&] { return CompleteGraph(n); });
+  if (name == "fig1") return Built(o.mode, [] { return Fig1Graph(); });
   if (name == "proposition") {
     const int f = Require(o.f, "--f", name);
     if (f < 1 || 7L * f > kMaxGraphAgents) {
       throw InputError("--f",
                        fmt::format("must be in 1..{} (7f agents), got {}", kMaxGraphAgents / 7, f));
     }
-    return PropositionGraph(f, LiteralPropositionWiring(f));
+    return Built(o.mode, [&] { return PropositionGraph(f, LiteralPropositionWiring(f)); });
   }
   if (name == "circulant") {
     const int k = Require(o.k, "--k", name);
@@ -93,7 +101,7 @@ Digraph Construct(const GraphOptions& o) {
                                           "got {}",
                                           n - 1, k));
     }
-    return CirculantGraph(n, k);
+    return Built(o.mode, [&] { return CirculantGraph(n, k); });
   }
   if (name == "attachment") {
     const int r = Require(o.r, "--r", name);
@@ -102,18 +110,18 @@ Digraph Construct(const GraphOptions& o) {
                                           "got {}",
                                           n, r));
     }
-    return PreferentialAttachmentGraph(n, r, seed);
+    return Built(o.mode, [&] { return PreferentialAttachmentGraph(n, r, seed); });
   }
   if (name == "er") {
     const double p = Require(o.p, "--p", name);
     if (!(p >= 0 && p <= 1)) throw InputError("--p", fmt::format("must be in [0, 1], got {}", p));
-    return ErdosRenyiDigraph(n, p, seed);
+    return Built(o.mode, [&] { return ErdosRenyiDigraph(n, p, seed); });
   }
   const int k = Require(o.k, "--k", name);  // kin
   if (k < 0 || k >= n) {
     throw InputError("--k", fmt::format("must be in 0..agents - 1 = {}, got {}", n - 1, k));
   }
-  return KInDigraph(n, k, seed);
+  return Built(o.mode, [&] { return KInDigraph(n, k, seed); });
 }
 
 void Run(const GraphOptions& o) {
@@ -138,6 +146,7 @@ void Run(const GraphOptions& o) {
                                          "or digraph6",
                                          o.to, graphs.size()));
   }
+  BeginWork(o.mode);
   for (const Digraph& g : graphs) {
     if (o.to == "edgelist") {
       std::cout << ToEdgeList(g);
@@ -157,8 +166,9 @@ void Run(const GraphOptions& o) {
 
 }  // namespace
 
-void AddGraphCommand(CLI::App& app) {
+void AddGraphCommand(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<GraphOptions>();
+  o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "graph", "Write a construction, or convert graphs, as edge list, graph6, digraph6 or DOT");
   cmd->add_option("FILE", o->path, "graph file to convert, or - for standard input");

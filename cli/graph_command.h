@@ -22,11 +22,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/command_mode.h"
+
 namespace dpmsr {
 
 inline constexpr int kMaxGraphAgents = 10'000;
 
-void AddGraphCommand(CLI::App& app);
+// Adds the command to `app`; `mode` says whether it works or only checks its
+// input (cli/command_mode.h).
+void AddGraphCommand(CLI::App& app, CommandMode mode = CommandMode::kRun);
 
 }  // namespace dpmsr
 

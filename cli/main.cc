@@ -1,53 +1,5 @@
-// dpmsr: the command-line front end. Every error in the input is reported
-// as "error: FIELD: what is wrong" with exit status 2 (an option CLI11
-// refuses as "error: " and CLI11's message, which names it, also status 2).
-#include <iostream>
+// dpmsr: the command-line front end (cli/run_dpmsr.h). Every error in the
+// input is reported as "error: FIELD: what is wrong" with exit status 2.
+#include "cli/run_dpmsr.h"
 
-#include <fmt/format.h>
-#include <fmt/ostream.h>
-#include <CLI/CLI.hpp>
-
-#include "cli/attack_command.h"
-#include "cli/graph_command.h"
-#include "cli/reproduce_command.h"
-#include "cli/robustness_command.h"
-#include "cli/simulate_command.h"
-#include "cli/verify_command.h"
-#include "cli/version.h"
-#include "model/input_error.h"
-
-int main(int argc, char** argv) {
-  CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
-  app.set_version_flag("--version",
-                       fmt::format("dpmsr {} (git {})", dpmsr::kVersion, dpmsr::kRevision),
-                       "Print the version and the git revision it was built from");
-  app.require_subcommand(1);
-  dpmsr::AddSimulateCommand(app);
-  dpmsr::AddRobustnessCommand(app);
-  dpmsr::AddGraphCommand(app);
-  dpmsr::AddAttackCommand(app);
-  dpmsr::AddVerifyCommand(app);
-  dpmsr::AddReproduceCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    // Options CLI11 itself refuses (not a number, not a choice, unknown,
-    // missing): bad input like any other, exit 2. Its message names the
-    // option ("Could not convert: --steps = abc").
-    fmt::print(std::cerr, "error: {}\n", e.what());
-    return 2;
-  } catch (const dpmsr::InputError& e) {
-    fmt::print(std::cerr, "error: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(std::cerr, "error: {}\n", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return dpmsr::RunDpmsr(argc, argv); }

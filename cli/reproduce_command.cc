@@ -20,6 +20,7 @@ struct ReproduceCliOptions {
   std::string out = "reproduction";
   std::string budget = "quick";
   std::string claim;
+  CommandMode mode = CommandMode::kRun;
 };
 
 // Throws std::runtime_error (exit 1) when some check did not complete, after
@@ -33,6 +34,7 @@ void RunReproduce(const ReproduceCliOptions& o) {
     claims.push_back(FindClaim(o.claim));
   }
   ClaimContext context(budget, o.out);
+  BeginWork(o.mode);
   const std::vector<ClaimReport> reports = RunClaims(
       claims, context,
       [&](size_t i, const Claim& c) {
@@ -54,8 +56,9 @@ void RunReproduce(const ReproduceCliOptions& o) {
 
 }  // namespace
 
-void AddReproduceCommand(CLI::App& app) {
+void AddReproduceCommand(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<ReproduceCliOptions>();
+  o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "reproduce",
       "Check every claim of the paper (the registry) and write the report with figures");

@@ -33,6 +33,7 @@ struct CliOptions {
   bool json = false;
   std::string export_lp;
   std::string export_opb;
+  CommandMode mode = CommandMode::kRun;
 };
 
 std::vector<int> OneBased(const std::vector<int>& a) {
@@ -195,6 +196,9 @@ void Run(const CliOptions& o) {
     if (o.s && *o.s != 1) {
       throw InputError("--s", fmt::format("--export-opb asks (r,1)-robustness only, got {}", *o.s));
     }
+  }
+  BeginWork(o.mode);
+  if (!o.export_opb.empty()) {
     Export("--export-opb", o.export_opb, graphs,
            [&](const Digraph& g) { return ClosedPairsOpb(g, *o.r); });
     return;
@@ -217,8 +221,9 @@ void Run(const CliOptions& o) {
 
 }  // namespace
 
-void AddRobustnessCommand(CLI::App& app) {
+void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<CliOptions>();
+  o->mode = mode;
   CLI::App* cmd =
       app.add_subcommand("robustness", "Exact (r,s)-robustness: decide, profile, certify");
   cmd->add_option("FILE", o->path, "graph file, or - for standard input");

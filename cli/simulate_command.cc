@@ -33,6 +33,7 @@ struct SimulateOptions {
   std::optional<int> decimal;
   bool allow_alpha_t_violation = false;
   bool verify_matrices = false;
+  CommandMode mode = CommandMode::kRun;
 };
 
 Scenario LoadScenario(const SimulateOptions& o) {
@@ -167,13 +168,10 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
   const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
   const int n = scenario.num_agents();
 
+  // --verify-matrices comes with --engine exact (RunSimulate checks it).
   std::optional<MatrixFormVerifier> verifier;
-  if (o.verify_matrices) {
-    if constexpr (kExact) {
-      verifier.emplace(scenario);
-    } else {
-      throw InputError("--verify-matrices", "needs --engine exact");
-    }
+  if constexpr (kExact) {
+    if (o.verify_matrices) verifier.emplace(scenario);
   }
   SafetyWatch watch;
   auto observe = [&] {
@@ -226,6 +224,21 @@ void RunSimulate(const SimulateOptions& o) {
   }
   Validate(scenario);
   for (const std::string& w : ModelWarnings(scenario)) fmt::print(std::cerr, "warning: {}\n", w);
+  if (o.verify_matrices && o.engine != "exact") {
+    throw InputError("--verify-matrices", "needs --engine exact");
+  }
+  // The output is opened before any work, so that an unwritable path is
+  // refused before a long run rather than after it.
+  std::ostream* csv = nullptr;
+  std::ofstream csv_file;
+  if (o.csv == "-") {
+    csv = &std::cout;
+  } else if (!o.csv.empty()) {
+    csv_file.open(o.csv);
+    if (!csv_file) throw InputError("--csv", fmt::format("cannot write \"{}\"", o.csv));
+    csv = &csv_file;
+  }
+  BeginWork(o.mode);
   if (!scenario.IsScripted()) {
     // Adaptive adversaries read the exact state: they run on the exact
     // engine, and the chosen engine reruns the frozen attack.
@@ -236,15 +249,6 @@ void RunSimulate(const SimulateOptions& o) {
                "malicious strategies ran on the exact engine and were frozen into positions\n");
   }
 
-  std::ostream* csv = nullptr;
-  std::ofstream csv_file;
-  if (o.csv == "-") {
-    csv = &std::cout;
-  } else if (!o.csv.empty()) {
-    csv_file.open(o.csv);
-    if (!csv_file) throw InputError("--csv", fmt::format("cannot write \"{}\"", o.csv));
-    csv = &csv_file;
-  }
   if (o.engine == "fast") {
     Run<FastEngine>(o, std::move(scenario), csv);
   } else {
@@ -254,8 +258,9 @@ void RunSimulate(const SimulateOptions& o) {
 
 }  // namespace
 
-void AddSimulateCommand(CLI::App& app) {
+void AddSimulateCommand(CLI::App& app, CommandMode mode) {
   auto options = std::make_shared<SimulateOptions>();
+  options->mode = mode;
   CLI::App* cmd =
       app.add_subcommand("simulate", "Run a scenario with the exact or the fast engine");
   auto* path =

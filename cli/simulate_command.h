@@ -6,9 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/command_mode.h"
+
 namespace dpmsr {
 
-void AddSimulateCommand(CLI::App& app);
+// Adds the command to `app`; `mode` says whether it works or only checks its
+// input (cli/command_mode.h).
+void AddSimulateCommand(CLI::App& app, CommandMode mode = CommandMode::kRun);
 
 }  // namespace dpmsr
 

@@ -42,6 +42,7 @@ struct VerifyCliOptions {
   std::string counterexamples = ".";
   bool json = false;
   std::vector<std::string> summarize;
+  CommandMode mode = CommandMode::kRun;
 };
 
 struct Shard {
@@ -219,6 +220,7 @@ void RunVerify(const VerifyCliOptions& o) {
                                           *o.f, *o.f + 1, in.line, in.graph.num_agents()));
     }
   }
+  BeginWork(o.mode);
   const bool progress = isatty(STDERR_FILENO);
   const auto start = Clock::now();
   auto last_report = start;
@@ -295,8 +297,9 @@ void RunVerify(const VerifyCliOptions& o) {
 
 }  // namespace
 
-void AddVerifyCommand(CLI::App& app) {
+void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   auto o = std::make_shared<VerifyCliOptions>();
+  o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "verify",
       "Check Theorem NecSufSynch or DelaySuf on every graph of a file (nauty's graph6 / "

@@ -23,9 +23,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/command_mode.h"
+
 namespace dpmsr {
 
-void AddVerifyCommand(CLI::App& app);
+// Adds the command to `app`; `mode` says whether it works or only checks its
+// input (cli/command_mode.h).
+void AddVerifyCommand(CLI::App& app, CommandMode mode = CommandMode::kRun);
 
 }  // namespace dpmsr
 

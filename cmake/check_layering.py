@@ -24,6 +24,10 @@ import os
 import re
 import sys
 
+# The executables that may link the CLI library: the dpmsr binary, and the
+# fuzz target of its argument layer (fuzz/targets/cli_fuzz.cc), which runs
+# the commands in-process.
+CLI_EXECUTABLES = {"dpmsr", "fuzz_cli", "fuzz_cli_replay"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"/]+)/[^"]*"', re.MULTILINE)
 LINK_ONLY = re.compile(r"^\$<LINK_ONLY:(.*)>$")
 
@@ -78,9 +82,9 @@ def main():
                                     f"(layer {dep_layer}): a library links only lower layers")
                 elif dep_layer == "testing":
                     problems.append(f"{name} links the test support {dep}")
-            elif dep_layer == "cli" and os.path.basename(entry["dir"]) != "cli":
+            elif dep_layer == "cli" and name not in CLI_EXECUTABLES:
                 problems.append(f"executable {name} links {dep}: only the dpmsr "
-                                "binary links the CLI")
+                                "binary and the argument fuzz target link the CLI")
         allowed = closure(name, targets, libraries)
         for path in files_of(name, entry):
             with open(path, errors="replace") as f:

@@ -486,8 +486,9 @@ void FastEngine::Step() {
       vn = v + T_ * u;
     }
     // One flag per thread rather than a branch that throws inside the loop:
-    // exceptions may not leave an OpenMP region.
-    bad |= !std::isfinite(xn) | !std::isfinite(vn);
+    // exceptions may not leave an OpenMP region. Bitwise on 0/1 integers:
+    // || would branch.
+    bad |= static_cast<int>(!std::isfinite(xn)) | static_cast<int>(!std::isfinite(vn));
     x_next[i] = xn;
     // In place: a step reads only the agent's own velocity.
     velocity_[i] = vn;
