@@ -4,10 +4,10 @@
 // paper's lists and hand-encoded graph6/digraph6, and exit status 2 with a
 // message naming the culprit for every kind of bad input.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -37,10 +37,27 @@ std::string RunCli(std::vector<std::string> args, const std::string& command = "
   return result.out;
 }
 
-// The text output without its timings "(0.001 s)", which vary between runs.
+// The text output without its timings "(0.001 s)", which vary between runs:
+// every "(DIGITS.DIGITS s)" becomes "(time)".
 std::string WithoutTimes(const std::string& out) {
-  static const std::regex kTime(R"(\([0-9]+\.[0-9]+ s\))");
-  return std::regex_replace(out, kTime, "(time)");
+  std::string result;
+  size_t q = 0;
+  while (q < out.size()) {
+    size_t end = q + 1;
+    auto digits = [&] {
+      const size_t from = end;
+      while (end < out.size() && std::isdigit(static_cast<unsigned char>(out[end]))) ++end;
+      return end > from;
+    };
+    if (out[q] == '(' && digits() && end < out.size() && out[end++] == '.' && digits() &&
+        out.compare(end, 3, " s)") == 0) {
+      result += "(time)";
+      q = end + 3;
+    } else {
+      result += out[q++];
+    }
+  }
+  return result;
 }
 
 // Expects exit status 2 and the message "error: FIELD..." on stderr.
