@@ -16,7 +16,8 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   testing    test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
 # Tests: tests/ (unit), properties/ (RapidCheck), mutation/ (the mutation
-# harness: mutants.json, run_mutants.py); benchmarks: bench/; docs/.
+# harness: mutants.json, run_mutants.py), fuzz/ (libFuzzer targets for every
+# input reader, their corpus and replay); benchmarks: bench/; docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,6 +31,7 @@ option(DPMSR_BUILD_TESTS "Build unit tests and properties" ON)
 option(DPMSR_BUILD_PROPERTIES "Build the RapidCheck property suites" ON)
 option(DPMSR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DPMSR_FUZZ "Build the libFuzzer targets (fuzz/; needs clang)" OFF)
 option(DPMSR_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check.h)" OFF)
 # The seeded property budget used by ctest; override per run with the
@@ -64,6 +66,16 @@ if(DPMSR_SANITIZE)
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer's coverage instrumentation in every library, so that a fuzz
+# target is guided through the code it calls; the targets link libFuzzer
+# itself (fuzz/CMakeLists.txt).
+if(DPMSR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DPMSR_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
+                        "use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 # Global, not per target: every translation unit must see the same inline
 # functions.
 if(DPMSR_DCHECKS)
@@ -93,6 +105,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(cmake/DpmsrLibrary.cmake)
 include(cmake/DpmsrTesting.cmake)
 
+# ctest (before the folders that add tests): the tests, and the fuzz
+# targets' replays and CI runs (fuzz/).
+enable_testing()
+
 add_subdirectory(model)
 add_subdirectory(reference)
 add_subdirectory(optimized)
@@ -103,11 +119,11 @@ add_subdirectory(adversaries)
 add_subdirectory(verification)
 add_subdirectory(claims)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 if(DPMSR_BUILD_TESTS OR DPMSR_BUILD_BENCHMARKS)
   add_subdirectory(test_support)
 endif()
 if(DPMSR_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   if(DPMSR_BUILD_PROPERTIES)

@@ -8,7 +8,8 @@
 #   ./run.sh reproduction-docs   the full budget into docs/reproduction/ and
 #                    its report into docs/reproduction.md (after the marker)
 #   ./run.sh test    the whole test suite (ctest: unit, property, reproduce)
-#                    and the unit tests under ASan + UBSan
+#                    and, built by clang under ASan + UBSan, the unit tests
+#                    and the fuzz targets' CI budget
 #   ./run.sh bench   the benchmarks, results to bench/results/
 #   ./run.sh check-format   fails when a source differs from clang-format's
 #                    output (.clang-format)
@@ -21,7 +22,7 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake pkg-config git python3 libeigen3-dev libboost-dev
           libgmp-dev librapidcheck-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libcadical-dev nauty gnuplot-nox
-          coinor-cbc clasp clang-format libz3-dev)
+          coinor-cbc clasp clang-format libz3-dev clang libfuzzer-14-dev libomp-dev)
 JOBS=$(nproc)
 
 install_packages() {
@@ -91,7 +92,7 @@ PY
     install_packages
     stage "release build" build release
     stage "release tests" ctest --preset release -j "$JOBS"
-    echo "== unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    echo "== unit tests and fuzz targets under AddressSanitizer and UndefinedBehaviorSanitizer"
     stage "asan-ubsan build" build asan-ubsan
     stage "asan-ubsan tests" ctest --preset asan-ubsan -j "$JOBS"
     ;;
