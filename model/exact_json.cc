@@ -82,7 +82,7 @@ class ExactDomBuilder {
   std::string NextName() const {
     if (stack_.empty()) return "";
     if (stack_.back()->is_array()) return IndexField("", stack_.back()->size());
-    return pending_key_;
+    return KeyField("", pending_key_);  // quoted where a raw key would mislead
   }
   // The open containers as a field name, e.g. malicious.1 or delays[0].
   std::string Path() const {

@@ -26,10 +26,17 @@
 
 namespace dpmsr {
 
+// `text` with every control character other than newline and tab, and
+// DEL, written as \xNN: an input's bytes quoted in a message can then
+// neither cut it short (a NUL ends what()) nor drive the terminal.
+std::string Printable(std::string_view text);
+
 class InputError : public std::runtime_error {
  public:
+  // The message is "FIELD: MESSAGE", both made Printable.
   InputError(std::string field, const std::string& message)
-      : std::runtime_error(field + ": " + message), field_(std::move(field)) {}
+      : std::runtime_error(Printable(field) + ": " + Printable(message)),
+        field_(Printable(field)) {}
   const std::string& field() const { return field_; }
 
  private:

@@ -325,5 +325,22 @@ INSTANTIATE_TEST_SUITE_P(Reader, BadScenarioTest,
                          testing::ValuesIn(AtStage(Stage::kParse, kReaderErrors)),
                          RowName<BadScenario>);
 
+// A key holding a NUL, opened as an object with a repeated key inside: the
+// field path quotes it and the message holds no raw control character, so
+// what() is whole (the fuzz targets' findings: the raw NUL cut what() short
+// inside the field).
+TEST(ReaderMessages, ControlCharactersInKeysAndValuesArePrintable) {
+  try {
+    ParseScenario(R"({"a\u0000b": {"k": 1, "k": 2}})", "nul.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), R"("a\u0000b".k: the key appears twice in one object)");
+    EXPECT_EQ(e.field(), R"("a\u0000b".k)");
+  }
+  const InputError e("f\x1b", std::string("a\0b\x7f\nc", 6));
+  EXPECT_EQ(std::string(e.what()), "f\\x1b: a\\x00b\\x7f\nc");
+  EXPECT_EQ(e.field(), "f\\x1b");
+}
+
 }  // namespace
 }  // namespace dpmsr::test
