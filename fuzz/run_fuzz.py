@@ -6,16 +6,16 @@ Usage:
                    [--jobs J] [--ci] [--minimize] [--report FILE]
 
 Needs a build with DPMSR_FUZZ=ON (the `fuzz` preset: build/fuzz, the
-default; or `asan-ubsan`). Each target starts from its committed corpus
-fuzz/corpus/NAME/ with the dictionary fuzz/dictionaries/NAME.dict, writes the
-new inputs it finds into a work folder, and stops after S seconds or N
-executions. Limits of every run: 2048 MB of memory, 10 s per input.
+default; or `asan-ubsan`). Each target starts from its hand-written seeds
+fuzz/seeds/NAME/ and the corpus grown by earlier runs fuzz/corpus/NAME/, with
+the dictionary fuzz/dictionaries/NAME.dict, writes the new inputs it finds
+into a work folder, and stops after S seconds or N executions. Limits of every run: 2048 MB of memory, 10 s per input.
 
   --ci        the CI budget: the work folder is temporary and the committed
-              corpus is not changed.
-  --minimize  after the run, merges the committed corpus and the new inputs
-              into the smallest set with the same coverage
-              (libFuzzer -merge=1) and replaces fuzz/corpus/NAME/ with it.
+              seeds and corpus are not changed.
+  --minimize  after the run, merges the corpus and the new inputs into the
+              smallest set with the same coverage (libFuzzer -merge=1) and
+              replaces fuzz/corpus/NAME/ with it; the seeds stay as written.
 
 A finding (crash, leak, timeout, out of memory, a target's "fuzz finding")
 is copied to fuzz/regressions/NAME/, where ctest fuzz_replay_NAME replays it
@@ -102,12 +102,14 @@ def corpus_files(folder):
 
 def run_target(a, target):
     corpus = os.path.join(HERE, "corpus", target)
+    seeds = os.path.join(HERE, "seeds", target)
+    os.makedirs(corpus, exist_ok=True)
     work = tempfile.mkdtemp(prefix=f"dpmsr-fuzz-{target}-")
     artifacts = os.path.join(work, "artifacts") + os.sep
     new = os.path.join(work, "new")
     os.makedirs(artifacts)
     os.makedirs(new)
-    cmd = [binary(a, target), new, corpus,
+    cmd = [binary(a, target), new, corpus, seeds,
            f"-dict={os.path.join(HERE, 'dictionaries', target + '.dict')}",
            f"-artifact_prefix={artifacts}", f"-rss_limit_mb={RSS_LIMIT_MB}",
            f"-timeout={TIMEOUT_S}", f"-max_len={MAX_LEN[target]}", "-print_final_stats=1"]
