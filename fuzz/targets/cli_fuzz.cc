@@ -75,7 +75,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   folder.files = {
       {"fig1.txt", "agents 5\n1 2\n1 4\n1 5\n2 1\n2 3\n2 4\n3 1\n3 2\n3 5\n4 3\n4 5\n5 2\n5 3\n"},
       {"k5.g6", "D~{\n"},
-      {"family.d6", "&Bo_\n&B~_\nD~{\n"},
+      // The complete digraph on 3 agents and the Fig. 1 graph (dpmsr graph
+      // --to digraph6).
+      {"family.d6", "&B\\o\n&DV[FQ?\n"},
   };
   for (const dpmsr::EmbeddedExample& e : dpmsr::EmbeddedExamples()) {
     folder.files.push_back({std::string(e.name) + ".json", std::string(e.json)});
