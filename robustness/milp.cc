@@ -1,5 +1,6 @@
 #include "robustness/milp.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -100,12 +101,10 @@ std::optional<double> ParseCbcSolution(const std::string& text) {
   }
   // The value: one finite number, then nothing but blanks.
   const std::string rest = first.substr(at + key.size());
-  const size_t begin = rest.find_first_not_of(" \t");
-  double value = 0;
   const char* const end = rest.data() + rest.size();
-  const auto [stop, error] = begin == std::string::npos
-                                 ? std::from_chars_result{rest.data(), std::errc::invalid_argument}
-                                 : std::from_chars(rest.data() + begin, end, value);
+  const char* const start = rest.data() + std::min(rest.find_first_not_of(" \t"), rest.size());
+  double value = 0;
+  const auto [stop, error] = std::from_chars(start, end, value);
   if (error != std::errc() || !std::isfinite(value) ||
       std::string_view(stop, end).find_first_not_of(" \t\r") != std::string_view::npos) {
     throw InputError(field, fmt::format("expected a finite objective value, got '{}'", first));

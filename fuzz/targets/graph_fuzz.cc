@@ -29,13 +29,15 @@ bool Same(const Digraph& a, const Digraph& b) {
   return a.num_agents() == b.num_agents() && a.edges() == b.edges();
 }
 
-// `write` then `read` gives `g` back.
-template <typename Write, typename Read>
-void CheckRoundTrip(const Digraph& g, Write write, Read read, const char* format) {
+// `write` then reading its text as `format` gives `g` back.
+template <typename Write>
+void CheckRoundTrip(const Digraph& g, Write write, GraphFormat format) {
   const std::string text = write(g);
-  const std::optional<std::vector<Digraph>> back = AcceptedOrRefused([&] { return read(text); });
+  const std::optional<std::vector<Digraph>> back =
+      AcceptedOrRefused([&] { return dpmsr::ReadGraphs(text, format, "writer's output"); });
   Check(back && back->size() == 1 && Same(back->front(), g),
-        std::string("a graph changed through ") + format + ": " + text);
+        std::string("a graph changed through ") + std::string(dpmsr::GraphFormatName(format)) +
+            ": " + text);
 }
 
 }  // namespace
@@ -63,32 +65,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!graphs) return 0;
   for (const std::string& w : warnings)
     Check(w.starts_with("fuzz"), "a warning not naming its source: " + w);
-  const dpmsr::GraphReadOptions plain;
   for (const Digraph& g : *graphs) {
     // digraph6 takes n^2 bits: an edge list of 10^6 agents would need
     // 166 GB.
     if (g.num_agents() > kMaxDigraph6Agents) continue;
-    CheckRoundTrip(
-        g, dpmsr::ToDigraph6,
-        [&](const std::string& t) {
-          return dpmsr::ReadGraphs(t, GraphFormat::kDigraph6, "ToDigraph6", plain);
-        },
-        "digraph6");
-    if (*format == GraphFormat::kGraph6) {
-      CheckRoundTrip(
-          g, dpmsr::ToGraph6,
-          [&](const std::string& t) {
-            return dpmsr::ReadGraphs(t, GraphFormat::kGraph6, "ToGraph6", plain);
-          },
-          "graph6");
-    }
+    CheckRoundTrip(g, dpmsr::ToDigraph6, GraphFormat::kDigraph6);
+    if (*format == GraphFormat::kGraph6) CheckRoundTrip(g, dpmsr::ToGraph6, GraphFormat::kGraph6);
     if (*format == GraphFormat::kEdgeList) {
-      CheckRoundTrip(
-          g, dpmsr::ToEdgeList,
-          [&](const std::string& t) {
-            return dpmsr::ReadGraphs(t, GraphFormat::kEdgeList, "ToEdgeList", plain);
-          },
-          "edge list");
+      CheckRoundTrip(g, dpmsr::ToEdgeList, GraphFormat::kEdgeList);
     }
   }
   return 0;
