@@ -4,5 +4,5 @@
 # the exact engine is crosscheck/.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 dpmsr_add_library(NAME optimized LAYER engines
-  SOURCES fast_engine.cc forward_error.cc
+  SOURCES fast_engine.cc forward_error.cc naive_engine.cc
   PUBLIC dpmsr::model PRIVATE OpenMP::OpenMP_CXX)

@@ -7,7 +7,8 @@
 //   BM_Roofline/n           gather the same neighbour positions through the
 //                           same CSR arrays and sum them: the memory-bound
 //                           floor of any step
-//   BM_Naive/n              a plainly written per-agent std::sort version
+//   BM_Naive/n              the naive baseline (optimized/naive_engine.h), a
+//                           plainly written per-agent std::sort version
 //   BM_SmallRun/engine      exact, naive and fast engines on one small
 //                           scenario (n = 1000, 8 steps from k = 0)
 #include <chrono>
@@ -20,8 +21,8 @@
 
 #include "bench/optimized/bench_scenarios.h"
 #include "optimized/fast_engine.h"
+#include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
-#include "reference/trimming.h"
 
 namespace dpmsr {
 namespace {
@@ -40,45 +41,6 @@ void GatherSum(const Digraph& g, const double* x, double* out) {
     out[i] = sum;
   }
 }
-
-// The naive baseline, written plainly: serial, fresh vectors for every agent
-// at every step, the reference trimming rule (two stable sorts), synchronous
-// DP-MSR with the kept-neighbour weights. Handles the benchmark scenarios
-// only (no malicious agents, delays or schedules).
-class NaiveEngine {
- public:
-  explicit NaiveEngine(const Scenario& s) : s_(s) {
-    for (const Rational& x : s.x0) x_.push_back(ToDouble(x));
-    for (const Rational& v : s.v0) v_.push_back(ToDouble(v));
-  }
-  void Step() {
-    const double T = ToDouble(s_.T), alpha = ToDouble(s_.alpha);
-    std::vector<double> x_next(x_.size()), v_next(x_.size());
-    for (int i = 0; i < s_.num_agents(); ++i) {
-      std::vector<double> relative;
-      for (int j : s_.graph.in_neighbours(i)) relative.push_back(x_[j] - x_[i]);
-      const std::vector<bool> drop = IgnoredByDpMsr<double>(relative, s_.f);
-      double sum = 0;
-      int kept = 0;
-      for (size_t q = 0; q < relative.size(); ++q) {
-        if (!drop[q]) {
-          sum += relative[q];
-          ++kept;
-        }
-      }
-      const double u = sum / (kept + 1) - alpha * v_[i];
-      x_next[i] = x_[i] + T * v_[i] + T * T / 2 * u;
-      v_next[i] = v_[i] + T * u;
-    }
-    x_.swap(x_next);
-    v_.swap(v_next);
-  }
-  double position(int i) const { return x_[i]; }
-
- private:
-  const Scenario& s_;
-  std::vector<double> x_, v_;
-};
 
 void SetRate(benchmark::State& state, int n) {
   state.counters["agent_steps_per_s"] =

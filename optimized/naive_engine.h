@@ -1,0 +1,111 @@
+// The naive double engine: DP-MSR and the conventional law on IEEE double,
+// written plainly so that it is obviously right. It is the baseline the fast
+// engine's speed is measured against (bench/optimized/fast_engine_bench.cc)
+// and the third engine of the differential check (crosscheck/), an
+// implementation of the same model that shares no code with the fast
+// engine (optimized/fast_engine.cc, optimized/trimming_kernel.h).
+//
+// Contract: the whole scripted model of the exact engine
+// (reference/exact_engine.h), step for step in its order of operations:
+// dynamics `eqn: SecondOrderDynamicsDicrete`, control law `eq3` /
+// `eqn: DelayControl1` with u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k])
+// - alpha v_i, step 2 of DP-MSR with the tie rule of reference/trimming.h,
+// asynchronous updates holding the sampled values and weights, per-edge
+// delays, omissive faults (trim f - m_i on each side), time-varying G0[k],
+// the three weight policies, scripted malicious positions.
+//
+// How it computes, per normal agent at each step, in fresh vectors: at an
+// update time it reads the received values x-hat_j[t_j] in ascending
+// neighbour order, sorts copies of the indices with r_j >= 0 (largest
+// first) and with r_j <= 0 (smallest first), r_j = x-hat_j[t_j] - x-hat_i[k],
+// by two stable sorts and drops the first f - m_i of each; at every step it
+// sums the kept r_j in that order and divides the sum by 1 + (kept count)
+// (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j (kExplicit). Serial,
+// no precomputed layout.
+//
+// Inputs convert as in the fast engine: x-hat = ToDouble(x) - ToDouble(delta)
+// (and the same for malicious positions), so both double engines start from
+// the same doubles. The constructor refuses (InputError naming the field) a
+// value that does not convert to a finite double; Step() throws
+// std::overflow_error naming the agent and time when a new position or
+// velocity is not finite, after which the engine may only be destroyed.
+#ifndef DPMSR_OPTIMIZED_NAIVE_ENGINE_H_
+#define DPMSR_OPTIMIZED_NAIVE_ENGINE_H_
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "model/scenario.h"
+
+namespace dpmsr {
+
+// A neighbour value a normal agent kept at its last update: x-hat_j[time]
+// as read then, with weight a_ij.
+struct NaiveSample {
+  int neighbour = 0;
+  int64_t time = 0;
+  double weight = 0;
+  double value = 0;
+};
+
+class NaiveEngine {
+ public:
+  // Validates the scenario (throws InputError), converts it to double
+  // (throws InputError for a value that is not a finite double) and sets
+  // the state at k = 0 from x0, v0, delta and the history z[0].
+  explicit NaiveEngine(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  int64_t k() const { return k_; }
+
+  // Advances from k to k + 1. Throws std::overflow_error when a new state
+  // value is not finite.
+  void Step();
+
+  // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
+  double position(int i) const { return position_hat(i, k_) + delta_[i]; }
+  double velocity(int i) const { return velocity_[i]; }
+  // x-hat_i[time] for time in [k - tau - 1, k] and time >= -tau (as the
+  // fast engine); throws std::out_of_range outside that window.
+  double position_hat(int i, int64_t time) const;
+
+  // Whether agent i sampled and trimmed at time k-1 (an update time).
+  bool updated_last_step(int i) const { return updated_[i]; }
+  // The neighbours agent i ignored at its last update, ascending.
+  const std::vector<int>& ignored(int i) const { return ignored_[i]; }
+  // The number of values agent i missed at its last update (omissions).
+  int missed(int i) const { return missed_[i]; }
+  // What normal agent i used in the last step: the kept neighbours,
+  // ascending. Empty for malicious agents and before the first step.
+  const std::vector<NaiveSample>& kept(int i) const { return kept_[i]; }
+
+ private:
+  // Steps 1-2 for normal agent i at an update time k on G0[k].
+  void SampleAndTrim(int i, const Digraph& graph);
+  // tau_ij[k] of graph edge (j, i).
+  int64_t DelayOf(int j, int i) const;
+
+  Scenario scenario_;
+  int n_ = 0;
+  int64_t k_ = 0;
+  double T_ = 0, alpha_ = 0;
+  // hat_.back() = x-hat[k], hat_[hat_.size() - 1 - l] = x-hat[k - l].
+  std::deque<std::vector<double>> hat_;
+  std::vector<double> velocity_, delta_;
+  std::vector<std::vector<double>> targets_;  // malicious x-hat targets, per entry of malicious
+  std::vector<double> edge_weight_;           // kExplicit: per graph edge
+  std::vector<int> delay_index_;              // per graph edge: index into delays or -1
+  // Per agent, fixed at its last update: the kept samples, the divisor
+  // 1 + (kept count or d_i[k]) of the uniform weights, the ignored
+  // neighbours and the missed count.
+  std::vector<std::vector<NaiveSample>> kept_;
+  std::vector<int> divisor_;
+  std::vector<std::vector<int>> ignored_;
+  std::vector<int> missed_;
+  std::vector<bool> updated_;
+};
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_OPTIMIZED_NAIVE_ENGINE_H_
