@@ -72,6 +72,7 @@ NaiveEngine::NaiveEngine(Scenario scenario)
   RequireScripted(s);
   T_ = Convert(s.T, "T");
   alpha_ = Convert(s.alpha, "alpha");
+  half_t2_ = Convert(s.T * s.T / 2, "T");
   velocity_.resize(n_);
   delta_.resize(n_);
   for (int j = 0; j < n_; ++j) {
@@ -164,7 +165,7 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
 void NaiveEngine::Step() {
   const Scenario& s = scenario_;
   const Digraph& graph = GraphAt(s, k_);
-  const double T = T_, alpha = alpha_;
+  const double T = T_, alpha = alpha_, h = half_t2_;
   const std::vector<double>& x = hat_.back();
   std::vector<double> x_next(n_), v_next(n_);
   for (int i = 0; i < n_; ++i) {
@@ -174,7 +175,7 @@ void NaiveEngine::Step() {
       // eqn: SecondOrderDynamicsDicrete.
       const std::vector<double>& targets = targets_[m];
       x_next[i] = targets[static_cast<size_t>(k_) % targets.size()];
-      const double u = (x_next[i] - x[i] - T * velocity_[i]) / (T * T / 2);
+      const double u = (x_next[i] - x[i] - T * velocity_[i]) / h;
       v_next[i] = velocity_[i] + T * u;
       updated_[i] = false;
     } else {
@@ -189,7 +190,7 @@ void NaiveEngine::Step() {
       const double consensus = s.weights == WeightPolicy::kExplicit ? sum : sum / divisor_[i];
       const double u = consensus - alpha * velocity_[i];
       // eqn: SecondOrderDynamicsDicrete.
-      x_next[i] = x[i] + T * velocity_[i] + T * T / 2 * u;
+      x_next[i] = x[i] + T * velocity_[i] + h * u;
       v_next[i] = velocity_[i] + T * u;
     }
     if (!std::isfinite(x_next[i]) || !std::isfinite(v_next[i])) {

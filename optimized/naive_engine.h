@@ -20,8 +20,12 @@
 // first) and with r_j <= 0 (smallest first), r_j = x-hat_j[t_j] - x-hat_i[k],
 // by two stable sorts and drops the first f - m_i of each; at every step it
 // sums the kept r_j in that order and divides the sum by 1 + (kept count)
-// (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j (kExplicit). Serial,
-// no precomputed layout.
+// (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j (kExplicit); then
+// x' = (x + T v) + h u and v' = v + T u with h = T^2/2 converted once.
+// Serial, no precomputed layout. At most d_i + 10 roundings reach any term
+// of x' or v' (d_i the in-degree), within the count of the forward error
+// bound (optimized/forward_error.h); crosscheck/differential.h bounds this
+// engine's error from it.
 //
 // Inputs convert as in the fast engine: x-hat = ToDouble(x) - ToDouble(delta)
 // (and the same for malicious positions), so both double engines start from
@@ -90,6 +94,7 @@ class NaiveEngine {
   int n_ = 0;
   int64_t k_ = 0;
   double T_ = 0, alpha_ = 0;
+  double half_t2_ = 0;  // T^2/2 rounded once from the exact value
   // hat_.back() = x-hat[k], hat_[hat_.size() - 1 - l] = x-hat[k - l].
   std::deque<std::vector<double>> hat_;
   std::vector<double> velocity_, delta_;
