@@ -1,7 +1,6 @@
 #include "optimized/fast_engine.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -45,19 +44,12 @@ double Hat(double x, double delta, const std::string& field) {
   return out;
 }
 
-// x, or +0 if dropped (dropped is 0 or 1). Kept values are summed in list
-// order through this mask instead of a branch on the drop flag (which is
-// random on random data): dropped - 1 is all ones for a kept value and 0 for
-// a dropped one, and adding +0 leaves a sum unchanged (sums start at +0 and
-// so are never -0). The compiler turns `dropped ? 0.0 : x` into a branch.
-[[gnu::always_inline]] inline double Masked(double x, uint8_t dropped) {
-  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (uint64_t{dropped} - 1));
-}
+using fast::Masked;
 
 }  // namespace
 
-FastEngine::FastEngine(Scenario scenario)
-    : scenario_(std::move(scenario)), n_(scenario_.num_agents()) {
+FastEngine::FastEngine(Scenario scenario, KernelPath path)
+    : scenario_(std::move(scenario)), path_(std::move(path)), n_(scenario_.num_agents()) {
   Validate(scenario_);
   RequireScripted(scenario_);
   SetGains();
@@ -76,6 +68,7 @@ FastEngine::FastEngine(Scenario scenario)
   SetEdgeDelays();
   SetEdgeWeightsAndSets();
   AllocateScratch();
+  PlanGroups();
 }
 
 void FastEngine::SetGains() {
@@ -180,6 +173,36 @@ void FastEngine::AllocateScratch() {
     sc.upper.resize(max_degree);
     sc.lower.resize(max_degree);
     sc.drop.resize(max_degree);
+    sc.group_value.resize(static_cast<size_t>(path_.lanes) * max_degree);
+    sc.group_drop.resize(static_cast<size_t>(path_.lanes) * max_degree);
+    sc.group_own.resize(path_.lanes);
+    sc.group_sum.resize(path_.lanes);
+    sc.group_kept.resize(path_.lanes);
+  }
+}
+
+void FastEngine::PlanGroups() {
+  const Scenario& s = scenario_;
+  const int lanes = path_.lanes;
+  // What StepGroup does not handle, for the whole scenario: omissions (trims
+  // of f - m_i differ between agents), G0[k] (received counts differ),
+  // explicit weights (sums of a_ij x_j, not of x_j).
+  if (lanes <= 1 || any_omissions_ || !present_.empty() || s.weights == WeightPolicy::kExplicit)
+    return;
+  const Digraph& g = s.graph;
+  vector_group_.assign(n_ / lanes, 0);
+  for (int b = 0; b < n_ / lanes; ++b) {
+    bool fits = true;
+    for (int i = b * lanes; i < (b + 1) * lanes; ++i) {
+      fits = fits && malicious_index_[i] < 0 && g.in_degree(i) == g.in_degree(b * lanes);
+    }
+    vector_group_[b] = fits;
+    vector_agents_ += fits ? lanes : 0;
+  }
+  if (vector_agents_ > 0) {
+    group_lanes_ = lanes;
+  } else {
+    vector_group_.clear();
   }
 }
 
@@ -331,7 +354,8 @@ struct FastEngine::HeldSums {
 
 // Mark and sum (step 2): the trimming kernel's decision on the received
 // values for the agent at `own`, `trim` drops per side, into drop[]. On the
-// kernel's threshold path (trims 0..2) the same pass stores each received
+// kernel's threshold path (trims up to fast::kMaxThresholdTrim) the same
+// pass stores each received
 // slot's status and forms the kept count and the masked sum of the kept
 // values; Marked::decided says whether those are the decision's.
 [[gnu::always_inline]] inline FastEngine::Marked FastEngine::MarkAndSum(
@@ -427,6 +451,170 @@ struct FastEngine::HeldSums {
   held_weight_[i] = held.weight;
 }
 
+// The state update of a normal agent, shared by both paths so that they
+// round alike: u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i
+// in the held form, then `eqn: SecondOrderDynamicsDicrete`.
+namespace {
+struct NextState {
+  double x, v;
+};
+[[gnu::always_inline]] inline NextState UpdateNormal(double x, double v, double held_sum,
+                                                     double held_weight, double T, double alpha,
+                                                     double half_t2) {
+  const double u = held_sum - held_weight * x - alpha * v;
+  return {x + T * v + half_t2 * u, v + T * u};
+}
+}  // namespace
+
+[[gnu::always_inline]] inline void FastEngine::PrefetchSamples(int i, int64_t row_now) const {
+  // Neighbours are random, so at large n every gather misses the cache; the
+  // trimming work between two agents' gathers is long enough that the
+  // processor would not issue the next agent's loads early by itself, and
+  // the misses would be paid one agent at a time. A delayed sample's row is
+  // the one it will be read from (a constant delay is one byte per edge; an
+  // escaped one is prefetched from x-hat[k], as a hint only).
+  const Digraph& g = scenario_.graph;
+  const auto neighbours = g.in_neighbours(i);
+  const int* const nb = neighbours.data();
+  const double* const ring = ring_.data();
+  const int64_t n = n_;
+  if (edge_delay_.empty()) {
+    const double* const x_now = ring + row_now * n;
+    for (size_t q = 0; q < neighbours.size(); ++q) __builtin_prefetch(x_now + nb[q]);
+    return;
+  }
+  const uint8_t* const delay = edge_delay_.data() + (nb - g.in_neighbours(0).data());
+  for (size_t q = 0; q < neighbours.size(); ++q) {
+    const int64_t d = delay[q] == kDelayEscape ? 0 : delay[q];
+    const int64_t row = row_now >= d ? row_now - d : row_now - d + ring_size_;
+    __builtin_prefetch(ring + row * n + nb[q]);
+  }
+}
+
+[[gnu::always_inline]] inline int FastEngine::StepAgent(int i, int thread, int64_t row_now,
+                                                        double* x_next) {
+  const Scenario& s = scenario_;
+  const double x = ring_[row_now * n_ + i];
+  const double v = velocity_[i];
+  double xn, vn;
+  const int m = malicious_index_[i];
+  if (m >= 0) {
+    // As ExactEngine: the strategy's next position, u from the dynamics.
+    const auto& targets = targets_[m];
+    xn = targets[static_cast<size_t>(k_) % targets.size()];
+    const double u = inv_half_t2_ * (xn - x - T_ * v);
+    vn = v + T_ * u;
+    updated_[i] = 0;
+  } else {
+    // Synchronous: every normal agent updates at every step, and the
+    // schedule (48 bytes per agent) need not be streamed through cache.
+    updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
+    if (updated_[i]) SampleAndTrim(i, thread, row_now);
+#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
+    if (!updated_[i]) held_sum_[i] = held_weight_[i] = 0;
+#endif
+    const NextState next = UpdateNormal(x, v, held_sum_[i], held_weight_[i], T_, alpha_, half_t2_);
+    xn = next.x;
+    vn = next.v;
+  }
+  x_next[i] = xn;
+  // In place: a step reads only the agent's own velocity.
+  velocity_[i] = vn;
+  // Bitwise on 0/1 integers: || would branch.
+  return static_cast<int>(!std::isfinite(xn)) | static_cast<int>(!std::isfinite(vn));
+}
+
+// Steps 1-2 and the update for the group of lanes normal agents from i0, all
+// of in-degree d, on the vector path: the values gathered transposed (lane
+// l = agent i0 + l), the group kernel, then per lane the statuses, held sums
+// and state update by the scalar path's expressions (Weights' uniform
+// weights, UpdateNormal). With equal degrees and nothing omitted, every
+// neighbour is received and the trim is the same for every lane; the
+// group's CSR slots are contiguous, agent i0 + l's being
+// first + l * d .. first + l * d + d - 1. Lanes that do not update now
+// (asynchronous) are trimmed along with the others, their results unused.
+int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
+  const Scenario& s = scenario_;
+  const Digraph& g = s.graph;
+  const int lanes = group_lanes_;
+  const int d = g.in_degree(i0);
+  const int* const nb = g.in_neighbours(i0).data();
+  const int first = static_cast<int>(nb - g.in_neighbours(0).data());
+  const double* const ring = ring_.data();
+  const int64_t n = n_, ring_size = ring_size_;
+  const double* const x_now = ring + row_now * n;
+  Scratch& sc = scratch_[thread];
+  double* const value = sc.group_value.data();
+  uint8_t* const drop = sc.group_drop.data();
+  uint8_t* const status = status_.data();
+  uint8_t* const updated = updated_.data();
+  bool any_update = false;
+  for (int l = 0; l < lanes; ++l) {
+    const int i = i0 + l;
+    if (i + kPrefetchAgents < n_) PrefetchSamples(i + kPrefetchAgents, row_now);
+    updated[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
+    any_update = any_update || updated[i];
+  }
+  if (any_update) {
+    if (edge_delay_.empty()) {
+      for (int l = 0; l < lanes; ++l) {
+        for (int q = 0; q < d; ++q) value[q * lanes + l] = x_now[nb[l * d + q]];
+      }
+    } else {
+      // As Gather: ring rows by subtraction, not modulo.
+      for (int l = 0; l < lanes; ++l) {
+        for (int q = 0; q < d; ++q) {
+          const int64_t delay = DelayAt(first + l * d + q, k_);
+          const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
+          value[q * lanes + l] = ring[row * n + nb[l * d + q]];
+        }
+      }
+    }
+    for (int l = 0; l < lanes; ++l) sc.group_own[l] = x_now[i0 + l];
+    fast::TrimGroup group;
+    group.lanes = lanes;
+    group.received = d;
+    group.trim = s.algorithm == Algorithm::kDpMsr ? s.f : 0;
+    group.value = value;
+    group.own = sc.group_own.data();
+    group.drop = drop;
+    group.kept = sc.group_kept.data();
+    group.sum = sc.group_sum.data();
+    group.lane_value = sc.value.data();
+    group.lane_drop = sc.drop.data();
+    group.scratch = {sc.upper.data(), sc.lower.data()};
+    path_.trim_group(group);
+    // kKept = 0 and kIgnored = 1, so a drop flag is the status.
+    static_assert(kKept == 0 && kIgnored == 1);
+    const bool kept_weights = s.weights == WeightPolicy::kKept;
+    for (int l = 0; l < lanes; ++l) {
+      const int i = i0 + l;
+      if (!updated[i]) continue;
+      uint8_t* const lane_status = status + first + l * d;
+      for (int q = 0; q < d; ++q) lane_status[q] = drop[q * lanes + l];
+      missed_[i] = 0;
+      if (!synchronous_) last_update_[i] = k_;
+      const int kept = sc.group_kept[l];
+      const double w = inverse_[1 + (kept_weights ? kept : d)];
+      held_sum_[i] = sc.group_sum[l] * w;
+      held_weight_[i] = kept * w;
+    }
+  }
+  int bad = 0;
+  for (int l = 0; l < lanes; ++l) {
+    const int i = i0 + l;
+#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
+    if (!updated[i]) held_sum_[i] = held_weight_[i] = 0;
+#endif
+    const NextState next =
+        UpdateNormal(x_now[i], velocity_[i], held_sum_[i], held_weight_[i], T_, alpha_, half_t2_);
+    x_next[i] = next.x;
+    velocity_[i] = next.v;
+    bad |= static_cast<int>(!std::isfinite(next.x)) | static_cast<int>(!std::isfinite(next.v));
+  }
+  return bad;
+}
+
 void FastEngine::Step() {
   const Scenario& s = scenario_;
   for (size_t m = 0; m < s.malicious.size(); ++m)
@@ -439,59 +627,31 @@ void FastEngine::Step() {
     }
   }
   const int64_t row_now = RingIndex(k_);
-  const double* x_now = ring_.data() + row_now * n_;
   // x-hat[k+1] overwrites the slot of x-hat[k-tau-1], which no step reads.
   double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
+  const int lanes = group_lanes_;
+  const int groups = (n_ + lanes - 1) / lanes;
+  const int vector_groups = static_cast<int>(vector_group_.size());
   int bad = 0;
+  // A group of `lanes` agents per iteration (one agent on the scalar path).
   // num_threads: never more threads than scratch buffers, even if the caller
-  // raised the OpenMP thread count after construction.
+  // raised the OpenMP thread count after construction. One flag per thread
+  // rather than a throw inside the loop: exceptions may not leave an OpenMP
+  // region.
 #pragma omp parallel for schedule(static) reduction(|                                    \
                                                     : bad) if (n_ >= kParallelThreshold) \
     num_threads(static_cast <int>(scratch_.size()))
-  for (int i = 0; i < n_; ++i) {
-    // Prefetch the current positions of the neighbours of the agent
-    // kPrefetchAgents ahead. Neighbours are random, so at large n every
-    // gather misses the cache; the trimming work between two agents' gathers
-    // is long enough that the processor would not issue the next agent's
-    // loads early by itself, and the misses would be paid one agent at a
-    // time. (Delayed samples read older rows; their prefetch is only a
-    // hint.)
-    if (i + kPrefetchAgents < n_) {
-      const auto ahead = s.graph.in_neighbours(i + kPrefetchAgents);
-      const int* const first_ahead = ahead.data();
-      for (size_t q = 0; q < ahead.size(); ++q) __builtin_prefetch(x_now + first_ahead[q]);
+  for (int b = 0; b < groups; ++b) {
+    const int thread = omp_get_thread_num();
+    const int i0 = b * lanes;
+    if (b < vector_groups && vector_group_[b]) {
+      bad |= StepGroup(i0, thread, row_now, x_next);
+      continue;
     }
-    const double x = x_now[i];
-    const double v = velocity_[i];
-    double xn, vn;
-    const int m = malicious_index_[i];
-    if (m >= 0) {
-      // As ExactEngine: the strategy's next position, u from the dynamics.
-      const auto& targets = targets_[m];
-      xn = targets[static_cast<size_t>(k_) % targets.size()];
-      const double u = inv_half_t2_ * (xn - x - T_ * v);
-      vn = v + T_ * u;
-      updated_[i] = 0;
-    } else {
-      // Synchronous: every normal agent updates at every step, and the
-      // schedule (48 bytes per agent) need not be streamed through cache.
-      updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
-      if (updated_[i]) SampleAndTrim(i, omp_get_thread_num(), row_now);
-#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
-      if (!updated_[i]) held_sum_[i] = held_weight_[i] = 0;
-#endif
-      // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
-      const double u = held_sum_[i] - held_weight_[i] * x - alpha_ * v;
-      xn = x + T_ * v + half_t2_ * u;
-      vn = v + T_ * u;
+    for (int i = i0; i < std::min(i0 + lanes, n_); ++i) {
+      if (i + kPrefetchAgents < n_) PrefetchSamples(i + kPrefetchAgents, row_now);
+      bad |= StepAgent(i, thread, row_now, x_next);
     }
-    // One flag per thread rather than a branch that throws inside the loop:
-    // exceptions may not leave an OpenMP region. Bitwise on 0/1 integers:
-    // || would branch.
-    bad |= static_cast<int>(!std::isfinite(xn)) | static_cast<int>(!std::isfinite(vn));
-    x_next[i] = xn;
-    // In place: a step reads only the agent's own velocity.
-    velocity_[i] = vn;
   }
   if (bad) ThrowOverflow();
   ++k_;

@@ -20,6 +20,13 @@
 //     CSR slots.
 //   * Steps run in parallel across agents (OpenMP) with per-thread scratch
 //     allocated once: the step loop allocates nothing.
+//   * The trimming runs on a kernel path (optimized/kernel_path.h): scalar,
+//     agent by agent, or a vector's width of agents at a time (a lane per
+//     agent) on a Highway target. The vector path takes each aligned group
+//     of `lanes` consecutive normal agents of equal in-degree, in scenarios
+//     without omissions, time-varying G0[k] or explicit weights; every other
+//     agent, and every agent of other scenarios, goes through the scalar
+//     path. Both compute bit-identical states and decisions.
 //
 // Non-finite values. Every value a step reads is finite, so no comparison
 // ever sees a NaN: the constructor refuses (InputError naming the field) any
@@ -37,6 +44,7 @@
 #include <vector>
 
 #include "model/scenario.h"
+#include "optimized/kernel_path.h"
 
 namespace dpmsr {
 
@@ -55,10 +63,16 @@ class FastEngine {
   // (throws InputError for a value that is not a finite double) and sets
   // the state at k = 0 from x0, v0, delta and the history z[0]. Taken by
   // value: callers with a large scenario can move it in rather than hold
-  // two copies of the graph.
-  explicit FastEngine(Scenario scenario);
+  // two copies of the graph. `path` is the trimming kernel's path
+  // (AvailableKernelPaths(), KernelPathNamed()); every path gives the same
+  // results, bit for bit.
+  explicit FastEngine(Scenario scenario, KernelPath path = BestKernelPath());
 
   const Scenario& scenario() const { return scenario_; }
+  const KernelPath& kernel_path() const { return path_; }
+  // How many agents the vector path takes (at every step); 0 on the scalar
+  // path or when no group qualifies.
+  int vector_agents() const { return vector_agents_; }
   int64_t k() const { return k_; }
 
   // Advances from k to k + 1. Throws std::overflow_error when a new state
@@ -103,6 +117,8 @@ class FastEngine {
   void SetEdgeWeightsAndSets();
   // inverse_ and the per-thread scratch, sized by the maximum in-degree.
   void AllocateScratch();
+  // group_lanes_ and vector_group_ (the agents the vector path takes).
+  void PlanGroups();
 
   int64_t RingIndex(int64_t time) const;
   // tau_ij[k] of CSR slot e.
@@ -118,11 +134,19 @@ class FastEngine {
   Gathered Gather(int i, int64_t row_now, const SampleArrays& a) const;
   Marked MarkAndSum(double own, int trim, int received, const SampleArrays& a) const;
   HeldSums Weights(const Gathered& gathered, const Marked& marked, const SampleArrays& a) const;
+  // A step of agent i from k to k + 1 on the scalar path, and of the group
+  // of path_.lanes agents from i on the vector path, writing x-hat[k+1] to
+  // x_next and v[k+1] in place. Return 1 if a new value is not finite.
+  int StepAgent(int i, int thread, int64_t row_now, double* x_next);
+  int StepGroup(int i, int thread, int64_t row_now, double* x_next);
+  // Prefetches the positions agent i will sample at time k_.
+  void PrefetchSamples(int i, int64_t row_now) const;
   // Throws std::overflow_error for the first agent whose new state is not
   // finite.
   void ThrowOverflow() const;
 
   Scenario scenario_;
+  KernelPath path_;
   int n_ = 0;
   int64_t k_ = 0;
   int64_t ring_size_ = 2;  // tau + 2
@@ -160,12 +184,25 @@ class FastEngine {
   // Malicious targets x-hat_m[k+1], converted once: targets_[m][q].
   std::vector<std::vector<double>> targets_;
 
-  // Per-thread scratch of size max in-degree, allocated in the constructor.
+  // Agents per step of the loop: path_.lanes when some group takes the
+  // vector path, else 1. vector_group_[b]: the agents b * group_lanes_ ..
+  // (b + 1) * group_lanes_ - 1 take it.
+  int group_lanes_ = 1;
+  std::vector<uint8_t> vector_group_;
+  int vector_agents_ = 0;
+
+  // Per-thread scratch of size max in-degree (group_*: times the lanes),
+  // allocated in the constructor.
   struct Scratch {
     std::vector<double> value;
     std::vector<int> slot;
     std::vector<int> upper, lower;
     std::vector<uint8_t> drop;
+    // A group's values and decisions transposed, [q * lanes + l].
+    std::vector<double> group_value;
+    std::vector<uint8_t> group_drop;
+    std::vector<double> group_own, group_sum;
+    std::vector<int> group_kept;
   };
   std::vector<Scratch> scratch_;
   mutable std::vector<int> ignored_scratch_;

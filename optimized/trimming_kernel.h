@@ -11,11 +11,17 @@
 // "smaller value first, then smaller list position"; an entry equal to x_i
 // that both select is dropped once.
 //
-// Trims of 0, 1 and 2 (every f <= 2, the case that matters in practice) are
-// decided by two thresholds, in O(d) with no data-dependent branch (on random
-// data a selection algorithm's branches mispredict about half the time; the
-// rank counting this replaced cost O(d^2)). Larger trims use selection
-// (std::nth_element, linear time), not sorting.
+// Trims up to kMaxThresholdTrim = 8 are decided by two thresholds, in O(t d)
+// with no data-dependent branch (on random data a selection algorithm's
+// branches mispredict about half the time; the rank counting this replaced
+// cost O(d^2)). Larger trims use selection (std::nth_element, linear time),
+// not sorting.
+//
+// The group kernel (TrimGroup) runs the same rule on a group of agents with
+// equal in-degree whose values are stored transposed, a lane per agent; it
+// has a scalar variant here (TrimGroupScalar) and a vector variant per
+// Highway target (optimized/trimming_kernel_simd.cc) with one signature, so
+// one test harness checks both (tests/optimized/trimming_kernel_test.cc).
 //
 // Every function is forced inline: the engine calls the kernel from the body
 // of its OpenMP step loop, where a call would keep the per-agent setup and
@@ -24,6 +30,7 @@
 #define DPMSR_OPTIMIZED_TRIMMING_KERNEL_H_
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -36,8 +43,10 @@
 
 namespace dpmsr::fast {
 
-// Trims up to this many values per side are decided by thresholds.
-inline constexpr int kMaxThresholdTrim = 2;
+// Trims up to this many values per side are decided by thresholds (the
+// insertion network below keeps t values per side, so its cost grows with t;
+// at t = 8 it still beats selection on the in-degrees the engine meets).
+inline constexpr int kMaxThresholdTrim = 8;
 
 // Index scratch for trims above kMaxThresholdTrim: room for one index per
 // value in each array.
@@ -46,12 +55,12 @@ struct TrimScratch {
   int* lower = nullptr;
 };
 
-// The thresholds of a trim of 0, 1 or 2. The t-th value of a side (in its
-// order) is its threshold: the side drops every entry beyond it (larger,
-// resp. smaller) and as many entries equal to it as the t drops leave, in
-// list order (the tie rule: smaller agent number first). With trim 0 the
-// thresholds are infinite and, values being finite, nothing is at or beyond
-// them.
+// The thresholds of a trim of 0..kMaxThresholdTrim. The t-th value of a side
+// (in its order) is its threshold: the side drops every entry beyond it
+// (larger, resp. smaller) and as many entries equal to it as the t drops
+// leave, in list order (the tie rule: smaller agent number first). With
+// trim 0 the thresholds are infinite and, values being finite, nothing is at
+// or beyond them.
 struct TrimThresholds {
   double upper = std::numeric_limits<double>::infinity();
   double lower = -std::numeric_limits<double>::infinity();
@@ -60,39 +69,84 @@ struct TrimThresholds {
   int lower_ties = 0;
 };
 
-// The thresholds of trim 0..kMaxThresholdTrim for the agent at `own` over
-// v[0, n).
+// The thresholds of a trim of kTrim (1..kMaxThresholdTrim) for the agent at
+// `own` over v[0, n). An insertion network keeps the kTrim largest of the
+// values >= x_i (up[0] >= up[1] >= ...) and the kTrim smallest of those
+// <= x_i, with multiplicity, by min/max only: each value enters at the top
+// and sinks, the larger of each pair staying. x_i itself is the sentinel
+// (each side is padded with x_i): a side with fewer than t entries then has
+// threshold x_i, and every entry of the side is >= (resp. <=) x_i, so all of
+// them go, as the rule says. The network is the one the vector kernel runs
+// lane-wise; a threshold's sign of zero may differ between the two (min/max
+// of +0 and -0), which no comparison sees.
+template <int kTrim>
+[[gnu::always_inline]] inline TrimThresholds TrimThresholdsOfFixed(const double* v, int n,
+                                                                   double own) {
+  static_assert(kTrim >= 1 && kTrim <= kMaxThresholdTrim);
+#if defined(DPMSR_MUTANT_FAST_THRESHOLD_OFF_BY_ONE)
+  // The mutant keeps one more upper value for a trim of one and takes it.
+  constexpr int kUpperKept = kTrim == 1 ? 2 : kTrim;
+#else
+  constexpr int kUpperKept = kTrim;
+#endif
+  double up[kUpperKept], lo[kTrim];
+  for (double& u : up) u = own;
+  for (double& l : lo) l = own;
+  for (int q = 0; q < n; ++q) {
+    double w = std::max(v[q], own);
+    for (int s = 0; s < kUpperKept; ++s) {
+      const double larger = std::max(up[s], w);
+      w = std::min(up[s], w);
+      up[s] = larger;
+    }
+    double z = std::min(v[q], own);
+    for (int s = 0; s < kTrim; ++s) {
+      const double smaller = std::min(lo[s], z);
+      z = std::max(lo[s], z);
+      lo[s] = smaller;
+    }
+  }
+  // The entries beyond a threshold (strictly) are among the t - 1 kept
+  // before it; the thresholds are >= x_i (resp. <= x_i), so an entry beyond
+  // or at a threshold is on that side.
+  TrimThresholds thresholds;
+  thresholds.upper = up[kUpperKept - 1];
+  thresholds.lower = lo[kTrim - 1];
+  thresholds.upper_ties = kTrim;
+  thresholds.lower_ties = kTrim;
+  for (int s = 0; s < kTrim - 1; ++s) {
+    thresholds.upper_ties -= up[s] > thresholds.upper;
+    thresholds.lower_ties -= lo[s] < thresholds.lower;
+  }
+  return thresholds;
+}
+
+// The thresholds of trim 0..kMaxThresholdTrim: TrimThresholdsOfFixed with
+// the trim as a compile-time constant, so that the network's stages unroll
+// into registers.
 [[gnu::always_inline]] inline TrimThresholds TrimThresholdsOf(const double* v, int n, double own,
                                                               int trim) {
   DPMSR_DCHECK(trim >= 0 && trim <= kMaxThresholdTrim);
-  TrimThresholds thresholds;
-  if (trim == 0) return thresholds;
-  // The two largest of the values >= x_i and the two smallest of those
-  // <= x_i, with multiplicity, by min/max. x_i itself is the sentinel (each
-  // side is padded with x_i twice): a side with fewer than t entries then
-  // has threshold x_i, and every entry of the side is >= (resp. <=) x_i, so
-  // all of them go, as the rule says.
-  double up1 = own, up2 = own, lo1 = own, lo2 = own;
-  for (int q = 0; q < n; ++q) {
-    const double w = std::max(v[q], own);
-    up2 = std::max(up2, std::min(up1, w));
-    up1 = std::max(up1, w);
-    const double z = std::min(v[q], own);
-    lo2 = std::min(lo2, std::max(lo1, z));
-    lo1 = std::min(lo1, z);
+  switch (trim) {
+    case 1:
+      return TrimThresholdsOfFixed<1>(v, n, own);
+    case 2:
+      return TrimThresholdsOfFixed<2>(v, n, own);
+    case 3:
+      return TrimThresholdsOfFixed<3>(v, n, own);
+    case 4:
+      return TrimThresholdsOfFixed<4>(v, n, own);
+    case 5:
+      return TrimThresholdsOfFixed<5>(v, n, own);
+    case 6:
+      return TrimThresholdsOfFixed<6>(v, n, own);
+    case 7:
+      return TrimThresholdsOfFixed<7>(v, n, own);
+    case 8:
+      return TrimThresholdsOfFixed<8>(v, n, own);
+    default:
+      return {};
   }
-  // With t = 2 one entry is beyond the threshold iff the two largest
-  // differ. The thresholds are >= x_i (resp. <= x_i), so an entry beyond or
-  // at a threshold is on that side.
-#if defined(DPMSR_MUTANT_FAST_THRESHOLD_OFF_BY_ONE)
-  thresholds.upper = up2;
-#else
-  thresholds.upper = trim == 1 ? up1 : up2;
-#endif
-  thresholds.lower = trim == 1 ? lo1 : lo2;
-  thresholds.upper_ties = trim - (trim == 2 && up1 > up2);
-  thresholds.lower_ties = trim - (trim == 2 && lo1 < lo2);
-  return thresholds;
 }
 
 // One pass over v[0, n): drop[q] = 1 for every entry at or beyond a
@@ -185,6 +239,75 @@ template <typename OnMark>
   if (MarkAtOrBeyond(v, n, thresholds, trim, drop, on_mark)) return true;
   DropFirstTies(v, n, thresholds, drop);
   return false;
+}
+
+// x, or +0 if dropped (dropped is 0 or 1). Kept values are summed in list
+// order through this mask instead of a branch on the drop flag (which is
+// random on random data): dropped - 1 is all ones for a kept value and 0 for
+// a dropped one, and adding +0 leaves a sum unchanged (sums start at +0 and
+// so are never -0). The compiler turns `dropped ? 0.0 : x` into a branch.
+// The vector kernel adds the same +0 (IfThenZeroElse), so its sums are
+// bit-identical.
+[[gnu::always_inline]] inline double Masked(double x, uint8_t dropped) {
+  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (uint64_t{dropped} - 1));
+}
+
+// A group of `lanes` agents with the same number of received values, a lane
+// per agent, for the group kernels: the scalar TrimGroupScalar below and the
+// vector variant of each Highway target (optimized/kernel_path.h), which
+// have this one signature and the same contract:
+//   for each lane l, drop[q * lanes + l] (1: dropped, 0: kept) is step 2's
+//   decision for the agent at own[l] on its received values
+//   value[q * lanes + l], q = 0..received-1 in list order, trimming `trim`
+//   per side; kept[l] is the number of kept values and sum[l] their sum
+//   formed as sum += Masked(value, drop) in list order from +0 (so that it
+//   is bit-identical to the scalar engine's).
+// Every value is finite. lane_value, lane_drop and the TrimScratch arrays
+// hold at least `received` entries (one lane in list order, for the scalar
+// tie pass and for selection).
+struct TrimGroup {
+  int lanes = 0;
+  int received = 0;
+  int trim = 0;
+  const double* value = nullptr;
+  const double* own = nullptr;
+  uint8_t* drop = nullptr;
+  int* kept = nullptr;
+  double* sum = nullptr;
+  double* lane_value = nullptr;
+  uint8_t* lane_drop = nullptr;
+  TrimScratch scratch;
+};
+using TrimGroupKernel = void (*)(const TrimGroup& group);
+
+// The scalar kernel on lane l of a group: its values copied out in list
+// order, the decision, kept count and sum written back. The vector kernels
+// call it for lanes with ties beyond the drops left and for trims above
+// kMaxThresholdTrim.
+inline void TrimLaneScalar(const TrimGroup& g, int l) {
+  const int lanes = g.lanes, d = g.received;
+  double* const v = g.lane_value;
+  for (int q = 0; q < d; ++q) v[q] = g.value[q * lanes + l];
+  // The marking pass's callback has nothing to do: the sum is formed from
+  // drop[] afterwards, in the same order.
+  uint8_t* const drop = g.lane_drop;
+  MarkIgnoredByDpMsr(std::span<const double>(v, d), g.own[l], g.trim, drop, g.scratch,
+                     [](int, uint8_t) {});
+  int kept = 0;
+  double sum = 0;
+  for (int q = 0; q < d; ++q) {
+    g.drop[q * lanes + l] = drop[q];
+    kept += 1 - drop[q];
+    sum += Masked(v[q], drop[q]);
+  }
+  g.kept[l] = kept;
+  g.sum[l] = sum;
+}
+
+// The scalar (naive) variant of the group kernel: the scalar kernel lane by
+// lane.
+inline void TrimGroupScalar(const TrimGroup& g) {
+  for (int l = 0; l < g.lanes; ++l) TrimLaneScalar(g, l);
 }
 
 // The kernel with reference/trimming.h's signature, on relative values
