@@ -8,6 +8,7 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   engines    reference/   exact engine, matrix forms, safety intervals
 #              optimized/   double engine
 #              robustness/  (r,s)-robustness, graph formats, constructions
+#              trajectory/  trajectory outputs (CSV, HDF5), doubles judged exactly
 #   analyses   crosscheck/  the exact-versus-double differential check
 #              proofs/      symbolic proofs of the matrix lemmas (Z3)
 #              adversaries/ omniscient malicious strategies, frozen attacks
@@ -113,6 +114,7 @@ add_subdirectory(model)
 add_subdirectory(reference)
 add_subdirectory(optimized)
 add_subdirectory(robustness)
+add_subdirectory(trajectory)
 add_subdirectory(crosscheck)
 add_subdirectory(proofs)
 add_subdirectory(adversaries)

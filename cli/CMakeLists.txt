@@ -17,6 +17,7 @@ dpmsr_add_library(NAME cli LAYER cli
           reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
   PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
+          dpmsr::trajectory
           nlohmann_json::nlohmann_json
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)

@@ -2,24 +2,31 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "adversaries/attack_run.h"
 #include "claims/embedded_data.h"
+#include "model/exact_json.h"
 #include "model/scenario_json.h"
+#include "model/text_file.h"
 #include "model/validation.h"
 #include "optimized/fast_engine.h"
 #include "reference/exact_engine.h"
 #include "reference/matrix_forms.h"
 #include "reference/safety_interval.h"
+#include "trajectory/csv_writer.h"
+#include "trajectory/exact_doubles.h"
+#include "trajectory/hdf5_writer.h"
+#include "trajectory/selection.h"
 
 namespace dpmsr {
 namespace {
@@ -30,44 +37,56 @@ struct SimulateOptions {
   std::string engine = "exact";
   std::optional<int64_t> steps;
   std::string csv;
+  std::string hdf5;
+  std::optional<int64_t> every;
+  std::optional<std::string> agents;
   std::optional<int> decimal;
   bool allow_alpha_t_violation = false;
   bool verify_matrices = false;
   CommandMode mode = CommandMode::kRun;
 };
 
-Scenario LoadScenario(const SimulateOptions& o) {
+// The scenario's JSON text and where it came from.
+struct ScenarioSource {
+  std::string text;
+  std::string name;
+};
+
+ScenarioSource ReadScenarioSource(const SimulateOptions& o) {
   if (!o.example.empty()) {
     for (const EmbeddedExample& e : EmbeddedExamples()) {
-      if (e.name == o.example) return ParseScenario(e.json, e.name);
+      if (e.name == o.example) return {std::string(e.json), std::string(e.name)};
     }
     std::string names;
     for (const EmbeddedExample& e : EmbeddedExamples()) names += " " + std::string(e.name);
     throw InputError("--example",
                      fmt::format("unknown example \"{}\" (known:{})", o.example, names));
   }
-  return LoadScenarioFile(o.scenario_path);
+  return {ReadTextFile(o.scenario_path), o.scenario_path};
+}
+
+// The scenario as run, as JSON that ParseScenario reads back to it. A
+// scripted scenario is its input's JSON (numbers kept as their text) with
+// the steps run and allow_alpha_T_violation as run, so that generated
+// graphs and values stay generator specs: ToJson would list a 10^6-agent
+// k-in graph's 10^7 edges (190 MB, 10 s). A frozen attack is ToJson of the
+// frozen scenario.
+std::string ScenarioAsRun(const ScenarioSource& source, const Scenario& scenario, bool frozen) {
+  if (frozen) return ToJson(scenario);
+  nlohmann::json root = internal::ParseExactJson(source.text, source.name);
+  root["steps"] = scenario.steps;
+  if (scenario.allow_alpha_T_violation) root["allow_alpha_T_violation"] = true;
+  return root.dump();
 }
 
 std::string Approx(const Rational& value) { return FormatSignificant(value, 10); }
 
-// The value types of the two engines, seen by the one run loop below: the
-// exact engine's rationals are printed exactly (or with --decimal N digits)
-// and compared exactly; the fast engine's doubles are printed with 17
-// significant digits in the same format as the exact engine's --decimal
-// (so the two CSVs compare line by line) and compared in double.
-std::string Format(const Rational& value, std::optional<int> digits) {
-  return digits ? FormatSignificant(value, *digits) : FormatExact(value);
-}
-std::string Format(double value, std::optional<int> digits) {
-  return FormatSignificant(FromDouble(value), digits.value_or(17));
-}
-bool Inside(const Interval& safe, const Rational& x) { return safe.Contains(x); }
-bool Inside(const Interval& safe, double x) {
-  return ToDouble(safe.lo) <= x && x <= ToDouble(safe.hi);
-}
-Rational Exact(const Rational& x) { return x; }
-Rational Exact(double x) { return FromDouble(x); }
+// The trajectory outputs of a run, opened before any work.
+struct Outputs {
+  TrajectorySelection selection;
+  std::unique_ptr<CsvWriter> csv;
+  std::unique_ptr<Hdf5TrajectoryWriter> hdf5;
+};
 
 // Whether every normal agent stayed inside the safety interval, and if not,
 // the first agent and time at which one left it.
@@ -77,36 +96,73 @@ struct SafetyWatch {
   int first_exit_agent = -1;
 };
 
-// The normal agents at the end of a run, in exact arithmetic on the
-// engine's final values: the range of their positions x-hat, their initial
-// range, their largest |v|, and a short list of who they are.
+// The normal agents at the end of a run, exact: the range of their
+// positions x-hat, their initial range, their largest |v|, and a short
+// list of who they are.
 struct FinalState {
   Rational lo, hi, lo0, hi0, max_speed;
   std::string normal;
 };
 
-template <typename Engine>
-FinalState Summarize(const Engine& engine) {
-  const Scenario& scenario = engine.scenario();
-  std::optional<Rational> lo, hi, max_speed, lo0, hi0;
-  std::string normal;
+// The initial range [lo0, hi0] of the normal agents' x-hat_i[0] = x0_i -
+// delta_i and the short list of who they are, into `end`.
+void SummarizeStart(const Scenario& scenario, const std::vector<uint8_t>& malicious,
+                    FinalState& end) {
+  std::optional<Rational> lo0, hi0;
   int normal_count = 0;
   for (int i = 0; i < scenario.num_agents(); ++i) {
-    if (scenario.IsMalicious(i)) continue;
-    const Rational x = Exact(engine.position_hat(i, engine.k()));
-    const Rational v = Exact(engine.velocity(i));
-    const Rational speed = v < 0 ? Rational(-v) : v;
-    const Rational x0 = scenario.x0[i] - scenario.delta[i];
-    if (!lo || x < *lo) lo = x;
-    if (!hi || x > *hi) hi = x;
+    if (malicious[i]) continue;
+    // Without an offset x-hat_i[0] is x0_i itself: compared in place, not
+    // copied (a subtraction allocates), so a large run's summary stays cheap.
+    std::optional<Rational> shifted;
+    if (scenario.delta[i] != 0) shifted = scenario.x0[i] - scenario.delta[i];
+    const Rational& x0 = shifted ? *shifted : scenario.x0[i];
     if (!lo0 || x0 < *lo0) lo0 = x0;
     if (!hi0 || x0 > *hi0) hi0 = x0;
-    if (!max_speed || speed > *max_speed) max_speed = speed;
     ++normal_count;
-    if (normal_count <= 8) normal += fmt::format("{}{}", normal.empty() ? "" : ", ", i + 1);
+    if (normal_count <= 8) end.normal += fmt::format("{}{}", end.normal.empty() ? "" : ", ", i + 1);
   }
-  if (normal_count > 8) normal += fmt::format(", ... ({} normal agents)", normal_count);
-  return {*lo, *hi, *lo0, *hi0, *max_speed, normal};
+  if (normal_count > 8) end.normal += fmt::format(", ... ({} normal agents)", normal_count);
+  end.lo0 = *lo0;
+  end.hi0 = *hi0;
+}
+
+// The final state of an exact run: its rationals compared.
+FinalState Summarize(const ExactEngine& engine, const std::vector<uint8_t>& malicious) {
+  FinalState end;
+  SummarizeStart(engine.scenario(), malicious, end);
+  std::optional<Rational> lo, hi, max_speed;
+  for (int i = 0; i < engine.scenario().num_agents(); ++i) {
+    if (malicious[i]) continue;
+    const Rational x = engine.position_hat(i, engine.k());
+    const Rational v = engine.velocity(i);
+    const Rational speed = v < 0 ? Rational(-v) : v;
+    if (!lo || x < *lo) lo = x;
+    if (!hi || x > *hi) hi = x;
+    if (!max_speed || speed > *max_speed) max_speed = speed;
+  }
+  end.lo = *lo;
+  end.hi = *hi;
+  end.max_speed = *max_speed;
+  return end;
+}
+
+// The final state of a double run, still exact: the extreme agents are
+// found by double comparisons, which are exact, and only the three extreme
+// doubles become rationals (trajectory/exact_doubles.h).
+FinalState Summarize(const FastEngine& engine, const std::vector<uint8_t>& malicious) {
+  FinalState end;
+  SummarizeStart(engine.scenario(), malicious, end);
+  DoubleRange x, speed;
+  for (int i = 0; i < engine.scenario().num_agents(); ++i) {
+    if (malicious[i]) continue;
+    x.Add(engine.position_hat(i, engine.k()));
+    speed.Add(std::fabs(engine.velocity(i)));
+  }
+  end.lo = x.lo();
+  end.hi = x.hi();
+  end.max_speed = speed.hi();
+  return end;
 }
 
 // The summary on stderr: the scenario, the safety interval and whether the
@@ -126,7 +182,9 @@ void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const
   fmt::print(std::cerr, "safety interval {} = [{}, {}]  (approx. [{}, {}])\n",
              asynchronous ? "S_tau (eqn: DelaySafetyInterval)" : "S (eqn: SafetyInterval)",
              FormatExact(safe.lo), FormatExact(safe.hi), Approx(safe.lo), Approx(safe.hi));
-  const char* compared = exact ? "" : " (compared in double)";
+  // The double comparison is exact (trajectory/exact_doubles.h), so the
+  // verdict is the exact one on the engine's doubles.
+  const char* compared = exact ? "" : " (the doubles compared exactly)";
   if (watch.inside) {
     fmt::print(std::cerr,
                "normal agents inside the safety interval{} at every step k = 0..{}: yes\n",
@@ -154,11 +212,107 @@ void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const
              : "");
 }
 
-// Runs `scenario` on Engine (ExactEngine or FastEngine), writes the CSV and
-// the summary. When stderr is a terminal, a progress line (steps done, rate,
-// ETA) is refreshed about once a second.
+// The per-step safety check: whether the normal agents' x-hat_i[k] are all
+// inside the safety interval. The exact engine's rationals are compared
+// exactly; the fast engine's doubles against the interval's ends rounded
+// once outwards to doubles, which is the same exact comparison at the cost
+// of two double comparisons (trajectory/exact_doubles.h).
+class SafetyCheck {
+ public:
+  SafetyCheck(const Interval& safe, const std::vector<uint8_t>& malicious)
+      : safe_(safe), bounds_(safe.lo, safe.hi), malicious_(malicious) {}
+
+  // The first normal agent outside at the engine's k, or -1.
+  int FirstOutside(const ExactEngine& engine) const {
+    for (int i = 0; i < static_cast<int>(malicious_.size()); ++i) {
+      if (!malicious_[i] && !safe_.Contains(engine.position_hat(i, engine.k()))) return i;
+    }
+    return -1;
+  }
+  int FirstOutside(const FastEngine& engine) const {
+    const int n = static_cast<int>(malicious_.size());
+    const int64_t k = engine.k();
+    // One pass without a branch per agent; the agent is looked for only
+    // when some agent is outside.
+    bool inside = true;
+    for (int i = 0; i < n; ++i) {
+      inside &= bounds_.Contains(engine.position_hat(i, k)) | (malicious_[i] != 0);
+    }
+    if (inside) return -1;
+    for (int i = 0; i < n; ++i) {
+      if (!malicious_[i] && !bounds_.Contains(engine.position_hat(i, k))) return i;
+    }
+    return -1;
+  }
+
+ private:
+  const Interval& safe_;
+  ExactDoubleInterval bounds_;
+  const std::vector<uint8_t>& malicious_;
+};
+
+// Writes the engine's step k to the outputs. The exact engine's rationals
+// go to the CSV exactly (or with --decimal N digits) and to HDF5 rounded to
+// nearest; the fast engine's doubles go to both as they are (the CSV in
+// shortest round-trip form, or with --decimal N digits as the exact
+// engine prints them).
+class StepWriter {
+ public:
+  StepWriter(Outputs& out, std::optional<int> decimal) : out_(out), decimal_(decimal) {
+    if (out_.hdf5) {
+      x_.resize(out_.selection.agents.size());
+      v_.resize(out_.selection.agents.size());
+    }
+  }
+
+  void Write(const ExactEngine& engine) {
+    for (size_t a = 0; a < out_.selection.agents.size(); ++a) {
+      const int i = out_.selection.agents[a];
+      const Rational x = engine.position(i);
+      const Rational v = engine.velocity(i);
+      if (out_.csv) out_.csv->Row(engine.k(), i + 1, Text(x), Text(v));
+      if (out_.hdf5) {
+        x_[a] = ToDouble(x);
+        v_[a] = ToDouble(v);
+      }
+    }
+    if (out_.hdf5) out_.hdf5->WriteStep(x_, v_);
+  }
+  void Write(const FastEngine& engine) {
+    for (size_t a = 0; a < out_.selection.agents.size(); ++a) {
+      const int i = out_.selection.agents[a];
+      const double x = engine.position(i);
+      const double v = engine.velocity(i);
+      if (out_.csv) {
+        if (decimal_) {
+          out_.csv->Row(engine.k(), i + 1, Text(FromDouble(x)), Text(FromDouble(v)));
+        } else {
+          out_.csv->Row(engine.k(), i + 1, x, v);
+        }
+      }
+      if (out_.hdf5) {
+        x_[a] = x;
+        v_[a] = v;
+      }
+    }
+    if (out_.hdf5) out_.hdf5->WriteStep(x_, v_);
+  }
+
+ private:
+  std::string Text(const Rational& value) const {
+    return decimal_ ? FormatSignificant(value, *decimal_) : FormatExact(value);
+  }
+
+  Outputs& out_;
+  std::optional<int> decimal_;
+  std::vector<double> x_, v_;  // a step's HDF5 row
+};
+
+// Runs `scenario` on Engine (ExactEngine or FastEngine), writes the
+// outputs and the summary. When stderr is a terminal, a progress line
+// (steps done, rate, ETA) is refreshed about once a second.
 template <typename Engine>
-void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
+void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
   constexpr bool kExact = std::is_same_v<Engine, ExactEngine>;
   // The engine takes the scenario over, so a large generated network is not
   // held twice; everything below reads the engine's copy.
@@ -167,6 +321,11 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
   const bool asynchronous = scenario.IsAsynchronous() || scenario.tau > 0;
   const Interval safe = asynchronous ? DelaySafetyInterval(scenario) : SafetyInterval(scenario);
   const int n = scenario.num_agents();
+  std::vector<uint8_t> malicious(n, 0);
+  for (const MaliciousAgent& m : scenario.malicious) malicious[m.agent] = 1;
+  const SafetyCheck check(safe, malicious);
+  StepWriter writer(out, o.decimal);
+  const bool writes = out.csv || out.hdf5;
 
   // --verify-matrices comes with --engine exact (RunSimulate checks it).
   std::optional<MatrixFormVerifier> verifier;
@@ -178,45 +337,56 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, std::ostream* csv) {
     if constexpr (kExact) {
       if (verifier) verifier->Observe(engine);
     }
-    for (int i = 0; i < n && watch.inside; ++i) {
-      if (!scenario.IsMalicious(i) && !Inside(safe, engine.position_hat(i, engine.k()))) {
-        watch = {false, engine.k(), i};
-      }
+    if (watch.inside) {
+      const int outside = check.FirstOutside(engine);
+      if (outside >= 0) watch = {false, engine.k(), outside};
     }
-    if (csv) {
-      for (int i = 0; i < n; ++i) {
-        fmt::print(*csv, "{},{},{},{}\n", engine.k(), i + 1, Format(engine.position(i), o.decimal),
-                   Format(engine.velocity(i), o.decimal));
-      }
-    }
+    if (writes && out.selection.Writes(engine.k())) writer.Write(engine);
   };
+  // The clock is read only for the progress line, and then once per at
+  // least 2^16 agent-steps, so that a small network's fast steps are not
+  // slowed by it.
   const bool progress = isatty(STDERR_FILENO);
+  const int64_t steps_per_clock_read = std::max<int64_t>(1, (int64_t{1} << 16) / n);
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
-  if (csv) fmt::print(*csv, "k,agent,x,v\n");
   observe();
   while (engine.k() < scenario.steps) {
     engine.Step();
     observe();
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last_report >= std::chrono::seconds(1)) {
-      last_report = now;
-      const double seconds = std::chrono::duration<double>(now - start).count();
-      const double rate = engine.k() / seconds;
-      fmt::print(std::cerr, "\rstep {}/{}  {:.3g} agent-steps/s  ETA {:.0f} s   ", engine.k(),
-                 scenario.steps, rate * n, (scenario.steps - engine.k()) / rate);
+    if (progress && engine.k() % steps_per_clock_read == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report >= std::chrono::seconds(1)) {
+        last_report = now;
+        const double seconds = std::chrono::duration<double>(now - start).count();
+        const double rate = engine.k() / seconds;
+        fmt::print(std::cerr, "\rstep {}/{}  {:.3g} agent-steps/s  ETA {:.0f} s   ", engine.k(),
+                   scenario.steps, rate * n, (scenario.steps - engine.k()) / rate);
+      }
     }
   }
   if (progress && last_report != start) fmt::print(std::cerr, "\n");
-  if (csv) csv->flush();
-  PrintSummary(scenario, kExact, asynchronous, safe, watch, Summarize(engine));
+  if (out.csv) out.csv->Finish();
+  if (out.hdf5) out.hdf5->Finish();
+  PrintSummary(scenario, kExact, asynchronous, safe, watch, Summarize(engine, malicious));
   if constexpr (kExact) {
     if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
   }
 }
 
 void RunSimulate(const SimulateOptions& o) {
-  Scenario scenario = LoadScenario(o);
+  if (o.every && *o.every < 1) {
+    throw InputError("--every", fmt::format("must be >= 1, got {}", *o.every));
+  }
+  if (o.csv.empty() && o.hdf5.empty()) {
+    if (o.every) throw InputError("--every", "needs --csv or --hdf5");
+    if (o.agents) throw InputError("--agents", "needs --csv or --hdf5");
+  }
+  if (!o.hdf5.empty() && o.hdf5 == o.csv) {
+    throw InputError("--hdf5", fmt::format("\"{}\" is also the --csv file", o.hdf5));
+  }
+  const ScenarioSource source = ReadScenarioSource(o);
+  Scenario scenario = ParseScenario(source.text, source.name);
   if (o.steps) scenario.steps = *o.steps;
   if (o.allow_alpha_t_violation) scenario.allow_alpha_T_violation = true;
   if (o.decimal && *o.decimal < 1) {
@@ -227,19 +397,18 @@ void RunSimulate(const SimulateOptions& o) {
   if (o.verify_matrices && o.engine != "exact") {
     throw InputError("--verify-matrices", "needs --engine exact");
   }
-  // The output is opened before any work, so that an unwritable path is
+  Outputs out;
+  out.selection.steps = scenario.steps;
+  out.selection.every = o.every.value_or(1);
+  out.selection.agents = o.agents ? ParseAgentList(*o.agents, scenario.num_agents(), "--agents")
+                                  : AllAgents(scenario.num_agents());
+  // The outputs are opened before any work, so that an unwritable path is
   // refused before a long run rather than after it.
-  std::ostream* csv = nullptr;
-  std::ofstream csv_file;
-  if (o.csv == "-") {
-    csv = &std::cout;
-  } else if (!o.csv.empty()) {
-    csv_file.open(o.csv);
-    if (!csv_file) throw InputError("--csv", fmt::format("cannot write \"{}\"", o.csv));
-    csv = &csv_file;
-  }
+  if (!o.csv.empty()) out.csv = std::make_unique<CsvWriter>(o.csv, "--csv");
+  if (!o.hdf5.empty()) out.hdf5 = OpenHdf5Trajectory(o.hdf5, "--hdf5", out.selection);
   BeginWork(o.mode);
-  if (!scenario.IsScripted()) {
+  const bool frozen = !scenario.IsScripted();
+  if (frozen) {
     // Adaptive adversaries read the exact state: they run on the exact
     // engine, and the chosen engine reruns the frozen attack.
     AttackRun attack(std::move(scenario));
@@ -248,11 +417,17 @@ void RunSimulate(const SimulateOptions& o) {
     fmt::print(std::cerr,
                "malicious strategies ran on the exact engine and were frozen into positions\n");
   }
-
-  if (o.engine == "fast") {
-    Run<FastEngine>(o, std::move(scenario), csv);
+  const bool fast = o.engine == "fast";
+  if (out.hdf5) {
+    out.hdf5->WriteAttributes(
+        {ScenarioAsRun(source, scenario, frozen), fast ? "fast double" : "exact",
+         fast ? "the fast engine's doubles, as computed"
+              : "the exact engine's rationals, each rounded to the nearest double"});
+  }
+  if (fast) {
+    Run<FastEngine>(o, std::move(scenario), out);
   } else {
-    Run<ExactEngine>(o, std::move(scenario), csv);
+    Run<ExactEngine>(o, std::move(scenario), out);
   }
 }
 
@@ -272,6 +447,12 @@ void AddSimulateCommand(CLI::App& app, CommandMode mode) {
       ->check(CLI::IsMember({"exact", "fast"}));
   cmd->add_option("--steps", options->steps, "Number of steps K (overrides the scenario's)");
   cmd->add_option("--csv", options->csv, "Write k,agent,x,v rows to FILE, or - for stdout");
+  cmd->add_option("--hdf5", options->hdf5,
+                  "Write the trajectory to FILE as HDF5 (datasets x, v, k, agent)");
+  cmd->add_option("--every", options->every,
+                  "Write every Nth step (k = 0, N, 2N, ...) and the last one");
+  cmd->add_option("--agents", options->agents,
+                  "Write only these agents: 1-based numbers and ranges, e.g. 1,5-9");
   cmd->add_option("--decimal", options->decimal,
                   "Print N significant digits instead of exact fractions");
   cmd->add_flag("--allow-alpha-T-violation", options->allow_alpha_t_violation,

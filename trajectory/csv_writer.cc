@@ -1,0 +1,103 @@
+#include "trajectory/csv_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include <fmt/compile.h>
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+
+namespace dpmsr {
+
+namespace {
+
+// The longest row of doubles: k (20 characters with a sign), agent (11),
+// two doubles in shortest form (at most 24 each, -2.2250738585072014e-308),
+// three commas and the newline.
+constexpr size_t kMaxDoubleRow = 20 + 11 + 2 * 24 + 4;
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const std::string& option)
+    : path_(path == "-" ? "standard output" : path), option_(option) {
+  if (path == "-") {
+    fd_ = STDOUT_FILENO;
+  } else {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd_ < 0) {
+      throw InputError(option, fmt::format("cannot write \"{}\": {}", path, std::strerror(errno)));
+    }
+    owns_fd_ = true;
+  }
+  // A chunk, plus room for the row that crosses it.
+  buffer_.resize(kChunkBytes + kMaxDoubleRow);
+  constexpr std::string_view kHeader = "k,agent,x,v\n";
+  std::memcpy(Reserve(kHeader.size()), kHeader.data(), kHeader.size());
+  used_ += kHeader.size();
+}
+
+CsvWriter::~CsvWriter() {
+  if (owns_fd_) ::close(fd_);
+}
+
+void CsvWriter::Row(int64_t k, int agent, double x, double v) {
+  char* const begin = Reserve(kMaxDoubleRow);
+  // Compiled format: no format string parsed per row; "{}" on a double is
+  // the shortest round-trip form (Dragonbox).
+  char* const end = fmt::format_to(begin, FMT_COMPILE("{},{},{},{}\n"), k, agent, x, v);
+  used_ += end - begin;
+  if (used_ >= kChunkBytes) Flush();
+}
+
+void CsvWriter::Row(int64_t k, int agent, std::string_view x, std::string_view v) {
+  char* const begin = Reserve(kMaxDoubleRow + x.size() + v.size());
+  char* end = fmt::format_to(begin, FMT_COMPILE("{},{},"), k, agent);
+  end = std::copy(x.begin(), x.end(), end);
+  *end++ = ',';
+  end = std::copy(v.begin(), v.end(), end);
+  *end++ = '\n';
+  used_ += end - begin;
+  if (used_ >= kChunkBytes) Flush();
+}
+
+void CsvWriter::Grow(size_t bytes) {
+  // Only a row of long exact values gets here (the buffer holds less than
+  // a chunk and room for the longest row of doubles), so it grows to hold
+  // the row.
+  buffer_.resize(used_ + bytes);
+}
+
+void CsvWriter::Flush() {
+  // Whatever the program printed to std::cout goes first.
+  if (fd_ == STDOUT_FILENO) std::cout.flush();
+  size_t done = 0;
+  while (done < used_) {
+    const ssize_t wrote = ::write(fd_, buffer_.data() + done, used_ - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote < 0) {
+      throw std::runtime_error(
+          fmt::format("{}: writing {} failed: {}", option_, path_, std::strerror(errno)));
+    }
+    done += static_cast<size_t>(wrote);
+  }
+  used_ = 0;
+}
+
+void CsvWriter::Finish() {
+  Flush();
+  if (owns_fd_) {
+    owns_fd_ = false;
+    if (::close(fd_) != 0) {
+      throw std::runtime_error(
+          fmt::format("{}: closing {} failed: {}", option_, path_, std::strerror(errno)));
+    }
+  }
+}
+
+}  // namespace dpmsr
