@@ -6,7 +6,7 @@
 // engine (optimized/fast_engine.cc, optimized/trimming_kernel.h).
 //
 // Contract: the whole scripted model of the exact engine
-// (reference/exact_engine.h), step for step in its order of operations:
+// (reference/exact_engine.h), step for step as it states it:
 // dynamics `eqn: SecondOrderDynamicsDicrete`, control law `eq3` /
 // `eqn: DelayControl1` with u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k])
 // - alpha v_i, step 2 of DP-MSR with the tie rule of reference/trimming.h,
@@ -18,11 +18,13 @@
 // update time it reads the received values x-hat_j[t_j] in ascending
 // neighbour order, sorts copies of the indices with r_j >= 0 (largest
 // first) and with r_j <= 0 (smallest first), r_j = x-hat_j[t_j] - x-hat_i[k],
-// by two stable sorts and drops the first f - m_i of each; at every step it
-// sums the kept r_j in that order and divides the sum by 1 + (kept count)
-// (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j (kExplicit); then
-// x' = (x + T v) + h u and v' = v + T u with h = T^2/2 converted once.
-// Serial, no precomputed layout. At most d_i + 10 roundings reach any term
+// by two stable sorts and drops the first f - m_i of each (none under the
+// conventional law); signs and orders come from comparing the values
+// x-hat_j[t_j] and x-hat_i[k], which rounding the r_j could blur. At every
+// step it sums the kept r_j in that order and divides the sum by
+// 1 + (kept count) (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j
+// (kExplicit); then x' = (x + T v) + h u and v' = v + T u with h = T^2/2
+// converted once. Serial, no precomputed layout. At most d_i + 10 roundings reach any term
 // of x' or v' (d_i the in-degree), within the count of the forward error
 // bound (optimized/forward_error.h); crosscheck/differential.h bounds this
 // engine's error from it.
