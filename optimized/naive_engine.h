@@ -24,10 +24,10 @@
 // step it sums the kept r_j in that order and divides the sum by
 // 1 + (kept count) (kKept) or by 1 + d_i[k] (kDegree), or sums a_ij r_j
 // (kExplicit); then x' = (x + T v) + h u and v' = v + T u with h = T^2/2
-// converted once. Serial, no precomputed layout. At most d_i + 10 roundings reach any term
-// of x' or v' (d_i the in-degree), within the count of the forward error
-// bound (optimized/forward_error.h); crosscheck/differential.h bounds this
-// engine's error from it.
+// converted once. Serial, no precomputed layout. At most d_i + 10
+// roundings reach any term of x' or v' (d_i the in-degree), within the
+// count of the forward error bound (optimized/forward_error.h);
+// crosscheck/differential.h bounds this engine's error from it.
 //
 // Inputs convert as in the fast engine: x-hat = ToDouble(x) - ToDouble(delta)
 // (and the same for malicious positions), so both double engines start from
