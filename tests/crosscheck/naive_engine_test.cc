@@ -131,7 +131,8 @@ TEST(NaiveEngineTest, HeldDelayedSampleByHand) {
 TEST(NaiveEngineTest, OmissionsTrimFewer) {
   NaiveEngine e(Parse(R"({"agents": 3, "edges": [[1,2],[3,2]], "T": "1/4", "alpha": 5, "f": 1,
                           "x0": [100, 0, 50], "v0": [0, 0, 0],
-                          "malicious": {"1": {"positions": [100, -20], "omit": [0]}}, "steps": 2})"));
+                          "malicious": {"1": {"positions": [100, -20], "omit": [0]}},
+                          "steps": 2})"));
   e.Step();
   EXPECT_EQ(e.missed(1), 1);
   EXPECT_TRUE(e.ignored(1).empty());
