@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <stdexcept>
 
@@ -23,7 +24,7 @@ constexpr int kParallelThreshold = 4096;
 
 // How many agents ahead Step() prefetches neighbour positions: enough to
 // cover a memory latency (~100 ns) with a step's per-agent work (~50 ns).
-constexpr int kPrefetchAgents = 8;
+constexpr int kPrefetchAgents = 4;
 
 double Convert(const Rational& value, const std::string& field) {
   const double out = ToDouble(value);
@@ -62,7 +63,19 @@ FastEngine::FastEngine(Scenario scenario, KernelPath path)
   held_weight_.assign(n_, 0.0);
   // Before the first step nothing was kept or ignored (as in ExactEngine).
   status_.assign(scenario_.graph.num_edges(), kAbsent);
-  if (!synchronous_) last_update_.assign(n_, 0);
+  if (!synchronous_) {
+    last_update_.assign(n_, 0);
+    next_update_.assign(n_, 0);
+    update_period_.assign(n_, 1);
+    for (int i = 0; i < n_; ++i) {
+      const UpdateSchedule& u = scenario_.updates[i];
+      if (u.kind == UpdateSchedule::Kind::kTimes) update_period_[i] = 0;
+      if (u.kind == UpdateSchedule::Kind::kPeriodic) {
+        update_period_[i] =
+            u.period <= std::numeric_limits<int32_t>::max() ? static_cast<int32_t>(u.period) : 0;
+      }
+    }
+  }
   // Per-edge arrays exist only when the scenario uses them: at a million
   // agents every byte per edge is 10 MB.
   SetEdgeDelays();
@@ -466,7 +479,25 @@ struct NextState {
 }
 }  // namespace
 
+// Update times are 0 and offset + m * period for m >= 0 (0 <= offset <
+// period, Validate): after an update at k the next is the offset if k = 0 <
+// offset, else k + period.
+[[gnu::always_inline]] inline bool FastEngine::MayUpdateNow(int i) const {
+  return synchronous_ || update_period_[i] == 0 || next_update_[i] == k_;
+}
+
+[[gnu::always_inline]] inline bool FastEngine::UpdatesNow(int i) {
+  if (synchronous_) return true;
+  const int32_t period = update_period_[i];
+  if (period == 0) return scenario_.updates[i].IsUpdateTime(k_);
+  if (next_update_[i] != k_) return false;
+  next_update_[i] =
+      k_ == 0 && scenario_.updates[i].offset > 0 ? scenario_.updates[i].offset : k_ + period;
+  return true;
+}
+
 [[gnu::always_inline]] inline void FastEngine::PrefetchSamples(int i, int64_t row_now) const {
+  if (!MayUpdateNow(i)) return;
   // Neighbours are random, so at large n every gather misses the cache; the
   // trimming work between two agents' gathers is long enough that the
   // processor would not issue the next agent's loads early by itself, and
@@ -493,7 +524,6 @@ struct NextState {
 
 [[gnu::always_inline]] inline int FastEngine::StepAgent(int i, int thread, int64_t row_now,
                                                         double* x_next) {
-  const Scenario& s = scenario_;
   const double x = ring_[row_now * n_ + i];
   const double v = velocity_[i];
   double xn, vn;
@@ -506,9 +536,7 @@ struct NextState {
     vn = v + T_ * u;
     updated_[i] = 0;
   } else {
-    // Synchronous: every normal agent updates at every step, and the
-    // schedule (48 bytes per agent) need not be streamed through cache.
-    updated_[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
+    updated_[i] = UpdatesNow(i);
     if (updated_[i]) SampleAndTrim(i, thread, row_now);
 #if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
     if (!updated_[i]) held_sum_[i] = held_weight_[i] = 0;
@@ -552,17 +580,23 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
   for (int l = 0; l < lanes; ++l) {
     const int i = i0 + l;
     if (i + kPrefetchAgents < n_) PrefetchSamples(i + kPrefetchAgents, row_now);
-    updated[i] = synchronous_ || s.updates[i].IsUpdateTime(k_);
+    updated[i] = UpdatesNow(i);
     any_update = any_update || updated[i];
   }
   if (any_update) {
-    if (edge_delay_.empty()) {
+    if (edge_delay_.empty() && synchronous_) {
       for (int l = 0; l < lanes; ++l) {
         for (int q = 0; q < d; ++q) value[q * lanes + l] = x_now[nb[l * d + q]];
       }
     } else {
-      // As Gather: ring rows by subtraction, not modulo.
+      // As Gather: ring rows by subtraction, not modulo. A lane that does
+      // not update now reads nothing (its own position stands in: any
+      // finite value would do).
       for (int l = 0; l < lanes; ++l) {
+        if (!updated[i0 + l]) {
+          for (int q = 0; q < d; ++q) value[q * lanes + l] = x_now[i0 + l];
+          continue;
+        }
         for (int q = 0; q < d; ++q) {
           const int64_t delay = DelayAt(first + l * d + q, k_);
           const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;

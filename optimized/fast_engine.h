@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "model/scenario.h"
+#include "optimized/huge_page_allocator.h"
 #include "optimized/kernel_path.h"
 
 namespace dpmsr {
@@ -139,8 +140,14 @@ class FastEngine {
   // x_next and v[k+1] in place. Return 1 if a new value is not finite.
   int StepAgent(int i, int thread, int64_t row_now, double* x_next);
   int StepGroup(int i, int thread, int64_t row_now, double* x_next);
-  // Prefetches the positions agent i will sample at time k_.
+  // Prefetches the positions agent i will sample at time k_, if it
+  // updates then.
   void PrefetchSamples(int i, int64_t row_now) const;
+  // Whether normal agent i updates at k_ (UpdateSchedule::IsUpdateTime);
+  // UpdatesNow also advances its next update time. Call UpdatesNow once per
+  // agent and step.
+  bool MayUpdateNow(int i) const;
+  bool UpdatesNow(int i);
   // Throws std::overflow_error for the first agent whose new state is not
   // finite.
   void ThrowOverflow() const;
@@ -154,7 +161,9 @@ class FastEngine {
   double T_ = 0, alpha_ = 0, half_t2_ = 0, inv_half_t2_ = 0;
 
   // Structure of arrays, indexed by agent.
-  std::vector<double> ring_;  // ring_[RingIndex(t) * n + i] = x-hat_i[t]
+  // ring_[RingIndex(t) * n + i] = x-hat_i[t], on huge pages (read at
+  // random by every gather).
+  std::vector<double, fast::HugePageAllocator<double>> ring_;
   std::vector<double> velocity_;
   std::vector<double> delta_;
   // The held part of u_i (fixed at each update, Section
@@ -164,6 +173,12 @@ class FastEngine {
   std::vector<double> inverse_;  // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
   std::vector<int64_t> last_update_;  // asynchronous only: agent's last update time
+  // Asynchronous only: the schedules in 12 bytes per agent instead of
+  // UpdateSchedule's 48, evaluated without a division. update_period_[i]:
+  // the period (1 for every step), or 0 for listed times (then
+  // IsUpdateTime); next_update_[i]: the agent's first update time >= k.
+  std::vector<int64_t> next_update_;
+  std::vector<int32_t> update_period_;
   std::vector<int> malicious_index_;  // index into scenario.malicious or -1
   std::vector<uint8_t> updated_;
   std::vector<uint8_t> omitting_;  // agent omits its transmission now
