@@ -57,6 +57,40 @@ rc::Gen<Digraph> genDigraph(int n) {
   });
 }
 
+rc::Gen<Digraph> genGroupedDigraph(int n, int lanes) {
+  return rc::gen::exec([n, lanes] {
+    std::vector<Edge> edges;
+    auto degree_draw = [n] {
+      switch (*rc::gen::inRange(0, 4)) {
+        case 0:
+          return n - 1;
+        case 1:
+          return *rc::gen::inRange(n / 2, n);
+        default:
+          return *rc::gen::inRange(0, n);
+      }
+    };
+    for (int first = 0; first < n; first += lanes) {
+      const bool mixed = *rc::gen::inRange(0, 4) == 0;
+      const int shared = degree_draw();
+      for (int i = first; i < std::min(n, first + lanes); ++i) {
+        const int degree = mixed ? degree_draw() : shared;
+        // `degree` distinct in-neighbours other than i: a random subset of
+        // the others by a partial Fisher-Yates shuffle.
+        std::vector<int> others;
+        for (int j = 0; j < n; ++j) {
+          if (j != i) others.push_back(j);
+        }
+        for (int q = 0; q < degree; ++q) {
+          std::swap(others[q], others[*rc::gen::inRange<size_t>(q, others.size())]);
+          edges.push_back({others[q], i});
+        }
+      }
+    }
+    return Digraph(n, edges);
+  });
+}
+
 namespace {
 
 // The draws of genScenario, in the order it makes them (a seed replays the
@@ -183,7 +217,7 @@ rc::Gen<Scenario> genScenario(const ScenarioShape& shape) {
   return rc::gen::exec([shape] {
     Scenario s;
     const int n = *rc::gen::inRange(shape.min_agents, shape.max_agents + 1);
-    s.graph = *genDigraph(n);
+    s.graph = shape.group_lanes > 0 ? *genGroupedDigraph(n, shape.group_lanes) : *genDigraph(n);
     DrawGainsAndLaw(s, shape);
     const rc::Gen<Rational> value = genDyadic(8, 2);
     s.x0 = Draw(value, n);

@@ -27,6 +27,10 @@ struct ScenarioShape {
   bool time_varying = false;  // edge_sets
   int max_f = 2;
   int max_delay = 3;
+  // > 0: the graph is genGroupedDigraph(n, group_lanes) instead of
+  // genDigraph(n), so that aligned runs of group_lanes agents share an
+  // in-degree (the fast engine's vector path takes such groups).
+  int group_lanes = 0;
 };
 
 // n/4^m style dyadic values in [-range, range] with step 2^-bits; one time
@@ -35,6 +39,13 @@ rc::Gen<Rational> genDyadic(int range, int bits);
 
 // A digraph on n agents, density drawn from {0.3, 0.6, 1}.
 rc::Gen<Digraph> genDigraph(int n);
+
+// A digraph on n agents whose agents, in aligned runs of `lanes`
+// (0..lanes-1, lanes..2 lanes-1, ...), share an in-degree drawn from
+// [0, n - 1] (uniform, or near n / 2 or n - 1 half of the time, so that
+// large trims find enough values), with distinct random in-neighbours; one
+// run in four mixes degrees instead.
+rc::Gen<Digraph> genGroupedDigraph(int n, int lanes);
 
 // A valid scenario (Validate passes) of the given shape: T and alpha from a
 // table of dyadic pairs satisfying eqn:alpha_T, f-total with at most f
