@@ -4,6 +4,10 @@
 //                           synchronous and asynchronous (tau = 5), with the
 //                           counter `roofline_ratio` = its throughput over
 //                           the roofline kernel's, measured in the same run
+//   BM_FastEnginePath/n/async/path/k/f   the same on one kernel path
+//                           (index into AvailableKernelPaths(): 0 scalar,
+//                           then the Highway targets, best first; its name is
+//                           the label) at in-degree k with f (10/2, 20/5)
 //   BM_Roofline/n           gather the same neighbour positions through the
 //                           same CSR arrays and sum them: the memory-bound
 //                           floor of any step
@@ -14,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -21,6 +26,7 @@
 
 #include "bench/optimized/bench_scenarios.h"
 #include "optimized/fast_engine.h"
+#include "optimized/kernel_path.h"
 #include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
 
@@ -66,10 +72,9 @@ double RooflineRate(const FastEngine& engine) {
   return static_cast<double>(n) * passes / seconds;
 }
 
-void BM_FastEngine(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const bool asynchronous = state.range(1) != 0;
-  FastEngine engine(BenchScenario(n, kInDegree, asynchronous, kSeed));
+// Times engine.Step() and sets the counters of BM_FastEngine.
+void TimeSteps(benchmark::State& state, FastEngine& engine) {
+  const int n = engine.scenario().num_agents();
   const double roofline = RooflineRate(engine);
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) engine.Step();
@@ -81,9 +86,37 @@ void BM_FastEngine(benchmark::State& state) {
       static_cast<double>(n) * state.iterations() / seconds / roofline;
   state.counters["threads"] = omp_get_max_threads();
 }
+
+void BM_FastEngine(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool asynchronous = state.range(1) != 0;
+  FastEngine engine(BenchScenario(n, kInDegree, asynchronous, kSeed));
+  TimeSteps(state, engine);
+}
 BENCHMARK(BM_FastEngine)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
     ->ArgNames({"n", "async"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_FastEnginePath(benchmark::State& state) {
+  const std::vector<KernelPath> paths = AvailableKernelPaths();
+  const size_t path = static_cast<size_t>(state.range(2));
+  if (path >= paths.size()) {
+    state.SkipWithError("no such kernel path on this machine");
+    return;
+  }
+  Scenario s = BenchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(3)),
+                             state.range(1) != 0, kSeed);
+  s.f = static_cast<int>(state.range(4));
+  FastEngine engine(std::move(s), paths[path]);
+  state.SetLabel(paths[path].name);
+  TimeSteps(state, engine);
+}
+BENCHMARK(BM_FastEnginePath)
+    ->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1, 2, 3, 4}, {10}, {2}})
+    ->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1, 2, 3, 4}, {20}, {5}})
+    ->ArgNames({"n", "async", "path", "k", "f"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
