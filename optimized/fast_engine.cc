@@ -23,7 +23,10 @@ namespace {
 constexpr int kParallelThreshold = 4096;
 
 // How many agents ahead Step() prefetches neighbour positions: enough to
-// cover a memory latency (~100 ns) with a step's per-agent work (~50 ns).
+// cover a memory latency (~100 ns) with a step's per-agent work (~25-50 ns).
+// Further ahead puts more prefetches in flight than the miss buffers hold,
+// and the prefetch instructions stall: at n = 10^6 on the vector path, 8
+// agents ahead ran about 10% slower than 4, 16 about 20%.
 constexpr int kPrefetchAgents = 4;
 
 double Convert(const Rational& value, const std::string& field) {
@@ -482,10 +485,6 @@ struct NextState {
 // Update times are 0 and offset + m * period for m >= 0 (0 <= offset <
 // period, Validate): after an update at k the next is the offset if k = 0 <
 // offset, else k + period.
-[[gnu::always_inline]] inline bool FastEngine::MayUpdateNow(int i) const {
-  return synchronous_ || update_period_[i] == 0 || next_update_[i] == k_;
-}
-
 [[gnu::always_inline]] inline bool FastEngine::UpdatesNow(int i) {
   if (synchronous_) return true;
   const int32_t period = update_period_[i];
@@ -497,7 +496,6 @@ struct NextState {
 }
 
 [[gnu::always_inline]] inline void FastEngine::PrefetchSamples(int i, int64_t row_now) const {
-  if (!MayUpdateNow(i)) return;
   // Neighbours are random, so at large n every gather misses the cache; the
   // trimming work between two agents' gathers is long enough that the
   // processor would not issue the next agent's loads early by itself, and

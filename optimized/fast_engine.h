@@ -140,13 +140,11 @@ class FastEngine {
   // x_next and v[k+1] in place. Return 1 if a new value is not finite.
   int StepAgent(int i, int thread, int64_t row_now, double* x_next);
   int StepGroup(int i, int thread, int64_t row_now, double* x_next);
-  // Prefetches the positions agent i will sample at time k_, if it
-  // updates then.
+  // Prefetches the positions agent i would sample at time k_ (whether it
+  // updates then is not looked at: another thread may be deciding it).
   void PrefetchSamples(int i, int64_t row_now) const;
-  // Whether normal agent i updates at k_ (UpdateSchedule::IsUpdateTime);
-  // UpdatesNow also advances its next update time. Call UpdatesNow once per
-  // agent and step.
-  bool MayUpdateNow(int i) const;
+  // Whether normal agent i updates at k_ (UpdateSchedule::IsUpdateTime),
+  // advancing its next update time: call once per agent and step.
   bool UpdatesNow(int i);
   // Throws std::overflow_error for the first agent whose new state is not
   // finite.
