@@ -156,6 +156,7 @@ void FastEngine::SetEdgeDelays() {
     }
   }
   std::sort(delay_escapes_.begin(), delay_escapes_.end());
+  row_of_delay_.resize(std::min<int64_t>(s.tau, kDelayEscape - 1) + 1);
 }
 
 void FastEngine::SetEdgeWeightsAndSets() {
@@ -194,6 +195,8 @@ void FastEngine::AllocateScratch() {
     sc.group_own.resize(path_.lanes);
     sc.group_sum.resize(path_.lanes);
     sc.group_kept.resize(path_.lanes);
+    sc.group_held_sum.resize(path_.lanes);
+    sc.group_held_weight.resize(path_.lanes);
   }
 }
 
@@ -228,6 +231,10 @@ int64_t FastEngine::DelayAt(int e, int64_t k) const {
   if (d != kDelayEscape) return d;
   const auto it = std::lower_bound(delay_escapes_.begin(), delay_escapes_.end(), std::pair{e, 0});
   return scenario_.delays[it->second].At(k);
+}
+
+const double* FastEngine::RowAt(int e) const {
+  return ring_.data() + RingIndex(k_ - DelayAt(e, k_)) * n_;
 }
 
 int64_t FastEngine::RingIndex(int64_t time) const {
@@ -321,7 +328,8 @@ struct FastEngine::HeldSums {
   const uint8_t* const present = present_now_ ? present_now_->data() : nullptr;
   const uint8_t* const omitting = any_omissions_ ? omitting_.data() : nullptr;
   const uint8_t* const edge_delay = edge_delay_.empty() ? nullptr : edge_delay_.data();
-  const int64_t n = n_, k = k_, ring_size = ring_size_;
+  const double* const* const rows = row_of_delay_.data();
+  const int64_t n = n_;
 
   const Digraph& g = scenario_.graph;
   const auto neighbours = g.in_neighbours(i);
@@ -355,13 +363,12 @@ struct FastEngine::HeldSums {
       ++missed;
       continue;
     }
-    // Ring rows by subtraction rather than modulo: the slot of time k - d,
-    // 0 <= d <= tau, is row_now - d wrapped once (row_now, the slot of k, is
-    // computed once per step). Integer division per edge would cost more
-    // than the whole gather.
-    const int64_t delay = edge_delay ? DelayAt(e, k) : 0;
-    const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
-    value[received] = ring[row * n + j];
+    // Ring rows from the step's table row_of_delay_ rather than a modulo
+    // per edge (integer division would cost more than the whole gather);
+    // escaped delays through DelayAt.
+    const int byte = edge_delay ? edge_delay[e] : 0;
+    const double* const row = byte != kDelayEscape ? rows[byte] : RowAt(e);
+    value[received] = row[j];
     slot[received] = e;
     ++received;
   }
@@ -513,10 +520,9 @@ struct NextState {
     return;
   }
   const uint8_t* const delay = edge_delay_.data() + (nb - g.in_neighbours(0).data());
+  const double* const* const rows = row_of_delay_.data();
   for (size_t q = 0; q < neighbours.size(); ++q) {
-    const int64_t d = delay[q] == kDelayEscape ? 0 : delay[q];
-    const int64_t row = row_now >= d ? row_now - d : row_now - d + ring_size_;
-    __builtin_prefetch(ring + row * n + nb[q]);
+    __builtin_prefetch(rows[delay[q] == kDelayEscape ? 0 : delay[q]] + nb[q]);
   }
 }
 
@@ -566,14 +572,14 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
   const int d = g.in_degree(i0);
   const int* const nb = g.in_neighbours(i0).data();
   const int first = static_cast<int>(nb - g.in_neighbours(0).data());
-  const double* const ring = ring_.data();
-  const int64_t n = n_, ring_size = ring_size_;
-  const double* const x_now = ring + row_now * n;
+  const double* const x_now = ring_.data() + row_now * n_;
   Scratch& sc = scratch_[thread];
   double* const value = sc.group_value.data();
   uint8_t* const drop = sc.group_drop.data();
   uint8_t* const status = status_.data();
   uint8_t* const updated = updated_.data();
+  double* const held_sum = sc.group_held_sum.data();
+  double* const held_weight = sc.group_held_weight.data();
   bool any_update = false;
   for (int l = 0; l < lanes; ++l) {
     const int i = i0 + l;
@@ -587,18 +593,22 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
         for (int q = 0; q < d; ++q) value[q * lanes + l] = x_now[nb[l * d + q]];
       }
     } else {
-      // As Gather: ring rows by subtraction, not modulo. A lane that does
-      // not update now reads nothing (its own position stands in: any
-      // finite value would do).
+      // A lane that does not update now reads nothing (its own position
+      // stands in: any finite value would do). A constant delay's row comes
+      // from the step's table row_of_delay_ (a byte load and a lookup per
+      // edge); an escaped one from DelayAt.
+      const uint8_t* const delay = edge_delay_.empty() ? nullptr : edge_delay_.data() + first;
+      const double* const* const rows = row_of_delay_.data();
       for (int l = 0; l < lanes; ++l) {
         if (!updated[i0 + l]) {
           for (int q = 0; q < d; ++q) value[q * lanes + l] = x_now[i0 + l];
           continue;
         }
         for (int q = 0; q < d; ++q) {
-          const int64_t delay = DelayAt(first + l * d + q, k_);
-          const int64_t row = row_now >= delay ? row_now - delay : row_now - delay + ring_size;
-          value[q * lanes + l] = ring[row * n + nb[l * d + q]];
+          const int slot = l * d + q;
+          const int byte = delay ? delay[slot] : 0;
+          const double* const row = byte != kDelayEscape ? rows[byte] : RowAt(first + slot);
+          value[q * lanes + l] = row[nb[slot]];
         }
       }
     }
@@ -615,6 +625,9 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
     group.lane_value = sc.value.data();
     group.lane_drop = sc.drop.data();
     group.scratch = {sc.upper.data(), sc.lower.data()};
+    // Lanes that do not update hold their own position d times, a tie the
+    // kernel would otherwise redo in scalar.
+    group.active = updated + i0;
     path_.trim_group(group);
     // kKept = 0 and kIgnored = 1, so a drop flag is the status.
     static_assert(kKept == 0 && kIgnored == 1);
@@ -624,12 +637,18 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
       if (!updated[i]) continue;
       uint8_t* const lane_status = status + first + l * d;
       for (int q = 0; q < d; ++q) lane_status[q] = drop[q * lanes + l];
-      missed_[i] = 0;
-      if (!synchronous_) last_update_[i] = k_;
+      // missed_[i] stays 0: the vector path runs only without omissions.
       const int kept = sc.group_kept[l];
       const double w = inverse_[1 + (kept_weights ? kept : d)];
-      held_sum_[i] = sc.group_sum[l] * w;
-      held_weight_[i] = kept * w;
+      held_sum[l] = sc.group_sum[l] * w;
+      held_weight[l] = kept * w;
+      // Synchronous steps use the held sums only now: 16 bytes per agent
+      // less to store.
+      if (!synchronous_) {
+        last_update_[i] = k_;
+        held_sum_[i] = held_sum[l];
+        held_weight_[i] = held_weight[l];
+      }
     }
   }
   int bad = 0;
@@ -638,8 +657,10 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
 #if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
     if (!updated[i]) held_sum_[i] = held_weight_[i] = 0;
 #endif
+    const bool now = updated[i];
     const NextState next =
-        UpdateNormal(x_now[i], velocity_[i], held_sum_[i], held_weight_[i], T_, alpha_, half_t2_);
+        UpdateNormal(x_now[i], velocity_[i], now ? held_sum[l] : held_sum_[i],
+                     now ? held_weight[l] : held_weight_[i], T_, alpha_, half_t2_);
     x_next[i] = next.x;
     velocity_[i] = next.v;
     bad |= static_cast<int>(!std::isfinite(next.x)) | static_cast<int>(!std::isfinite(next.v));
@@ -659,6 +680,9 @@ void FastEngine::Step() {
     }
   }
   const int64_t row_now = RingIndex(k_);
+  for (size_t d = 0; d < row_of_delay_.size(); ++d) {
+    row_of_delay_[d] = ring_.data() + RingIndex(k_ - static_cast<int64_t>(d)) * n_;
+  }
   // x-hat[k+1] overwrites the slot of x-hat[k-tau-1], which no step reads.
   double* x_next = ring_.data() + RingIndex(k_ + 1) * n_;
   const int lanes = group_lanes_;

@@ -122,6 +122,8 @@ class FastEngine {
   void PlanGroups();
 
   int64_t RingIndex(int64_t time) const;
+  // The ring row of x-hat[k_ - tau_ij[k_]] for CSR slot e.
+  const double* RowAt(int e) const;
   // tau_ij[k] of CSR slot e.
   int64_t DelayAt(int e, int64_t k) const;
   // Steps 1-2 and the held sums for normal agent i at an update time k;
@@ -167,6 +169,8 @@ class FastEngine {
   // The held part of u_i (fixed at each update, Section
   // `Subsec: AsynchFormulation`): u_i = held_sum_i - held_weight_i x_i - alpha v_i
   // with held_sum_i = sum_kept a_ij x-hat_j[t_j] and held_weight_i = sum_kept a_ij.
+  // Not stored by synchronous steps on the vector path (every agent updates
+  // at every step, so nothing is held).
   std::vector<double> held_sum_, held_weight_;
   std::vector<double> inverse_;  // inverse_[m] = 1.0 / m, m <= max degree + 1
   std::vector<int> missed_;
@@ -190,6 +194,9 @@ class FastEngine {
   static constexpr int kDelayEscape = 255;
   std::vector<uint8_t> edge_delay_;
   std::vector<std::pair<int, int>> delay_escapes_;
+  // row_of_delay_[d]: the ring row of x-hat[k - d] at the current step k,
+  // d = 0..min(tau, kDelayEscape - 1), set at the start of each Step().
+  std::vector<const double*> row_of_delay_;
   std::vector<double> edge_weight_;  // kExplicit only
   // present_[p][e]: edge e of the graph is in edge_sets[p] (time-varying).
   std::vector<std::vector<uint8_t>> present_;
@@ -214,7 +221,7 @@ class FastEngine {
     // A group's values and decisions transposed, [q * lanes + l].
     std::vector<double> group_value;
     std::vector<uint8_t> group_drop;
-    std::vector<double> group_own, group_sum;
+    std::vector<double> group_own, group_sum, group_held_sum, group_held_weight;
     std::vector<int> group_kept;
   };
   std::vector<Scratch> scratch_;

@@ -262,7 +262,9 @@ template <typename OnMark>
 //   per side; kept[l] is the number of kept values and sum[l] their sum
 //   formed as sum += Masked(value, drop) in list order from +0 (so that it
 //   is bit-identical to the scalar engine's).
-// Every value is finite. lane_value, lane_drop and the TrimScratch arrays
+// With `active` given, only the lanes with active[l] != 0 are owed these
+// results (the others' outputs are unspecified). Every value is finite.
+// lane_value, lane_drop and the TrimScratch arrays
 // hold at least `received` entries (one lane in list order, for the scalar
 // tie pass and for selection).
 struct TrimGroup {
@@ -277,6 +279,7 @@ struct TrimGroup {
   double* lane_value = nullptr;
   uint8_t* lane_drop = nullptr;
   TrimScratch scratch;
+  const uint8_t* active = nullptr;
 };
 using TrimGroupKernel = void (*)(const TrimGroup& group);
 
@@ -305,9 +308,11 @@ inline void TrimLaneScalar(const TrimGroup& g, int l) {
 }
 
 // The scalar (naive) variant of the group kernel: the scalar kernel lane by
-// lane.
+// lane, active lanes only.
 inline void TrimGroupScalar(const TrimGroup& g) {
-  for (int l = 0; l < g.lanes; ++l) TrimLaneScalar(g, l);
+  for (int l = 0; l < g.lanes; ++l) {
+    if (!g.active || g.active[l]) TrimLaneScalar(g, l);
+  }
 }
 
 // The kernel with reference/trimming.h's signature, on relative values

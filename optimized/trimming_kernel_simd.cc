@@ -89,14 +89,16 @@ void TrimGroupFixed(const fast::TrimGroup& g) {
   hn::Store(kept, dd, kept_lanes);
   for (size_t l = 0; l < lanes; ++l) g.kept[l] = static_cast<int>(kept_lanes[l]);
   // More than kTrim marks on a side: ties at its threshold beyond the drops
-  // left, decided (rarely, on continuous data) by the scalar tie pass.
+  // left, decided (rarely, on continuous data) by the scalar tie pass;
+  // inactive lanes are owed nothing.
   const V trim = hn::Set(dd, kTrim);
   const auto ties = hn::Or(hn::Gt(up_marked, trim), hn::Gt(lo_marked, trim));
   if (!hn::AllFalse(dd, ties)) {
     uint8_t bits[8] = {};
     hn::StoreMaskBits(dd, ties, bits);
     for (size_t l = 0; l < lanes; ++l) {
-      if ((bits[l / 8] >> (l % 8)) & 1) fast::TrimLaneScalar(g, static_cast<int>(l));
+      const bool tied = (bits[l / 8] >> (l % 8)) & 1;
+      if (tied && (!g.active || g.active[l])) fast::TrimLaneScalar(g, static_cast<int>(l));
     }
   }
 }
