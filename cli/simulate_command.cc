@@ -43,6 +43,7 @@ struct SimulateOptions {
   std::optional<int> decimal;
   bool allow_alpha_t_violation = false;
   bool verify_matrices = false;
+  bool timing = false;
   CommandMode mode = CommandMode::kRun;
 };
 
@@ -116,9 +117,9 @@ void SummarizeStart(const Scenario& scenario, const std::vector<uint8_t>& malici
     // copied (a subtraction allocates), so a large run's summary stays cheap.
     std::optional<Rational> shifted;
     if (scenario.delta[i] != 0) shifted = scenario.x0[i] - scenario.delta[i];
-    const Rational& x0 = shifted ? *shifted : scenario.x0[i];
-    if (!lo0 || x0 < *lo0) lo0 = x0;
-    if (!hi0 || x0 > *hi0) hi0 = x0;
+    const Rational& hat0 = shifted ? *shifted : scenario.x0[i];
+    if (!lo0 || hat0 < *lo0) lo0 = hat0;
+    if (!hi0 || hat0 > *hi0) hi0 = hat0;
     ++normal_count;
     if (normal_count <= 8) end.normal += fmt::format("{}{}", end.normal.empty() ? "" : ", ", i + 1);
   }
@@ -210,6 +211,22 @@ void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const
       Approx(spread), Approx(initial_spread),
       agreed ? (watch.inside ? ", inside the safety interval" : ", but left the safety interval")
              : "");
+}
+
+// The --timing line: the run loop's wall time (steps, checks and outputs,
+// from k = 0 to the outputs' last byte; not the reading, the setup or the
+// summary) and its rates.
+void PrintTiming(const Outputs& out, int n, int64_t steps,
+                 std::chrono::steady_clock::duration elapsed) {
+  const double seconds = std::chrono::duration<double>(elapsed).count();
+  std::string rows;
+  if (out.csv || out.hdf5) {
+    const double written =
+        static_cast<double>(out.selection.NumWrittenSteps()) * out.selection.agents.size();
+    rows = fmt::format(", {} rows written: {:.4g} rows/s", written, written / seconds);
+  }
+  fmt::print(std::cerr, "run loop: {} steps of {} agents in {:.3f} s: {:.4g} agent-steps/s{}\n",
+             steps, n, seconds, static_cast<double>(steps) * n / seconds, rows);
 }
 
 // The per-step safety check: whether the normal agents' x-hat_i[k] are all
@@ -370,6 +387,7 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
   if (progress && last_report != start) fmt::print(std::cerr, "\n");
   if (out.csv) out.csv->Finish();
   if (out.hdf5) out.hdf5->Finish();
+  if (o.timing) PrintTiming(out, n, scenario.steps, std::chrono::steady_clock::now() - start);
   PrintSummary(scenario, kExact, asynchronous, safe, watch, Summarize(engine, malicious));
   if constexpr (kExact) {
     if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
@@ -461,6 +479,8 @@ void AddSimulateCommand(CLI::App& app, CommandMode mode) {
                 "Run even though condition eqn:alpha_T fails");
   cmd->add_flag("--verify-matrices", options->verify_matrices,
                 "Check the matrix forms of the lemmas at every step (exact)");
+  cmd->add_flag("--timing", options->timing,
+                "Print the run loop's wall time and rates (agent-steps/s, rows/s)");
   cmd->callback([options, path, example] {
     if (path->count() == 0 && example->count() == 0) {
       throw InputError("scenario", "give a scenario file (or - for stdin) or --example NAME");

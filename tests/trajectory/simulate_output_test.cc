@@ -145,6 +145,23 @@ TEST(SimulateOutputTest, FastDecimalGivesThatManyDigits) {
   }
 }
 
+// --timing reports the run loop with the counts of the run: K steps of n
+// agents, and the rows written (9 written steps of 3 agents).
+TEST(SimulateOutputTest, TimingLineCountsTheRun) {
+  const test::ProcessResult r =
+      Simulate({"--example", "paper-sync-dpmsr", "--engine", "fast", "--steps", "30", "--every",
+                "4", "--agents", "2,4-5", "--csv", testing::TempDir() + "timing.csv", "--timing"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const size_t at = r.err.find("run loop: 30 steps of 5 agents in ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+  EXPECT_NE(line.find(" agent-steps/s, 27 rows written: "), std::string::npos) << line;
+  EXPECT_EQ(line.substr(line.size() - 7), " rows/s") << line;
+  const test::ProcessResult quiet =
+      Simulate({"--example", "paper-sync-dpmsr", "--engine", "fast", "--steps", "3"});
+  EXPECT_EQ(quiet.err.find("run loop:"), std::string::npos) << quiet.err;
+}
+
 // Expects exit 2, an error line "error: OPTION: ..." holding `text`, and
 // no run (no summary).
 void ExpectRefused(std::vector<std::string> args, const std::string& option,
