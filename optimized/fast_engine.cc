@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -619,24 +620,24 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
     group.trim = s.algorithm == Algorithm::kDpMsr ? s.f : 0;
     group.value = value;
     group.own = sc.group_own.data();
-    group.drop = drop;
+    // kKept = 0 and kIgnored = 1, so a drop flag is the status, and the
+    // kernel's lane-major decisions are the group's statuses in CSR order:
+    // a synchronous step (every lane updates) has them written in place.
+    static_assert(kKept == 0 && kIgnored == 1);
+    group.drop = synchronous_ ? status + first : drop;
     group.kept = sc.group_kept.data();
     group.sum = sc.group_sum.data();
     group.lane_value = sc.value.data();
-    group.lane_drop = sc.drop.data();
     group.scratch = {sc.upper.data(), sc.lower.data()};
     // Lanes that do not update hold their own position d times, a tie the
     // kernel would otherwise redo in scalar.
     group.active = updated + i0;
     path_.trim_group(group);
-    // kKept = 0 and kIgnored = 1, so a drop flag is the status.
-    static_assert(kKept == 0 && kIgnored == 1);
     const bool kept_weights = s.weights == WeightPolicy::kKept;
     for (int l = 0; l < lanes; ++l) {
       const int i = i0 + l;
       if (!updated[i]) continue;
-      uint8_t* const lane_status = status + first + l * d;
-      for (int q = 0; q < d; ++q) lane_status[q] = drop[q * lanes + l];
+      if (!synchronous_) std::memcpy(status + first + l * d, drop + l * d, d);
       // missed_[i] stays 0: the vector path runs only without omissions.
       const int kept = sc.group_kept[l];
       const double w = inverse_[1 + (kept_weights ? kept : d)];

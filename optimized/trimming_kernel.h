@@ -256,17 +256,18 @@ template <typename OnMark>
 // per agent, for the group kernels: the scalar TrimGroupScalar below and the
 // vector variant of each Highway target (optimized/kernel_path.h), which
 // have this one signature and the same contract:
-//   for each lane l, drop[q * lanes + l] (1: dropped, 0: kept) is step 2's
-//   decision for the agent at own[l] on its received values
-//   value[q * lanes + l], q = 0..received-1 in list order, trimming `trim`
+//   for each lane l, drop[l * received + q] (1: dropped, 0: kept; lane-major,
+//   so that for agents with contiguous CSR slots it is their statuses'
+//   order) is step 2's decision for the agent at own[l] on its received
+//   values value[q * lanes + l] (transposed: one vector per q),
+//   q = 0..received-1 in list order, trimming `trim`
 //   per side; kept[l] is the number of kept values and sum[l] their sum
 //   formed as sum += Masked(value, drop) in list order from +0 (so that it
 //   is bit-identical to the scalar engine's).
 // With `active` given, only the lanes with active[l] != 0 are owed these
 // results (the others' outputs are unspecified). Every value is finite.
-// lane_value, lane_drop and the TrimScratch arrays
-// hold at least `received` entries (one lane in list order, for the scalar
-// tie pass and for selection).
+// lane_value and the TrimScratch arrays hold at least `received` entries
+// (one lane in list order, for the scalar tie pass and for selection).
 struct TrimGroup {
   int lanes = 0;
   int received = 0;
@@ -277,7 +278,6 @@ struct TrimGroup {
   int* kept = nullptr;
   double* sum = nullptr;
   double* lane_value = nullptr;
-  uint8_t* lane_drop = nullptr;
   TrimScratch scratch;
   const uint8_t* active = nullptr;
 };
@@ -293,13 +293,12 @@ inline void TrimLaneScalar(const TrimGroup& g, int l) {
   for (int q = 0; q < d; ++q) v[q] = g.value[q * lanes + l];
   // The marking pass's callback has nothing to do: the sum is formed from
   // drop[] afterwards, in the same order.
-  uint8_t* const drop = g.lane_drop;
+  uint8_t* const drop = g.drop + static_cast<size_t>(l) * d;
   MarkIgnoredByDpMsr(std::span<const double>(v, d), g.own[l], g.trim, drop, g.scratch,
                      [](int, uint8_t) {});
   int kept = 0;
   double sum = 0;
   for (int q = 0; q < d; ++q) {
-    g.drop[q * lanes + l] = drop[q];
     kept += 1 - drop[q];
     sum += Masked(v[q], drop[q]);
   }

@@ -82,7 +82,7 @@ void TrimGroupFixed(const fast::TrimGroup& g) {
     kept = hn::Add(kept, hn::IfThenZeroElse(dropped, one));
     uint8_t bits[8] = {};
     hn::StoreMaskBits(dd, dropped, bits);
-    for (size_t l = 0; l < lanes; ++l) drop[q * lanes + l] = (bits[l / 8] >> (l % 8)) & 1;
+    for (size_t l = 0; l < lanes; ++l) drop[l * d + q] = (bits[l / 8] >> (l % 8)) & 1;
   }
   hn::StoreU(sum, dd, g.sum);
   HWY_ALIGN double kept_lanes[hn::MaxLanes(dd)];

@@ -77,7 +77,6 @@ void CheckGroup(const Harness& h, const std::vector<Agent>& agents, int trim) {
   std::vector<int> kept(lanes, -1);
   std::vector<double> sum(lanes, -1.5);
   std::vector<double> lane_value(d);
-  std::vector<uint8_t> lane_drop(d);
   std::vector<int> upper(d), lower(d);
   fast::TrimGroup g;
   g.lanes = lanes;
@@ -89,13 +88,12 @@ void CheckGroup(const Harness& h, const std::vector<Agent>& agents, int trim) {
   g.kept = kept.data();
   g.sum = sum.data();
   g.lane_value = lane_value.data();
-  g.lane_drop = lane_drop.data();
   g.scratch = {upper.data(), lower.data()};
   h.path.trim_group(g);
   for (int l = 0; l < lanes; ++l) {
     const std::vector<uint8_t> expected = ReferenceDrop(agents[l], trim);
     std::vector<uint8_t> got(d);
-    for (int q = 0; q < d; ++q) got[q] = drop[q * lanes + l];
+    for (int q = 0; q < d; ++q) got[q] = drop[l * d + q];
     std::string shown;
     for (const double v : agents[l].values) shown += std::to_string(v) + " ";
     ASSERT_EQ(got, expected) << h.path.name << " lanes " << lanes << " lane " << l << " trim "
