@@ -420,8 +420,12 @@ void RunSimulate(const SimulateOptions& o) {
   Outputs out;
   out.selection.steps = scenario.steps;
   out.selection.every = o.every.value_or(1);
-  out.selection.agents = o.agents ? ParseAgentList(*o.agents, scenario.num_agents(), "--agents")
-                                  : AllAgents(scenario.num_agents());
+  // Without an output there is nothing to select (and a list of every
+  // agent would cost 4 bytes per agent).
+  if (!o.csv.empty() || !o.hdf5.empty()) {
+    out.selection.agents = o.agents ? ParseAgentList(*o.agents, scenario.num_agents(), "--agents")
+                                    : AllAgents(scenario.num_agents());
+  }
   // The outputs are opened before any work, so that an unwritable path is
   // refused before a long run rather than after it.
   if (!o.csv.empty()) out.csv = std::make_unique<CsvWriter>(o.csv, "--csv");
