@@ -326,6 +326,46 @@ TEST(SimulateOutputTest, Hdf5HoldsTheCsvValuesWithTheSelection) {
   }
 }
 
+// An adaptive adversary runs on the exact engine and is frozen before the
+// run: the scenario attribute is the frozen, scripted scenario, and rerun
+// from it the fast engine writes the same doubles.
+TEST(SimulateOutputTest, Hdf5ScenarioOfAFrozenAttackReruns) {
+  const std::string adaptive = testing::TempDir() + "constant.json";
+  std::ofstream(adaptive) << R"({"agents": 4, "edges": [[1,2],[2,1],[1,3],[3,1],[1,4],[4,1],
+                                   [2,3],[3,2],[2,4],[4,2],[3,4],[4,3]],
+                                 "T": "1/2", "alpha": 3, "f": 1, "x0": [0, 1, 2, 3],
+                                 "v0": [0, 0, 0, 0], "steps": 12,
+                                 "malicious": {"1": {"strategy": "constant", "value": 7}}})";
+  const std::string first = testing::TempDir() + "frozen-first.h5";
+  const test::ProcessResult r = Simulate({adaptive, "--engine", "fast", "--hdf5", first});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("frozen into positions"), std::string::npos) << r.err;
+  const hid_t file = H5Fopen(first.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const std::string frozen = ReadAttribute(file, "scenario");
+  const Dataset<double> x = ReadDataset<double>(file, "x", H5T_NATIVE_DOUBLE);
+  H5Fclose(file);
+  EXPECT_TRUE(ParseScenario(frozen, "scenario attribute").IsScripted()) << frozen;
+
+  const std::string rerun = testing::TempDir() + "frozen.json";
+  std::ofstream(rerun) << frozen;
+  const std::string second = testing::TempDir() + "frozen-second.h5";
+  const test::ProcessResult again = Simulate({rerun, "--engine", "fast", "--hdf5", second});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.err.find("frozen into positions"), std::string::npos) << again.err;
+  const hid_t file2 = H5Fopen(second.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file2, 0);
+  const Dataset<double> x2 = ReadDataset<double>(file2, "x", H5T_NATIVE_DOUBLE);
+  H5Fclose(file2);
+  ASSERT_EQ(x.values.size(), 13u * 4u);
+  ASSERT_EQ(x2.values.size(), x.values.size());
+  for (size_t q = 0; q < x.values.size(); ++q) {
+    EXPECT_EQ(Bits(x2.values[q]), Bits(x.values[q])) << q;
+  }
+  // The malicious agent held 7 from k = 1 on (x[s][0] is agent 1 at k = s).
+  for (size_t s = 1; s <= 12; ++s) EXPECT_EQ(x.values[s * 4], 7.0) << s;
+}
+
 // Rows are written in groups of 2^22 bytes per dataset: with one agent
 // selected, 524288 rows. 600001 written steps cross a group's end; every
 // value is checked against the CSV.
