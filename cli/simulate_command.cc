@@ -95,7 +95,17 @@ struct SafetyWatch {
   bool inside = true;
   int64_t first_exit = -1;
   int first_exit_agent = -1;
+  // How far outside that agent was then, exact, and on which side.
+  Rational distance;
+  bool below = false;
 };
+
+// The watch of the first exit: normal agent i at the engine's k, at
+// x-hat_i[k] = x (exact) outside `safe`.
+SafetyWatch Exit(int64_t k, int i, const Rational& x, const Interval& safe) {
+  const bool below = x < safe.lo;
+  return {false, k, i, below ? Rational(safe.lo - x) : Rational(x - safe.hi), below};
+}
 
 // The normal agents at the end of a run, exact: the range of their
 // positions x-hat, their initial range, their largest |v|, and a short
@@ -191,10 +201,13 @@ void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const
                "normal agents inside the safety interval{} at every step k = 0..{}: yes\n",
                compared, scenario.steps);
   } else {
+    // The distance tells an exit by a double's rounding (an input such as
+    // 0.1 rounded at the start, a step's roundings) from a real one.
     fmt::print(std::cerr,
                "normal agents inside the safety interval{} at every step: NO (agent {} left it at "
-               "k = {})\n",
-               compared, watch.first_exit_agent + 1, watch.first_exit);
+               "k = {}, {} {} it)\n",
+               compared, watch.first_exit_agent + 1, watch.first_exit, Approx(watch.distance),
+               watch.below ? "below" : "above");
   }
   fmt::print(std::cerr, "final spread of normal positions at k = {}: {}{}\n", scenario.steps,
              Approx(spread), exact ? fmt::format("  ({} bits exact)", BitLength(spread)) : "");
@@ -358,7 +371,14 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
     }
     if (watch.inside) {
       const int outside = check.FirstOutside(engine);
-      if (outside >= 0) watch = {false, engine.k(), outside};
+      if (outside >= 0) {
+        if constexpr (kExact) {
+          watch = Exit(engine.k(), outside, engine.position_hat(outside, engine.k()), safe);
+        } else {
+          watch =
+              Exit(engine.k(), outside, FromDouble(engine.position_hat(outside, engine.k())), safe);
+        }
+      }
     }
     if (writes && out.selection.Writes(engine.k())) writer.Write(engine);
   };

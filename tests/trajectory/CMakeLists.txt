@@ -15,7 +15,8 @@ dpmsr_add_test(NAME trajectory_hdf5_absent_test
                SOURCES hdf5_absent_test.cc ${PROJECT_SOURCE_DIR}/trajectory/hdf5_absent.cc
                LABEL unit LIBS dpmsr::trajectory)
 dpmsr_add_test(NAME simulate_output_test SOURCES simulate_output_test.cc
-               LABEL unit LIBS dpmsr::trajectory dpmsr::optimized dpmsr::test_support fmt::fmt
+               LABEL unit LIBS dpmsr::trajectory dpmsr::optimized dpmsr::reference dpmsr::test_support
+                    fmt::fmt
                     $<$<BOOL:${DPMSR_HAVE_HDF5}>:HDF5::HDF5>)
 target_compile_definitions(simulate_output_test PRIVATE DPMSR_BINARY="$<TARGET_FILE:dpmsr>"
                            DPMSR_TEST_HAVE_HDF5=$<BOOL:${DPMSR_HAVE_HDF5}>)

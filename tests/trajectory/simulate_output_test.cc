@@ -20,6 +20,7 @@
 #include "model/rational.h"
 #include "model/scenario_json.h"
 #include "optimized/fast_engine.h"
+#include "reference/safety_interval.h"
 #include "test_support/child_process.h"
 #include "test_support/examples.h"
 #include "trajectory/hdf5_writer.h"
@@ -121,6 +122,61 @@ TEST(SimulateOutputTest, FastCsvIsTheEngineBitForBit) {
                                            kSteps, FormatSignificant(Rational(*hi - *lo), 10));
     EXPECT_NE(r.err.find(spread), std::string::npos) << spread << r.err;
   }
+}
+
+// The first normal agent and step whose double x-hat is outside S in
+// rationals (FromDouble against the reference's SafetyInterval), with its
+// distance: what the fast engine's summary must name; "" when none is.
+std::string FirstExitByRationals(Scenario scenario) {
+  const Interval safe = SafetyInterval(scenario);
+  FastEngine engine(std::move(scenario));
+  for (;;) {
+    for (int i = 0; i < engine.scenario().num_agents(); ++i) {
+      if (engine.scenario().IsMalicious(i)) continue;
+      const Rational x = FromDouble(engine.position_hat(i, engine.k()));
+      if (x < safe.lo || x > safe.hi) {
+        return fmt::format(
+            "NO (agent {} left it at k = {}, {} {} it)", i + 1, engine.k(),
+            FormatSignificant(x < safe.lo ? Rational(safe.lo - x) : Rational(x - safe.hi), 10),
+            x < safe.lo ? "below" : "above");
+      }
+    }
+    if (engine.k() == engine.scenario().steps) return "";
+    engine.Step();
+  }
+}
+
+// The fast engine's safety verdict is the exact one on its doubles: with
+// initial positions 0.1 + 0.6 m / 2^20, not doubles, the agent at the
+// lower end of S starts below it by the rounding of its x0 (the exact
+// engine stays inside); under the conventional law with a malicious agent
+// at 1000, agents leave S for real (70,000 agents: the check's parallel
+// pass).
+TEST(SimulateOutputTest, FastSafetyVerdictIsExactOnTheDoubles) {
+  const std::string rounded = R"({"graph": {"generator": "k-in", "agents": 1000, "k": 4, "seed": 3},
+      "T": "1/2", "alpha": 3, "f": 1, "steps": 5, "v0": {"generator": "constant", "value": 0},
+      "x0": {"generator": "uniform", "lo": "0.1", "hi": "0.7", "seed": 4}})";
+  const std::string pulled = R"({"graph": {"generator": "k-in", "agents": 70000, "k": 4, "seed": 3},
+      "T": "1/2", "alpha": 3, "f": 1, "steps": 5, "v0": {"generator": "constant", "value": 0},
+      "x0": {"generator": "uniform", "lo": 0, "hi": 1, "seed": 4}, "algorithm": "conventional",
+      "malicious": {"1": {"positions": [1000]}}})";
+  for (const std::string& json : {rounded, pulled}) {
+    const std::string expected = FirstExitByRationals(ParseScenario(json, "test"));
+    ASSERT_NE(expected, "") << json;
+    const std::string path = testing::TempDir() + "verdict.json";
+    std::ofstream(path) << json;
+    const test::ProcessResult r = Simulate({path, "--engine", "fast"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("at every step: " + expected + "\n"), std::string::npos)
+        << expected << "\n"
+        << r.err;
+  }
+  const std::string path = testing::TempDir() + "verdict.json";
+  std::ofstream(path) << rounded;
+  const test::ProcessResult exact = Simulate({path, "--engine", "exact"});
+  EXPECT_NE(exact.err.find("inside the safety interval at every step k = 0..5: yes"),
+            std::string::npos)
+      << exact.err;
 }
 
 // --decimal N with the fast engine is honoured: N significant digits of
