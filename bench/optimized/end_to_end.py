@@ -3,18 +3,19 @@
 
 For each n and thread count, runs the CLI on a generated k-in scenario (the
 fast engine benchmark's: in-degree --degree, f = --f, T = 1/4, alpha = 5,
-x0 uniform in [-1000, 1000], v0 = 0, synchronous) once with --steps 0 (setup:
-reading, generating the graph, converting, the safety interval, the summary)
-and once with --steps K for each output mode, and reports the run loop's
-throughput from the difference of the wall times:
+x0 uniform in [-1000, 1000], v0 = 0, synchronous) with --timing, once per
+output mode, and reports the run loop's throughput as the CLI measures it
+(the `run loop:` line: steps, safety checks and outputs from k = 0 to the
+last byte written, not the reading, setup or summary, whose wall time is
+reported apart as setup_seconds):
 
-  agent_steps_per_second = n K / (t_K - t_0)      (no output)
-  rows_per_second        = n (K + 1) / (t_K - t_0) (--csv FILE, --hdf5 FILE:
-                           the run with its output, every row of k = 0..K)
+  agent_steps_per_second = n K / loop seconds        (no output)
+  rows_per_second        = n (K + 1) / loop seconds  (--csv FILE, --hdf5 FILE:
+                           every row of k = 0..K)
 
-and the peak resident memory of the K-step run. JSON lines on stdout or
---json FILE. Output files go to --out-dir (default: a temporary folder on
-the same disk as /tmp), are deleted after each run.
+and the peak resident memory of the run. The best of --repeat runs. JSON
+lines on stdout or --json FILE. Output files go to --out-dir (default: a
+temporary folder), and are deleted after each run.
 
 Usage: end_to_end.py --dpmsr PATH [--n N ...] [--steps K] [--threads T ...]
                      [--modes none csv hdf5] [--json FILE]
@@ -23,6 +24,7 @@ Usage: end_to_end.py --dpmsr PATH [--n N ...] [--steps K] [--threads T ...]
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -30,8 +32,12 @@ import tempfile
 import time
 
 
+LOOP = re.compile(r"^run loop: \d+ steps of \d+ agents in ([0-9.]+) s", re.MULTILINE)
+
+
 def run(cmd, env):
-    """Wall seconds and peak RSS (bytes) of one run; exits on failure."""
+    """Wall seconds, run loop seconds (--timing) and peak RSS (bytes) of one
+    run; exits on failure."""
     start = time.perf_counter()
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     _, status, usage = os.wait4(proc.pid, 0)
@@ -42,7 +48,10 @@ def run(cmd, env):
     if proc.returncode != 0:
         sys.stderr.write(err)
         sys.exit("error: %s: exit %d" % (" ".join(cmd), proc.returncode))
-    return seconds, usage.ru_maxrss * 1024
+    loop = LOOP.search(err)
+    if not loop:
+        sys.exit("error: %s printed no 'run loop:' line:\n%s" % (" ".join(cmd), err))
+    return seconds, float(loop.group(1)), usage.ru_maxrss * 1024
 
 
 def main():
@@ -85,24 +94,22 @@ def main():
                            "steps": args.steps}, fh)
             for threads in args.threads:
                 env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="passive")
-                base = [args.dpmsr, "simulate", scenario, "--engine", "fast"]
-                setup = min(run(base + ["--steps", "0"], env)[0] for _ in range(args.repeat))
+                base = [args.dpmsr, "simulate", scenario, "--engine", "fast", "--timing"]
                 for mode in args.modes:
                     target = os.path.join(tmp, "out." + ("h5" if mode == "hdf5" else "csv"))
                     extra = [] if mode == "none" else ["--" + mode, target]
-                    best, rss, size = float("inf"), 0, 0
+                    wall, loop, rss, size = 0, float("inf"), 0, 0
                     for _ in range(args.repeat):
-                        seconds, peak = run(base + extra, env)
-                        if seconds < best:
-                            best, rss = seconds, peak
+                        seconds, loop_seconds, peak = run(base + extra, env)
+                        if loop_seconds < loop:
+                            wall, loop, rss = seconds, loop_seconds, peak
                         if mode != "none":
                             size = os.path.getsize(target)
                             os.remove(target)
-                    loop = best - setup
                     record = {"implementation": "dpmsr simulate --engine fast", "n": n,
                               "degree": args.degree, "f": args.f, "steps": args.steps,
-                              "threads": threads, "output": mode, "setup_seconds": setup,
-                              "seconds": best, "loop_seconds": loop, "peak_rss_bytes": rss,
+                              "threads": threads, "output": mode, "setup_seconds": wall - loop,
+                              "seconds": wall, "loop_seconds": loop, "peak_rss_bytes": rss,
                               "agent_steps_per_second": n * args.steps / loop}
                     if mode != "none":
                         record["rows_per_second"] = n * (args.steps + 1) / loop
