@@ -18,7 +18,9 @@
 // foreach_target.h must precede highway.h.
 #include <hwy/highway.h>
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -71,6 +73,11 @@ void TrimGroupFixed(const fast::TrimGroup& g) {
   const V one = hn::Set(dd, 1.0);
   V sum = hn::Zero(dd), kept = hn::Zero(dd), up_marked = hn::Zero(dd), lo_marked = hn::Zero(dd);
   uint8_t* const drop = g.drop;
+  // Lane flags fit a byte of mask bits (StoreMaskBits) per value.
+  // Little-endian: byte k of the word below is the flag of value q0 + k.
+  static_assert(hn::MaxLanes(hn::ScalableTag<double>()) <= 8);
+  static_assert(std::endian::native == std::endian::little);
+  uint64_t drop_word = 0;
   for (int q = 0; q < d; ++q) {
     const V v = hn::LoadU(dd, value + q * lanes);
     const auto up = hn::Ge(v, upper);
@@ -82,7 +89,19 @@ void TrimGroupFixed(const fast::TrimGroup& g) {
     kept = hn::Add(kept, hn::IfThenZeroElse(dropped, one));
     uint8_t bits[8] = {};
     hn::StoreMaskBits(dd, dropped, bits);
-    for (size_t l = 0; l < lanes; ++l) drop[l * d + q] = (bits[l / 8] >> (l % 8)) & 1;
+    // Eight q at a time, the mask bytes side by side in a word: bit l of
+    // each byte is lane l's flag, so (word >> l) & 0x0101... is lane l's
+    // eight flags as bytes, in list order, stored at once (one shift, one
+    // and, one store per lane and eight values, instead of eight of each).
+    drop_word |= uint64_t{bits[0]} << (8 * (q % 8));
+    if (q % 8 == 7 || q == d - 1) {
+      const int q0 = q - q % 8;
+      for (size_t l = 0; l < lanes; ++l) {
+        const uint64_t flags = (drop_word >> l) & 0x0101010101010101u;
+        std::memcpy(drop + l * d + q0, &flags, q - q0 + 1);
+      }
+      drop_word = 0;
+    }
   }
   hn::StoreU(sum, dd, g.sum);
   HWY_ALIGN double kept_lanes[hn::MaxLanes(dd)];
