@@ -7,7 +7,8 @@
 //   BM_FastEnginePath/n/async/path/k/f   the same on one kernel path
 //                           (index into AvailableKernelPaths(): 0 scalar,
 //                           then the Highway targets, best first; its name is
-//                           the label) at in-degree k with f (10/2, 20/5)
+//                           the label) at in-degree k with f (10/2,
+//                           synchronous for n = 10^3..10^7; 20/5)
 //   BM_Roofline/n           gather the same neighbour positions through the
 //                           same CSR arrays and sum them: the memory-bound
 //                           floor of any step
@@ -114,7 +115,8 @@ void BM_FastEnginePath(benchmark::State& state) {
   TimeSteps(state, engine);
 }
 BENCHMARK(BM_FastEnginePath)
-    ->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1, 2, 3, 4}, {10}, {2}})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000, 10000000}, {0}, {0, 1, 2, 3, 4}, {10}, {2}})
+    ->ArgsProduct({{100000, 1000000}, {1}, {0, 1, 2, 3, 4}, {10}, {2}})
     ->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1, 2, 3, 4}, {20}, {5}})
     ->ArgNames({"n", "async", "path", "k", "f"})
     ->Unit(benchmark::kMillisecond)
@@ -136,6 +138,7 @@ BENCHMARK(BM_Roofline)
     ->Arg(10000)
     ->Arg(100000)
     ->Arg(1000000)
+    ->Arg(10000000)
     ->ArgName("n")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -17,7 +17,9 @@ figures and each target with its measured value and verdict.
 
 Usage: throughput_report.py --build BUILD [--plot OUT.svg] [--quick]
        throughput_report.py --from RESULTS.json [--plot OUT.svg]
---quick: n up to 10^5 and one repetition, to try the script.
+--quick: n up to 10^5 and one run of each end-to-end case, to try the
+script. Each benchmark is one Google Benchmark run (its iterations over at
+least 0.5 s), not repetitions: the whole report takes about 12 minutes.
 """
 
 import argparse
@@ -65,14 +67,22 @@ def collect(args):
         if not os.access(path, os.X_OK):
             sys.exit("error: --build: %s is not built" % path)
     ns = [n for n in NS if n <= (10**5 if args.quick else NS[-1])]
-    reps = [] if args.quick else ["--benchmark_repetitions=3",
-                                  "--benchmark_report_aggregates_only=true"]
-    n_re = "|".join(str(n) for n in ns)
-    engine_filter = "BM_(FastEnginePath|Roofline|Naive)/n:(%s)(/|$)" % n_re
+    small = "|".join(str(n) for n in ns if n <= 10**6)
+    # One thread: every path, the roofline and the naive baseline up to 10^6;
+    # two threads: the scalar and the best path (paths 0 and 1); 10^7 on
+    # both with those two paths (its setup alone takes tens of seconds).
+    runs = [(1, "BM_(FastEnginePath/n:(%s)/|Roofline/n:(%s)$|Naive/)" % (small, small)),
+            (2, "BM_(FastEnginePath/n:(%s)/async:./path:[01]/|Roofline/n:(%s)$)" % (small, small))]
+    if not args.quick:
+        big = "BM_(FastEnginePath/n:10000000/async:0/path:[01]/|Roofline/n:10000000$)"
+        runs += [(1, big), (2, big)]
     raw = {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
            "machine": platform.node(), "engine": {}}
-    for threads in (1, 2):
-        raw["engine"][str(threads)] = bench_json(bench, threads, engine_filter, reps)
+    for threads, filt in runs:
+        data = bench_json(bench, threads, filt, [])
+        merged = raw["engine"].setdefault(str(threads), {"context": data["context"],
+                                                         "benchmarks": []})
+        merged["benchmarks"] += data["benchmarks"]
     raw["numpy"] = json_lines(["/usr/bin/python3", os.path.join(HERE, "numpy_step.py"), "bench",
                                "--n"] + [str(n) for n in ns if n <= 10**6])
     raw["end_to_end"] = json_lines(
