@@ -46,6 +46,7 @@
 #include "model/scenario.h"
 #include "optimized/huge_page_allocator.h"
 #include "optimized/kernel_path.h"
+#include "optimized/line_aligned_allocator.h"
 
 namespace dpmsr {
 
@@ -213,16 +214,18 @@ class FastEngine {
 
   // Per-thread scratch of size max in-degree (group_*: times the lanes),
   // allocated in the constructor.
+  // Each buffer on lines of its own (optimized/line_aligned_allocator.h):
+  // threads store into their scratch at every agent.
   struct Scratch {
-    std::vector<double> value;
-    std::vector<int> slot;
-    std::vector<int> upper, lower;
-    std::vector<uint8_t> drop;
+    fast::LineAlignedVector<double> value;
+    fast::LineAlignedVector<int> slot;
+    fast::LineAlignedVector<int> upper, lower;
+    fast::LineAlignedVector<uint8_t> drop;
     // A group's values and decisions transposed, [q * lanes + l].
-    std::vector<double> group_value;
-    std::vector<uint8_t> group_drop;
-    std::vector<double> group_own, group_sum, group_held_sum, group_held_weight;
-    std::vector<int> group_kept;
+    fast::LineAlignedVector<double> group_value;
+    fast::LineAlignedVector<uint8_t> group_drop;
+    fast::LineAlignedVector<double> group_own, group_sum, group_held_sum, group_held_weight;
+    fast::LineAlignedVector<int> group_kept;
   };
   std::vector<Scratch> scratch_;
   mutable std::vector<int> ignored_scratch_;
