@@ -107,6 +107,8 @@ PY
     build release
     bench/run_benchmarks.sh build/release
     bench/adversaries/attack_bench.sh build/release/cli/dpmsr
+    /usr/bin/python3 bench/optimized/throughput_report.py --build build/release \
+      --plot docs/benchmarks-throughput.svg
     ;;
   *)
     echo "usage: $0 main|test|bench|check-format|reproduction-docs" >&2

@@ -71,10 +71,10 @@ def collect(args):
     # One thread: every path, the roofline and the naive baseline up to 10^6;
     # two threads: the scalar and the best path (paths 0 and 1); 10^7 on
     # both with those two paths (its setup alone takes tens of seconds).
-    runs = [(1, "BM_(FastEnginePath/n:(%s)/|Roofline/n:(%s)$|Naive/)" % (small, small)),
-            (2, "BM_(FastEnginePath/n:(%s)/async:./path:[01]/|Roofline/n:(%s)$)" % (small, small))]
+    runs = [(1, "BM_(FastEnginePath/n:(%s)/|Roofline/n:(%s)/|Naive/)" % (small, small)),
+            (2, "BM_(FastEnginePath/n:(%s)/async:./path:[01]/|Roofline/n:(%s)/)" % (small, small))]
     if not args.quick:
-        big = "BM_(FastEnginePath/n:10000000/async:0/path:[01]/|Roofline/n:10000000$)"
+        big = "BM_(FastEnginePath/n:10000000/async:0/path:[01]/|Roofline/n:10000000/)"
         runs += [(1, big), (2, big)]
     raw = {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
            "machine": platform.node(), "engine": {}}
@@ -104,7 +104,8 @@ def rates(data):
         kind = b.get("aggregate_name", "")
         if kind not in ("", "median"):
             continue
-        name = b.get("run_name", b["name"])
+        # UseRealTime() appends /real_time to every name.
+        name = b.get("run_name", b["name"]).removesuffix("/real_time")
         out[name] = (b["agent_steps_per_s"], b.get("label", ""), b.get("roofline_ratio"))
     return out
 
@@ -202,10 +203,6 @@ def report(raw):
             key = (threads,) + tuple(int(g) for g in m.groups())
             if key not in best or rate > best[key][0]:
                 best[key] = (rate, label, ratio)
-
-    def roof(threads, n):
-        r = table.get((threads, "BM_Roofline/n:%d" % n))
-        return r[0] if r else None
 
     print("\n| target | measured | met |\n|---|---|---|")
 
