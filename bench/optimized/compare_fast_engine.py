@@ -13,12 +13,13 @@ the roofline kernel of NEW. Standard library only.
 """
 import glob
 import json
-import math
 import os
 import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import throughput_report  # noqa: E402  (the SVG plot, shared)
 RESULTS = os.path.join(HERE, "..", "results")
 
 
@@ -46,7 +47,6 @@ def plot(rates, out):
     series = {"engine, synchronous": r"BM_FastEngine/n:(\d+)/async:0",
               "engine, asynchronous (tau = 5)": r"BM_FastEngine/n:(\d+)/async:1",
               "roofline (gather and sum)": r"BM_Roofline/n:(\d+)"}
-    colours = ["#1f77b4", "#ff7f0e", "#2ca02c"]
     points = {}
     for label, pattern in series.items():
         pts = []
@@ -54,52 +54,11 @@ def plot(rates, out):
             m = re.match(pattern + r"(/|$)", name)
             if m:
                 pts.append((int(m.group(1)), rate))
-        points[label] = sorted(pts)
-    all_pts = [p for pts in points.values() for p in pts]
-    if not all_pts:
+        if pts:
+            points[label] = sorted(pts)
+    if not points:
         sys.exit("no BM_FastEngine/BM_Roofline results to plot")
-    w, h, left, bottom, top, right = 640, 400, 80, 50, 20, 230
-    xs = [math.log10(n) for n, _ in all_pts]
-    ys = [math.log10(r) for _, r in all_pts]
-    x0, x1 = math.floor(min(xs)), math.ceil(max(xs))
-    y0, y1 = math.floor(min(ys)), math.ceil(max(ys))
-    if x1 == x0:
-        x1 += 1
-    if y1 == y0:
-        y1 += 1
-
-    def px(n):
-        return left + (math.log10(n) - x0) / (x1 - x0) * (w - left - right)
-
-    def py(r):
-        return h - bottom - (math.log10(r) - y0) / (y1 - y0) * (h - bottom - top)
-
-    svg = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
-           'font-size="12">' % (w, h), '<rect width="100%" height="100%" fill="white"/>']
-    for e in range(x0, x1 + 1):
-        x = px(10 ** e)
-        svg.append('<line x1="%.1f" y1="%d" x2="%.1f" y2="%d" stroke="#ddd"/>' % (x, top, x, h - bottom))
-        svg.append('<text x="%.1f" y="%d" text-anchor="middle">1e%d</text>' % (x, h - bottom + 18, e))
-    for e in range(y0, y1 + 1):
-        y = py(10 ** e)
-        svg.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (left, y, w - right, y))
-        svg.append('<text x="%d" y="%.1f" text-anchor="end">1e%d</text>' % (left - 6, y + 4, e))
-    svg.append('<text x="%d" y="%d" text-anchor="middle">agents n</text>' % ((left + w - right) / 2, h - 12))
-    svg.append('<text x="16" y="%d" transform="rotate(-90 16 %d)" text-anchor="middle">agent-steps per second'
-               '</text>' % ((top + h - bottom) / 2, (top + h - bottom) / 2))
-    for k, (label, pts) in enumerate(points.items()):
-        c = colours[k]
-        if len(pts) > 1:
-            svg.append('<polyline fill="none" stroke="%s" stroke-width="2" points="%s"/>' %
-                       (c, " ".join("%.1f,%.1f" % (px(n), py(r)) for n, r in pts)))
-        for n, r in pts:
-            svg.append('<circle cx="%.1f" cy="%.1f" r="3" fill="%s"/>' % (px(n), py(r), c))
-        svg.append('<rect x="%d" y="%d" width="12" height="12" fill="%s"/>' % (w - right + 12, top + 10 + 20 * k, c))
-        svg.append('<text x="%d" y="%d">%s</text>' % (w - right + 30, top + 21 + 20 * k, label))
-    svg.append("</svg>")
-    with open(out, "w") as f:
-        f.write("\n".join(svg) + "\n")
-    print("plot written to", out)
+    throughput_report.plot(points, out, "agents n (in-degree 10, f = 2)")
 
 
 def main(argv):

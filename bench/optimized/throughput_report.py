@@ -135,7 +135,8 @@ def series(raw):
     return {k: sorted(v) for k, v in lines.items()}
 
 
-def plot(lines, out):
+def plot(lines, out, xlabel="agents n (in-degree 10, f = 2, synchronous)"):
+    """An SVG of agent-steps/s against n, log-log: one line per series."""
     palette = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939", "#8c6d31", "#843c39"]
     pts = [p for v in lines.values() for p in v]
@@ -163,8 +164,8 @@ def plot(lines, out):
         y = py(10**e)
         svg.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (left, y, w - right, y))
         svg.append('<text x="%d" y="%.1f" text-anchor="end">1e%d</text>' % (left - 6, y + 4, e))
-    svg.append('<text x="%d" y="%d" text-anchor="middle">agents n (in-degree 10, f = 2, '
-               'synchronous)</text>' % ((left + w - right) / 2, h - 12))
+    svg.append('<text x="%d" y="%d" text-anchor="middle">%s</text>' %
+               ((left + w - right) / 2, h - 12, xlabel))
     svg.append('<text x="16" y="%d" transform="rotate(-90 16 %d)" text-anchor="middle">'
                'agent-steps per second</text>' % ((top + h - bottom) / 2, (top + h - bottom) / 2))
     for k, (label, points) in enumerate(sorted(lines.items())):
