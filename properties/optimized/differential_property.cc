@@ -11,10 +11,10 @@
 // other path (optimized/kernel_path.h: scalar and each Highway target) must
 // give that engine's trajectory bit for bit (positions, velocities, update
 // flags, trimming decisions at every step), so each path agrees with the
-// exact engine as the default one does. (Not in the asynchronous property:
-// its omissions, G0[k] and explicit weights keep most of its scenarios off
-// the vector path; the large-trims property is asynchronous half of the
-// time, on the vector path.) The large-trims property draws
+// exact engine as the default one does. Every property checks it; in the
+// asynchronous one, omissions, G0[k] and explicit weights keep most
+// scenarios on the scalar path (the large-trims property is asynchronous
+// half of the time, on the vector path). The large-trims property draws
 // graphs whose agents share in-degrees in aligned groups of 8 (a vector
 // group on every target: 8, 4 or 2 lanes) with f up to 5, so that the
 // vector path and every trim of the threshold kernel are reached.
@@ -95,8 +95,8 @@ int64_t CheckEveryPath(const Scenario& s, const std::string& property) {
   return vector_agent_steps;
 }
 
-// every_path: also CheckEveryPath.
-void Check(const Scenario& s, const char* name, bool every_path) {
+// The differential check against the exact engine, then CheckEveryPath.
+void Check(const Scenario& s, const char* name) {
   const DifferentialResult r = RunDifferential(s);
   RC_CLASSIFY(r.outcome == DifferentialResult::Outcome::kNearTie, "near tie");
   RC_LOG() << r.message << "\n";
@@ -112,14 +112,13 @@ void Check(const Scenario& s, const char* name, bool every_path) {
   t.steps += r.steps_compared;
   t.max_error = std::max(t.max_error, r.max_position_error);
   t.max_bound = std::max(t.max_bound, r.final_position_bound);
-  if (every_path)
-    t.vector_agent_steps += CheckEveryPath(s, std::string("fast-engine-paths-") + name);
+  t.vector_agent_steps += CheckEveryPath(s, std::string("fast-engine-paths-") + name);
 }
 
 RC_GTEST_PROP(FastEngineDifferential, Synchronous, ()) {
   ScenarioShape shape;
   shape.max_steps = 30;
-  Check(*FullSize(shape), kNames[0], true);
+  Check(*FullSize(shape), kNames[0]);
 }
 
 RC_GTEST_PROP(FastEngineDifferential, AsynchronousDelaysOmissionsTimeVarying, ()) {
@@ -127,7 +126,7 @@ RC_GTEST_PROP(FastEngineDifferential, AsynchronousDelaysOmissionsTimeVarying, ()
   shape.max_steps = 30;
   shape.asynchronous = true;
   shape.time_varying = true;
-  Check(*FullSize(shape), kNames[1], false);
+  Check(*FullSize(shape), kNames[1]);
 }
 
 // Equal positions and exact zeros everywhere: positions from {-1, 0, 1},
@@ -145,7 +144,7 @@ RC_GTEST_PROP(FastEngineDifferential, TieHeavy, ()) {
   for (MaliciousAgent& m : s.malicious) {
     for (Rational& p : m.positions) p = *rc::gen::element(-1, 0, 1);
   }
-  Check(s, kNames[2], true);
+  Check(s, kNames[2]);
 }
 
 // f up to 5 and in-degrees up to n - 1 = 15 in groups of equal degree:
@@ -160,7 +159,7 @@ RC_GTEST_PROP(FastEngineDifferential, LargeTrimsEveryPath, ()) {
   shape.max_f = 5;
   shape.group_lanes = 8;
   shape.asynchronous = *rc::gen::arbitrary<bool>();
-  Check(*FullSize(shape), kNames[3], true);
+  Check(*FullSize(shape), kNames[3]);
 }
 
 TEST(FastEngineDifferential, ReportNearTies) {
