@@ -261,18 +261,18 @@ class SafetyCheck {
   }
   int FirstOutside(const FastEngine& engine) const {
     const int n = static_cast<int>(malicious_.size());
-    const int64_t k = engine.k();
+    const double* const x = engine.positions_hat().data();
     // One pass without a branch per agent, across the engine's threads
     // for a large network (the pass costs about an eighth of a step); the
     // agent is looked for only when some agent is outside.
     bool inside = true;
 #pragma omp parallel for schedule(static) reduction(&& : inside) if (n > 65536)
     for (int i = 0; i < n; ++i) {
-      inside = inside && (bounds_.Contains(engine.position_hat(i, k)) || malicious_[i] != 0);
+      inside = inside && (bounds_.Contains(x[i]) || malicious_[i] != 0);
     }
     if (inside) return -1;
     for (int i = 0; i < n; ++i) {
-      if (!malicious_[i] && !bounds_.Contains(engine.position_hat(i, k))) return i;
+      if (!malicious_[i] && !bounds_.Contains(x[i])) return i;
     }
     return -1;
   }

@@ -40,6 +40,7 @@
 #define DPMSR_OPTIMIZED_FAST_ENGINE_H_
 
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -87,6 +88,12 @@ class FastEngine {
   // x-hat_i[time] for time in [k - tau - 1, k] and time >= -tau (times
   // before 0 come from z[0]).
   double position_hat(int i, int64_t time) const;
+  // x-hat_i[k] of every agent at the current k (one row of the ring): for
+  // passes over all agents, which position_hat would make pay a ring index
+  // (two integer divisions) per agent. Valid until the next Step().
+  std::span<const double> positions_hat() const {
+    return {ring_.data() + RingIndex(k_) * n_, static_cast<size_t>(n_)};
+  }
 
   // Whether agent i sampled and trimmed at time k-1 (an update time).
   bool updated_last_step(int i) const { return updated_[i] != 0; }
