@@ -56,6 +56,26 @@ std::string PairText(const RobustnessPair& p) {
                      fmt::join(OneBased(p.x1), ","), p.r, fmt::join(OneBased(p.x2), ","));
 }
 
+nlohmann::ordered_json ProofJson(const RobustnessProof& p) {
+  nlohmann::ordered_json j = {{"condition", ProofKindName(p.kind)}, {"r", p.r}};
+  if (p.kind == RobustnessProof::Kind::kPercolatingSeed) j["seed"] = OneBased(p.seed);
+  return j;
+}
+
+// What the proof shows, for a graph of n agents.
+std::string ProofText(const RobustnessProof& p, int n) {
+  if (p.kind == RobustnessProof::Kind::kMinInDegree) {
+    return fmt::format(
+        "(r,s)-robust for r <= {} and every s: every agent has at least "
+        "floor(n/2) + {} - 1 = {} in-neighbours (minimum in-degree)",
+        p.r, p.r, n / 2 + p.r - 1);
+  }
+  return fmt::format(
+      "{}-robust, hence (r,s)-robust for r + s - 1 <= {}: every {} of the seed "
+      "{{{}}} close to all agents (percolating seed)",
+      p.r, p.r, p.r, fmt::join(OneBased(p.seed), ","));
+}
+
 RobustnessOptions MakeOptions(const CliOptions& o) {
   RobustnessOptions ro;
   ro.algorithm = ParseRobustnessAlgorithm(o.algorithm);
@@ -85,6 +105,7 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
     j["robust"] = d.verdict == Verdict::kUndecided ? nlohmann::json(nullptr)
                                                    : nlohmann::json(d.verdict == Verdict::kRobust);
     if (o.certificate && d.certificate) j["certificate"] = PairJson(*d.certificate);
+    if (o.certificate && d.proof) j["proof"] = ProofJson(*d.proof);
     std::cout << j.dump() << "\n";
     return;
   }
@@ -96,6 +117,9 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
              seconds);
   if (o.certificate && d.certificate) {
     fmt::print("  certificate: {}\n", PairText(*d.certificate));
+  }
+  if (o.certificate && d.proof) {
+    fmt::print("  proof: {}\n", ProofText(*d.proof, g.num_agents()));
   }
 }
 
@@ -115,6 +139,9 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
         if (p.witness[r - 1]) certs[std::to_string(r)] = PairJson(*p.witness[r - 1]);
       }
       j["certificates"] = certs;
+      Ordered proofs = Ordered::array();
+      for (const RobustnessProof& proof : p.proofs) proofs.push_back(ProofJson(proof));
+      j["proofs"] = proofs;
     }
     j["edges"] = g.num_edges();
     Ordered prof = Ordered::object();
@@ -150,6 +177,9 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
         seconds);
   }
   if (o.certificate) {
+    for (const RobustnessProof& proof : p.proofs) {
+      fmt::print("  proof: {}\n", ProofText(proof, g.num_agents()));
+    }
     for (int r = 1; r <= rmax; ++r) {
       if (p.witness[r - 1]) {
         fmt::print("  r = {}: not ({},{})-robust: {}\n", r, r, p.s_upper[r - 1] + 1,
@@ -233,10 +263,11 @@ void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
                 "largest s for each r = 1..ceil(n/2) and the largest r (default)");
   AddGraphInputOptions(cmd, &o->input, "scenario, edgelist, graph6 or digraph6");
   cmd->add_flag("--certificate", o->certificate,
-                "print a violating pair (S1, S2) with X^r_S1, X^r_S2");
+                "print a violating pair (S1, S2) with X^r_S1, X^r_S2, and the "
+                "sufficient conditions that proved robustness without search");
   cmd->add_option("--algorithm", o->algorithm,
-                  fmt::format("portfolio (default: bnb and sat side by side, "
-                              "n <= {}), bnb (n <= {}), sat (n <= {}) or "
+                  fmt::format("portfolio (default: sufficient conditions, then bnb and "
+                              "sat side by side, n <= {}), bnb (n <= {}), sat (n <= {}) or "
                               "exhaustive (n <= {})",
                               kMaxSat, kMaxBranchAndBound, kMaxSat, kMaxExhaustive));
   cmd->add_option("--time-limit", o->time_limit,

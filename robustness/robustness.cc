@@ -48,6 +48,10 @@ SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
 
 int MaxProfileR(int n) { return (n + 1) / 2; }
 
+bool UsesProofs(const RobustnessOptions& o) {
+  return o.algorithm == RobustnessAlgorithm::kPortfolio && o.proof_work > 0;
+}
+
 }  // namespace
 
 std::string_view AlgorithmName(RobustnessAlgorithm a) {
@@ -134,9 +138,21 @@ RobustnessDecision DecideRobustness(const Digraph& g, int r, int s, const Robust
                                       "agents), got {}",
                                       g.num_agents(), s));
   }
+  RobustnessDecision d;
+  if (UsesProofs(o)) {
+    // (r,s) follows from (r+s-1)-robustness (Lemma `lemma:robust graphs`).
+    std::optional<RobustnessProof> proof = MinInDegreeProof(g);
+    if (!proof || ProvenS(*proof, r, g.num_agents()) < s) {
+      proof = FindPercolatingSeed(g, r + s - 1, o.proof_work, o.deadline);
+    }
+    if (proof) {
+      d.verdict = Verdict::kRobust;
+      d.proof = std::move(proof);
+      return d;
+    }
+  }
   CheckSize(g, o.algorithm);
   SearchResult res = Search(g, r, s, /*first_only=*/true, o);
-  RobustnessDecision d;
   if (res.best) {
     d.verdict = Verdict::kNotRobust;
     d.certificate = std::move(res.best);
@@ -167,7 +183,7 @@ MinCostResult MinAdmissibleCost(const Digraph& g, int r, const RobustnessOptions
 bool RobustnessProfile::complete() const { return s_lower == s_upper; }
 
 RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
-  CheckSize(g, o.algorithm);
+  if (!UsesProofs(o)) CheckSize(g, o.algorithm);
   const int n = g.num_agents();
   const int rmax = MaxProfileR(n);
   RobustnessProfile p;
@@ -175,6 +191,16 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
   p.s_lower.assign(rmax, 0);
   p.s_upper.assign(rmax, n);
   p.witness.assign(rmax, std::nullopt);
+  if (UsesProofs(o)) {
+    p.proofs = ProveRobustness(g, o.proof_work, o.deadline);
+    for (const RobustnessProof& proof : p.proofs) {
+      for (int r = 1; r <= rmax; ++r) {
+        p.s_lower[r - 1] = std::max(p.s_lower[r - 1], ProvenS(proof, r, n));
+      }
+    }
+    // The searches' size limit applies once some entry needs a search.
+    if (std::ranges::any_of(p.s_lower, [n](int s) { return s < n; })) CheckSize(g, o.algorithm);
+  }
   if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
     // The baseline computes every r on its own.
     for (int r = 1; r <= rmax; ++r) {
@@ -190,6 +216,7 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
     // 0 for r is one for every larger r (X^{r+1}_S is a subset of X^r_S), so
     // the first r that fails settles all the larger ones.
     for (int r = 1; r <= rmax; ++r) {
+      if (p.s_lower[r - 1] >= 1) continue;  // proved without search
       SearchResult res = Search(g, r, 1, /*first_only=*/true, o);
       if (res.best) {
         for (int q = r; q <= rmax; ++q) {
@@ -226,7 +253,7 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
         p.witness[i] = std::move(prev);
         p.s_upper[i] = bound;
       }
-      if (res.complete) p.s_lower[i] = p.s_upper[i];
+      if (res.complete || p.s_upper[i] <= p.s_lower[i]) p.s_lower[i] = p.s_upper[i];
     }
   }
   // r-robust iff s_max(r) >= 1; refuting r refutes every larger r.
@@ -238,10 +265,21 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
 }
 
 MaxRResult MaxRobustness(const Digraph& g, const RobustnessOptions& o) {
-  CheckSize(g, o.algorithm);
   const int rmax = MaxProfileR(g.num_agents());
+  // The thresholds the sufficient conditions prove need no search.
+  int proven = 0;
+  if (UsesProofs(o)) {
+    for (const RobustnessProof& proof : ProveRobustness(g, o.proof_work, o.deadline)) {
+      proven = std::max(proven, proof.r);
+    }
+  }
   MaxRResult m;
-  for (int r = 1; r <= rmax; ++r) {
+  if (proven >= rmax) {
+    m.lower = m.upper = rmax;
+    return m;
+  }
+  CheckSize(g, o.algorithm);
+  for (int r = proven + 1; r <= rmax; ++r) {
     RobustnessDecision d = DecideRobustness(g, r, 1, o);
     if (d.verdict == Verdict::kNotRobust) {
       m.lower = m.upper = r - 1;

@@ -24,19 +24,23 @@
 //    (branch_and_bound.h and docs/robustness.md), n <= kMaxBranchAndBound;
 //  * kSat: the same search as a propositional formula decided by the CDCL
 //    solver CaDiCaL (sat_search.h), n <= kMaxSat and a clause budget;
-//  * kPortfolio (the default): the branch and bound alone for a moment,
-//    then both it and the SAT search on two threads, sharing the incumbent;
-//    the first to finish answers (portfolio.h says why).
+//  * kPortfolio (the default): first the sufficient conditions of
+//    sufficient_conditions.h, which prove robustness in polynomial time
+//    where the structure allows it; then the branch and bound alone for a
+//    moment, then both it and the SAT search on two threads, sharing the
+//    incumbent; the first to finish answers (portfolio.h says why).
 #ifndef DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 #define DPMSR_ROBUSTNESS_ROBUSTNESS_H_
 
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "model/digraph.h"
+#include "robustness/sufficient_conditions.h"
 
 namespace dpmsr {
 
@@ -89,6 +93,10 @@ struct RobustnessOptions {
   // sets (local_search.h) that runs on threshold searches after the solo
   // phase, before the exact searches (0: none).
   int local_search_steps_per_agent = 100;
+  // kPortfolio: elementary steps (about 1 ns each) the search for a
+  // percolating seed may take for each r (sufficient_conditions.h; 0: no
+  // sufficient conditions at all).
+  int64_t proof_work = 100'000'000;
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -99,6 +107,8 @@ enum class Verdict { kRobust, kNotRobust, kUndecided };
 struct RobustnessDecision {
   Verdict verdict = Verdict::kUndecided;
   std::optional<RobustnessPair> certificate;  // set iff kNotRobust
+  // Set when a sufficient condition proved kRobust (kPortfolio only).
+  std::optional<RobustnessProof> proof;
 };
 
 // Is g (r,s)-robust? Requires 1 <= r and 1 <= s <= n (throws InputError
@@ -131,6 +141,9 @@ struct RobustnessProfile {
   int num_agents = 0;
   std::vector<int> s_lower, s_upper;
   std::vector<std::optional<RobustnessPair>> witness;  // cost == s_upper
+  // kPortfolio: the sufficient conditions that proved lower bounds (each
+  // s_lower[r-1] >= ProvenS of each), before any search.
+  std::vector<RobustnessProof> proofs;
   int max_r_lower = 0, max_r_upper = 0;
   bool complete() const;
 };

@@ -3,7 +3,8 @@
 // properties/robustness/robustness_properties.cc) compare with the
 // exhaustive baseline. The portfolio runs with both searches on threads from
 // the start (solo_seconds = 0), so their sharing is exercised, in each of its
-// pairings.
+// pairings: without the sufficient conditions (proof_work = 0), so that the
+// searches answer every question, and once with them first, as by default.
 #ifndef DPMSR_TEST_SUPPORT_ALGORITHM_VARIANTS_H_
 #define DPMSR_TEST_SUPPORT_ALGORITHM_VARIANTS_H_
 
@@ -20,7 +21,7 @@ struct AlgorithmVariant {
 };
 
 inline std::vector<AlgorithmVariant> AlgorithmVariants() {
-  std::vector<AlgorithmVariant> v(5);
+  std::vector<AlgorithmVariant> v(6);
   v[0].name = "bnb";
   v[0].options.algorithm = RobustnessAlgorithm::kBranchAndBound;
   v[1].name = "sat";
@@ -28,6 +29,7 @@ inline std::vector<AlgorithmVariant> AlgorithmVariants() {
   v[2].name = "portfolio (bnb + sat)";
   v[2].options.algorithm = RobustnessAlgorithm::kPortfolio;
   v[2].options.solo_seconds = 0;
+  v[2].options.proof_work = 0;
   // The large-graph pairing, plain and saturated SAT, without the local
   // search, so that every pair comes from the exact searches.
   v[3].name = "portfolio (plain + saturated sat)";
@@ -37,6 +39,9 @@ inline std::vector<AlgorithmVariant> AlgorithmVariants() {
   v[4].name = "portfolio (two bnb workers)";
   v[4].options = v[2].options;
   v[4].options.sat_partner_seconds = 0;
+  v[5].name = "portfolio (sufficient conditions, then bnb + sat)";
+  v[5].options.algorithm = RobustnessAlgorithm::kPortfolio;
+  v[5].options.solo_seconds = 0;
   return v;
 }
 

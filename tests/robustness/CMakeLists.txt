@@ -1,7 +1,10 @@
-# Robustness tests: hand-checked profiles, the local search, graph formats,
+# Robustness tests: hand-checked profiles, the sufficient conditions, the
+# local search, graph formats,
 # the exporters against CBC and clasp, the paper's claims, the CLI, and the
 # exhaustive agreement on every small graph nauty generates.
 dpmsr_add_test(NAME robustness_test SOURCES robustness_test.cc
+               LABEL unit LIBS dpmsr::robustness)
+dpmsr_add_test(NAME robustness_sufficient_conditions_test SOURCES sufficient_conditions_test.cc
                LABEL unit LIBS dpmsr::robustness)
 dpmsr_add_test(NAME robustness_local_search_test SOURCES local_search_test.cc
                LABEL unit LIBS dpmsr::robustness)

@@ -5,8 +5,12 @@
 // read as symmetric digraphs) and on the 9608 digraphs of
 // `nauty-geng 5 | nauty-directg`; every witness must pass the independent
 // certificate checker; the Lemma's inequalities between profile entries are
-// checked on every graph too. Graph counts: OEIS A000088 and A000273.
+// checked on every graph too. So are the sufficient conditions
+// (sufficient_conditions.h): every proof passes its checker and claims no
+// entry above the exhaustive profile, and the seed condition at r = 1 holds
+// exactly on the 1-robust graphs. Graph counts: OEIS A000088 and A000273.
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,6 +19,7 @@
 #include "robustness/graph_io.h"
 #include "robustness/profile_lemmas.h"
 #include "robustness/robustness.h"
+#include "robustness/sufficient_conditions.h"
 #include "test_support/algorithm_variants.h"
 #include "test_support/child_process.h"
 #include "test_support/robustness_checks.h"
@@ -49,6 +54,17 @@ int CheckAll(const std::string& command, GraphFormat format) {
     for (const RobustnessProfile& p : profiles) {
       EXPECT_EQ(test::CheckProfileWitnesses(g, p), "") << command << " graph " << index;
     }
+    for (const RobustnessProof& proof : ProveRobustness(g, int64_t{1} << 40)) {
+      EXPECT_EQ(CheckRobustnessProof(g, proof), "") << command << " graph " << index;
+      for (int r = 1; r <= static_cast<int>(profiles.front().s_upper.size()); ++r) {
+        EXPECT_LE(ProvenS(proof, r, g.num_agents()), profiles.front().s_upper[r - 1])
+            << command << " graph " << index << ", r = " << r << ", " << ProofKindName(proof.kind)
+            << " proof of r = " << proof.r << ": " << ToEdgeList(g);
+      }
+    }
+    EXPECT_EQ(FindPercolatingSeed(g, 1, int64_t{1} << 40).has_value(),
+              profiles.front().s_upper[0] >= 1)
+        << command << " graph " << index;
     // Lemma `lemma:robust graphs` on every graph.
     const std::vector<int>& p = profiles.front().s_upper;
     EXPECT_EQ(CheckLemmaIMonotone(p), "") << command << " graph " << index;
