@@ -35,18 +35,22 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
                              const RobustnessOptions& o) {
   const int n = g.num_agents();
   const bool fits_bnb = n <= kMaxBranchAndBound;
-  const bool two_sats = n > o.bnb_partner_max_agents && bound == 1;
+  const bool large = n > o.large_graph_agents;
   if (!SatFits(g, r, bound)) {
     // Too large a formula: the branch and bound alone (beyond its own size
     // limit the SAT search throws the error that names the formula size).
     return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
                     : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
-  if (!fits_bnb && !two_sats) {
+  // Above the branch and bound's size limit only the SAT searches run: the
+  // plain formula alone, or on threshold searches beside the saturated one.
+  const bool bnb_runs = fits_bnb;
+  const bool saturated_runs = large && bound == 1;
+  if (!bnb_runs && !saturated_runs) {
     return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
   SearchResult result;
-  if (fits_bnb) {
+  if (bnb_runs) {
     result =
         BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
     if (result.complete || Passed(o.deadline)) return result;
@@ -65,18 +69,23 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
   }
   if (result.best) bound = result.best->cost();
   SearchControl control(bound);
+  // Small graphs: the SAT thread becomes a second branch and bound worker
+  // after options.sat_partner_seconds. Large ones: every search keeps its
+  // thread to the end (fair shares).
+  const bool switch_to_worker = !large && bnb_runs;
   // The SAT thread's result and, once it has become one, its branch and
   // bound worker's. A worker that finishes leaves the other worker its
   // anchor pair; anything else that finishes ends every search.
-  SearchResult sat, second;
+  SearchResult sat, second, saturated, other;
+  saturated.complete = other.complete = false;  // until they run and finish
   std::atomic<bool> second_worker{false};
-  std::exception_ptr sat_error;
+  std::exception_ptr sat_error, saturated_error;
   std::thread sat_thread([&] {
     try {
-      sat = SatSearchResult(g, r, bound, first_only,
-                            two_sats ? o.deadline : Within(o.sat_partner_seconds, o.deadline),
-                            &control);
-      if (!sat.complete && !two_sats && !control.stopped() && !Passed(o.deadline)) {
+      sat = SatSearchResult(
+          g, r, bound, first_only,
+          switch_to_worker ? Within(o.sat_partner_seconds, o.deadline) : o.deadline, &control);
+      if (!sat.complete && switch_to_worker && !control.stopped() && !Passed(o.deadline)) {
         second_worker = true;
         second =
             BranchAndBoundSearch(g, r, control.current_bound(), first_only, o.deadline, &control,
@@ -87,20 +96,33 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
     }
     if (!second_worker || (first_only && second.best)) control.stop = true;
   });
-  SearchResult other = two_sats
-                           ? SatSearchResult(g, r, bound, first_only, o.deadline, &control,
-                                             /*saturated=*/true)
-                           : BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
-                                                  /*shared_pairs=*/true);
-  if (two_sats || !second_worker || (first_only && other.best)) {
-    control.stop = true;
+  std::thread saturated_thread;
+  if (saturated_runs) {
+    saturated_thread = std::thread([&] {
+      try {
+        saturated = SatSearchResult(g, r, bound, first_only, o.deadline, &control,
+                                    /*saturated=*/true);
+      } catch (...) {
+        saturated_error = std::current_exception();
+      }
+      control.stop = true;
+    });
+  }
+  if (bnb_runs) {
+    other = BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
+                                 /*shared_pairs=*/switch_to_worker);
+    if (!second_worker || (first_only && other.best)) control.stop = true;
   }
   sat_thread.join();
+  if (saturated_thread.joinable()) saturated_thread.join();
   if (sat_error) std::rethrow_exception(sat_error);
-  result.complete = sat.complete || (other.complete && (!second_worker || second.complete));
+  if (saturated_error) std::rethrow_exception(saturated_error);
+  result.complete =
+      sat.complete || saturated.complete || (other.complete && (!second_worker || second.complete));
   KeepCheaper(result.best, std::move(other.best));
   KeepCheaper(result.best, std::move(second.best));
   KeepCheaper(result.best, std::move(sat.best));
+  KeepCheaper(result.best, std::move(saturated.best));
   return result;
 }
 

@@ -48,7 +48,7 @@ enum class RobustnessAlgorithm { kExhaustive, kBranchAndBound, kSat, kPortfolio 
 
 inline constexpr int kMaxExhaustive = 20;
 inline constexpr int kMaxBranchAndBound = 256;
-inline constexpr int kMaxSat = 4096;
+inline constexpr int kMaxSat = 16384;
 // The SAT formula for one r may hold at most this many clauses (about 2 GB
 // in the solver); beyond it the search throws InputError("graph").
 inline constexpr long kMaxSatClauses = 20'000'000;
@@ -82,13 +82,14 @@ struct RobustnessOptions {
   double solo_seconds = 0.02;
   // kPortfolio: how long the SAT search runs beside the branch and bound
   // before its thread becomes a second branch and bound worker, taking the
-  // anchor pairs not yet searched (not on the threshold searches of large
-  // graphs, where two SAT searches run; portfolio.h says why).
+  // anchor pairs not yet searched (not on graphs of more than
+  // large_graph_agents agents; portfolio.h says why).
   double sat_partner_seconds = 1.0;
-  // kPortfolio: on threshold searches (two disjoint closed sets) of graphs
-  // with more agents than this, the second thread runs the saturated SAT
-  // formula instead of the branch and bound (portfolio.h says why).
-  int bnb_partner_max_agents = 64;
+  // kPortfolio: on graphs with more agents than this every search keeps its
+  // thread to the end (no second branch and bound worker), and threshold
+  // searches (two disjoint closed sets) add the saturated SAT formula as a
+  // third search (portfolio.h says why).
+  int large_graph_agents = 64;
   // kPortfolio: moves per agent of the local search for two disjoint closed
   // sets (local_search.h) that runs on threshold searches after the solo
   // phase, before the exact searches (0: none).

@@ -30,11 +30,12 @@ inline std::vector<AlgorithmVariant> AlgorithmVariants() {
   v[2].options.algorithm = RobustnessAlgorithm::kPortfolio;
   v[2].options.solo_seconds = 0;
   v[2].options.proof_work = 0;
-  // The large-graph pairing, plain and saturated SAT, without the local
+  // The large-graph fair shares, the branch and bound beside the plain and
+  // (on thresholds) the saturated SAT formula to the end, without the local
   // search, so that every pair comes from the exact searches.
-  v[3].name = "portfolio (plain + saturated sat)";
+  v[3].name = "portfolio (bnb + plain + saturated sat, fair shares)";
   v[3].options = v[2].options;
-  v[3].options.bnb_partner_max_agents = 0;
+  v[3].options.large_graph_agents = 0;
   v[3].options.local_search_steps_per_agent = 0;
   v[4].name = "portfolio (two bnb workers)";
   v[4].options = v[2].options;

@@ -34,6 +34,11 @@ namespace {
 RobustnessOptions Options(RobustnessAlgorithm a, double limit_seconds) {
   RobustnessOptions o;
   o.algorithm = a;
+  // DPMSR_ROBUSTNESS_PROOF_WORK=0 measures the portfolio without the
+  // sufficient conditions (the before of their introduction).
+  if (const char* work = std::getenv("DPMSR_ROBUSTNESS_PROOF_WORK")) {
+    o.proof_work = std::atoll(work);
+  }
   o.deadline = std::chrono::steady_clock::now() +
                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                    std::chrono::duration<double>(limit_seconds));

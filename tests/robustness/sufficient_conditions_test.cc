@@ -171,9 +171,8 @@ TEST(ProveRobustness, SoundOnRandomDigraphs) {
 }
 
 // The portfolio answers from a proof where the searches could not run: a
-// grown 5000-agent graph is 3-robust by its seed, beyond kMaxBranchAndBound
-// and close to kMaxSat; (4,1) is not proved, and past kMaxSat agents the
-// search's size limit applies.
+// grown graph of kMaxSat + 1 agents, past every search's size limit, is
+// 3-robust by its seed; (4,1) is not proved, and then the limit applies.
 TEST(ProveRobustness, PortfolioDecidesFromProofs) {
   const Digraph g = PreferentialAttachmentGraph(kMaxSat + 1, 3, 5);
   RobustnessDecision d = DecideRobustness(g, 3, 1);
