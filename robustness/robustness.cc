@@ -52,6 +52,21 @@ bool UsesProofs(const RobustnessOptions& o) {
   return o.algorithm == RobustnessAlgorithm::kPortfolio && o.proof_work > 0;
 }
 
+// The seed search's work for g: none up to o.large_graph_agents agents,
+// where the searches answer in milliseconds and a seed search that fails
+// costs as much (25-agent profiles: 32% slower in total with it).
+int64_t SeedWork(const Digraph& g, const RobustnessOptions& o) {
+  return g.num_agents() > o.large_graph_agents ? o.proof_work : 0;
+}
+
+// The portfolio's proofs of a whole profile (sufficient_conditions.h).
+std::vector<RobustnessProof> PortfolioProofs(const Digraph& g, const RobustnessOptions& o) {
+  if (SeedWork(g, o) > 0) return ProveRobustness(g, o.proof_work, o.deadline);
+  std::vector<RobustnessProof> proofs;
+  if (std::optional<RobustnessProof> p = MinInDegreeProof(g)) proofs.push_back(std::move(*p));
+  return proofs;
+}
+
 }  // namespace
 
 std::string_view AlgorithmName(RobustnessAlgorithm a) {
@@ -142,10 +157,10 @@ RobustnessDecision DecideRobustness(const Digraph& g, int r, int s, const Robust
   if (UsesProofs(o)) {
     // (r,s) follows from (r+s-1)-robustness (Lemma `lemma:robust graphs`).
     std::optional<RobustnessProof> proof = MinInDegreeProof(g);
-    if (!proof || ProvenS(*proof, r, g.num_agents()) < s) {
-      proof = FindPercolatingSeed(g, r + s - 1, o.proof_work, o.deadline);
+    if ((!proof || ProvenS(*proof, r, g.num_agents()) < s) && SeedWork(g, o) > 0) {
+      proof = FindPercolatingSeed(g, r + s - 1, SeedWork(g, o), o.deadline);
     }
-    if (proof) {
+    if (proof && ProvenS(*proof, r, g.num_agents()) >= s) {
       d.verdict = Verdict::kRobust;
       d.proof = std::move(proof);
       return d;
@@ -192,7 +207,7 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
   p.s_upper.assign(rmax, n);
   p.witness.assign(rmax, std::nullopt);
   if (UsesProofs(o)) {
-    p.proofs = ProveRobustness(g, o.proof_work, o.deadline);
+    p.proofs = PortfolioProofs(g, o);
     for (const RobustnessProof& proof : p.proofs) {
       for (int r = 1; r <= rmax; ++r) {
         p.s_lower[r - 1] = std::max(p.s_lower[r - 1], ProvenS(proof, r, n));
@@ -269,7 +284,7 @@ MaxRResult MaxRobustness(const Digraph& g, const RobustnessOptions& o) {
   // The thresholds the sufficient conditions prove need no search.
   int proven = 0;
   if (UsesProofs(o)) {
-    for (const RobustnessProof& proof : ProveRobustness(g, o.proof_work, o.deadline)) {
+    for (const RobustnessProof& proof : PortfolioProofs(g, o)) {
       proven = std::max(proven, proof.r);
     }
   }

@@ -95,8 +95,9 @@ struct RobustnessOptions {
   // phase, before the exact searches (0: none).
   int local_search_steps_per_agent = 100;
   // kPortfolio: elementary steps (about 1 ns each) the search for a
-  // percolating seed may take for each r (sufficient_conditions.h; 0: no
-  // sufficient conditions at all).
+  // percolating seed may take for each r (sufficient_conditions.h), on
+  // graphs of more than large_graph_agents agents (below, only the minimum
+  // in-degree condition is tried); 0: no sufficient conditions at all.
   int64_t proof_work = 100'000'000;
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.

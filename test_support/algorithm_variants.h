@@ -40,9 +40,12 @@ inline std::vector<AlgorithmVariant> AlgorithmVariants() {
   v[4].name = "portfolio (two bnb workers)";
   v[4].options = v[2].options;
   v[4].options.sat_partner_seconds = 0;
-  v[5].name = "portfolio (sufficient conditions, then bnb + sat)";
+  // The sufficient conditions first, seeds included (which the default
+  // seeks above large_graph_agents agents only), then the fair shares.
+  v[5].name = "portfolio (sufficient conditions, then fair shares)";
   v[5].options.algorithm = RobustnessAlgorithm::kPortfolio;
   v[5].options.solo_seconds = 0;
+  v[5].options.large_graph_agents = 0;
   return v;
 }
 

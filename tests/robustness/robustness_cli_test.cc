@@ -101,6 +101,30 @@ TEST(RobustnessCli, ProfileKeysInNumericOrder) {
       << out;
 }
 
+// --certificate names the sufficient condition that answered: K20's
+// in-degree 19 = floor(20/2) + 10 - 1 proves (10, 20).
+TEST(RobustnessCli, CertificateShowsTheProofsWithoutSearch) {
+  const std::string k20 =
+      Temp("k20p.txt", RunCli({"--construction", "complete", "--agents", "20"}, "graph"));
+  nlohmann::json j = nlohmann::json::parse(
+      RunCli({k20, "--format", "edgelist", "--r", "10", "--s", "20", "--json", "--certificate"}));
+  EXPECT_EQ(j["robust"], true);
+  EXPECT_EQ(j["proof"], nlohmann::json({{"condition", "minimum in-degree"}, {"r", 10}}));
+  const std::string text = RunCli({k20, "--format", "edgelist", "--r", "10", "--certificate"});
+  EXPECT_NE(text.find("  proof: (r,s)-robust for r <= 10 and every s"), std::string::npos) << text;
+  // A graph grown from K_3 (agents 1-3) by 67 agents with 2 in-neighbours
+  // each is 2-robust by that seed; seeds are sought above 64 agents.
+  const std::string grown = Temp(
+      "pa70.txt", RunCli({"--construction", "attachment", "--agents", "70", "--r", "2"}, "graph"));
+  j = nlohmann::json::parse(
+      RunCli({grown, "--format", "edgelist", "--json", "--certificate", "--r", "2"}));
+  EXPECT_EQ(j["proof"],
+            nlohmann::json::parse(R"({"condition":"percolating seed","r":2,"seed":[1,2,3]})"));
+  j = nlohmann::json::parse(
+      RunCli({Temp("pathp.txt", kPath), "--format", "edgelist", "--json", "--certificate"}));
+  EXPECT_EQ(j["proofs"], nlohmann::json::array());  // agent 1 has no in-neighbour
+}
+
 TEST(RobustnessCli, ManyGraph6LinesGiveOneLineEach) {
   // K3 ("Bw"), three isolated agents ("B?"), K4 ("C~").
   std::string out = RunCli({Temp("g6.txt", "Bw\nB?\nC~\n"), "--format", "graph6", "--json"});

@@ -141,15 +141,16 @@ TEST(Deadline, PassedDeadlineIsUndecided) {
   EXPECT_EQ(DecideRobustness(g, 3, 2, o).verdict, Verdict::kUndecided);
   // The largest r is then bounded by the minimum in-degree (4 here, with
   // ceil(n/2) = 20): an agent with fewer than r in-neighbours refutes r.
-  // Below, r = 1 is proved without search (sufficient_conditions.h: an agent
-  // reaches all), which no deadline stops; without the proofs nothing is.
   const Digraph kin = KInDigraph(40, 4, 1);
   MaxRResult m = MaxRobustness(kin, o);
-  EXPECT_EQ(m.lower, 1);
-  EXPECT_EQ(m.upper, 4);
-  o.proof_work = 0;
-  m = MaxRobustness(kin, o);
   EXPECT_EQ(m.lower, 0);
+  EXPECT_EQ(m.upper, 4);
+  // Where the portfolio looks for percolating seeds (above
+  // large_graph_agents agents; here all), r = 1 is proved without search
+  // (sufficient_conditions.h: an agent reaches all), which no deadline stops.
+  o.large_graph_agents = 0;
+  m = MaxRobustness(kin, o);
+  EXPECT_EQ(m.lower, 1);
   EXPECT_EQ(m.upper, 4);
   // Beyond the branch and bound's 256 agents the portfolio starts with the
   // local search, which stops at the deadline: still undecided, for a graph
