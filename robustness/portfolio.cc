@@ -1,5 +1,6 @@
 #include "robustness/portfolio.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -56,7 +57,8 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
     if (result.complete || Passed(o.deadline)) return result;
   }
   if (bound == 1 && o.local_search_steps_per_agent > 0) {
-    const int64_t steps = int64_t{o.local_search_steps_per_agent} * n;
+    const int64_t steps = std::min(int64_t{o.local_search_steps_per_agent} * n,
+                                   o.local_search_work / (n + g.num_edges()));
     if (auto pair = LocalSearchClosedPair(g, r, steps, o.deadline)) {
       result.best = MakePair(g, r, std::move(pair->first), std::move(pair->second));
       result.complete = true;  // cost 0: nothing is cheaper

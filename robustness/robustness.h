@@ -94,6 +94,11 @@ struct RobustnessOptions {
   // sets (local_search.h) that runs on threshold searches after the solo
   // phase, before the exact searches (0: none).
   int local_search_steps_per_agent = 100;
+  // kPortfolio: and at most this many elementary steps of it, each move
+  // scanning every agent and arc once (n + m steps): the moves per agent
+  // alone would take 5 s before any exact search on a 2000-agent k-in
+  // digraph (k = 8) and minutes on 10,000 agents.
+  int64_t local_search_work = 200'000'000;
   // kPortfolio: elementary steps (about 1 ns each) the search for a
   // percolating seed may take for each r (sufficient_conditions.h), on
   // graphs of more than large_graph_agents agents (below, only the minimum

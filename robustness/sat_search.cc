@@ -3,6 +3,7 @@
 #include <cadical.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -205,7 +206,8 @@ void AddSaturationClauses(const Digraph& g, int r, const Membership& m, Cnf& cnf
 // means, by the swap symmetry, that no pair uses `best` at all, so it is
 // excluded for good and the solver keeps what it learnt. An agent with
 // fewer than q_v = d_v - r + 1 in-neighbours left cannot be in a closed set
-// (peeling). Anchors by most out-neighbours left: excluding them peels most.
+// (peeling). Anchors by most out-neighbours that their exclusion peels at
+// once, then by most out-neighbours left: excluding them peels most.
 SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCaL::Solver& solver,
                             Cnf& cnf) {
   const int n = m.n;
@@ -241,11 +243,16 @@ SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCa
   }
   peel();
   for (;;) {
-    int best = -1, best_score = -1;
+    // Score: the out-neighbours that excluding v peels at once (one
+    // in-neighbour short of peelable), then those left at all.
+    int best = -1;
+    int64_t best_score = -1;
     for (int v = 0; v < n; ++v) {
       if (excluded[v]) continue;
-      int score = 0;
-      for (int w : out[v]) score += !excluded[w];
+      int64_t score = 0;
+      for (int w : out[v]) {
+        if (!excluded[w]) score += 1 + (left[w] == g.in_degree(w) - r + 1 ? int64_t{n} : 0);
+      }
       if (score > best_score) best = v, best_score = score;
     }
     if (best < 0) break;  // every agent excluded: no pair
