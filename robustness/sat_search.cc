@@ -116,13 +116,15 @@ struct Membership {
 // The T-node literals of every agent for S1 and S2 and the cost literals y.
 struct PairLiterals {
   std::vector<int> t1, t2, y;
+  bool stopped = false;  // the stop came before every clause was added
 };
 
 // Adds the clauses of SatSearch's formula that both cases share (every
 // item of its comment but the symmetry breaking) and returns their
 // literals; with bound == 1 the T-node literals are the membership ones and
-// there is no y.
-PairLiterals AddPairClauses(const Digraph& g, int r, int bound, const Membership& m, Cnf& cnf) {
+// there is no y. Stops early (PairLiterals::stopped) when `stop` says so.
+PairLiterals AddPairClauses(const Digraph& g, int r, int bound, const Membership& m, Cnf& cnf,
+                            StopTerminator& stop) {
   const int n = m.n;
   PairLiterals lits;
   std::vector<int>& t1 = lits.t1;
@@ -147,6 +149,12 @@ PairLiterals AddPairClauses(const Digraph& g, int r, int bound, const Membership
     lits.y.push_back(y2);
   }
   for (int v = 0; v < n; ++v) {
+    // The totalizers of dense graphs take seconds to build: the deadline is
+    // looked at every 16 agents.
+    if (v % 16 == 0 && stop.terminate()) {
+      lits.stopped = true;
+      return lits;
+    }
     std::vector<int> out1, out2;
     for (int u : g.in_neighbours(v)) {
       out1.push_back(-m.a(u));
@@ -179,9 +187,12 @@ std::pair<std::vector<int>, std::vector<int>> ModelPair(CaDiCaL::Solver& solver,
 // every answer, and the exclusions of SearchClosedPair stay sound (a
 // saturated pair never takes an agent that is in no pair). Measured: it
 // helps k-in digraphs with k <= 7 and slows k >= 8, so the portfolio runs it
-// next to the plain formula.
-void AddSaturationClauses(const Digraph& g, int r, const Membership& m, Cnf& cnf) {
+// next to the plain formula. False when `stop` said stop before the clauses
+// were all added.
+bool AddSaturationClauses(const Digraph& g, int r, const Membership& m, Cnf& cnf,
+                          StopTerminator& stop) {
   for (int v = 0; v < m.n; ++v) {
+    if (v % 16 == 0 && stop.terminate()) return false;
     const int q = g.in_degree(v) - r + 1;
     if (q <= 0) {  // v is closed on its own: it joins any set
       cnf.Clause({m.a(v), m.b(v)});
@@ -199,6 +210,7 @@ void AddSaturationClauses(const Digraph& g, int r, const Membership& m, Cnf& cnf
     cnf.AtMost(in1, q - 1, neither);
     cnf.AtMost(in2, q - 1, neither);
   }
+  return true;
 }
 
 // The threshold search (bound == 1): two disjoint closed sets, one anchor at
@@ -354,12 +366,16 @@ SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
   if (bound == 1) solver.set("stabilizeonly", 1);
   const Membership m{n};
   Cnf cnf(solver, 2 * n);
-  const PairLiterals lits = AddPairClauses(g, r, bound, m, cnf);
   StopTerminator terminator(deadline, control);
-  solver.connect_terminator(&terminator);
+  const PairLiterals lits = AddPairClauses(g, r, bound, m, cnf, terminator);
   SatOutcome result;
+  if (lits.stopped ||
+      (bound == 1 && saturated && !AddSaturationClauses(g, r, m, cnf, terminator))) {
+    result.complete = false;
+    return result;
+  }
+  solver.connect_terminator(&terminator);
   if (bound == 1) {
-    if (saturated) AddSaturationClauses(g, r, m, cnf);
     result = SearchClosedPair(g, r, m, solver, cnf);
   } else {
     result = MinimiseCost(g, r, bound, first_only, control, m, lits, solver, cnf);
