@@ -45,13 +45,12 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
   }
   // Above the branch and bound's size limit only the SAT searches run: the
   // plain formula alone, or on threshold searches beside the saturated one.
-  const bool bnb_runs = fits_bnb;
   const bool saturated_runs = large && bound == 1;
-  if (!bnb_runs && !saturated_runs) {
+  if (!fits_bnb && !saturated_runs) {
     return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
   }
   SearchResult result;
-  if (bnb_runs) {
+  if (fits_bnb) {
     result =
         BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
     if (result.complete || Passed(o.deadline)) return result;
@@ -74,7 +73,7 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
   // Small graphs: the SAT thread becomes a second branch and bound worker
   // after options.sat_partner_seconds. Large ones: every search keeps its
   // thread to the end (fair shares).
-  const bool switch_to_worker = !large && bnb_runs;
+  const bool switch_to_worker = !large && fits_bnb;
   // The SAT thread's result and, once it has become one, its branch and
   // bound worker's. A worker that finishes leaves the other worker its
   // anchor pair; anything else that finishes ends every search.
@@ -110,7 +109,7 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
       control.stop = true;
     });
   }
-  if (bnb_runs) {
+  if (fits_bnb) {
     other = BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
                                  /*shared_pairs=*/switch_to_worker);
     if (!second_worker || (first_only && other.best)) control.stop = true;
