@@ -5,7 +5,7 @@
 namespace dpmsr {
 
 bool UpdateSchedule::IsUpdateTime(int64_t k) const {
-  if (k == 0) return true;
+  if (k == 0 && at_zero) return true;
   switch (kind) {
     case Kind::kEveryStep:
       return true;

@@ -30,14 +30,17 @@ enum class WeightPolicy {
   kExplicit,  // a_ij given per edge in Scenario::edge_weights
 };
 
-// When a normal agent updates (samples and trims). k = 0 is always an update
-// time of every normal agent, whatever the schedule says.
+// When a normal agent updates (samples and trims). By the scenario format's
+// convention k = 0 is an update time of every normal agent, whatever the
+// schedule says; the paper does not state it, and `at_zero` = false drops it
+// (then the agent holds no sample before its first update: u = -alpha v).
 struct UpdateSchedule {
   enum class Kind { kEveryStep, kPeriodic, kTimes };
   Kind kind = Kind::kEveryStep;
   int64_t period = 1;  // kPeriodic: k = offset + m * period
   int64_t offset = 0;
   std::vector<int64_t> times;  // kTimes: ascending, distinct
+  bool at_zero = true;         // kPeriodic, kTimes: k = 0 is an update time
   bool IsUpdateTime(int64_t k) const;
 };
 

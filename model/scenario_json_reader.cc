@@ -281,11 +281,13 @@ std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
   return out;
 }
 
-// {"period": p, "offset": o} or {"times": [...]}.
+// {"period": p, "offset": o} or {"times": [...]}, each with an optional
+// "at_zero": false.
 UpdateSchedule ReadSchedule(const json& v, const std::string& field) {
   ExpectObject(v, field);
-  RejectUnknownKeys(v, field, {"period", "offset", "times"});
+  RejectUnknownKeys(v, field, {"period", "offset", "times", "at_zero"});
   UpdateSchedule s;
+  if (v.contains("at_zero")) s.at_zero = ReadBool(v["at_zero"], field + ".at_zero");
   if (v.contains("times")) {
     if (v.contains("period") || v.contains("offset")) {
       throw InputError(field, "give either \"times\" or \"period\"/\"offset\", not both");

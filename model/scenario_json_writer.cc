@@ -118,6 +118,8 @@ std::string ToJson(const Scenario& s) {
     } else if (u.kind == UpdateSchedule::Kind::kTimes) {
       updates[std::to_string(i + 1)] = {{"times", u.times}};
     }
+    if (u.kind != UpdateSchedule::Kind::kEveryStep && !u.at_zero)
+      updates[std::to_string(i + 1)]["at_zero"] = false;
   }
   if (!updates.empty()) out["updates"] = updates;
   if (!s.delays.empty()) {

@@ -200,8 +200,10 @@ void ValidateEffectiveDelays(const Scenario& s) {
     if (s.IsMalicious(i) || s.updates[i].kind == UpdateSchedule::Kind::kEveryStep) continue;
     int64_t oldest_sample = 0;
     int oldest_from = -1;
+    bool holds = false;  // before its first update an agent holds no sample
     for (int64_t k = 0; k < s.steps; ++k) {
       if (s.updates[i].IsUpdateTime(k)) {
+        holds = true;
         oldest_sample = k;
         oldest_from = -1;
         for (int j : GraphAt(s, k).in_neighbours(i)) {
@@ -213,7 +215,7 @@ void ValidateEffectiveDelays(const Scenario& s) {
           }
         }
       }
-      if (k - oldest_sample > s.tau) {
+      if (holds && k - oldest_sample > s.tau) {
         throw InputError(
             "tau",
             fmt::format("agent {} at time {} uses a position sampled at time {}{}: effective delay "

@@ -77,6 +77,7 @@ FastEngine::FastEngine(Scenario scenario, KernelPath path)
       if (u.kind == UpdateSchedule::Kind::kPeriodic) {
         update_period_[i] =
             u.period <= std::numeric_limits<int32_t>::max() ? static_cast<int32_t>(u.period) : 0;
+        if (!u.at_zero) next_update_[i] = u.offset;
       }
     }
   }
@@ -490,9 +491,9 @@ struct NextState {
 }
 }  // namespace
 
-// Update times are 0 and offset + m * period for m >= 0 (0 <= offset <
-// period, Validate): after an update at k the next is the offset if k = 0 <
-// offset, else k + period.
+// Update times are 0 (unless at_zero is false) and offset + m * period for
+// m >= 0 (0 <= offset < period, Validate): after an update at k the next is
+// the offset if k = 0 < offset, else k + period.
 [[gnu::always_inline]] inline bool FastEngine::UpdatesNow(int i) {
   if (synchronous_) return true;
   const int32_t period = update_period_[i];

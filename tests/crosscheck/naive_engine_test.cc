@@ -200,6 +200,14 @@ TEST(ThreeEngineTest, PaperExamples) {
   EXPECT_GE(scripted, 5);
 }
 
+// The asynchronous example without the scenario format's update at k = 0:
+// agents 1, 5 hold no sample (u = -alpha v) until their first update.
+TEST(ThreeEngineTest, NoUpdateAtZero) {
+  Scenario s = test::LoadExample("paper-async-dpmsr");
+  for (UpdateSchedule& u : s.updates) u.at_zero = false;
+  ExpectAllAgree(s, s.steps);
+}
+
 // A k-in graph on 40 agents (in-degree 5), decimal initial values, the
 // paper's gains, two malicious agents with scripted (one non-dyadic)
 // positions, and by variant: 0 synchronous with offsets delta; 1

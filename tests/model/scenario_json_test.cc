@@ -62,6 +62,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.updates[i].period, b.updates[i].period) << i;
     EXPECT_EQ(a.updates[i].offset, b.updates[i].offset) << i;
     EXPECT_EQ(a.updates[i].times, b.updates[i].times) << i;
+    EXPECT_EQ(a.updates[i].at_zero, b.updates[i].at_zero) << i;
   }
   ASSERT_EQ(a.delays.size(), b.delays.size());
   for (size_t d = 0; d < a.delays.size(); ++d) {
@@ -306,7 +307,7 @@ TEST(ToJsonTest, RoundTripEveryFeature) {
     "x0": ["1","2","3","-1/7"], "v0": [0, 0.5, "-1", 2], "delta": ["0","1","2","3"],
     "tau": 2, "history": [["1","2","3","4"], ["0","0","0","1/9"]],
     "malicious": {"4": {"strategy": "positions", "positions": ["5", "-5"], "omit": [1, 4]}},
-    "updates": {"2": {"period": 3, "offset": 1}, "3": {"times": [0, 2, 4]}},
+    "updates": {"2": {"period": 3, "offset": 1, "at_zero": false}, "3": {"times": [0, 2, 4]}},
     "delays": [{"edge": [1,2], "delay": [0, 1]}, {"edge": [4,3], "delay": 1}],
     "edge_sets": [{"from": 0, "edges": [[1,2],[2,3]]}, {"from": 2, "edges": [[3,4]]}],
     "edge_set_period": 4,
@@ -314,6 +315,12 @@ TEST(ToJsonTest, RoundTripEveryFeature) {
                                    "sink.json");
   ASSERT_EQ(s.graph.num_edges(), 8);
   ASSERT_EQ(s.edge_sets[0].graph.num_edges(), 4);  // symmetrized as well
+  // Agent 2 without the format's update at k = 0: 1, 4, 7, ...; agent 3's
+  // listed times include 0 themselves.
+  EXPECT_FALSE(s.updates[1].at_zero);
+  EXPECT_FALSE(s.updates[1].IsUpdateTime(0));
+  EXPECT_TRUE(s.updates[1].IsUpdateTime(1));
+  EXPECT_TRUE(s.updates[2].at_zero);
   const std::string text = ToJson(s);
   ExpectSameScenario(ParseScenario(text, "round-trip"), s);
   EXPECT_EQ(ToJson(ParseScenario(text, "round-trip")), text);

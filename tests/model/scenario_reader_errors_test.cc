@@ -241,6 +241,8 @@ const BadScenario kReaderErrors[] = {
      "updates.2.times[2]", "strictly increasing"},
     {"UpdateTimeNegative", Set(Base, "/updates", R"({"2": {"times": [-2, 5]}})"),
      "updates.2.times[0]", "-2 is outside"},
+    {"UpdateAtZeroNotABool", Set(Base, "/updates", R"({"2": {"period": 2, "at_zero": 0}})"),
+     "updates.2.at_zero", "true or false"},
     {"UpdateTimesAndPeriod", Set(Base, "/updates", R"({"2": {"times": [0, 1], "period": 2}})"),
      "updates.2", "not both"},
     {"UpdateTimesAndOffset", Set(Base, "/updates", R"({"2": {"times": [0, 1], "offset": 0}})"),
