@@ -110,6 +110,8 @@ void MatrixFormVerifier::CheckStochasticRows(const RationalMatrix& m, const std:
       if (negative && !scenario_.allow_alpha_T_violation) {
         Fail(fmt::format("k = {}: {} has a negative entry in the row of normal agent {}", k, name,
                          order_[p] + 1));
+      } else if (negative) {
+        ++negative_normal_rows_;
       }
       if (sum != 1) {
         Fail(fmt::format("k = {}: the row of normal agent {} of {} sums to {}, not 1", k,
@@ -237,6 +239,7 @@ MatrixFormRun VerifyMatrixForms(const Scenario& scenario) {
   run.phi_checks = verifier.phi_checks();
   run.printed_lambda2_mismatches = verifier.printed_lambda2_mismatches();
   run.negative_malicious_rows = verifier.negative_malicious_rows();
+  run.negative_normal_rows = verifier.negative_normal_rows();
   run.last_phi = verifier.last_phi();
   run.last_lambda = verifier.last_lambda();
   return run;

@@ -61,6 +61,9 @@ class MatrixFormVerifier {
   int64_t phi_checks() const { return phi_checks_; }        // Lemma lemmapositionupdates
   int64_t printed_lambda2_mismatches() const { return printed_lambda2_mismatches_; }
   int64_t negative_malicious_rows() const { return negative_malicious_rows_; }
+  // Normal rows with a negative entry where `eqn:alpha_T` is waived
+  // (Scenario::allow_alpha_T_violation); a failure otherwise.
+  int64_t negative_normal_rows() const { return negative_normal_rows_; }
   std::string Summary() const;
 
   // The matrices Q and R of eqn: MatrixNotation and the paper order.
@@ -98,14 +101,14 @@ class MatrixFormVerifier {
   RationalMatrix last_phi_, last_lambda_;
   std::vector<std::string> failures_;
   int64_t steps_checked_ = 0, lemma_checks_ = 0, phi_checks_ = 0;
-  int64_t printed_lambda2_mismatches_ = 0, negative_malicious_rows_ = 0;
+  int64_t printed_lambda2_mismatches_ = 0, negative_malicious_rows_ = 0, negative_normal_rows_ = 0;
 };
 
 // What a verifier found over a whole run.
 struct MatrixFormRun {
   std::vector<std::string> failures;
   int64_t steps_checked = 0, lemma_checks = 0, phi_checks = 0;
-  int64_t printed_lambda2_mismatches = 0, negative_malicious_rows = 0;
+  int64_t printed_lambda2_mismatches = 0, negative_malicious_rows = 0, negative_normal_rows = 0;
   RationalMatrix last_phi, last_lambda;
 };
 
