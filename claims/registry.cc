@@ -69,12 +69,26 @@ std::string ClaimStatusName(ClaimStatus status) {
       return "reproduced";
     case ClaimStatus::kRefuted:
       return "refuted";
+    case ClaimStatus::kProofStepFails:
+      return "proof step fails";
+    case ClaimStatus::kReadingDependent:
+      return "reading-dependent";
     case ClaimStatus::kDiffers:
       return "differs";
+    case ClaimStatus::kUnderdetermined:
+      return "underdetermined";
     case ClaimStatus::kNotCheckable:
       return "not checkable";
   }
   return "?";
+}
+
+const std::vector<ClaimStatus>& AllClaimStatuses() {
+  static const std::vector<ClaimStatus> all = {
+      ClaimStatus::kReproduced,       ClaimStatus::kRefuted, ClaimStatus::kProofStepFails,
+      ClaimStatus::kReadingDependent, ClaimStatus::kDiffers, ClaimStatus::kUnderdetermined,
+      ClaimStatus::kNotCheckable};
+  return all;
 }
 
 Budget ParseBudget(std::string_view name) {

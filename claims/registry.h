@@ -32,15 +32,28 @@ const std::vector<Claim>& Registry();
 const Claim& FindClaim(std::string_view label);
 
 // What a check concluded. Nothing is reproduced because it was assumed or
-// skipped: every status is the outcome of a computation that ran.
+// skipped: every status is the outcome of a computation that ran. A claim is
+// refuted only when no status below fits: false under every reading
+// consistent with the paper's own hypotheses and definitions.
 enum class ClaimStatus {
-  kReproduced,    // the exact computation agrees with the statement
-  kRefuted,       // a counterexample, written as a file that reruns
-  kDiffers,       // a number or statement of the text disagrees; both shown
-  kNotCheckable,  // with the reason
+  kReproduced,        // the exact computation agrees with the statement
+  kRefuted,           // false under every reading; a counterexample meeting
+                      // every hypothesis, written as a file that reruns
+  kProofStepFails,    // the statement holds on every check, a named step of
+                      // its proof does not
+  kReadingDependent,  // the outcome depends on a reading of the text: each
+                      // reading stated, checked and its outcome given
+  kDiffers,           // a printed number or formula that the paper's own
+                      // definitions contradict; both shown
+  kUnderdetermined,   // the paper lacks the data to decide: what is missing
+                      // named, the outcome under each choice shown
+  kNotCheckable,      // with the reason
 };
-// "reproduced", "refuted", "differs", "not checkable".
+// "reproduced", "refuted", "proof step fails", "reading-dependent",
+// "differs", "underdetermined", "not checkable".
 std::string ClaimStatusName(ClaimStatus status);
+// Every status, in the order of the report's headline.
+const std::vector<ClaimStatus>& AllClaimStatuses();
 
 // quick: the small families and budgets (`./run.sh main`, under 5 minutes);
 // full: the exhaustive checks and the larger budgets of docs/reproduction.md.

@@ -1,8 +1,10 @@
-// Running the registry and writing its report: DIR/report.md (a table of
-// claim, statement, kind, status, evidence and rerun command, then a section
-// per finding, the figures and the details of every claim) and
-// DIR/report.json ({"claims": [{"label", "statement", "kind", "status",
-// "evidence", "command", "seconds", "files", "values"}, ...]}).
+// Running the registry and writing its report: DIR/report.md (a headline
+// counting every status, a table of claim, statement, kind, status, control,
+// evidence and rerun command, then a section per claim not reproduced, the
+// figures and the details of every claim) and DIR/report.json ({"headline",
+// "claims": [{"label", "statement", "kind", "status", "evidence", "command",
+// "seconds", "files", "values", "failed_step", "missing", "hypotheses",
+// "readings", "conventions", "control", "no_control", "margins"}, ...]}).
 #ifndef DPMSR_CLAIMS_REPORT_H_
 #define DPMSR_CLAIMS_REPORT_H_
 

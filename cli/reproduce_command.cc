@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <fmt/ranges.h>
 
 #include "claims/checks.h"
 #include "claims/registry.h"
@@ -23,8 +24,8 @@ struct ReproduceCliOptions {
   CommandMode mode = CommandMode::kRun;
 };
 
-// Throws std::runtime_error (exit 1) when some check did not complete, after
-// writing the report.
+// Throws std::runtime_error (exit 1) when some check did not complete or some
+// control did not come out as it must, after writing the report.
 void RunReproduce(const ReproduceCliOptions& o) {
   const Budget budget = ParseBudget(o.budget);
   std::vector<Claim> claims;
@@ -46,12 +47,20 @@ void RunReproduce(const ReproduceCliOptions& o) {
       });
   WriteReport(context, reports, fmt::format("dpmsr {} (git {})", kVersion, kRevision));
   int incomplete = 0;
-  for (const ClaimReport& r : reports) incomplete += !r.completed;
+  std::vector<std::string> broken;
+  for (const ClaimReport& r : reports) {
+    incomplete += !r.completed;
+    if (r.result.control && !r.result.control->AsExpected()) broken.push_back(r.claim.label);
+  }
   fmt::print(std::cerr, "report: {}/report.md and {}/report.json; figures in {}/figures/\n", o.out,
              o.out, o.out);
   if (incomplete > 0)
     throw std::runtime_error(
         fmt::format("{} of {} checks did not complete", incomplete, reports.size()));
+  if (!broken.empty())
+    throw std::runtime_error(fmt::format(
+        "the control of {} did not come out as it must: the check cannot decide the other way",
+        fmt::join(broken, ", ")));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "claims/checks.h"
 #include "claims/registry.h"
+#include "claims/report.h"
 #include "claims/small_graphs.h"
 #include "model/input_error.h"
 
@@ -119,6 +120,43 @@ TEST(RegistryTest, UnwritableOutputFolderIsAnInputError) {
     EXPECT_EQ(e.field(), "--out");
   }
   std::filesystem::remove(file);
+}
+
+TEST(RegistryTest, StatusNamesAreDistinctAndKnown) {
+  std::set<std::string> names;
+  for (ClaimStatus status : AllClaimStatuses()) names.insert(ClaimStatusName(status));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"reproduced", "refuted", "proof step fails", "reading-dependent",
+                                   "differs", "underdetermined", "not checkable"}));
+}
+
+// A control that comes out the wrong way is shown as a broken check, in the
+// table, the details and the headline's count.
+TEST(ReportTest, AControlThatPassesIsShownAsABrokenCheck) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dpmsr-report-test";
+  std::filesystem::remove_all(out);
+  ClaimContext context(Budget::kQuick, out);
+  ClaimReport good{Registry()[0], {}, 0.5, true}, broken{Registry()[1], {}, 0.5, true};
+  good.result.status = ClaimStatus::kReproduced;
+  good.result.evidence = "checked";
+  good.result.control = Control{"a nearby false statement", true, true, "refuted by G"};
+  broken.result.status = ClaimStatus::kReproduced;
+  broken.result.evidence = "checked";
+  broken.result.control = Control{"another false statement", true, false, "nothing found"};
+  WriteReport(context, {good, broken}, "test");
+  std::ifstream file(out / "report.md");
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string md = text.str();
+  EXPECT_NE(md.find("2 claims: 2 reproduced, 0 refuted, 0 proof step fails, 0 reading-dependent, "
+                    "0 differs, 0 underdetermined, 0 not checkable. Controls: 2 run, 1 as they "
+                    "must come out"),
+            std::string::npos)
+      << md.substr(0, 400);
+  EXPECT_NE(md.find("| refuted, as it must be |"), std::string::npos);
+  EXPECT_NE(md.find("| **passed: check broken** |"), std::string::npos);
+  EXPECT_NE(md.find("NOT REFUTED: the check cannot fail"), std::string::npos);
+  std::filesystem::remove_all(out);
 }
 
 // OEIS A000273 (digraphs) and A000088 (graphs) on 1..4 and 1..6 agents.
