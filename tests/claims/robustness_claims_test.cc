@@ -32,6 +32,11 @@ TEST_F(RobustnessClaimsTest, K5IsNotTheOnly3RobustGraph) {
   EXPECT_EQ(r.status, ClaimStatus::kRefuted);
   EXPECT_EQ(r.values.at("their edges"), "17, 18, 18, 19, 20");
   EXPECT_EQ(r.values.at("(3,2)-robust"), "1");
+  EXPECT_EQ(r.values.at("3-robust undirected graphs on 5 agents"), "2");
+  ASSERT_EQ(r.readings.size(), 2u);
+  for (const Reading& reading : r.readings) EXPECT_FALSE(reading.holds) << reading.reading;
+  EXPECT_TRUE(Wrote(r, "evidence/k5-without-5-4.edgelist"));
+  EXPECT_TRUE(Wrote(r, "evidence/k5-without-4-5-undirected.edgelist"));
   const std::string text = test::RunShell("nauty-geng -q 5 | nauty-directg -q").out;
   ASSERT_FALSE(text.empty()) << "needs nauty-geng and nauty-directg";
   const std::vector<Digraph> all = ReadGraphs(text, GraphFormat::kDigraph6, "directg");
@@ -53,9 +58,19 @@ TEST_F(RobustnessClaimsTest, K5IsNotTheOnly3RobustGraph) {
 
 TEST_F(RobustnessClaimsTest, PropositionGraph) {
   EXPECT_EQ(Check("Prop: Asynch2frobust (2f-robust)").status, ClaimStatus::kReproduced);
-  EXPECT_EQ(Check("Prop: Asynch2frobust ((f+1,f+1)-robust)").status, ClaimStatus::kRefuted);
-  // G2 agents receive 2f (G1) + f - 1 (G2) = 2 < 3 = 2f + 1 for f = 1.
-  EXPECT_EQ(Check("Prop: Asynch2frobust (minimum degree)").status, ClaimStatus::kRefuted);
+  const ClaimResult robust = Check("Prop: Asynch2frobust ((f+1,f+1)-robust)");
+  EXPECT_EQ(robust.status, ClaimStatus::kRefuted);
+  for (const Reading& reading : robust.readings) EXPECT_FALSE(reading.holds) << reading.reading;
+  // G2 agents receive 2f (G1) + f - 1 (G2) = 2 < 3 = 2f + 1 for f = 1: the
+  // printed bound differs from the paper's own degree d_i = |N_i|, and holds
+  // only for f >= 2 or with the agent itself counted.
+  const ClaimResult degree = Check("Prop: Asynch2frobust (minimum degree)");
+  EXPECT_EQ(degree.status, ClaimStatus::kDiffers);
+  EXPECT_EQ(degree.values.at("minimum in-degree, f = 1"), "2");
+  EXPECT_EQ(degree.values.at("minimum in-degree, f = 2"), "5");
+  ASSERT_EQ(degree.readings.size(), 4u);
+  EXPECT_FALSE(degree.readings[0].holds);
+  EXPECT_TRUE(degree.readings[1].holds);
 }
 
 TEST_F(RobustnessClaimsTest, LemmaItems) {
@@ -67,11 +82,43 @@ TEST_F(RobustnessClaimsTest, LemmaItems) {
     EXPECT_EQ(Check(label).status, ClaimStatus::kReproduced) << label;
   }
   // The single edge 1 -> 2 is 1-robust (a spanning tree) and not strongly
-  // connected: the smallest counterexample.
+  // connected: the smallest counterexample to the strong reading, while the
+  // spanning-tree and undirected readings hold.
   const ClaimResult r = Check("lemma:robust graphs (iii) r-connected");
-  EXPECT_EQ(r.status, ClaimStatus::kRefuted);
+  EXPECT_EQ(r.status, ClaimStatus::kReadingDependent);
+  ASSERT_EQ(r.readings.size(), 3u);
+  EXPECT_TRUE(r.readings[0].holds);
+  EXPECT_TRUE(r.readings[1].holds);
+  EXPECT_FALSE(r.readings[2].holds);
   ASSERT_EQ(r.files.size(), 1u);
-  EXPECT_NE(r.evidence.find("on 2 agents with 1 edge(s)"), std::string::npos);
+  EXPECT_NE(r.readings[2].outcome.find("the digraph on 2 agents with edge 1->2"),
+            std::string::npos);
+}
+
+// Every check of the file runs a control that comes out as a sound check
+// must decide it, and every claim not reproduced names how its
+// counterexample meets each hypothesis.
+TEST_F(RobustnessClaimsTest, ControlsAndHypotheses) {
+  for (const char* label :
+       {"(def:robustgraph)", "lemma:robust graphs (i)", "lemma:robust graphs (ii)",
+        "lemma:robust graphs (iii) r-connected", "lemma:robust graphs (iii) not conversely",
+        "lemma:robust graphs (iv)", "lemma:robust graphs (v) bound",
+        "lemma:robust graphs (v) complete", "lemma:robust graphs (moreover)", "fig:robustgraph",
+        "sect: simulations (only 3-robust)", "Prop: Asynch2frobust (2f-robust)",
+        "Prop: Asynch2frobust ((f+1,f+1)-robust)", "Prop: Asynch2frobust (minimum degree)",
+        "remark: added links"}) {
+    const ClaimResult r = Check(label);
+    ASSERT_TRUE(r.control.has_value()) << label;
+    EXPECT_TRUE(r.control->AsExpected()) << label << ": " << r.control->evidence;
+    // A reading-dependent claim holds under its first reading, and its
+    // control is a nearby false statement of that reading.
+    const bool holds =
+        r.status == ClaimStatus::kReproduced || r.status == ClaimStatus::kReadingDependent;
+    EXPECT_EQ(r.control->expect_refuted, holds) << label;
+    if (r.status != ClaimStatus::kReproduced) {
+      EXPECT_FALSE(r.hypotheses.empty()) << label;
+    }
+  }
 }
 
 }  // namespace
