@@ -4,6 +4,7 @@
 #ifndef DPMSR_CLAIMS_CLAIM_CHECKS_H_
 #define DPMSR_CLAIMS_CLAIM_CHECKS_H_
 
+#include <any>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -43,12 +44,29 @@ struct MatrixTally {
   std::string printed_scenario, negative_scenario;  // the first with a mismatch / a negative row
 };
 
+// The runs of Corollary `cor:Synch` counted from time 1 (theorem_claims.cc):
+// per run the factor 1 - beta^{n_N} of the proof and V(1 + j n_N) for
+// j = 0..4 (V of `eqn: SecondOrderVariables`).
+struct RateTally {
+  int graphs = 0;
+  std::vector<std::string> names;  // "adversary, malicious agent m" per run
+  std::vector<Rational> factor;
+  std::vector<std::vector<Rational>> v;
+  std::vector<Scenario> frozen;  // per run, the attack frozen
+};
+
 // Runs shared by several claims (sufficiency, necessity and the safety
 // interval come from the same runs; each lemma and its as-printed reading
-// from the same matrix-form runs), computed on first use.
+// from the same matrix-form runs; the corollary and its rate from time 1
+// from the same rate runs), computed on first use.
 struct FamilyRuns {
   std::optional<std::vector<FamilyRun>> synchronous, asynchronous;
   std::optional<MatrixTally> matrices[2];  // [0] synchronous, [1] delayed
+  std::optional<RateTally> rates;
+  // The exact runs of the examples of Section `sect: simulations`
+  // (simulation_claims.cc), by the scenario's JSON text: several claims and
+  // controls read the same run.
+  std::map<std::string, std::any> simulations;
 };
 
 // Every 3-robust digraph on 5 agents up to isomorphism (robustness_claims.cc).

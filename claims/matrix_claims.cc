@@ -151,6 +151,23 @@ ClaimResult Holds(ClaimContext& context, bool delayed) {
     r.evidence = fmt::format("A symbolic proof did not give its expected answer: {}", proof_text);
     return r;
   }
+  // Control: the hypothesis `eqn:alpha_T` dropped (alpha T one above its
+  // upper end 2 - T^2/2 on the paper's example, 20 steps): the same
+  // verifier must find a negative entry in a normal row.
+  Scenario weaker = EmbeddedScenario(delayed ? "paper-async-dpmsr" : "paper-sync-dpmsr");
+  weaker.alpha = (2 - weaker.T * weaker.T / 2 + 1) / weaker.T;
+  weaker.allow_alpha_T_violation = true;
+  weaker.steps = 20;
+  const MatrixFormRun control = VerifyMatrixForms(weaker);
+  r.control = Control{
+      fmt::format("Lemma {} without `eqn:alpha_T` (alpha T = 3 - T^2/2, above its upper end)",
+                  delayed ? "`Lemma: DelayFinalEqu`" : "`lemmapositionupdates`"),
+      true, control.negative_normal_rows > 0,
+      fmt::format(
+          "On the paper's example with alpha = {}, 20 steps: a normal row with a "
+          "negative entry at {} steps{}.",
+          FormatSignificant(weaker.alpha, 6), control.negative_normal_rows,
+          control.failures.empty() ? "" : fmt::format(" (and {})", control.failures.front()))};
   r.status = ClaimStatus::kReproduced;
   r.evidence = fmt::format(
       "Proved for all T > 0 and alpha under `eqn:alpha_T`, all weight sums in [0, 1] and "
@@ -169,13 +186,26 @@ ClaimResult EveryRow(ClaimContext& context) {
   if (t.negative_rows == 0)
     return Result(ClaimStatus::kReproduced, fmt::format("{}: no row has a negative entry.",
                                                         Counts(t, "lemmapositionupdates")));
-  r.status = ClaimStatus::kRefuted;
+  r.status = ClaimStatus::kDiffers;
   r.evidence = fmt::format(
       "{}: the rows of the malicious agents contain -1 at {} steps (first in {}), so [Phi_1k "
-      "Phi_2k] as a whole is not nonnegative. The first n_N rows are, and the proofs use only "
-      "those: read the claim for the normal rows (claim `lemmapositionupdates`). Rerun: `dpmsr "
-      "simulate examples/paper-sync-dpmsr.json --verify-matrices`.",
+      "Phi_2k] as a whole is not nonnegative: by the lemma's own definitions (Phi_2k = -R - ..., "
+      "R of `eqn: MatrixNotation` with the malicious agents' block I), a printed statement that "
+      "the paper's definitions contradict. The first n_N rows are nonnegative, and the proofs use "
+      "only those (claim `lemmapositionupdates`). Rerun: `dpmsr simulate "
+      "examples/paper-sync-dpmsr.json --verify-matrices`.",
       Counts(t, "lemmapositionupdates"), t.negative_rows, t.negative_scenario);
+  r.readings = {
+      {"\"nonnegative\" said of the first n_N rows, like the unit row sums that follow it (what "
+       "Remark `remark1` and the proofs use)",
+       t.first_failure.empty(), "claim `lemmapositionupdates`: nonnegative at every step"},
+      {"every row of [Phi_1k Phi_2k], as printed", false,
+       fmt::format("-1 in the malicious rows at {} steps", t.negative_rows)}};
+  r.control = Control{
+      "The first n_N rows of [Phi_1k Phi_2k] are nonnegative (the same verifier, "
+      "the same runs)",
+      false, !t.first_failure.empty(),
+      t.first_failure.empty() ? "Nonnegative at every step of every run." : t.first_failure};
   r.files.push_back(context.Write("evidence/paper-sync-dpmsr.json",
                                   ToJson(EmbeddedScenario("paper-sync-dpmsr"))));
   return r;
@@ -204,6 +234,11 @@ ClaimResult PrintedIndex(ClaimContext& context) {
       proof_text);
   r.files.push_back(context.Write("evidence/paper-async-dpmsr.json",
                                   ToJson(EmbeddedScenario("paper-async-dpmsr"))));
+  r.control = Control{
+      "Lambda_2k built from L_tau^N[k-1] equals the direct step (the same "
+      "verifier, the same runs)",
+      false, !t.first_failure.empty(),
+      t.first_failure.empty() ? "Equal at every step of every run." : t.first_failure};
   return r;
 }
 

@@ -49,6 +49,7 @@ struct SimRun {
   bool stayed = true;                            // every normal agent in `safe` at every k
   bool agent5_updated = false;                   // agent 5 used a neighbour at some step
   Rational initial_spread, spread;               // of the normal agents at 0 and at K
+  Rational lowest, highest;                      // of the normal positions over the run
 };
 
 SimRun Run(Scenario s) {
@@ -81,7 +82,33 @@ SimRun Run(Scenario s) {
   };
   run.initial_spread = spread(run.positions.front());
   run.spread = spread(run.positions.back());
+  bool first = true;
+  for (const std::vector<Rational>& x : run.positions) {
+    for (int i = 0; i < n; ++i) {
+      if (run.scenario.IsMalicious(i)) continue;
+      if (first || x[i] < run.lowest) run.lowest = x[i];
+      if (first || x[i] > run.highest) run.highest = x[i];
+      first = false;
+    }
+  }
   return run;
+}
+
+// The scenario with the format's k = 0 convention dropped: no normal agent
+// with a schedule updates at k = 0 unless its schedule says so.
+Scenario WithoutUpdateAtZero(Scenario s) {
+  for (UpdateSchedule& u : s.updates) u.at_zero = false;
+  return s;
+}
+
+// Whether the convention matters: some normal agent's schedule does not
+// itself include k = 0.
+bool UsesUpdateAtZero(const Scenario& s) {
+  const Scenario w = WithoutUpdateAtZero(s);
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (!s.IsMalicious(i) && !w.updates[i].IsUpdateTime(0)) return true;
+  }
+  return false;
 }
 
 // Consensus, as far as a finite run shows it: at the last step the normal
@@ -106,16 +133,26 @@ std::string Outcome(const SimRun& r) {
                      Final(r));
 }
 
+// Run(s), once per context.
+const SimRun& Cached(ClaimContext& context, const Scenario& s) {
+  std::any& slot = context.families().simulations[ToJson(s)];
+  if (!slot.has_value()) slot = Run(s);
+  return *std::any_cast<SimRun>(&slot);
+}
+
 // The example under the other weight policy.
-SimRun WithDegreeWeights(const Scenario& s) {
+const SimRun& WithDegreeWeights(ClaimContext& context, const Scenario& s) {
   Scenario d = s;
   d.weights = WeightPolicy::kDegree;
-  return Run(std::move(d));
+  return Cached(context, d);
 }
 
 struct FigureClaim {
   std::string example, caption;
   std::string printed_safe;  // as the text prints it, or empty
+  // The example of the figure paired with this one (the other algorithm or
+  // the other graph), whose run the statement must not describe: the control.
+  std::string paired;
 };
 
 // A figure claim: the run of the example (its own weights) and under the
@@ -123,8 +160,8 @@ struct FigureClaim {
 ClaimResult FigureRun(ClaimContext& context, const std::string& label, const FigureClaim& fc,
                       const std::function<bool(const SimRun&)>& statement,
                       const std::string& what) {
-  const SimRun kept = Run(EmbeddedScenario(fc.example));
-  const SimRun degree = WithDegreeWeights(kept.scenario);
+  const SimRun& kept = Cached(context, EmbeddedScenario(fc.example));
+  const SimRun& degree = WithDegreeWeights(context, kept.scenario);
   const bool holds_kept = statement(kept), holds_degree = statement(degree);
   ClaimResult r;
   r.status = holds_kept ? ClaimStatus::kReproduced : ClaimStatus::kRefuted;
@@ -143,6 +180,26 @@ ClaimResult FigureRun(ClaimContext& context, const std::string& label, const Fig
       holds_kept == holds_degree ? "holds the same under both weight policies"
                                  : fmt::format("depends on the weights: it {} under \"degree\"",
                                                holds_degree ? "holds" : "fails"));
+  const bool attained = kept.lowest == kept.safe.lo || kept.highest == kept.safe.hi;
+  r.margins.push_back(
+      {"the normal positions over the run (weights \"kept\")",
+       fmt::format("{} = [{}, {}]", safe_name, Decimal(kept.safe.lo), Decimal(kept.safe.hi)),
+       fmt::format("[{}, {}]", FormatSignificant(kept.lowest, 6),
+                   FormatSignificant(kept.highest, 6)),
+       false, attained ? "the bound, attained" : ""});
+  const SimRun& paired = Cached(context, EmbeddedScenario(fc.paired));
+  r.control = Control{
+      fmt::format("The statement holds of the paired figure's run (examples/{}.json)", fc.paired),
+      true, !statement(paired), fmt::format("There: {}.", Outcome(paired))};
+  if (UsesUpdateAtZero(kept.scenario)) {
+    const SimRun& without = Cached(context, WithoutUpdateAtZero(kept.scenario));
+    if (statement(without) != holds_kept || Final(without) != Final(kept))
+      r.conventions.push_back(
+          {"every normal agent updates at k = 0 (the paper gives only the periods and offsets)",
+           fmt::format("{}; the statement {}", Outcome(kept), holds_kept ? "holds" : "fails"),
+           fmt::format("{}; the statement {}", Outcome(without),
+                       statement(without) ? "holds" : "fails")});
+  }
   Figure figure{Slug(label), fc.caption, &kept.scenario, &kept.positions, kept.safe, safe_name};
   r.files = DrawFigure(context, figure);
   r.files.push_back(context.Write("evidence/" + fc.example + ".json", ToJson(kept.scenario)));
@@ -161,6 +218,16 @@ ClaimResult SyncSafety(ClaimContext& context) {
       "By `eqn:  SafetyInterval` over the normal agents 2-5 (x = 4, 2.5, 1, 8; v = -6, -5, 1, 4; "
       "T - alpha T^2/2 = 0.13485): S = {}, printed [0.19, 8.54]; rounded as printed: [{}, {}].",
       IntervalText(safe), AsPrinted(safe.lo), AsPrinted(safe.hi));
+  // Control: the interval over every agent, malicious agent 1 (x = 10)
+  // included, which the definition excludes.
+  Scenario all = s;
+  all.malicious.clear();
+  const Interval every = SafetyInterval(all);
+  r.control = Control{
+      "S taken over every agent, the malicious agent 1 included, is the printed [0.19, 8.54]", true,
+      !(AsPrinted(every.lo) == "0.19" && AsPrinted(every.hi) == "8.54"),
+      fmt::format("Over every agent S = {}, rounded [{}, {}].", IntervalText(every),
+                  AsPrinted(every.lo), AsPrinted(every.hi))};
   r.files.push_back(context.Write("evidence/paper-sync-dpmsr.json", ToJson(s)));
   return r;
 }
@@ -183,6 +250,15 @@ ClaimResult AsyncSafety(ClaimContext& context) {
       "matches; the printed upper end is 10 + 4 (T - alpha T^2/2) = {}, which uses v = 4, the "
       "initial velocity of the malicious agent 4, excluded by the definition.",
       FormatSignificant(c, 6), IntervalText(safe), FormatSignificant(with_malicious, 6));
+  // Control (a nearby true statement): the same arithmetic with the
+  // malicious agent's velocity v_4[0] = 4 let into the maximum gives the
+  // printed upper end.
+  Scenario all = s;
+  all.malicious.clear();
+  const Interval with_4 = DelaySafetyInterval(all);
+  r.control = Control{"With v_4[0] = 4 let into the maximum, the upper end is the printed 10.54",
+                      false, FormatSignificant(with_4.hi, 4) != "10.54",
+                      fmt::format("Over agents 1-5: S_tau = {}.", IntervalText(with_4))};
   r.files.push_back(context.Write("evidence/paper-async-dpmsr.json", ToJson(s)));
   return r;
 }
@@ -212,6 +288,20 @@ ClaimResult Tau(ClaimContext& context) {
       "holds its samples for up to 11 steps: the least tau the engine accepts for the run "
       "(it refuses held samples older than tau, `eqn:delay_tau`) is {}.",
       least);
+  Scenario ten = s;
+  ten.tau = 10;
+  ten.history.clear();
+  std::string refusal;
+  try {
+    ExactEngine e(ten);
+    while (e.k() < 48) e.Step();
+  } catch (const InputError& error) {
+    refusal = error.what();
+  } catch (const std::invalid_argument& error) {
+    refusal = error.what();
+  }
+  r.control = Control{"The run keeps its delays within tau = 10", true, !refusal.empty(),
+                      refusal.empty() ? "The engine accepted it." : "Refused: " + refusal};
   r.files.push_back(context.Write("evidence/paper-async-dpmsr.json", ToJson(s)));
   return r;
 }
@@ -247,71 +337,115 @@ ClaimResult U4(ClaimContext& context) {
       "`fig:asyncposnotrobust (3.7)` shows the runs under each reading.",
       FormatSignificant(x[0], 6), FormatSignificant(x[1], 6), FormatSignificant(x[2], 6),
       FormatSignificant(x[3], 6));
+  // Control (a nearby true statement): the integration against the hand
+  // calculation of x_4[1] = 9 + 0.3 * 4 + (0.09 / 2) (2 / 0.09) = 11.2.
+  r.control = Control{"The integration gives x_4[1] = 11.2, as by hand", false,
+                      x[0] != Rational(56, 5), fmt::format("x_4[1] = {}.", FormatExact(x[0]))};
   r.files.push_back(context.Write("evidence/paper-async-dpmsr.json", ToJson(s)));
   return r;
 }
 
-// The asynchronous example under three readings of agent 4's motion: the
-// described oscillation (the example), the same with the phases exchanged,
-// and the text's formula for u_4 literally.
+// The asynchronous example under each choice of what the text leaves open:
+// agent 4's motion (the described oscillation, the example; the same with
+// the phases exchanged; the text's formula for u_4 literally) and whether
+// every normal agent updates at k = 0 (the scenario format's convention).
 ClaimResult ThreePointSeven(ClaimContext& context) {
   const Scenario base = EmbeddedScenario("paper-async-dpmsr");
-  struct Reading {
+  struct Motion {
     std::string name, why;
     Scenario s;
   };
-  std::vector<Reading> readings;
-  readings.push_back({"oscillation 9, 2 (the example)",
-                      "what the text says agent 4 does, x_4[2k+1] = 9 and x_4[2k] = 2", base});
+  std::vector<Motion> motions;
+  motions.push_back({"oscillation 9, 2 (the example)",
+                     "what the text says agent 4 does, x_4[2k+1] = 9 and x_4[2k] = 2", base});
   Scenario swapped = base;
   swapped.malicious[0].positions = {Rational(2), Rational(9)};
-  readings.push_back(
+  motions.push_back(
       {"phases exchanged (2, 9)", "the text's parity with x_4[0] = 9 unused", swapped});
   Scenario formula = base;
   formula.malicious[0].positions = FormulaPositions(base, base.steps);
-  readings.push_back(
+  motions.push_back(
       {"the text's u_4 literally", "the printed formula from the printed initial state", formula});
   ClaimResult r;
-  std::vector<std::string> outcomes, split, agreed;
+  std::vector<std::string> outcomes, split, agreed, near;
   bool near_37 = false;
-  for (size_t i = 0; i < readings.size(); ++i) {
-    const SimRun run = Run(readings[i].s);
+  const auto is_near = [](const SimRun& run) {
     const Rational x1 = run.positions.back()[0], x5 = run.positions.back()[4];
-    const bool close = abs(x1 - Rational(37, 10)) < Rational(1, 10) &&
-                       abs(x5 - Rational(37, 10)) < Rational(1, 10);
-    if (i == 0) {
-      near_37 = close;
-      r.values["agent 1 at the end"] = FormatSignificant(x1, 6);
-      r.values["agent 5 at the end"] = FormatSignificant(x5, 6);
-    }
-    outcomes.push_back(fmt::format("{} ({}): {}", readings[i].name, readings[i].why, Outcome(run)));
-    (Agreed(run) ? agreed : split).push_back(readings[i].name);
-    const std::string stem =
-        i == 0 ? "paper-async-dpmsr"
-               : fmt::format("paper-async-dpmsr-agent4-{}", i == 1 ? "swapped" : "formula");
-    r.files.push_back(context.Write("evidence/" + stem + ".json", ToJson(readings[i].s)));
-    if (i > 0) {
-      Figure figure{"fig-asyncposnotrobust-agent4-" + std::string(i == 1 ? "swapped" : "formula"),
-                    "Asynchronous DP-MSR over Fig. 1, agent 4 " + readings[i].name,
-                    &run.scenario,
-                    &run.positions,
-                    run.safe,
-                    "S_tau"};
-      for (const std::string& f : DrawFigure(context, figure)) r.files.push_back(f);
+    return abs(x1 - Rational(37, 10)) < Rational(1, 10) &&
+           abs(x5 - Rational(37, 10)) < Rational(1, 10);
+  };
+  for (size_t i = 0; i < motions.size(); ++i) {
+    for (const bool at_zero : {true, false}) {
+      const Scenario scenario = at_zero ? motions[i].s : WithoutUpdateAtZero(motions[i].s);
+      const SimRun& run = Cached(context, scenario);
+      const bool close = is_near(run);
+      const std::string name =
+          fmt::format("{}, {}", motions[i].name,
+                      at_zero ? "every agent updating at k = 0" : "no update at k = 0");
+      if (i == 0 && at_zero) {
+        near_37 = close;
+        r.values["agent 1 at the end"] = FormatSignificant(run.positions.back()[0], 6);
+        r.values["agent 5 at the end"] = FormatSignificant(run.positions.back()[4], 6);
+      }
+      if (i == 0 && !at_zero) {
+        r.values["agent 1 at the end, no update at k = 0"] =
+            FormatSignificant(run.positions.back()[0], 6);
+        r.values["agent 5 at the end, no update at k = 0"] =
+            FormatSignificant(run.positions.back()[4], 6);
+      }
+      outcomes.push_back(fmt::format("{} ({}): {}", name, motions[i].why, Outcome(run)));
+      r.readings.push_back(
+          {name, close,
+           fmt::format("{}; agents 1 and 5 {} 3.7", Outcome(run), close ? "near" : "not near")});
+      (Agreed(run) ? agreed : split).push_back(name);
+      if (close) near.push_back(name);
+      const std::string stem =
+          fmt::format("paper-async-dpmsr{}{}",
+                      i == 0 ? "" : fmt::format("-agent4-{}", i == 1 ? "swapped" : "formula"),
+                      at_zero ? "" : "-no-update-at-0");
+      r.files.push_back(context.Write("evidence/" + stem + ".json", ToJson(scenario)));
+      if (i > 0 && at_zero) {
+        Figure figure{"fig-asyncposnotrobust-agent4-" + std::string(i == 1 ? "swapped" : "formula"),
+                      "Asynchronous DP-MSR over Fig. 1, agent 4 " + motions[i].name,
+                      &run.scenario,
+                      &run.positions,
+                      run.safe,
+                      "S_tau"};
+        for (const std::string& f : DrawFigure(context, figure)) r.files.push_back(f);
+      }
+      if (i == 0 && !at_zero)
+        r.conventions.push_back(
+            {"every normal agent updates at k = 0",
+             fmt::format("agents 1 and 5 end at {} and {}", r.values["agent 1 at the end"],
+                         r.values["agent 5 at the end"]),
+             fmt::format("{} (file {}.json)", Outcome(run), stem)});
     }
   }
-  r.status = near_37 ? ClaimStatus::kReproduced : ClaimStatus::kDiffers;
+  r.status = near_37 ? ClaimStatus::kReproduced : ClaimStatus::kUnderdetermined;
+  if (!near_37)
+    r.missing =
+        "agent 4's positions before its oscillation (the printed u_4 contradicts the printed "
+        "x_4[0], v_4[0]: claim `sect: simulations (u_4)`), whether the normal agents update at "
+        "k = 0 (only the periods and offsets are given) and the weights a_ij (runs of both "
+        "policies in claim `fig:asyncposnotrobust`).";
   r.evidence = fmt::format(
-      "The text reports agents 1 and 5 around 3.7. Agent 4's motion before it oscillates is "
-      "not determined by the text (claim `sect: simulations (u_4)`), so three readings were "
-      "run exactly, 400 steps, weights \"kept\": {}. The example's reading keeps agents 2 and 3 "
-      "at 9 but settles agents 1 and 5 near {} and {}, not 3.7. Two groups, no consensus, "
-      "under: {}; consensus under: {}. So whether the attack succeeds at all depends on the "
-      "phase of agent 4's motion relative to the update times, which the text fixes only by "
-      "x_4[2k] = 2, x_4[2k+1] = 9.",
-      fmt::join(outcomes, "; "), r.values["agent 1 at the end"], r.values["agent 5 at the end"],
+      "The text reports agents 1 and 5 around 3.7. Runs exactly, 400 steps, weights \"kept\", "
+      "under each choice of the data the text leaves open: {}. Agents 1 and 5 near 3.7 under: "
+      "{}. Two groups, no consensus, under: {}; consensus under: {}. So whether the attack "
+      "succeeds at all depends on the phase of agent 4's motion relative to the update times, "
+      "which the text fixes only by x_4[2k] = 2, x_4[2k+1] = 9.",
+      fmt::join(outcomes, "; "), near.empty() ? "none" : fmt::format("{}", fmt::join(near, ", ")),
       split.empty() ? "none" : fmt::format("{}", fmt::join(split, ", ")),
       agreed.empty() ? "none" : fmt::format("{}", fmt::join(agreed, ", ")));
+  // Control (a nearby true statement, the same test of the final positions):
+  // agents 2 and 3 end near 9 in the example's run.
+  const SimRun& example = Cached(context, base);
+  const Rational x2 = example.positions.back()[1], x3 = example.positions.back()[2];
+  const bool near_9 = abs(x2 - 9) < Rational(1, 10) && abs(x3 - 9) < Rational(1, 10);
+  r.control = Control{"Agents 2 and 3 remain around 9 (the same test of the final positions)",
+                      false, !near_9,
+                      fmt::format("x2 = {}, x3 = {} at k = 400.", FormatSignificant(x2, 6),
+                                  FormatSignificant(x3, 6))};
   return r;
 }
 
@@ -327,7 +461,7 @@ void AddSimulationChecks(CheckTable& t) {
     return FigureRun(
         c, "fig:syncposconventional",
         {"paper-sync-conventional", "Conventional algorithm over a (2,2)-robust graph",
-         "[0.19, 8.54]"},
+         "[0.19, 8.54]", "paper-sync-dpmsr"},
         [](const SimRun& r) {
           bool near_10 = true;
           for (int i = 1; i < 5; ++i)
@@ -340,7 +474,8 @@ void AddSimulationChecks(CheckTable& t) {
   t["fig:syncposrobust"] = [](ClaimContext& c) {
     return FigureRun(
         c, "fig:syncposrobust",
-        {"paper-sync-dpmsr", "Synchronous DP-MSR over a (2,2)-robust graph", "[0.19, 8.54]"},
+        {"paper-sync-dpmsr", "Synchronous DP-MSR over a (2,2)-robust graph", "[0.19, 8.54]",
+         "paper-sync-conventional"},
         [](const SimRun& r) { return r.stayed && Agreed(r); },
         "Statement: consensus inside S, unaffected by agent 1");
   };
@@ -350,7 +485,8 @@ void AddSimulationChecks(CheckTable& t) {
     const int degree = s.graph.in_degree(4);
     ClaimResult r = FigureRun(
         c, "fig:syncposnotrobust",
-        {"paper-sync-not-robust", "Synchronous DP-MSR over a non-robust graph", "[0.19, 8.54]"},
+        {"paper-sync-not-robust", "Synchronous DP-MSR over a non-robust graph", "[0.19, 8.54]",
+         "paper-sync-dpmsr"},
         [robust, degree](const SimRun& run) {
           return !robust && degree == 2 && !run.agent5_updated && !Agreed(run);
         },
@@ -364,7 +500,8 @@ void AddSimulationChecks(CheckTable& t) {
   t["fig:asyncposnotrobust"] = [](ClaimContext& c) {
     return FigureRun(
         c, "fig:asyncposnotrobust",
-        {"paper-async-dpmsr", "Asynchronous DP-MSR over a (2,2)-robust graph", "[0.865, 10.54]"},
+        {"paper-async-dpmsr", "Asynchronous DP-MSR over a (2,2)-robust graph", "[0.865, 10.54]",
+         "paper-async-complete"},
         [](const SimRun& r) {
           return !Agreed(r) && abs(r.positions.back()[1] - 9) < Rational(1, 100) &&
                  abs(r.positions.back()[2] - 9) < Rational(1, 100);
@@ -374,7 +511,8 @@ void AddSimulationChecks(CheckTable& t) {
   t["fig:asyncposrobust"] = [](ClaimContext& c) {
     return FigureRun(
         c, "fig:asyncposrobust",
-        {"paper-async-complete", "Asynchronous DP-MSR over a 3-robust graph", "[0.865, 10.54]"},
+        {"paper-async-complete", "Asynchronous DP-MSR over a 3-robust graph", "[0.865, 10.54]",
+         "paper-async-dpmsr"},
         [](const SimRun& r) { return r.stayed && Agreed(r); },
         "Statement: consensus (inside S_tau) over the complete graph");
   };

@@ -74,25 +74,44 @@ TEST_F(SimulationClaimsTest, AsynchronousOverFig1SplitsAndOverK5Agrees) {
   EXPECT_EQ(split.status, ClaimStatus::kReproduced);
   EXPECT_GT(std::stod(split.values.at("spread")), 1);
   const ClaimResult groups = Check("fig:asyncposnotrobust (3.7)");
-  EXPECT_EQ(groups.status, ClaimStatus::kDiffers);
+  EXPECT_EQ(groups.status, ClaimStatus::kUnderdetermined);
+  EXPECT_FALSE(groups.missing.empty());
+  EXPECT_EQ(groups.readings.size(), 6u);  // three motions of agent 4, with and without k = 0
   EXPECT_GT(std::stod(groups.values.at("agent 1 at the end")), 5);
+  // Without the update at k = 0 agent 1 (x = 4, v = 0, in-neighbours 2 and
+  // 4) first updates at k = 6 and then at even times only, when agent 4 is
+  // at 2 < 4 and agent 2 above 4: it trims both, u = -alpha v = 0, and it
+  // never moves.
+  EXPECT_EQ(groups.values.at("agent 1 at the end, no update at k = 0"), "4.00000");
+  ASSERT_EQ(groups.conventions.size(), 1u);
   EXPECT_TRUE(Wrote(groups, "figures/fig-asyncposnotrobust-agent4-formula.png"));
+  EXPECT_TRUE(Wrote(groups, "evidence/paper-async-dpmsr-no-update-at-0.json"));
   const ClaimResult complete = Check("fig:asyncposrobust");
   EXPECT_EQ(complete.status, ClaimStatus::kReproduced);
   EXPECT_LT(std::stod(complete.values.at("spread")), 1e-6);
 }
 
-TEST_F(SimulationClaimsTest, CorollarySynchFailsFromTimeZero) {
+TEST_F(SimulationClaimsTest, CorollarySynchHoldsButItsProofFailsFromTimeZero) {
   const ClaimResult r = Check("cor:Synch");
-  EXPECT_EQ(r.status, ClaimStatus::kRefuted);
+  EXPECT_EQ(r.status, ClaimStatus::kProofStepFails);
+  EXPECT_NE(r.failed_step.find("V(0)"), std::string::npos);
+  ASSERT_EQ(r.readings.size(), 2u);
+  EXPECT_TRUE(r.readings[0].holds);  // from time 1
+  EXPECT_FALSE(r.readings[1].holds);
+  EXPECT_FALSE(r.hypotheses.empty());
   EXPECT_EQ(r.values.at("V(0)"), "0");
   EXPECT_NE(r.values.at("V(n_N)"), "0");
   EXPECT_TRUE(Wrote(r, "evidence/cor-synch-initial-velocities.json"));
 }
 
-TEST_F(SimulationClaimsTest, TimeVaryingCorollaryFailsWithFrozenGroups) {
+TEST_F(SimulationClaimsTest, TimeVaryingCorollaryHoldsOnlyWhenValuesPersistOverTheLinks) {
   const ClaimResult r = Check("Cor: Time-varying");
-  EXPECT_EQ(r.status, ClaimStatus::kRefuted);
+  EXPECT_EQ(r.status, ClaimStatus::kReadingDependent);
+  ASSERT_EQ(r.readings.size(), 2u);
+  EXPECT_TRUE(r.readings[0].holds);   // the last value over each link within tau steps
+  EXPECT_FALSE(r.readings[1].holds);  // G0[k] alone at the update time
+  ASSERT_TRUE(r.control.has_value());
+  EXPECT_TRUE(r.control->AsExpected());
   EXPECT_EQ(r.values.at("outside in-neighbours per piece, at most"), "1");
   EXPECT_EQ(r.values.at("union 3-robust"), "yes");
   EXPECT_TRUE(Wrote(r, "evidence/cor-time-varying-frozen.json"));
@@ -100,7 +119,9 @@ TEST_F(SimulationClaimsTest, TimeVaryingCorollaryFailsWithFrozenGroups) {
 
 TEST_F(SimulationClaimsTest, PropositionConclusionHoldsButNotItsProofStep) {
   EXPECT_EQ(Check("Prop: Asynch2frobust").status, ClaimStatus::kReproduced);
-  EXPECT_EQ(Check("Prop: Asynch2frobust (proof: G4 stays at b)").status, ClaimStatus::kRefuted);
+  const ClaimResult step = Check("Prop: Asynch2frobust (proof: G4 stays at b)");
+  EXPECT_EQ(step.status, ClaimStatus::kProofStepFails);
+  EXPECT_NE(step.failed_step.find("G4"), std::string::npos);
 }
 
 }  // namespace
