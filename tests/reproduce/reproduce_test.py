@@ -5,11 +5,17 @@ Usage: reproduce_test.py DPMSR REGISTRY_JSON REPRODUCTION_MD
 
 Checks: the run exits 0; report.json lists every claim of the registry, in
 its order, with its statement, kind and command, a known status, nonempty
-evidence and files that exist; report.md has a table row per claim with the
-same status and shows every figure; the statuses equal those of the
-committed full-budget report (the table of docs/reproduction.md); and an
-unknown --claim, an unknown --budget and an unwritable --out exit 2 naming
-the option. Exits 1 with every failure printed.
+evidence and files that exist; every claim has a control that came out as
+it must (a nearby false statement refuted, or for a failing check a nearby
+true one holding), or says why none can be built; every claim not
+reproduced carries what its status promises (the hypotheses its
+counterexample meets, the readings, the failing proof step, the missing
+data); the bound claims print their margins and the rate is flagged weak;
+report.md has a table row per claim with the same status, a headline
+counting every status, and shows every figure; the statuses equal those of
+the committed full-budget report (the table of docs/reproduction.md); and
+an unknown --claim, an unknown --budget and an unwritable --out exit 2
+naming the option. Exits 1 with every failure printed.
 """
 
 import json
@@ -19,8 +25,12 @@ import subprocess
 import sys
 import tempfile
 
-STATUSES = {"reproduced", "refuted", "differs", "not checkable"}
-ROW = re.compile(r"^\| `(?P<label>[^`]*)` \|.*\| (?P<status>reproduced|refuted|differs|not checkable) \|")
+STATUSES = ["reproduced", "refuted", "proof step fails", "reading-dependent", "differs",
+            "underdetermined", "not checkable"]
+ROW = re.compile(r"^\| `(?P<label>[^`]*)` \|.*\| (?P<status>" + "|".join(STATUSES) + r") \|")
+# Claims that are bounds: each must print the measured quantity beside it.
+BOUNDS = ["eqn:  SafetyInterval", "eqn:  DelaySafetyInterval", "cor:Synch",
+          "cor:Synch (from time 1)", "fig:syncposrobust", "fig:asyncposrobust"]
 
 
 def table_statuses(markdown):
@@ -61,15 +71,42 @@ def main():
                 failures.append(f"{label}: status {claim.get('status')!r}")
             if not claim.get("evidence"):
                 failures.append(f"{label}: no evidence")
-            if claim.get("status") in ("refuted", "differs") and not claim.get("files"):
+            status = claim.get("status")
+            if status in ("refuted", "differs", "proof step fails") and not claim.get("files"):
                 failures.append(f"{label}: a finding without a file that reruns")
+            control = claim.get("control")
+            if control is None and not claim.get("no_control"):
+                failures.append(f"{label}: no control and no reason why none")
+            if control is not None and not control.get("as_expected"):
+                failures.append(f"{label}: the control {control.get('statement')!r} came out "
+                                f"{'refuted' if control.get('refuted') else 'holding'}: the "
+                                f"check cannot decide the other way")
+            if status == "refuted" and not claim.get("hypotheses"):
+                failures.append(f"{label}: refuted without the hypotheses its counterexample meets")
+            if status == "proof step fails" and not (claim.get("failed_step")):
+                failures.append(f"{label}: proof step fails without the step named")
+            if status == "reading-dependent" and len(claim.get("readings", [])) < 2:
+                failures.append(f"{label}: reading-dependent with fewer than two readings")
+            if status == "reading-dependent" and not claim["readings"][0].get("holds"):
+                failures.append(f"{label}: the first reading (the charitable one) fails")
+            if status == "underdetermined" and not (claim.get("missing") and claim.get("readings")):
+                failures.append(f"{label}: underdetermined without the missing data and outcomes")
+            if label in BOUNDS and not claim.get("margins"):
+                failures.append(f"{label}: a bound without its margin")
             if not isinstance(claim.get("seconds"), (int, float)):
                 failures.append(f"{label}: no seconds")
             for path in claim.get("files", []):
                 if not os.path.isfile(os.path.join(out, path)):
                     failures.append(f"{label}: file {path} missing")
+        rate = next((c for c in claims if c["label"] == "cor:Synch (from time 1)"), None)
+        if rate and not any(m.get("weak") for m in rate.get("margins", [])):
+            failures.append("cor:Synch (from time 1): the rate bound is not flagged weak")
         with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
             markdown = f.read()
+        headline = markdown.split("\n")[2]
+        for status in STATUSES:
+            if not re.search(r"\d+ " + re.escape(status) + r"\b", headline):
+                failures.append(f"the headline does not count {status!r}: {headline!r}")
         quick = table_statuses(markdown)
         for claim in claims:
             if quick.get(claim["label"]) != claim["status"]:
