@@ -1,7 +1,6 @@
 #include "cli/attack_command.h"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -339,11 +338,7 @@ void RunAttack(const AttackOptions& o) {
   }
   AttackRun run(s);
   const Outcome outcome = Watch(run, necessity);
-  if (!o.out.empty()) {
-    std::ofstream file(o.out);
-    file << ToJson(run.Frozen()) << "\n";
-    if (!file) throw InputError("--out", fmt::format("cannot write \"{}\"", o.out));
-  }
+  if (!o.out.empty()) WriteTextFile(o.out, ToJson(run.Frozen()) + "\n", "--out");
   Report(o, run.scenario(), malicious, chosen_by, outcome, necessity);
 }
 

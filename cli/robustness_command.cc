@@ -1,7 +1,6 @@
 #include "cli/robustness_command.h"
 
 #include <chrono>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -196,9 +195,7 @@ void Export(const char* flag, const std::string& path, const std::vector<Digraph
   if (graphs.size() != 1) {
     throw InputError(flag, fmt::format("needs exactly one graph, got {}", graphs.size()));
   }
-  std::ofstream out(path);
-  out << text_of(graphs[0]);
-  if (!out) throw InputError(flag, fmt::format("cannot write '{}'", path));
+  WriteTextFile(path, text_of(graphs[0]), flag);
 }
 
 void Run(const CliOptions& o) {

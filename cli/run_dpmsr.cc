@@ -1,6 +1,7 @@
 #include "cli/run_dpmsr.h"
 
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -14,8 +15,38 @@
 #include "cli/verify_command.h"
 #include "cli/version.h"
 #include "model/input_error.h"
+#include "model/text_file.h"
 
 namespace dpmsr {
+
+namespace {
+
+// The status of help or --version, whose text is printed to standard
+// output unflushed (CLI11 ends it with std::endl, whose failed flush would
+// drop the reason FlushStandardOutput reports).
+int PrintHelp(CLI::App& app, const CLI::Error& e) {
+  std::ostringstream out;
+  const int status = app.exit(e, out);
+  fmt::print("{}", out.str());
+  return status;
+}
+
+// Parses the command line and runs the command; help and --version print
+// and give their status (0).
+int Parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return PrintHelp(app, e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return PrintHelp(app, e);
+  } catch (const CLI::CallForVersion& e) {
+    return PrintHelp(app, e);
+  }
+  return 0;
+}
+
+}  // namespace
 
 int RunDpmsr(int argc, char** argv, CommandMode mode) {
   CLI::App app{"dpmsr: exact reference and property checks for resilient consensus (DP-MSR)"};
@@ -29,13 +60,11 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
   AddVerifyCommand(app, mode);
   AddReproduceCommand(app, mode);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    const int status = Parse(app, argc, argv);
+    // What the command printed must all reach standard output: a failed
+    // write (a full disk, /dev/full) is an error, never a silent loss.
+    FlushStandardOutput();
+    return status;
   } catch (const CLI::ParseError& e) {
     // Options CLI11 itself refuses (not a number, not a choice, unknown,
     // missing): bad input like any other, exit 2. Its message names the
@@ -51,7 +80,6 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 1;
   }
-  return 0;
 }
 
 }  // namespace dpmsr

@@ -3,8 +3,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -242,9 +240,7 @@ void RunVerify(const VerifyCliOptions& o) {
     if (frozen) {
       file = fmt::format("{}/{}-{}.json", o.counterexamples, v.counterexample ? "verify" : "gap",
                          in.line);
-      std::ofstream out(*file);
-      out << ToJson(*frozen) << "\n";
-      if (!out) throw InputError("--counterexamples", fmt::format("cannot write \"{}\"", *file));
+      WriteTextFile(*file, ToJson(*frozen) + "\n", "--counterexamples");
     }
     const std::string class_name = GraphClassName(v.graph_class, *o.f);
     const bool searched = v.gap.outcome != GapOutcome::kNotSearched;
@@ -281,8 +277,8 @@ void RunVerify(const VerifyCliOptions& o) {
                  GapOutcomeName(v.gap.outcome), v.gap.tau, v.gap.how, *file);
     }
     // Whole lines reach the output as each graph ends: a run stopped early
-    // keeps every graph it finished.
-    std::fflush(stdout);
+    // keeps every graph it finished, and a failed write stops the run.
+    FlushStandardOutput();
     const auto now = Clock::now();
     if (progress && now - last_report >= std::chrono::seconds(1)) {
       last_report = now;

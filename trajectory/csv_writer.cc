@@ -5,13 +5,13 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <iostream>
-#include <stdexcept>
+#include <system_error>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "model/input_error.h"
+#include "model/text_file.h"
 
 namespace dpmsr {
 
@@ -74,18 +74,9 @@ void CsvWriter::Grow(size_t bytes) {
 }
 
 void CsvWriter::Flush() {
-  // Whatever the program printed to std::cout goes first.
-  if (fd_ == STDOUT_FILENO) std::cout.flush();
-  size_t done = 0;
-  while (done < used_) {
-    const ssize_t wrote = ::write(fd_, buffer_.data() + done, used_ - done);
-    if (wrote < 0 && errno == EINTR) continue;
-    if (wrote < 0) {
-      throw std::runtime_error(
-          fmt::format("{}: writing {} failed: {}", option_, path_, std::strerror(errno)));
-    }
-    done += static_cast<size_t>(wrote);
-  }
+  // Whatever the program printed to standard output goes first.
+  if (fd_ == STDOUT_FILENO) FlushStandardOutput();
+  WriteAll(fd_, std::string_view(buffer_.data(), used_), path_);
   used_ = 0;
 }
 
@@ -93,10 +84,7 @@ void CsvWriter::Finish() {
   Flush();
   if (owns_fd_) {
     owns_fd_ = false;
-    if (::close(fd_) != 0) {
-      throw std::runtime_error(
-          fmt::format("{}: closing {} failed: {}", option_, path_, std::strerror(errno)));
-    }
+    if (::close(fd_) != 0) throw std::system_error(errno, std::generic_category(), path_);
   }
 }
 

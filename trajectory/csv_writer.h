@@ -39,8 +39,9 @@ class CsvWriter {
   void Row(int64_t k, int agent, std::string_view x, std::string_view v);
 
   // Writes the rest of the buffer and closes the file (flushes standard
-  // output). Throws std::runtime_error naming the file when a write fails
-  // (a full disk, a closed pipe).
+  // output). Throws std::system_error whose what() is "PATH: REASON" (or
+  // "standard output: REASON") when a write or the close fails (a full
+  // disk, a closed pipe).
   void Finish();
 
  private:

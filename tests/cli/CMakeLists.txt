@@ -5,3 +5,13 @@ add_test(NAME cli_test
                  ${PROJECT_SOURCE_DIR}/examples
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 300)
+
+# Fault injection: every output of every command sent to /dev/full or
+# under a 0-byte file-size limit must fail with "error: PATH: REASON",
+# no success message and no file left (label faults; unit too, so that
+# every preset runs it). Measured: about 1 s in Release.
+add_test(NAME faults_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.py
+                 $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR}/examples
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(faults_test PROPERTIES LABELS "unit;faults" TIMEOUT 300)
