@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/graph_input.h"
+#include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
@@ -162,9 +165,45 @@ struct Summary {
   }
 };
 
-// The summary of the per-graph JSON lines in `paths` (summary lines skipped).
+// A per-graph line's key `key`, which must be there; `where` is its
+// FILE:LINE.
+const nlohmann::json& LineKey(const nlohmann::json& j, const std::string& where, const char* key) {
+  if (!j.contains(key)) throw InputError(where, fmt::format("{}: missing (required)", key));
+  return j[key];
+}
+
+// The integer at `key` of a per-graph line, which must be in [lo, INT64_MAX]:
+// a JSON integer, not a fraction, an exponent form (1e30) or a string.
+int64_t LineInteger(const nlohmann::json& j, const std::string& where, const char* key,
+                    int64_t lo) {
+  const nlohmann::json& v = LineKey(j, where, key);
+  const bool fits = v.is_number_unsigned() ? v.get<uint64_t>() <= static_cast<uint64_t>(INT64_MAX)
+                                           : v.is_number_integer() && v.get<int64_t>() >= lo;
+  if (!fits) {
+    throw InputError(where, fmt::format("{}: expected an integer in {}..{}, got {}", key, lo,
+                                        INT64_MAX, internal::Describe(v)));
+  }
+  return v.get<int64_t>();
+}
+
+std::string LineString(const nlohmann::json& j, const std::string& where, const char* key) {
+  const nlohmann::json& v = LineKey(j, where, key);
+  if (!v.is_string() || v.get<std::string>().empty()) {
+    throw InputError(
+        where, fmt::format("{}: expected a non-empty string, got {}", key, internal::Describe(v)));
+  }
+  return v.get<std::string>();
+}
+
+// The summary of the per-graph JSON lines in `paths` (summary lines
+// skipped). Each line's fields are checked (InputError "FILE:LINE: KEY:
+// ..."), and a graph at the same line of its input read twice (the same
+// shard given twice, overlapping shards) is refused, so nothing is
+// counted twice.
 Summary SummarizeFiles(const std::vector<std::string>& paths) {
   Summary summary;
+  // Where each (input line, graph) was read.
+  std::map<std::pair<int64_t, std::string>, std::string> seen;
   for (const std::string& path : paths) {
     const std::string text = ReadTextFile(path);
     int line = 0;
@@ -175,14 +214,48 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(raw);
-        if (j.contains("summary")) continue;
-        std::optional<std::string> gap;
-        if (j.contains("gap")) gap = j.at("gap").at("outcome").get<std::string>();
-        summary.Add(j.at("class").get<std::string>(), gap, j.at("runs").get<long>(),
-                    j.at("holds").get<bool>(), j.at("seconds").get<double>());
       } catch (const nlohmann::json::exception& e) {
         throw InputError(where, fmt::format("not a line of dpmsr verify --json: {}", e.what()));
       }
+      if (!j.is_object()) {
+        throw InputError(
+            where, fmt::format("not a line of dpmsr verify --json: {}", internal::Describe(j)));
+      }
+      if (j.contains("summary")) continue;
+      const int64_t input_line = LineInteger(j, where, "line", 1);
+      const std::string graph = LineString(j, where, "graph");
+      const auto [first, inserted] = seen.emplace(std::pair(input_line, graph), where);
+      if (!inserted) {
+        throw InputError(where, fmt::format("graph {} of input line {} is already summarized "
+                                            "from {} (the same shard twice, or overlapping shards)",
+                                            internal::Describe(graph), input_line, first->second));
+      }
+      std::optional<std::string> gap;
+      if (j.contains("gap")) {
+        const nlohmann::json& g = j["gap"];
+        if (!g.is_object()) {
+          throw InputError(where,
+                           fmt::format("gap: expected an object, got {}", internal::Describe(g)));
+        }
+        gap = LineString(g, where + ": gap", "outcome");
+      }
+      const std::string graph_class = LineString(j, where, "class");
+      const int64_t runs = LineInteger(j, where, "runs", 0);
+      if (runs > INT64_MAX - summary.runs) {
+        throw InputError(where, fmt::format("runs: the total exceeds {}", INT64_MAX));
+      }
+      const nlohmann::json& holds = LineKey(j, where, "holds");
+      if (!holds.is_boolean()) {
+        throw InputError(
+            where, fmt::format("holds: expected true or false, got {}", internal::Describe(holds)));
+      }
+      const nlohmann::json& seconds = LineKey(j, where, "seconds");
+      if (!seconds.is_number() || !(seconds.get<double>() >= 0) ||
+          !std::isfinite(seconds.get<double>())) {
+        throw InputError(where, fmt::format("seconds: expected a number >= 0, got {}",
+                                            internal::Describe(seconds)));
+      }
+      summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds.get<double>());
     }
   }
   return summary;

@@ -172,6 +172,45 @@ if ! cmp -s "$work/out" "$work/from-file.csv"; then
   fail "examples/paper-sync-dpmsr.json and --example paper-sync-dpmsr differ"
 fi
 
+# --- verify --summarize: each line's fields checked with FILE:LINE, nothing
+# counted twice
+line() {  # line INPUT_LINE CLASS RUNS HOLDS SECONDS
+  printf '{"graph": "C~", "line": %s, "class": %s, "runs": %s, "holds": %s, "seconds": %s}\n' \
+    "$@"
+}
+for runs in 1e30 -1 2.5 '"3"' 18446744073709551615 null; do
+  line 1 '"3-robust"' "$runs" true 0 >"$work/bad.jsonl"
+  run verify --summarize "$work/bad.jsonl"
+  expect_error "--summarize runs $runs" 2 "error: $work/bad.jsonl:1: runs: expected an integer"
+done
+{ line 1 '"3-robust"' 1 true 0; line 2 '""' 1 true 0; } >"$work/bad.jsonl"
+run verify --summarize "$work/bad.jsonl"
+expect_error "--summarize class \"\"" 2 \
+  "error: $work/bad.jsonl:2: class: expected a non-empty string, got \"\""
+line 1 '"3-robust"' 1 '"yes"' 0 >"$work/bad.jsonl"
+run verify --summarize "$work/bad.jsonl"
+expect_error "--summarize holds a string" 2 \
+  "error: $work/bad.jsonl:1: holds: expected true or false, got \"yes\""
+line 1 '"3-robust"' 1 true -0.5 >"$work/bad.jsonl"
+run verify --summarize "$work/bad.jsonl"
+expect_error "--summarize seconds < 0" 2 \
+  "error: $work/bad.jsonl:1: seconds: expected a number >= 0, got -0.5"
+{ line 1 '"3-robust"' 3 true 0.5; line 2 '"neither"' 4 false 1; } >"$work/shard0.jsonl"
+{ line 3 '"3-robust"' 5 true 1; line 5 '"3-robust"' 1 true 0; } >"$work/shard1.jsonl"
+line 3 '"3-robust"' 5 true 1 >"$work/overlap.jsonl"
+run verify --summarize "$work/shard0.jsonl" "$work/shard0.jsonl"
+expect_error "--summarize the same shard twice" 2 \
+  "error: $work/shard0.jsonl:1: graph \"C~\" of input line 1 is already summarized from $work/shard0.jsonl:1"
+run verify --summarize "$work/shard0.jsonl" "$work/shard1.jsonl" "$work/overlap.jsonl"
+expect_error "--summarize overlapping shards" 2 \
+  "error: $work/overlap.jsonl:1: graph \"C~\" of input line 3 is already summarized from $work/shard1.jsonl:1"
+# Disjoint shards: 4 graphs, 3 + 4 + 5 + 1 = 13 runs, 1 violation, 2.5 s.
+run verify --summarize "$work/shard0.jsonl" "$work/shard1.jsonl"
+expect_error "--summarize disjoint shards" 0
+if [ "$(cat "$work/out")" != "verified 4 graphs (3-robust: 3, neither: 1), 13 runs, 1 violations, 2.5 s" ]; then
+  fail "--summarize disjoint shards: $(cat "$work/out")"
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
