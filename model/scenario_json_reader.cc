@@ -30,6 +30,7 @@ using internal::ReadInt;
 using internal::ReadObject;
 using internal::ReadRational;
 using internal::ReadRationals;
+using internal::ReadString;
 using internal::RejectUnknownKeys;
 using internal::RequireKeys;
 using nlohmann::json;
@@ -421,6 +422,8 @@ Scenario ParseScenario(std::string_view text, std::string_view source,
                        const ScenarioLimits& limits) {
   const json root = internal::ParseExactJson(text, source);
   ReadTopLevelKeys(root, source);
+  // Free text, not kept; anything but a string is refused.
+  if (root.contains("description")) ReadString(root["description"], "description");
   Scenario s;
   const bool undirected = root.contains("undirected") && ReadBool(root["undirected"], "undirected");
   s.graph = ReadGraphSection(root, undirected, limits);

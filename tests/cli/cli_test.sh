@@ -172,6 +172,16 @@ if ! cmp -s "$work/out" "$work/from-file.csv"; then
   fail "examples/paper-sync-dpmsr.json and --example paper-sync-dpmsr differ"
 fi
 
+# --- "description" is free text: a string, nothing else
+for value in '{"a":1}' '["a"]' '3'; do
+  scenario 3 | sed "s/\"f\": 0/\"f\": 0, \"description\": $value/" >"$work/description.json"
+  run simulate "$work/description.json"
+  expect_error "description $value" 2 "error: description: expected a string, got $value"
+done
+scenario 3 | sed 's/"f": 0/"f": 0, "description": "free text"/' >"$work/description.json"
+run simulate "$work/description.json"
+expect_error "description a string" 0
+
 # --- verify --summarize: each line's fields checked with FILE:LINE, nothing
 # counted twice
 line() {  # line INPUT_LINE CLASS RUNS HOLDS SECONDS
