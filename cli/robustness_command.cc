@@ -35,6 +35,11 @@ struct CliOptions {
   CommandMode mode = CommandMode::kRun;
 };
 
+// The largest --time-limit, 10^7 s (116 days): far beyond any run, and
+// small enough that the deadline, now plus the limit in the steady clock's
+// nanoseconds, cannot overflow.
+constexpr double kMaxTimeLimitSeconds = 1e7;
+
 std::vector<int> OneBased(const std::vector<int>& a) {
   std::vector<int> b;
   for (int v : a) b.push_back(v + 1);
@@ -204,8 +209,10 @@ void Run(const CliOptions& o) {
   if (o.s && !o.r) throw InputError("--s", "needs --r");
   if (o.r && *o.r <= 0) throw InputError("--r", fmt::format("must be >= 1, got {}", *o.r));
   if (o.s && *o.s <= 0) throw InputError("--s", fmt::format("must be >= 1, got {}", *o.s));
-  if (o.time_limit && !(*o.time_limit > 0)) {
-    throw InputError("--time-limit", fmt::format("must be > 0, got {}", *o.time_limit));
+  // (Also refuses nan and inf.)
+  if (o.time_limit && !(*o.time_limit > 0 && *o.time_limit <= kMaxTimeLimitSeconds)) {
+    throw InputError("--time-limit", fmt::format("must be in (0, {}] seconds, got {}",
+                                                 kMaxTimeLimitSeconds, *o.time_limit));
   }
   ParseRobustnessAlgorithm(o.algorithm);
   std::vector<Digraph> graphs = ReadGraphFile(o.input, o.path);
@@ -268,7 +275,9 @@ void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
                               "exhaustive (n <= {})",
                               kMaxSat, kMaxBranchAndBound, kMaxSat, kMaxExhaustive));
   cmd->add_option("--time-limit", o->time_limit,
-                  "seconds per graph; then 'undecided within N s' and proven bounds");
+                  fmt::format("seconds per graph, at most {}; then 'undecided within N s' and "
+                              "proven bounds",
+                              kMaxTimeLimitSeconds));
   cmd->add_flag("--json", o->json, "one JSON line per graph");
   cmd->add_option("--export-lp", o->export_lp,
                   "write the Usevitch-Panagou MILP (LP format) instead: the (r,s) "

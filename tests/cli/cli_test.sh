@@ -182,6 +182,19 @@ scenario 3 | sed 's/"f": 0/"f": 0, "description": "free text"/' >"$work/descript
 run simulate "$work/description.json"
 expect_error "description a string" 0
 
+# --- --time-limit: in (0, 10^7] seconds; beyond, infinite or nan refused
+printf '1 2\n2 1\n' >"$work/pair.txt"
+for value in 1e10 10000000.5 inf nan 0 -1; do
+  run robustness "$work/pair.txt" --format edgelist --time-limit "$value"
+  expect_error "--time-limit $value" 2 "error: --time-limit: must be in (0, 10000000] seconds, got"
+done
+# The bound itself is allowed, and decides: the 2-cycle is 1-robust, not 2-robust.
+run robustness "$work/pair.txt" --format edgelist --r 1 --time-limit 1e7
+expect_error "--time-limit 1e7" 0
+if ! grep -qF "(1,1)-robust: yes" "$work/out"; then
+  fail "--time-limit 1e7: not decided: $(cat "$work/out")"
+fi
+
 # --- verify --summarize: each line's fields checked with FILE:LINE, nothing
 # counted twice
 line() {  # line INPUT_LINE CLASS RUNS HOLDS SECONDS
