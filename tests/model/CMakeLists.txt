@@ -9,3 +9,6 @@ dpmsr_add_test(NAME scenario_json_test
                LABEL unit LIBS dpmsr::model dpmsr::test_support GTest::gmock)
 dpmsr_add_test(NAME random_test SOURCES random_test.cc LABEL unit LIBS dpmsr::model)
 dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)
+# Writing files whole (model/text_file.h): temporary and rename, modes,
+# devices and links in place, the errors.
+dpmsr_add_test(NAME text_file_test SOURCES text_file_test.cc LABEL unit LIBS dpmsr::model)

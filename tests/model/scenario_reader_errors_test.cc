@@ -78,6 +78,11 @@ const BadScenario kReaderErrors[] = {
     {"DuplicateKeyInNestedList",
      Prepend(BaseWithoutMalicious, R"("history": [[{"a": 1, "a": 2}]], )"), "history[0][0].a",
      "twice"},
+    // The free text "description" is a string, nothing else.
+    {"DescriptionAnObject", Set(Base, "/description", R"({"a": 1})"), "description",
+     "expected a string, got {\"a\":1}"},
+    {"DescriptionAList", Set(Base, "/description", R"(["a"])"), "description", "expected a string"},
+    {"DescriptionANumber", Set(Base, "/description", "3"), "description", "expected a string"},
     // Unknown keys (case-sensitive).
     {"UnknownKeyTopLevel", Set(Base, "/stpes", "3"), "stpes", "unknown key"},
     {"UnknownKeyCaseSensitive", Set(Base, "/Alpha", R"("3.67")"), "Alpha", "unknown key"},
