@@ -18,6 +18,7 @@ import glob
 import json
 import os
 import resource
+import shutil
 import signal
 import stat
 import subprocess
@@ -28,8 +29,9 @@ DPMSR = sys.argv[1]
 EXAMPLES = sys.argv[2]
 ENOSPC = os.strerror(28)  # "No space left on device"
 EFBIG = os.strerror(27)  # "File too large"
-# Words of the commands' success messages ("frozen scenario written to ...").
-SUCCESS_WORDS = ("written",)
+# Words of the commands' success messages ("frozen scenario written to ...",
+# simulate's and attack's "outcome: ...").
+SUCCESS_WORDS = ("written", "outcome")
 
 failures = []
 
@@ -206,6 +208,17 @@ expect_failed_write(
 if os.listdir(folder):
     fail("verify --counterexamples (size limit)", f"left {os.listdir(folder)}")
 
+# The CSV trajectory is streamed: a write beyond the limit fails the run,
+# naming the file (which keeps what was written, here nothing).
+folder = tempfile.mkdtemp(dir=work)
+target = os.path.join(folder, "run.csv")
+expect_failed_write(
+    "simulate --csv FILE (size limit)",
+    run(["simulate", "--example", "paper-sync-dpmsr", "--steps", "3", "--csv", target],
+        size_limit=True),
+    f"error: {target}: {EFBIG}")
+
+shutil.rmtree(work)
 if failures:
     print(f"{len(failures)} check(s) failed")
     sys.exit(1)
