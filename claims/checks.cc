@@ -1,6 +1,5 @@
 #include "claims/checks.h"
 
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -10,6 +9,7 @@
 #include "claims/embedded_data.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
+#include "model/text_file.h"
 
 namespace dpmsr {
 namespace {
@@ -35,12 +35,19 @@ ClaimContext::ClaimContext(Budget budget, std::filesystem::path out)
   if (error)
     throw InputError("--out",
                      fmt::format("cannot create '{}': {}", out_.string(), error.message()));
-  const std::filesystem::path probe = out_ / ".dpmsr-write-test";
-  {
-    std::ofstream file(probe);
-    if (!(file << "ok"))
-      throw InputError("--out", fmt::format("cannot write into '{}'", out_.string()));
+  // An earlier run's report: its evidence and figures go, so that the folder
+  // holds this run's files only and no stale counterexample sits beside the
+  // new report.
+  if (std::filesystem::exists(out_ / "report.json")) {
+    for (const char* part : {"evidence", "figures", "report.md", "report.json"}) {
+      std::filesystem::remove_all(out_ / part, error);
+      if (error)
+        throw InputError("--out", fmt::format("cannot remove the earlier run's '{}': {}",
+                                              (out_ / part).string(), error.message()));
+    }
   }
+  const std::filesystem::path probe = out_ / ".dpmsr-write-test";
+  WriteTextFile(probe.string(), "ok", "--out");
   std::filesystem::remove(probe, error);
 }
 
@@ -51,8 +58,7 @@ FamilyRuns& ClaimContext::families() { return *families_; }
 std::string ClaimContext::Write(const std::string& relative, const std::string& text) const {
   const std::filesystem::path path = out_ / relative;
   std::filesystem::create_directories(path.parent_path());
-  std::ofstream file(path);
-  if (!(file << text)) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+  WriteTextFile(path.string(), text, "--out");
   return relative;
 }
 

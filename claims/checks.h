@@ -96,15 +96,17 @@ struct FamilyRuns;  // runs shared by several claims within one context
 // Where and how far the checks run.
 class ClaimContext {
  public:
-  // `out` is created if missing; InputError("--out") when it cannot be
-  // created or written.
+  // `out` is created if missing; an earlier run's report there (report.json)
+  // is removed with its evidence/ and figures/. InputError("--out") when it
+  // cannot be created or written.
   ClaimContext(Budget budget, std::filesystem::path out);
   ~ClaimContext();
 
   Budget budget() const { return budget_; }
   bool full() const { return budget_ == Budget::kFull; }
   const std::filesystem::path& out() const { return out_; }
-  // Writes `text` to out/relative (folders created) and returns relative.
+  // Writes `text` to out/relative (folders created; WriteTextFile, so the
+  // file is complete or absent) and returns relative.
   std::string Write(const std::string& relative, const std::string& text) const;
   // The theorem runs over graph families, computed once per context.
   FamilyRuns& families();

@@ -159,6 +159,24 @@ TEST(ReportTest, AControlThatPassesIsShownAsABrokenCheck) {
   std::filesystem::remove_all(out);
 }
 
+// A folder holding an earlier run's report loses its evidence and figures
+// when a new run starts there; other files stay.
+TEST(RegistryTest, AnEarlierRunsEvidenceIsRemoved) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dpmsr-stale-test";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out / "evidence");
+  std::ofstream(out / "report.json") << "{}";
+  std::ofstream(out / "evidence" / "stale.json") << "{}";
+  std::ofstream(out / "notes.txt") << "mine";
+  ClaimContext context(Budget::kQuick, out);
+  EXPECT_FALSE(std::filesystem::exists(out / "evidence" / "stale.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "report.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "notes.txt"));
+  EXPECT_EQ(context.Write("evidence/new.txt", "x"), "evidence/new.txt");
+  EXPECT_TRUE(std::filesystem::exists(out / "evidence" / "new.txt"));
+  std::filesystem::remove_all(out);
+}
+
 // OEIS A000273 (digraphs) and A000088 (graphs) on 1..4 and 1..6 agents.
 TEST(SmallGraphsTest, FamiliesHaveTheKnownCounts) {
   const size_t digraphs[] = {1, 3, 16, 218};
