@@ -1,5 +1,9 @@
 // dpmsr: the command-line front end (cli/run_dpmsr.h). Every error in the
 // input is reported as "error: FIELD: what is wrong" with exit status 2.
 #include "cli/run_dpmsr.h"
+#include "model/interrupt.h"
 
-int main(int argc, char** argv) { return dpmsr::RunDpmsr(argc, argv); }
+int main(int argc, char** argv) {
+  dpmsr::InstallInterruptHandlers();
+  return dpmsr::RunDpmsr(argc, argv);
+}

@@ -15,6 +15,7 @@
 #include "cli/verify_command.h"
 #include "cli/version.h"
 #include "model/input_error.h"
+#include "model/interrupt.h"
 #include "model/text_file.h"
 
 namespace dpmsr {
@@ -76,6 +77,9 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
     return 2;
   } catch (const InputChecked&) {
     return 0;
+  } catch (const Interrupted& e) {
+    fmt::print(std::cerr, "error: {}\n", e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 1;

@@ -3,6 +3,7 @@
 # validation), generated graphs and values, the project's random source,
 # input files and input errors.
 dpmsr_add_library(NAME model LAYER model
-  SOURCES digraph.cc exact_json.cc graph_generator.cc input_error.cc rational.cc scenario.cc
+  SOURCES digraph.cc exact_json.cc graph_generator.cc input_error.cc interrupt.cc rational.cc
+          scenario.cc
           scenario_json_reader.cc scenario_json_writer.cc text_file.cc validation.cc
   PUBLIC fmt::fmt PkgConfig::GMP Boost::headers nlohmann_json::nlohmann_json)

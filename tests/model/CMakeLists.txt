@@ -12,3 +12,5 @@ dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL u
 # Writing files whole (model/text_file.h): temporary and rename, modes,
 # devices and links in place, the errors.
 dpmsr_add_test(NAME text_file_test SOURCES text_file_test.cc LABEL unit LIBS dpmsr::model)
+# SIGINT and SIGTERM recorded for the work loops to stop at a step boundary.
+dpmsr_add_test(NAME interrupt_test SOURCES interrupt_test.cc LABEL unit LIBS dpmsr::model)
