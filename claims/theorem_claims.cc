@@ -734,7 +734,7 @@ ClaimResult TimeVarying(ClaimContext& context) {
   }
   std::vector<std::pair<std::string, Scenario>> deals = {
       {"the construction (K5 in 3 pieces, S1 at 0, S2 at 10)", TimeVaryingCounterexample(3000)}};
-  const int random_deals = context.full() ? 6 : 2;
+  const int random_deals = context.full() ? 6 : 1;
   for (int d = 0; d < random_deals; ++d) {
     const int64_t h = 2 + d % 2;
     const bool complete = d % 4 < 2;
@@ -747,9 +747,7 @@ ClaimResult TimeVarying(ClaimContext& context) {
   for (const auto& [name, deal] : deals) {
     runs.push_back({name + ", no malicious agent", LastValueReading(deal)});
     for (const NamedAdversary& a : VariantAdversaries(context)) {
-      if (!context.full() && a.name.find("two-faced") == std::string::npos &&
-          a.name.find("10") == std::string::npos)
-        continue;
+      if (!context.full() && a.name.find("two-faced") == std::string::npos) continue;
       Scenario m = deal;
       SetMalicious(m, {4}, a.strategy);
       runs.push_back(
