@@ -32,6 +32,13 @@ ProcessResult RunProgram(const std::vector<std::string>& argv, std::string_view 
 // Runs `command` with /bin/sh -c, as RunProgram does.
 ProcessResult RunShell(const std::string& command, std::string_view input = {});
 
+// Whether an executable file named `program` is in a folder of PATH.
+bool OnPath(const std::string& program);
+
+// Whether the tests run in CI: the environment variable CI is set and
+// neither empty nor "false" (CI runs .ci/run with CI=true).
+bool InContinuousIntegration();
+
 }  // namespace dpmsr::test
 
 #endif  // DPMSR_TEST_SUPPORT_CHILD_PROCESS_H_

@@ -45,8 +45,14 @@ import time
 try:
     import numpy as np
 except ImportError:
-    sys.exit("error: numpy: not importable by %s; install python3-numpy and run "
-             "/usr/bin/python3" % sys.executable)
+    # As a test ("check"), a missing numpy skips (ctest's skip code 77)
+    # with the package named, except in CI, which must run every test.
+    message = ("numpy: not importable by %s; install python3-numpy and run /usr/bin/python3"
+               % sys.executable)
+    if "check" in sys.argv[1:2] and os.environ.get("CI", "") in ("", "false"):
+        print("SKIP: needs " + message)
+        sys.exit(77)
+    sys.exit("error: " + message)
 
 T = 0.25
 ALPHA = 5.0

@@ -11,6 +11,7 @@
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
 #include "test_support/child_process.h"
+#include "test_support/external_tool.h"
 
 namespace dpmsr {
 namespace {
@@ -37,6 +38,7 @@ TEST_F(RobustnessClaimsTest, K5IsNotTheOnly3RobustGraph) {
   for (const Reading& reading : r.readings) EXPECT_FALSE(reading.holds) << reading.reading;
   EXPECT_TRUE(Wrote(r, "evidence/k5-without-5-4.edgelist"));
   EXPECT_TRUE(Wrote(r, "evidence/k5-without-4-5-undirected.edgelist"));
+  DPMSR_REQUIRE_TOOL("nauty-directg", "nauty");
   const std::string text = test::RunShell("nauty-geng -q 5 | nauty-directg -q").out;
   ASSERT_FALSE(text.empty()) << "needs nauty-geng and nauty-directg";
   const std::vector<Digraph> all = ReadGraphs(text, GraphFormat::kDigraph6, "directg");

@@ -8,11 +8,16 @@
 #include "claims/checks.h"
 #include "claims/registry.h"
 #include "claims_fixture.h"
+#include "test_support/external_tool.h"
 
 namespace dpmsr {
 namespace {
 
-class SimulationClaimsTest : public ClaimsTest {};
+// The checks draw their figures with gnuplot.
+class SimulationClaimsTest : public ClaimsTest {
+ protected:
+  void SetUp() override { DPMSR_REQUIRE_TOOL("gnuplot", "gnuplot-nox"); }
+};
 
 TEST_F(SimulationClaimsTest, SynchronousSafetyIntervalIsThePrintedOne) {
   // Normal agents 2-5: x = 4, 2.5, 1, 8; v = -6, -5, 1, 4:

@@ -21,5 +21,6 @@ foreach(case "10;2" "20;5")
   add_test(NAME numpy_step_agrees_k${degree}_f${f}
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/optimized/numpy_step.py check
                    --dpmsr $<TARGET_FILE:dpmsr> --n 500 --degree ${degree} --f ${f})
-  set_tests_properties(numpy_step_agrees_k${degree}_f${f} PROPERTIES LABELS unit TIMEOUT 60)
+  set_tests_properties(numpy_step_agrees_k${degree}_f${f} PROPERTIES LABELS unit TIMEOUT 60
+                       SKIP_RETURN_CODE 77)
 endforeach()

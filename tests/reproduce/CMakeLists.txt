@@ -9,4 +9,5 @@ add_test(NAME reproduce_test
                  ${PROJECT_SOURCE_DIR}/docs/reproduction.md
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 math(EXPR DPMSR_REPRODUCE_TIMEOUT "600 * ${DPMSR_TIMEOUT_SCALE}")
-set_tests_properties(reproduce_test PROPERTIES LABELS reproduce TIMEOUT ${DPMSR_REPRODUCE_TIMEOUT})
+set_tests_properties(reproduce_test PROPERTIES LABELS reproduce TIMEOUT ${DPMSR_REPRODUCE_TIMEOUT}
+                     SKIP_RETURN_CODE 77)

@@ -3,7 +3,7 @@
 
 Usage: reproduce_test.py DPMSR REGISTRY_JSON REPRODUCTION_MD
 
-Checks: the run exits 0; report.json lists every claim of the registry, in
+Skipped (exit 77) without gnuplot, except in CI. Checks: the run exits 0; report.json lists every claim of the registry, in
 its order, with its statement, kind and command, a known status, nonempty
 evidence and files that exist; every claim has a control that came out as
 it must (a nearby false statement refuted, or for a failing check a nearby
@@ -21,6 +21,7 @@ naming the option. Exits 1 with every failure printed.
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -45,6 +46,14 @@ def table_statuses(markdown):
 
 def main():
     dpmsr, registry_path, reproduction_md = sys.argv[1:4]
+    if shutil.which("gnuplot") is None:
+        # The figures need gnuplot: skipped (ctest's skip code) with the
+        # package named, except in CI, which must run every test.
+        if os.environ.get("CI", "") not in ("", "false"):
+            print("FAIL: gnuplot is not on PATH (Debian package gnuplot-nox); CI must run every test")
+            return 1
+        print("SKIP: needs gnuplot (Debian package gnuplot-nox: apt-get install gnuplot-nox)")
+        return 77
     failures = []
     with open(registry_path, encoding="utf-8") as f:
         registry = json.load(f)["claims"]

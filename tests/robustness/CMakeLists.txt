@@ -18,6 +18,10 @@ dpmsr_add_test(NAME robustness_nauty_agreement_test SOURCES nauty_agreement_test
 dpmsr_add_test_run(NAME robustness_nauty_agreement_8_test BINARY robustness_nauty_agreement_test
                    LABEL unit full ARGS --gtest_filter=NautyAgreement.AllGraphsOn8Agents
                    TIMEOUT 300)
+# Without nauty every case skips (DPMSR_REQUIRE_TOOL, naming the package):
+# ctest then reports these two as skipped, not passed.
+set_tests_properties(robustness_nauty_agreement_test robustness_nauty_agreement_8_test
+                     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  PASSED  \\] 0 tests")
 # Runs the dpmsr binary.
 dpmsr_add_test(NAME robustness_cli_test SOURCES robustness_cli_test.cc
                LABEL unit LIBS dpmsr::robustness dpmsr::test_support nlohmann_json::nlohmann_json

@@ -11,6 +11,7 @@
 #include "model/input_error.h"
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
+#include "test_support/external_tool.h"
 #include "test_support/solvers.h"
 
 namespace dpmsr {
@@ -24,6 +25,7 @@ std::optional<double> SolveWithCbc(const std::string& lp) {
 }
 
 TEST(Milp, CbcAgreesWithTheExhaustiveProfile) {
+  DPMSR_REQUIRE_TOOL("cbc", "coinor-cbc");
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
   for (uint64_t seed = 1; seed <= 12; ++seed) {

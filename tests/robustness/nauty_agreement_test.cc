@@ -22,6 +22,7 @@
 #include "robustness/sufficient_conditions.h"
 #include "test_support/algorithm_variants.h"
 #include "test_support/child_process.h"
+#include "test_support/external_tool.h"
 #include "test_support/robustness_checks.h"
 
 namespace dpmsr {
@@ -76,6 +77,7 @@ int CheckAll(const std::string& command, GraphFormat format) {
 }
 
 TEST(NautyAgreement, AllGraphsUpTo7Agents) {
+  DPMSR_REQUIRE_TOOL("nauty-geng", "nauty");
   const int kGraphs[] = {0, 1, 2, 4, 11, 34, 156, 1044};
   for (int n = 1; n <= 7; ++n) {
     EXPECT_EQ(CheckAll("nauty-geng -q " + std::to_string(n), GraphFormat::kGraph6), kGraphs[n])
@@ -85,14 +87,17 @@ TEST(NautyAgreement, AllGraphsUpTo7Agents) {
 
 // The largest family (most of the test's time): the Release stage only.
 TEST(NautyAgreement, AllGraphsOn8Agents) {
+  DPMSR_REQUIRE_TOOL("nauty-geng", "nauty");
   EXPECT_EQ(CheckAll("nauty-geng -q 8", GraphFormat::kGraph6), 12346);
 }
 
 TEST(NautyAgreement, AllDigraphsOn5Agents) {
+  DPMSR_REQUIRE_TOOL("nauty-geng", "nauty");
   EXPECT_EQ(CheckAll("nauty-geng -q 5 | nauty-directg -q", GraphFormat::kDigraph6), 9608);
 }
 
 TEST(NautyAgreement, Connected6AgentGraphs) {
+  DPMSR_REQUIRE_TOOL("nauty-geng", "nauty");
   EXPECT_EQ(CheckAll("nauty-geng -q -c 6", GraphFormat::kGraph6), 112);
 }
 

@@ -11,6 +11,7 @@
 #include "model/input_error.h"
 #include "robustness/constructions.h"
 #include "robustness/robustness.h"
+#include "test_support/external_tool.h"
 #include "test_support/solvers.h"
 
 namespace dpmsr {
@@ -45,6 +46,7 @@ TEST(Opb, PathFormulaByHand) {
 }
 
 TEST(Opb, ClaspAgreesWithTheExhaustiveProfile) {
+  DPMSR_REQUIRE_TOOL("clasp", "clasp");
   RobustnessOptions ex;
   ex.algorithm = RobustnessAlgorithm::kExhaustive;
   int satisfiable = 0, unsatisfiable = 0;
