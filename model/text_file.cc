@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -41,14 +42,6 @@ int WriteBytes(int fd, std::string_view bytes) {
   return 0;
 }
 
-// Writes `text` to the open `fd` and closes it: 0, or the errno of the
-// first call that failed (the descriptor is closed either way).
-int WriteAndClose(int fd, std::string_view text) {
-  int error = WriteBytes(fd, text);
-  if (::close(fd) != 0 && error == 0) error = errno;
-  return error;
-}
-
 }  // namespace
 
 std::string ReadTextFile(const std::string& path) {
@@ -70,37 +63,88 @@ void WriteAll(int fd, std::string_view bytes, const std::string& name) {
 }
 
 void WriteTextFile(const std::string& path, std::string_view text, const std::string& option) {
+  OutputFile file(path, option);
+  WriteAll(file.fd(), text, path);
+  file.Commit();
+}
+
+OutputFile::OutputFile(const std::string& path, const std::string& option)
+    : path_(path), written_name_(path) {
   const auto cannot_create = [&] {
     return InputError(option, fmt::format("cannot write \"{}\": {}", path, std::strerror(errno)));
   };
   struct stat existing {};
   const bool exists = ::lstat(path.c_str(), &existing) == 0;
   if (exists && !S_ISREG(existing.st_mode)) {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-    if (fd < 0) throw cannot_create();
-    if (const int error = WriteAndClose(fd, text); error != 0) throw WriteFailed(error, path);
+    fd_ = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd_ < 0) throw cannot_create();
+    in_place_ = true;
     return;
   }
-  std::string temporary;
-  int fd = -1;
   // O_EXCL: a name another process holds is never shared; the next is tried.
-  for (int attempt = 0; fd < 0; ++attempt) {
-    temporary = fmt::format("{}.tmp-{}-{}", path, ::getpid(), attempt);
-    fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && (errno != EEXIST || attempt == 99)) throw cannot_create();
+  for (int attempt = 0; fd_ < 0; ++attempt) {
+    written_name_ = fmt::format("{}.tmp-{}-{}", path, ::getpid(), attempt);
+    fd_ = ::open(written_name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ < 0 && (errno != EEXIST || attempt == 99)) throw cannot_create();
   }
-  int error = 0;
-  if (exists && ::fchmod(fd, existing.st_mode & 07777) != 0) error = errno;
-  if (error == 0) {
-    error = WriteAndClose(fd, text);
-  } else {
-    ::close(fd);
+  if (exists && ::fchmod(fd_, existing.st_mode & 07777) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    ::unlink(written_name_.c_str());
+    throw WriteFailed(error, path_);
   }
-  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    throw WriteFailed(error, path);
+}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!done_ && !in_place_) ::unlink(written_name_.c_str());
+}
+
+void OutputFile::Close() {
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) throw WriteFailed(errno, path_);
+}
+
+void OutputFile::Rename(const std::string& name) {
+  Close();
+  if (!in_place_ && std::rename(written_name_.c_str(), name.c_str()) != 0) {
+    throw WriteFailed(errno, path_);
   }
+  done_ = true;
+}
+
+void OutputFile::Commit() {
+  Rename(path_);
+  if (!in_place_) ::unlink((path_ + ".incomplete").c_str());
+}
+
+std::string OutputFile::KeepIncomplete() {
+  const std::string kept = in_place_ ? path_ : path_ + ".incomplete";
+  Rename(kept);
+  return kept;
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty() || a == "-" || b == "-") return false;
+  struct stat sa {
+  }, sb{};
+  const bool a_exists = ::stat(a.c_str(), &sa) == 0;
+  const bool b_exists = ::stat(b.c_str(), &sb) == 0;
+  if (a_exists || b_exists) {
+    return a_exists && b_exists && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  }
+  // Neither exists yet: the same name in the same folder.
+  const auto split = [](const std::string& path) {
+    const size_t slash = path.rfind('/');
+    if (slash == std::string::npos) return std::pair<std::string, std::string>(".", path);
+    return std::pair(slash == 0 ? std::string("/") : path.substr(0, slash), path.substr(slash + 1));
+  };
+  const auto [folder_a, name_a] = split(a);
+  const auto [folder_b, name_b] = split(b);
+  return name_a == name_b && ::stat(folder_a.c_str(), &sa) == 0 &&
+         ::stat(folder_b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 void FlushStandardOutput() {

@@ -38,6 +38,61 @@ void WriteAll(int fd, std::string_view bytes, const std::string& name);
 // close or the rename fails.
 void WriteTextFile(const std::string& path, std::string_view text, const std::string& option);
 
+// An output file that appears under its name only once complete: a new
+// file, or an existing regular one, is written under a temporary name
+// beside it (PATH.tmp-PID-N, created exclusively, with the existing file's
+// permission bits, else 0666 less the umask) and renamed onto PATH by
+// Commit, or onto PATH.incomplete by KeepIncomplete; an existing file of
+// another kind (a device such as /dev/null, a pipe, a symbolic link) is
+// written in place. Destroyed before either, it removes its temporary, so
+// a failed run leaves PATH as it was and no temporary.
+class OutputFile {
+ public:
+  // Creates the file that stands for `path`, open for writing. Throws
+  // InputError(option, "cannot write \"PATH\": REASON") when it cannot be
+  // created (a missing folder, no permission).
+  OutputFile(const std::string& path, const std::string& option);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  // The target's path, as messages name it.
+  const std::string& path() const { return path_; }
+  // The name the bytes are written under now: the temporary, or the path
+  // itself when written in place.
+  const std::string& written_name() const { return written_name_; }
+  // The open descriptor, -1 after Close.
+  int fd() const { return fd_; }
+  // Closes the descriptor (for a writer that reopens written_name() by
+  // name, such as HDF5). Throws std::system_error naming path() when the
+  // close fails.
+  void Close();
+  // Closes, renames the temporary onto path() and removes a
+  // PATH.incomplete left by an earlier run. Throws std::system_error naming
+  // path() when the close or the rename fails.
+  void Commit();
+  // Closes and renames the temporary onto PATH.incomplete; returns the
+  // name the file is kept under (path() itself when written in place).
+  // Throws std::system_error naming path() when the close or the rename
+  // fails.
+  std::string KeepIncomplete();
+
+ private:
+  void Rename(const std::string& name);
+
+  std::string path_;
+  std::string written_name_;
+  int fd_ = -1;
+  bool in_place_ = false;
+  bool done_ = false;
+};
+
+// Whether `a` and `b` name the same file once links and spellings are
+// resolved (same.out, ./same.out, a hard or symbolic link to it): the same
+// device and inode when both exist, else the same folder and name. "-"
+// (standard input or output) is the same as nothing.
+bool SameFile(const std::string& a, const std::string& b);
+
 // Flushes standard output (C's stdout, which fmt::print writes to, and
 // std::cout). Throws std::system_error naming "standard output" when this
 // flush, or any earlier write to standard output, failed.
