@@ -6,16 +6,19 @@
 #include <memory>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "adversaries/attack_run.h"
 #include "claims/embedded_data.h"
 #include "model/exact_json.h"
+#include "model/interrupt.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "model/validation.h"
@@ -340,9 +343,34 @@ class StepWriter {
   std::vector<double> x_, v_;  // a step's HDF5 row
 };
 
+// Ends the outputs of a run stopped at step k of `steps`, whose last
+// written step was `last_written`: each file is kept as PATH.incomplete
+// (the CSV ending with a comment line, the HDF5 file cut to the written
+// steps with an `incomplete` attribute) and the CSV on standard output ends
+// with the comment line. Returns where the run stopped and what was kept,
+// for the error message.
+std::string KeepIncomplete(Outputs& out, int64_t k, int64_t steps, int64_t last_written) {
+  const std::string stopped = fmt::format("stopped at k = {} of {}", k, steps);
+  if (!out.csv && !out.hdf5) return stopped;
+  const std::string note =
+      fmt::format("{}; the rows hold the written steps k = 0..{}", stopped, last_written);
+  std::vector<std::string> kept;
+  if (out.csv) {
+    const std::string name = out.csv->FinishIncomplete(note);
+    kept.push_back(name == "standard output" ? "the CSV on standard output is incomplete"
+                                             : fmt::format("the CSV kept as {}", name));
+  }
+  if (out.hdf5)
+    kept.push_back(fmt::format("the HDF5 file kept as {}", out.hdf5->FinishIncomplete(note)));
+  return fmt::format("{}; {} (written steps k = 0..{})", stopped, fmt::join(kept, " and "),
+                     last_written);
+}
+
 // Runs `scenario` on Engine (ExactEngine or FastEngine), writes the
 // outputs and the summary. When stderr is a terminal, a progress line
-// (steps done, rate, ETA) is refreshed about once a second.
+// (steps done, rate, ETA) is refreshed about once a second. On SIGINT or
+// SIGTERM the run stops at the next step boundary, keeps its outputs
+// incomplete (KeepIncomplete) and throws Interrupted.
 template <typename Engine>
 void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
   constexpr bool kExact = std::is_same_v<Engine, ExactEngine>;
@@ -365,6 +393,7 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
     if (o.verify_matrices) verifier.emplace(scenario);
   }
   SafetyWatch watch;
+  int64_t last_written = -1;
   auto observe = [&] {
     if constexpr (kExact) {
       if (verifier) verifier->Observe(engine);
@@ -380,7 +409,10 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
         }
       }
     }
-    if (writes && out.selection.Writes(engine.k())) writer.Write(engine);
+    if (writes && out.selection.Writes(engine.k())) {
+      writer.Write(engine);
+      last_written = engine.k();
+    }
   };
   // The clock is read only for the progress line, and then once per at
   // least 2^16 agent-steps, so that a small network's fast steps are not
@@ -391,6 +423,8 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
   auto last_report = start;
   observe();
   while (engine.k() < scenario.steps) {
+    StopIfInterrupted(
+        [&] { return KeepIncomplete(out, engine.k(), scenario.steps, last_written); });
     engine.Step();
     observe();
     if (progress && engine.k() % steps_per_clock_read == 0) {

@@ -1,16 +1,10 @@
 #include "trajectory/csv_writer.h"
 
-#include <fcntl.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <system_error>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
-#include "model/input_error.h"
 #include "model/text_file.h"
 
 namespace dpmsr {
@@ -29,11 +23,8 @@ CsvWriter::CsvWriter(const std::string& path, const std::string& option)
   if (path == "-") {
     fd_ = STDOUT_FILENO;
   } else {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd_ < 0) {
-      throw InputError(option, fmt::format("cannot write \"{}\": {}", path, std::strerror(errno)));
-    }
-    owns_fd_ = true;
+    file_ = std::make_unique<OutputFile>(path, option);
+    fd_ = file_->fd();
   }
   // A chunk, plus room for the row that crosses it.
   buffer_.resize(kChunkBytes + kMaxDoubleRow);
@@ -42,9 +33,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::string& option)
   used_ += kHeader.size();
 }
 
-CsvWriter::~CsvWriter() {
-  if (owns_fd_) ::close(fd_);
-}
+CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::Row(int64_t k, int agent, double x, double v) {
   char* const begin = Reserve(kMaxDoubleRow);
@@ -82,10 +71,15 @@ void CsvWriter::Flush() {
 
 void CsvWriter::Finish() {
   Flush();
-  if (owns_fd_) {
-    owns_fd_ = false;
-    if (::close(fd_) != 0) throw std::system_error(errno, std::generic_category(), path_);
-  }
+  if (file_) file_->Commit();
+}
+
+std::string CsvWriter::FinishIncomplete(std::string_view note) {
+  const std::string line = fmt::format("# incomplete: {}\n", note);
+  std::memcpy(Reserve(line.size()), line.data(), line.size());
+  used_ += line.size();
+  Flush();
+  return file_ ? file_->KeepIncomplete() : path_;
 }
 
 }  // namespace dpmsr

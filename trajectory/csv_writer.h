@@ -11,9 +11,12 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "model/text_file.h"
 
 namespace dpmsr {
 
@@ -23,12 +26,15 @@ class CsvWriter {
   // costs nothing per row.
   static constexpr size_t kChunkBytes = size_t{1} << 22;
 
-  // Opens `path` for writing, truncating it ("-": standard output) and
-  // buffers the header. Throws InputError(option, ...) when the file
-  // cannot be opened, so that a bad path fails before any work.
+  // Opens the output for `path` ("-": standard output) and buffers the
+  // header. A file is written under a temporary name beside `path`
+  // (OutputFile, model/text_file.h) and appears as `path` only when
+  // Finish succeeds. Throws InputError(option, ...) when the file cannot be
+  // created, so that a bad path fails before any work.
   CsvWriter(const std::string& path, const std::string& option);
-  // Closes the file. What was buffered but not yet written by Finish() is
-  // dropped (a run that failed or only checked its input writes no more).
+  // Removes the temporary unless Finish or FinishIncomplete kept it; what
+  // was buffered is dropped (a run that failed or only checked its input
+  // leaves no file).
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -43,6 +49,11 @@ class CsvWriter {
   // "standard output: REASON") when a write or the close fails (a full
   // disk, a closed pipe).
   void Finish();
+  // Ends the rows so far with the comment line "# incomplete: NOTE", writes
+  // them and keeps the file as PATH.incomplete (standard output and a file
+  // written in place end with the same line); returns the name it is kept
+  // under ("standard output" for "-"). Throws std::system_error as Finish.
+  std::string FinishIncomplete(std::string_view note);
 
  private:
   // Writes the whole buffer to the file and empties it.
@@ -54,10 +65,10 @@ class CsvWriter {
   }
   void Grow(size_t bytes);
 
-  std::string path_;    // as named in messages
-  std::string option_;  // the option that named the file, e.g. --csv
+  std::string path_;                  // as named in messages
+  std::string option_;                // the option that named the file, e.g. --csv
+  std::unique_ptr<OutputFile> file_;  // null for standard output
   int fd_ = -1;
-  bool owns_fd_ = false;
   std::vector<char> buffer_;
   size_t used_ = 0;
 };

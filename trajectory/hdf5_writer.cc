@@ -1,22 +1,22 @@
-// The HDF5 writer (C API of Debian's libhdf5-dev): contiguous datasets of
-// the full shape, created with the file, filled by hyperslabs of buffered
-// rows.
+// The HDF5 writer (C API of Debian's libhdf5-dev): chunked datasets of
+// the full shape whose rows may be cut (an unlimited first dimension),
+// created with the file, filled by hyperslabs of buffered rows.
 #include "trajectory/hdf5_writer.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
+#include <system_error>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "model/input_error.h"
+#include "model/text_file.h"
 
 namespace dpmsr {
 
@@ -51,10 +51,11 @@ class Id {
 
 class Hdf5File final : public Hdf5TrajectoryWriter {
  public:
-  Hdf5File(const std::string& path, const TrajectorySelection& selection);
+  Hdf5File(std::unique_ptr<OutputFile> output, const TrajectorySelection& selection);
   void WriteAttributes(const Hdf5Attributes& attributes) override;
   void WriteStep(std::span<const double> x, std::span<const double> v) override;
   void Finish() override;
+  std::string FinishIncomplete(const std::string& note) override;
 
  private:
   // Throws std::runtime_error naming the file and what failed when HDF5
@@ -64,49 +65,85 @@ class Hdf5File final : public Hdf5TrajectoryWriter {
     if (status < 0) throw std::runtime_error(fmt::format("{}: HDF5: {} failed", path_, what));
     return status;
   }
-  Id Dataset(const char* name, hid_t file_type, const std::vector<hsize_t>& shape);
+  // Check of a call that writes to the file: when it fails with the
+  // system's reason left in errno (a full disk), throws std::system_error
+  // "PATH: REASON" instead.
+  template <typename Call>
+  auto CheckWrite(const Call& call, const char* what) const {
+    errno = 0;
+    const auto status = call();
+    if (status < 0 && errno != 0) throw std::system_error(errno, std::generic_category(), path_);
+    return Check(status, what);
+  }
+  Id Dataset(const char* name, hid_t file_type, const std::vector<hsize_t>& shape,
+             const std::vector<hsize_t>& chunk);
   void StringAttribute(const char* name, const std::string& value);
   // Writes the buffered rows after the rows already written.
   void WriteGroup();
 
+  // Declared first, so its temporary is removed after the file is closed.
+  std::unique_ptr<OutputFile> output_;
   std::string path_;
   hsize_t rows_, columns_, group_rows_;
   hsize_t written_ = 0, buffered_ = 0;
   std::vector<double> x_buffer_, v_buffer_;
   // Declared before the datasets, so closed after them.
   Id file_;
-  Id x_, v_;
+  Id x_, v_, k_;
 };
 
-Hdf5File::Hdf5File(const std::string& path, const TrajectorySelection& selection)
-    : path_(path),
+Hdf5File::Hdf5File(std::unique_ptr<OutputFile> output, const TrajectorySelection& selection)
+    : output_(std::move(output)),
+      path_(output_->path()),
       rows_(static_cast<hsize_t>(selection.NumWrittenSteps())),
       columns_(selection.agents.size()),
       group_rows_(std::clamp<hsize_t>(
           kGroupBytes / (sizeof(double) * std::max<hsize_t>(columns_, 1)), 1, rows_)) {
-  file_ = Id(Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "creating"),
-             H5Fclose);
-  x_ = Dataset("x", H5T_IEEE_F64LE, {rows_, columns_});
-  v_ = Dataset("v", H5T_IEEE_F64LE, {rows_, columns_});
+  // HDF5 reopens the file by name.
+  output_->Close();
+  file_ =
+      Id(Check(H5Fcreate(output_->written_name().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+               "creating"),
+         H5Fclose);
+  // A chunk is a group of rows, so each group is one chunk's write.
+  x_ = Dataset("x", H5T_IEEE_F64LE, {rows_, columns_}, {group_rows_, columns_});
+  v_ = Dataset("v", H5T_IEEE_F64LE, {rows_, columns_}, {group_rows_, columns_});
 
   const std::vector<int64_t> steps = selection.WrittenSteps();
-  Id k = Dataset("k", H5T_STD_I64LE, {rows_});
-  Check(H5Dwrite(k.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()),
-        "writing k");
+  k_ = Dataset("k", H5T_STD_I64LE, {rows_},
+               {std::min<hsize_t>(rows_, kGroupBytes / sizeof(int64_t))});
+  CheckWrite(
+      [&] {
+        return H5Dwrite(k_.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+      },
+      "writing k");
   std::vector<int32_t> numbers(selection.agents.begin(), selection.agents.end());
   for (int32_t& a : numbers) ++a;
-  Id agent = Dataset("agent", H5T_STD_I32LE, {columns_});
-  Check(H5Dwrite(agent.get(), H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, numbers.data()),
-        "writing agent");
+  Id agent = Dataset("agent", H5T_STD_I32LE, {columns_}, {});
+  CheckWrite(
+      [&] {
+        return H5Dwrite(agent.get(), H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                        numbers.data());
+      },
+      "writing agent");
   x_buffer_.resize(group_rows_ * columns_);
   v_buffer_.resize(group_rows_ * columns_);
 }
 
-Id Hdf5File::Dataset(const char* name, hid_t file_type, const std::vector<hsize_t>& shape) {
-  Id space(
-      Check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), "a dataspace"),
-      H5Sclose);
+// A dataset of `shape`; chunked by `chunk` with an unlimited first
+// dimension (its rows can be cut) unless `chunk` is empty (contiguous).
+Id Hdf5File::Dataset(const char* name, hid_t file_type, const std::vector<hsize_t>& shape,
+                     const std::vector<hsize_t>& chunk) {
+  std::vector<hsize_t> max_shape = shape;
+  if (!chunk.empty()) max_shape[0] = H5S_UNLIMITED;
+  Id space(Check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), max_shape.data()),
+                 "a dataspace"),
+           H5Sclose);
   Id properties(Check(H5Pcreate(H5P_DATASET_CREATE), "dataset properties"), H5Pclose);
+  if (!chunk.empty()) {
+    Check(H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()),
+          "dataset properties");
+  }
   // Every element is written, so no fill values are written first.
   Check(H5Pset_fill_time(properties.get(), H5D_FILL_TIME_NEVER), "dataset properties");
   return Id(Check(H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT,
@@ -156,9 +193,12 @@ void Hdf5File::WriteGroup() {
     Id rows(Check(H5Dget_space(dataset->get()), "a dataspace"), H5Sclose);
     Check(H5Sselect_hyperslab(rows.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
           "selecting rows");
-    Check(H5Dwrite(dataset->get(), H5T_NATIVE_DOUBLE, memory.get(), rows.get(), H5P_DEFAULT,
-                   buffer->data()),
-          "writing rows");
+    CheckWrite(
+        [&] {
+          return H5Dwrite(dataset->get(), H5T_NATIVE_DOUBLE, memory.get(), rows.get(), H5P_DEFAULT,
+                          buffer->data());
+        },
+        "writing rows");
   }
   written_ += buffered_;
   buffered_ = 0;
@@ -170,9 +210,25 @@ void Hdf5File::Finish() {
     throw std::logic_error(
         fmt::format("{}: {} of {} steps written before Finish", path_, written_, rows_));
   }
-  Check(x_.Close(), "closing x");
-  Check(v_.Close(), "closing v");
-  Check(file_.Close(), "closing the file");
+  CheckWrite([&] { return x_.Close(); }, "closing x");
+  CheckWrite([&] { return v_.Close(); }, "closing v");
+  CheckWrite([&] { return k_.Close(); }, "closing k");
+  CheckWrite([&] { return file_.Close(); }, "closing the file");
+  output_->Commit();
+}
+
+std::string Hdf5File::FinishIncomplete(const std::string& note) {
+  if (buffered_ > 0) WriteGroup();
+  const hsize_t rows[2] = {written_, columns_};
+  for (Id* dataset : {&x_, &v_, &k_}) {
+    CheckWrite([&] { return H5Dset_extent(dataset->get(), rows); }, "cutting the rows");
+  }
+  StringAttribute("incomplete", note);
+  CheckWrite([&] { return x_.Close(); }, "closing x");
+  CheckWrite([&] { return v_.Close(); }, "closing v");
+  CheckWrite([&] { return k_.Close(); }, "closing k");
+  CheckWrite([&] { return file_.Close(); }, "closing the file");
+  return output_->KeepIncomplete();
 }
 
 }  // namespace
@@ -185,17 +241,18 @@ std::unique_ptr<Hdf5TrajectoryWriter> OpenHdf5Trajectory(const std::string& path
   if (path == "-") {
     throw InputError(option, "HDF5 needs a file, not standard output");
   }
-  // Opened by hand first for the reason of a failure (HDF5 reports only
+  // Created by hand first for the reason of a failure (HDF5 reports only
   // that it failed).
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) {
-    throw InputError(option, fmt::format("cannot write \"{}\": {}", path, std::strerror(errno)));
-  }
-  ::close(fd);
+  auto output = std::make_unique<OutputFile>(path, option);
+  // No HDF5 cleanup at exit: a file whose close failed (a full disk) stays
+  // in HDF5's tables half closed, and closing it again at exit crashes
+  // (HDF5 1.10, H5F__close_cb). Every file is closed before a normal exit;
+  // after a failure the process ends and its temporary is removed.
+  H5dont_atexit();
   // HDF5 would print its error stack on stderr; failures are reported by
   // the exceptions of Check instead.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  return std::make_unique<Hdf5File>(path, selection);
+  return std::make_unique<Hdf5File>(std::move(output), selection);
 }
 
 }  // namespace dpmsr

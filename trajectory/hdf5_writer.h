@@ -7,10 +7,15 @@
 //   /agent    int32, the selected agents' 1-based numbers
 //   attributes of the root group, strings: `scenario` (the scenario JSON
 //   as run), `engine` ("exact" or "fast double") and `values` (how the
-//   doubles relate to the engine's values)
+//   doubles relate to the engine's values); in a file kept incomplete,
+//   also `incomplete` (where the run stopped)
 //
 // Steps are written as they come, in groups of rows of at most about
-// kGroupBytes per dataset, so the trajectory is never held in memory.
+// kGroupBytes per dataset, so the trajectory is never held in memory. The
+// file is written under a temporary name beside its path (OutputFile,
+// model/text_file.h) and appears as PATH only when Finish succeeds; a run
+// that stops early keeps it as PATH.incomplete with x, v and k cut to the
+// steps written, so every row it holds is a written step.
 #ifndef DPMSR_TRAJECTORY_HDF5_WRITER_H_
 #define DPMSR_TRAJECTORY_HDF5_WRITER_H_
 
@@ -46,12 +51,17 @@ class Hdf5TrajectoryWriter {
   // naming the file when HDF5 fails, std::logic_error unless every step of
   // the selection was written.
   virtual void Finish() = 0;
+  // Writes what is buffered, cuts x, v and k to the steps written so far,
+  // adds the string attribute `incomplete` = `note` and keeps the file as
+  // PATH.incomplete; returns that name. Throws std::runtime_error naming
+  // the file when HDF5 fails.
+  virtual std::string FinishIncomplete(const std::string& note) = 0;
 };
 
 // Whether this build writes HDF5 (DPMSR_HDF5, trajectory/CMakeLists.txt).
 bool Hdf5Available();
 
-// Creates `path` (truncating it) with the datasets for `selection`: k and
+// Creates the temporary file of `path` with the datasets for `selection`: k and
 // agent written, x and v to be filled by WriteStep. Throws InputError(option, ...) when the file
 // cannot be created, when `path` is "-" (HDF5 needs a file), and in a build without HDF5: "this
 // dpmsr was built without HDF5 (install libhdf5-dev and reconfigure)".

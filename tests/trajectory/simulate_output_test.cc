@@ -4,14 +4,23 @@
 // for the fast engine, the exact rationals rounded to nearest for the exact
 // one), the written steps and agents of --every and --agents, and its
 // attributes; every bad option exits 2 naming it before any work.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <bit>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -446,6 +455,82 @@ TEST(SimulateOutputTest, Hdf5ManyStepsAcrossGroups) {
   for (size_t q = 0; q < rows.size(); ++q) {
     ASSERT_EQ(k.values[q], static_cast<int64_t>(q));
     ASSERT_EQ(Bits(x.values[q]), Bits(ReadDouble(rows[q].x))) << "row " << q;
+  }
+}
+
+// Runs dpmsr simulate ARGS (stderr discarded) and sends it `signal` after
+// `delay`; returns its exit status (128 + the signal when killed by one,
+// 137 when it had not stopped 30 s later and was killed).
+int SimulateSignalled(std::vector<std::string> args, int signal, std::chrono::milliseconds delay) {
+  args.insert(args.begin(), {DPMSR_BINARY, "simulate"});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  kill(pid, signal);
+  // A run that has not stopped 30 s after the signal is killed.
+  int status = 0;
+  for (int waited = 0; waitpid(pid, &status, WNOHANG) == 0; ++waited) {
+    if (waited == 300) kill(pid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// A fast run of 4 * 10^9 steps interrupted by SIGINT after 0.8 s keeps
+// PATH.incomplete, an HDF5 file that reads back: k holds the written steps
+// 0, 99991, 2 * 99991, ... and nothing beyond them, x and v as many rows
+// of the agents 2 and 5, the engine's doubles bit for bit (FastEngine run
+// here), and the attribute `incomplete` says where the run stopped. No
+// file is left under the target's name.
+TEST(SimulateOutputTest, Hdf5OfAnInterruptedRunIsKeptIncompleteAndReadable) {
+  constexpr int64_t kEvery = 99991;
+  const std::string h5 = testing::TempDir() + "interrupted.h5";
+  std::remove(h5.c_str());
+  std::remove((h5 + ".incomplete").c_str());
+  ASSERT_EQ(SimulateSignalled(
+                {"--example", "paper-sync-dpmsr", "--engine", "fast", "--steps", "4000000000",
+                 "--every", std::to_string(kEvery), "--agents", "5,2", "--hdf5", h5},
+                SIGINT, std::chrono::milliseconds(800)),
+            130);
+  EXPECT_NE(access(h5.c_str(), F_OK), 0) << h5 << " exists";
+  const std::string kept = h5 + ".incomplete";
+  const hid_t file = H5Fopen(kept.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0) << kept;
+  const Dataset<double> x = ReadDataset<double>(file, "x", H5T_NATIVE_DOUBLE);
+  const Dataset<double> v = ReadDataset<double>(file, "v", H5T_NATIVE_DOUBLE);
+  const Dataset<int64_t> k = ReadDataset<int64_t>(file, "k", H5T_NATIVE_INT64);
+  const std::string incomplete = ReadAttribute(file, "incomplete");
+  H5Fclose(file);
+  const size_t rows = k.values.size();
+  ASSERT_GE(rows, 1u);
+  EXPECT_LT(rows, 4000000000 / kEvery);
+  EXPECT_EQ(x.shape, (std::vector<hsize_t>{rows, 2}));
+  EXPECT_EQ(v.shape, (std::vector<hsize_t>{rows, 2}));
+  const int64_t last = static_cast<int64_t>(rows - 1) * kEvery;
+  EXPECT_EQ(incomplete.rfind("stopped at k = ", 0), 0u) << incomplete;
+  EXPECT_NE(incomplete.find(
+                fmt::format("of 4000000000; the rows hold the written steps k = 0..{}", last)),
+            std::string::npos)
+      << incomplete;
+  Scenario scenario = Example("paper-sync-dpmsr");
+  scenario.steps = 4000000000;
+  FastEngine engine(std::move(scenario));
+  for (size_t row = 0; row < rows; ++row) {
+    ASSERT_EQ(k.values[row], static_cast<int64_t>(row) * kEvery);
+    while (engine.k() < k.values[row]) engine.Step();
+    for (int a = 0; a < 2; ++a) {
+      const int agent = a == 0 ? 1 : 4;  // agents 2 and 5, in that order
+      ASSERT_EQ(Bits(x.values[row * 2 + a]), Bits(engine.position(agent))) << "row " << row;
+      ASSERT_EQ(Bits(v.values[row * 2 + a]), Bits(engine.velocity(agent))) << "row " << row;
+    }
   }
 }
 
