@@ -256,6 +256,9 @@ void Report(const AttackOptions& o, const Scenario& s, const std::vector<int>& m
 }
 
 void RunAttack(const AttackOptions& o) {
+  if (SameFile(o.out, o.path)) {
+    throw InputError("--out", fmt::format("\"{}\" is also the input file \"{}\"", o.out, o.path));
+  }
   if (!o.f) throw InputError("--f", "missing (required)");
   if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
   if (o.strategy.empty()) throw InputError("--strategy", "missing (required)");

@@ -456,8 +456,16 @@ void RunSimulate(const SimulateOptions& o) {
     if (o.every) throw InputError("--every", "needs --csv or --hdf5");
     if (o.agents) throw InputError("--agents", "needs --csv or --hdf5");
   }
-  if (!o.hdf5.empty() && o.hdf5 == o.csv) {
-    throw InputError("--hdf5", fmt::format("\"{}\" is also the --csv file", o.hdf5));
+  // An output onto the input, or both outputs onto one file, would
+  // destroy what the run reads or writes.
+  if (SameFile(o.hdf5, o.csv)) {
+    throw InputError("--hdf5", fmt::format("\"{}\" is also the --csv file \"{}\"", o.hdf5, o.csv));
+  }
+  for (const auto& [option, path] : {std::pair("--csv", &o.csv), std::pair("--hdf5", &o.hdf5)}) {
+    if (o.example.empty() && SameFile(*path, o.scenario_path)) {
+      throw InputError(
+          option, fmt::format("\"{}\" is also the scenario file \"{}\"", *path, o.scenario_path));
+    }
   }
   const ScenarioSource source = ReadScenarioSource(o);
   Scenario scenario = ParseScenario(source.text, source.name);

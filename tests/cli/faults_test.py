@@ -218,6 +218,69 @@ expect_failed_write(
         size_limit=True),
     f"error: {target}: {EFBIG}")
 
+# --- outputs onto one file, or onto the input, under different spellings
+# (./NAME, ../FOLDER/NAME, symbolic and hard links): refused with exit 2
+# naming both options before any file is touched.
+folder = tempfile.mkdtemp(dir=work)
+shutil.copy(os.path.join(EXAMPLES, "paper-sync-dpmsr.json"), os.path.join(folder, "s.json"))
+shutil.copy(not_robust, os.path.join(folder, "n.json"))
+with open(os.path.join(folder, "real.out"), "w") as f:
+    f.write("old\n")
+os.symlink("real.out", os.path.join(folder, "link.out"))
+os.link(os.path.join(folder, "s.json"), os.path.join(folder, "hard.json"))
+base = os.path.basename(folder)
+simulate = ["simulate", "s.json", "--steps", "3"]
+same_file_cases = {
+    "--csv NAME --hdf5 ./NAME": (simulate + ["--csv", "same.out", "--hdf5", "./same.out"],
+                                 'error: --hdf5: "./same.out" is also the --csv file "same.out"'),
+    "--csv FILE --hdf5 LINK": (simulate + ["--csv", "real.out", "--hdf5", "link.out"],
+                               'error: --hdf5: "link.out" is also the --csv file "real.out"'),
+    "--csv the scenario": (simulate + ["--csv", "./s.json"],
+                           'error: --csv: "./s.json" is also the scenario file "s.json"'),
+    "--hdf5 the scenario": (simulate + ["--hdf5", f"../{base}/s.json"],
+                            f'error: --hdf5: "../{base}/s.json" is also the scenario file '
+                            '"s.json"'),
+    "--csv a hard link of the scenario": (
+        ["simulate", "hard.json", "--steps", "3", "--csv", "s.json"],
+        'error: --csv: "s.json" is also the scenario file "hard.json"'),
+    "attack --out the input": (
+        ["attack", "n.json", "--f", "1", "--strategy", "necessity", "--steps", "5", "--out",
+         "./n.json"], 'error: --out: "./n.json" is also the input file "n.json"'),
+}
+before = {name: open(os.path.join(folder, name), "rb").read() for name in os.listdir(folder)}
+for name, (args, error_line) in same_file_cases.items():
+    status, out, err = run(args, cwd=folder)
+    if status != 2 or error_line not in err.splitlines():
+        fail(f"same file: {name}", f"exit status {status}, stderr {err!r}; expected 2 and "
+             f"{error_line!r}")
+    after = {n: open(os.path.join(folder, n), "rb").read() for n in os.listdir(folder)}
+    if after != before:
+        fail(f"same file: {name}", f"files touched: {sorted(set(after) ^ set(before))} or changed")
+        before = after
+
+# --- a full small filesystem (a 64 KB tmpfs, mounted when running as
+# root): every simulate output kind fails naming its path, and leaves no
+# target and no temporary.
+if os.geteuid() != 0:
+    print("skipped the full-filesystem checks: not running as root (mount needs it)")
+else:
+    mount = tempfile.mkdtemp(dir=work)
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", mount], check=True)
+    try:
+        for engine in ("exact", "fast"):
+            for option, name in (("--csv", "run.csv"), ("--hdf5", "run.h5")):
+                target = os.path.join(mount, name)
+                label = f"simulate --engine {engine} {option} (full filesystem)"
+                expect_failed_write(
+                    label,
+                    run(["simulate", "--example", "paper-sync-dpmsr", "--engine", engine,
+                         "--steps", "3000", "--decimal", "17", option, target]),
+                    f"error: {target}: {ENOSPC}")
+                if os.listdir(mount):
+                    fail(label, f"left {os.listdir(mount)}")
+    finally:
+        subprocess.run(["umount", mount], check=True)
+
 shutil.rmtree(work)
 if failures:
     print(f"{len(failures)} check(s) failed")
