@@ -13,6 +13,7 @@
 #include "claims/registry.h"
 #include "claims/report.h"
 #include "cli/version.h"
+#include "model/interrupt.h"
 
 namespace dpmsr {
 namespace {
@@ -25,7 +26,9 @@ struct ReproduceCliOptions {
 };
 
 // Throws std::runtime_error (exit 1) when some check did not complete or some
-// control did not come out as it must, after writing the report.
+// control did not come out as it must, after writing the report. On SIGINT
+// or SIGTERM it stops between claims and throws Interrupted without writing
+// a report: a report always covers every claim asked for.
 void RunReproduce(const ReproduceCliOptions& o) {
   const Budget budget = ParseBudget(o.budget);
   std::vector<Claim> claims;
@@ -39,6 +42,11 @@ void RunReproduce(const ReproduceCliOptions& o) {
   const std::vector<ClaimReport> reports = RunClaims(
       claims, context,
       [&](size_t i, const Claim& c) {
+        StopIfInterrupted([&] {
+          return fmt::format(
+              "stopped before claim {} of {} ({}): {} claims checked, no report written to {}",
+              i + 1, claims.size(), c.label, i, o.out);
+        });
         fmt::print(std::cerr, "[{}/{}] {} ...\n", i + 1, claims.size(), c.label);
       },
       [](const ClaimReport& r) {

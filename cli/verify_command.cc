@@ -21,6 +21,7 @@
 #include "cli/graph_input.h"
 #include "model/exact_json.h"
 #include "model/input_error.h"
+#include "model/interrupt.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
@@ -302,6 +303,16 @@ void RunVerify(const VerifyCliOptions& o) {
   options.freeze_steps = o.freeze_steps;
   options.tau_max = o.tau_max;
   for (const GraphInput& in : inputs) {
+    // SIGINT or SIGTERM stops the run between graphs: every line written
+    // is a whole graph's, and no summary line follows.
+    StopIfInterrupted([&] {
+      return fmt::format(
+          "stopped after {} of {} graphs (each graph's line written whole, no summary); resume "
+          "from input line {}{}",
+          summary.graphs, inputs.size(), in.line,
+          shard.count > 1 ? fmt::format(" (its graph {} of shard {})", summary.graphs + 1, o.shard)
+                          : "");
+    });
     const auto graph_start = Clock::now();
     const GraphVerdict v =
         async ? VerifyAsynchronous(in.graph, options) : VerifySynchronous(in.graph, options);
