@@ -16,3 +16,15 @@ add_test(NAME faults_test
                  $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR}/examples
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(faults_test PROPERTIES LABELS faults TIMEOUT 120)
+
+# Interrupts: SIGINT and SIGTERM sent at seeded random moments to long
+# simulate (both engines, --csv and --hdf5), verify and reproduce runs must
+# exit 128 + the signal saying where they stopped, leave no target file
+# (only PATH.incomplete, marked) and rerun complete. The seed is printed;
+# replay with it as the third argument. Measured: 70 s in Release on the
+# 2-core machine while other builds ran.
+add_test(NAME interrupts_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interrupts_test.py
+                 $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR}/tests/verification/digraphs5.d6
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(interrupts_test PROPERTIES LABELS faults TIMEOUT 300)
