@@ -214,9 +214,11 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
       const std::string where = fmt::format("{}:{}", path, line);
       nlohmann::json j;
       try {
-        j = nlohmann::json::parse(raw);
-      } catch (const nlohmann::json::exception& e) {
-        throw InputError(where, fmt::format("not a line of dpmsr verify --json: {}", e.what()));
+        j = internal::ParseJson(raw, where);
+      } catch (const InputError& e) {
+        throw InputError(where,
+                         fmt::format("not a line of dpmsr verify --json: {}",
+                                     std::string_view(e.what()).substr(e.field().size() + 2)));
       }
       if (!j.is_object()) {
         throw InputError(

@@ -11,6 +11,37 @@ namespace {
 
 using nlohmann::json;
 
+// A syntax error of the JSON parser at byte `position`. Its message `what`
+// may quote a token of any length after its first quote mark ("last read:
+// '...'", "number overflow parsing '...'"): a long message is shown up to
+// that mark, then the rest as its Excerpt.
+[[noreturn]] void ThrowSyntaxError(std::string_view source, std::size_t position,
+                                   std::string_view what) {
+  constexpr size_t kLongMessage = 200;
+  std::string shown(what);
+  if (what.size() > kLongMessage) {
+    const size_t quote = what.find('\'');
+    const size_t cut = quote == std::string_view::npos ? 0 : quote + 1;
+    shown = std::string(what.substr(0, cut)) + Excerpt(what.substr(cut));
+  }
+  throw InputError(
+      std::string(source),
+      fmt::format("invalid JSON near byte {}: {}{}", position, shown,
+                  what.find("overflow") != std::string_view::npos
+                      ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
+                      : ""));
+}
+
+// A list or object opened inside kMaxJsonDepth others; `top_key` is the
+// top-level key holding it as a field name, empty when the top level is a
+// list.
+[[noreturn]] void ThrowTooDeep(std::string_view source, const std::string& top_key) {
+  throw InputError(top_key.empty() ? std::string(source) : top_key,
+                   fmt::format("lists and objects nested deeper than {} levels (the reader's "
+                               "limit)",
+                               kMaxJsonDepth));
+}
+
 // Builds a json DOM from SAX events, keeping the text of every non-integer
 // number (JSON floats become strings holding their lexeme, so "0.3" and 0.3
 // are both read exactly later) and refusing duplicate keys, which the
@@ -46,19 +77,16 @@ class ExactDomBuilder {
   bool end_array() { return end_object(); }
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) {
-    const std::string what = ex.what();
-    throw InputError(
-        std::string(source_),
-        fmt::format("invalid JSON near byte {}: {}{}", position, what,
-                    what.find("overflow") != std::string::npos
-                        ? " (write numbers beyond the double range as strings, e.g. \"1e400\")"
-                        : ""));
+    ThrowSyntaxError(source_, position, ex.what());
   }
 
   json Take() { return std::move(root_); }
 
  private:
   bool Open(json container) {
+    if (stack_.size() >= static_cast<size_t>(kMaxJsonDepth)) {
+      ThrowTooDeep(source_, stack_.front()->is_object() ? names_[1] : "");
+    }
     names_.push_back(NextName());
     Put(std::move(container));
     stack_.push_back(last_);
@@ -111,9 +139,59 @@ json ParseExactJson(std::string_view text, std::string_view source) {
   return builder.Take();
 }
 
+json ParseJson(std::string_view text, std::string_view source) {
+  const auto limit = [&](int depth, json::parse_event_t event, json&) {
+    if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+        depth >= kMaxJsonDepth) {
+      ThrowTooDeep(source, "");
+    }
+    return true;
+  };
+  try {
+    return json::parse(text.begin(), text.end(), limit);
+  } catch (const json::parse_error& e) {
+    ThrowSyntaxError(source, e.byte, e.what());
+  }
+}
+
 std::string Describe(const json& v) {
-  std::string text = v.dump();
-  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+  constexpr size_t kShown = 40;
+  // v as JSON text, depth first with an explicit stack of the open lists
+  // and objects, until the text is longer than shown.
+  struct Open {
+    const json* container;
+    json::const_iterator next;
+  };
+  std::vector<Open> open;
+  std::string text;
+  const json* value = &v;
+  while (text.size() <= kShown) {
+    if (value != nullptr) {
+      if (value->is_structured()) {
+        text += value->is_object() ? '{' : '[';
+        open.push_back({value, value->cbegin()});
+      } else if (value->is_string()) {
+        const std::string& s = value->get_ref<const std::string&>();
+        text += json(s.substr(0, kShown + 1)).dump();
+      } else {
+        text += value->dump();
+      }
+      value = nullptr;
+      continue;
+    }
+    if (open.empty()) break;
+    Open& top = open.back();
+    if (top.next == top.container->cend()) {
+      text += top.container->is_object() ? '}' : ']';
+      open.pop_back();
+      continue;
+    }
+    if (top.next != top.container->cbegin()) text += ',';
+    if (top.container->is_object()) text += json(top.next.key().substr(0, kShown + 1)).dump() + ':';
+    value = &*top.next;
+    ++top.next;
+  }
+  return text.size() > kShown ? text.substr(0, kShown - 3) + "..." : text;
 }
 
 Rational ReadRational(const json& v, const std::string& field) {

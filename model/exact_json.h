@@ -22,11 +22,26 @@
 
 namespace dpmsr::internal {
 
+// The deepest nesting of lists and objects a JSON input may have: the
+// readers refuse a deeper one while parsing, before building it, so that no
+// value they hold is deeper (nlohmann::json destroys and prints values
+// recursively). The formats need a depth of 5 at most.
+inline constexpr int kMaxJsonDepth = 100;
+
 // Parses `text`, refusing duplicate keys (the field is the key's path).
-// Syntax errors name `source` as the field.
+// Syntax errors name `source` as the field, a list or object nested deeper
+// than kMaxJsonDepth names the top-level key holding it (`source` when the
+// top level itself is too deep). A token quoted in a message is shown as
+// its Excerpt (model/input_error.h).
 nlohmann::json ParseExactJson(std::string_view text, std::string_view source);
 
-// The value as JSON text, shortened to 40 characters, for messages.
+// Parses `text` as nlohmann::json::parse does (numbers as JSON numbers,
+// a repeated key keeps the last value), with the depth limit and syntax
+// errors of ParseExactJson; every error names `source` as the field.
+nlohmann::json ParseJson(std::string_view text, std::string_view source);
+
+// The value as JSON text, shortened to 40 characters, for messages. Reads
+// only as much of `v` as it shows, without recursion.
 std::string Describe(const nlohmann::json& v);
 
 // A number: a JSON integer, or a string read exactly by ParseRational.

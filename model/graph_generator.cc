@@ -42,7 +42,7 @@ int64_t PhysicalMemoryBytes() {
 
 Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
   if (spec.generator != "k-in") {
-    throw WrongType("graph.generator", "\"k-in\"", fmt::format("\"{}\"", spec.generator));
+    throw WrongType("graph.generator", "\"k-in\"", fmt::format("\"{}\"", Excerpt(spec.generator)));
   }
   if (spec.agents < 2 || spec.agents > kMaxIndex) {
     throw OutOfRange("graph.agents", spec.agents, 2, kMaxIndex);

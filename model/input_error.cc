@@ -22,18 +22,40 @@ std::string Printable(std::string_view text) {
   return out;
 }
 
+namespace {
+
+// The length of the prefix an Excerpt of `token` shows.
+size_t ExcerptLength(std::string_view token) {
+  if (token.size() <= kExcerptChars) return token.size();
+  size_t cut = kExcerptChars;
+  while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xc0) == 0x80) --cut;
+  return cut;
+}
+
+// What an Excerpt of `token` shows after its prefix: "" or "... (N bytes)".
+std::string ExcerptSuffix(std::string_view token) {
+  return token.size() <= kExcerptChars ? "" : fmt::format("... ({} bytes)", token.size());
+}
+
+}  // namespace
+
+std::string Excerpt(std::string_view token) {
+  return std::string(token.substr(0, ExcerptLength(token))) + ExcerptSuffix(token);
+}
+
 std::string KeyField(std::string_view parent, std::string_view key) {
   const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
+  const std::string_view prefix = key.substr(0, ExcerptLength(key));
   std::string shown;
   if (plain) {
-    shown = key;
+    shown = prefix;
   } else {
     // Quoted as a JSON string, so that "", "a.b" or "x[0]" cannot read as
     // another path.
     shown = "\"";
-    for (const char c : key) {
+    for (const char c : prefix) {
       if (c == '"' || c == '\\') {
         shown += '\\';
         shown += c;
@@ -45,6 +67,7 @@ std::string KeyField(std::string_view parent, std::string_view key) {
     }
     shown += '"';
   }
+  shown += ExcerptSuffix(key);
   return parent.empty() ? shown : fmt::format("{}.{}", parent, shown);
 }
 

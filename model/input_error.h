@@ -31,6 +31,13 @@ namespace dpmsr {
 // neither cut it short (a NUL ends what()) nor drive the terminal.
 std::string Printable(std::string_view text);
 
+// What a message quotes of a token of the input (a number, a key, a word):
+// the token itself when it has at most kExcerptChars bytes, else its first
+// kExcerptChars bytes (not cutting a UTF-8 character) and "... (N bytes)",
+// so that a 100 MB token still makes a one-line message.
+inline constexpr size_t kExcerptChars = 60;
+std::string Excerpt(std::string_view token);
+
 class InputError : public std::runtime_error {
  public:
   // The message is "FIELD: MESSAGE", both made Printable.
@@ -47,7 +54,8 @@ class InputError : public std::runtime_error {
 // level, where `parent` is empty), entry `index` of the list `parent`
 // ("parent[index]"), and line `line` of the file `source` ("source:line").
 // A key that is empty or holds other than letters, digits, '_' and '-' is
-// shown as a JSON string ("", "a.b"), so that it cannot read as a path.
+// shown as a JSON string ("", "a.b"), so that it cannot read as a path; a
+// key is shown as its Excerpt.
 std::string KeyField(std::string_view parent, std::string_view key);
 std::string IndexField(std::string_view parent, size_t index);
 std::string LineField(std::string_view source, int64_t line);

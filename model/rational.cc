@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "model/input_error.h"
+
 namespace dpmsr {
 namespace {
 
@@ -39,13 +41,16 @@ bool IsDigits(std::string_view s) {
 }
 
 [[noreturn]] void Reject(std::string_view text, std::string_view why) {
-  throw std::invalid_argument(fmt::format("\"{}\" is not an exact number: {}", text, why));
+  throw std::invalid_argument(fmt::format("\"{}\" is not an exact number: {}", Excerpt(text), why));
 }
 
 }  // namespace
 
 Rational ParseRational(std::string_view text) {
   if (text.empty()) Reject(text, "it is empty");
+  if (text.size() > kMaxNumberChars) {
+    Reject(text, fmt::format("longer than {} characters", kMaxNumberChars));
+  }
   std::string_view body = text;
   bool negative = false;
   if (body.front() == '+' || body.front() == '-') {

@@ -22,10 +22,16 @@ using BigInt =
 // be a 40 KB integer, which is never what a scenario means.
 inline constexpr int kMaxDecimalExponent = 4000;
 
+// The longest text of a number ParseRational reads: a million digits
+// (415 KB of GMP limbs) is far beyond any exact value a scenario holds, and
+// reading it takes a few milliseconds.
+inline constexpr size_t kMaxNumberChars = 1'000'000;
+
 // Parses an exact rational: [sign] digits [. digits] [e|E [sign] digits],
 // or [sign] digits / digits. Throws std::invalid_argument saying what is
-// wrong with `text` (empty, not a number, "nan"/"inf", zero denominator,
-// exponent beyond kMaxDecimalExponent).
+// wrong with `text` (empty, longer than kMaxNumberChars, not a number,
+// "nan"/"inf", zero denominator, exponent beyond kMaxDecimalExponent),
+// quoting it as its Excerpt (model/input_error.h).
 Rational ParseRational(std::string_view text);
 
 // "p/q" in lowest terms with q > 0, or "p" when q == 1.

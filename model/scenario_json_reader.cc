@@ -88,7 +88,7 @@ int ReadAgentKey(const std::string& key, const std::string& field, int n) {
     value = std::stoll(key);
   }
   if (value < 1 || value > n) {
-    throw InputError(field, fmt::format("\"{}\" is not an agent number in 1..{}", key, n));
+    throw InputError(field, fmt::format("\"{}\" is not an agent number in 1..{}", Excerpt(key), n));
   }
   return static_cast<int>(value - 1);
 }

@@ -13,9 +13,12 @@ namespace {
 
 // T > 0, alpha > 0 and condition `eqn:alpha_T` unless overridden.
 void ValidateGains(const Scenario& s) {
-  if (s.T <= 0) throw InputError("T", fmt::format("must be > 0, got {}", FormatExact(s.T)));
-  if (s.alpha <= 0)
-    throw InputError("alpha", fmt::format("must be > 0, got {}", FormatExact(s.alpha)));
+  if (s.T <= 0) {
+    throw InputError("T", fmt::format("must be > 0, got {}", Excerpt(FormatExact(s.T))));
+  }
+  if (s.alpha <= 0) {
+    throw InputError("alpha", fmt::format("must be > 0, got {}", Excerpt(FormatExact(s.alpha))));
+  }
   // Condition `eqn:alpha_T`: 1 + T^2/2 <= alpha T <= 2 - T^2/2.
   const Rational half_t2 = s.T * s.T / 2;
   const Rational alpha_t = s.alpha * s.T;
@@ -28,7 +31,8 @@ void ValidateGains(const Scenario& s) {
             "Set \"allow_alpha_T_violation\": true or pass --allow-alpha-T-violation to run "
             "anyway",
             FormatSignificant(1 + half_t2, 6), FormatSignificant(alpha_t, 6),
-            FormatSignificant(2 - half_t2, 6), FormatExact(s.T), FormatExact(s.alpha)));
+            FormatSignificant(2 - half_t2, 6), Excerpt(FormatExact(s.T)),
+            Excerpt(FormatExact(s.alpha))));
   }
 }
 
@@ -145,15 +149,16 @@ void ValidateWeights(const Scenario& s) {
   for (int e = 0; e < s.graph.num_edges(); ++e) {
     const Rational& w = s.edge_weights[e];
     if (w <= 0 || w >= 1) {
-      throw InputError("weights", fmt::format("a_ij for edge {} is {}, outside (0, 1)",
-                                              EdgeName(s.graph.edges()[e]), FormatExact(w)));
+      throw InputError("weights",
+                       fmt::format("a_ij for edge {} is {}, outside (0, 1)",
+                                   EdgeName(s.graph.edges()[e]), Excerpt(FormatExact(w))));
     }
     row_sum[s.graph.edges()[e].to] += w;
   }
   for (int i = 0; i < n; ++i) {
     if (row_sum[i] > 1) {
       throw InputError("weights", fmt::format("the weights into agent {} sum to {} > 1", i + 1,
-                                              FormatExact(row_sum[i])));
+                                              Excerpt(FormatExact(row_sum[i]))));
     }
   }
 }

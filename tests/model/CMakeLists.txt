@@ -14,3 +14,5 @@ dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL u
 dpmsr_add_test(NAME text_file_test SOURCES text_file_test.cc LABEL unit LIBS dpmsr::model)
 # SIGINT and SIGTERM recorded for the work loops to stop at a step boundary.
 dpmsr_add_test(NAME interrupt_test SOURCES interrupt_test.cc LABEL unit LIBS dpmsr::model)
+# Deep and huge inputs: the nesting limit, excerpts of long tokens.
+dpmsr_add_test(NAME input_limits_test SOURCES input_limits_test.cc LABEL unit LIBS dpmsr::model)
