@@ -233,19 +233,25 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
     line = Trim(line);
     if (line.empty()) continue;
     std::vector<std::string_view> words;
-    while (!line.empty()) {
+    // The first three words at most: a longer line is refused at its third
+    // word, without splitting the rest of it.
+    while (!line.empty() && words.size() < 3) {
       size_t end = line.find_first_of(" \t");
       words.push_back(line.substr(0, end));
       line = end == std::string_view::npos ? std::string_view{} : Trim(line.substr(end));
     }
     auto number = [&](std::string_view w) {
+    const bool more = words.size() == 3;
       long long v = 0;
-      auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-      if (ec == std::errc::invalid_argument || p != w.data() + w.size()) {
-        throw WrongType(field, "an agent number", fmt::format("'{}'", w));
+      // No agent number has more than 19 digits: a longer word is refused
+      // without reading it.
+      const size_t read = std::min<size_t>(w.size(), 20);
+      auto [p, ec] = std::from_chars(w.data(), w.data() + read, v);
+      if (ec == std::errc::invalid_argument || p != w.data() + read) {
+        throw WrongType(field, "an agent number", fmt::format("'{}'", Excerpt(w)));
       }
-      if (ec != std::errc() || v < 1 || v > options.max_agents) {
-        throw OutOfRange(field, fmt::format("agent {}", w), 1, options.max_agents);
+      if (ec != std::errc() || read < w.size() || v < 1 || v > options.max_agents) {
+        throw OutOfRange(field, fmt::format("agent {}", Excerpt(w)), 1, options.max_agents);
       }
       return static_cast<int>(v);
     };
@@ -258,9 +264,8 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
       continue;
     }
     if (words.size() != 2) {
-      throw InputError(field, fmt::format("expected two agents 'j i', got {} "
-                                          "words",
-                                          words.size()));
+      throw InputError(field, fmt::format("expected two agents 'j i', got {}",
+                                          more ? "more than two words" : "one word"));
     }
     int j = number(words[0]), i = number(words[1]);
     if (declared >= 0 && (j > declared || i > declared)) {

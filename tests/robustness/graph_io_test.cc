@@ -103,6 +103,30 @@ TEST(Formats, EdgeListErrorsNameTheirLines) {
   EXPECT_NE(loop.find("self-loop"), std::string::npos) << loop;
 }
 
+// A line is refused at its third word, and an agent number of more than
+// 19 digits without reading it, whatever the line's length; the message
+// quotes the first 60 bytes of a word.
+TEST(Formats, EdgeListLongLinesRefusedAtOnce) {
+  auto message = [](const std::string& text) {
+    try {
+      ParseEdgeList(text, "t");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("1 2\n1 2 3\n"), "t:2: expected two agents 'j i', got more than two words");
+  EXPECT_EQ(message("1 2\n3\n"), "t:2: expected two agents 'j i', got one word");
+  std::string words = "1 2\n";
+  for (int k = 0; k < 10'000'000; ++k) words += "3 ";
+  EXPECT_EQ(message(words), "t:2: expected two agents 'j i', got more than two words");
+  const std::string digits(10'000'000, '9');
+  EXPECT_EQ(message("1 " + digits + "\n"),
+            "t:1: agent " + std::string(60, '9') + "... (10000000 bytes) is outside [1, 1000000]");
+  EXPECT_EQ(message("1 " + std::string(70, 'x') + "\n"),
+            "t:1: expected an agent number, got '" + std::string(60, 'x') + "... (70 bytes)'");
+}
+
 TEST(Formats, EdgeListWarnings) {
   auto warnings = [](const char* text, bool undirected = false) {
     std::vector<std::string> out;
