@@ -12,6 +12,7 @@
 
 #include "cli/graph_input.h"
 #include "model/input_error.h"
+#include "model/out_of_memory.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
 #include "robustness/milp.h"
@@ -96,6 +97,7 @@ std::string Undecided(const CliOptions& o) {
 }
 
 void Decide(const CliOptions& o, const Digraph& g, int index) {
+  const Activity activity("deciding robustness");
   auto start = std::chrono::steady_clock::now();
   RobustnessDecision d = DecideRobustness(g, *o.r, o.s.value_or(1), MakeOptions(o));
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -128,6 +130,7 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
 }
 
 void Profile(const CliOptions& o, const Digraph& g, int index) {
+  const Activity activity("computing the robustness profile");
   auto start = std::chrono::steady_clock::now();
   RobustnessProfile p = ComputeProfile(g, MakeOptions(o));
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,6 +16,7 @@
 #include "cli/version.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/text_file.h"
 
 namespace dpmsr {
@@ -80,6 +81,11 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
   } catch (const Interrupted& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 128 + e.signal();
+  } catch (const std::bad_alloc&) {
+    // The sizes that exhaust memory come from the input: exit 2, as for
+    // other bad input.
+    fmt::print(std::cerr, "{}\n", OutOfMemoryMessage(ActivityAtFailure()));
+    return 2;
   } catch (const std::exception& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 1;

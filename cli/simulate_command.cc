@@ -1,5 +1,6 @@
 #include "cli/simulate_command.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "claims/embedded_data.h"
 #include "model/exact_json.h"
 #include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "model/validation.h"
@@ -421,10 +423,21 @@ void Run(const SimulateOptions& o, Scenario moved_scenario, Outputs& out) {
   const int64_t steps_per_clock_read = std::max<int64_t>(1, (int64_t{1} << 16) / n);
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
+  Activity activity(kExact ? "running the exact engine at k = 0"
+                           : "running the fast engine at k = 0");
   observe();
   while (engine.k() < scenario.steps) {
     StopIfInterrupted(
         [&] { return KeepIncomplete(out, engine.k(), scenario.steps, last_written); });
+    // The activity an out-of-memory error names: every step of the exact
+    // engine; the fast engine's steps are too short to format one each, so
+    // it is renewed as often as the clock is read.
+    if (kExact || engine.k() % steps_per_clock_read == 0) {
+      std::array<char, 80> doing{};
+      fmt::format_to_n(doing.data(), doing.size() - 1, "running the {} engine {} k = {}",
+                       kExact ? "exact" : "fast", kExact ? "at" : "from", engine.k() + 1);
+      activity.Update(doing.data());
+    }
     engine.Step();
     observe();
     if (progress && engine.k() % steps_per_clock_read == 0) {
@@ -497,6 +510,7 @@ void RunSimulate(const SimulateOptions& o) {
   if (frozen) {
     // Adaptive adversaries read the exact state: they run on the exact
     // engine, and the chosen engine reruns the frozen attack.
+    const Activity activity("running the malicious strategies on the exact engine");
     AttackRun attack(std::move(scenario));
     attack.Run();
     scenario = attack.Frozen();

@@ -1,9 +1,10 @@
 # The model shared by every engine and analysis: rationals, digraphs,
 # scenarios, the scenario format (exact JSON reading, reader, writer,
 # validation), generated graphs and values, the project's random source,
-# input files and input errors.
+# input files, input errors and running out of memory.
 dpmsr_add_library(NAME model LAYER model
-  SOURCES digraph.cc exact_json.cc graph_generator.cc input_error.cc interrupt.cc rational.cc
+  SOURCES digraph.cc exact_json.cc graph_generator.cc input_error.cc interrupt.cc
+          out_of_memory.cc rational.cc
           scenario.cc
           scenario_json_reader.cc scenario_json_writer.cc text_file.cc validation.cc
   PUBLIC fmt::fmt PkgConfig::GMP Boost::headers nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@
 
 #include "model/exact_json.h"
 #include "model/graph_generator.h"
+#include "model/out_of_memory.h"
 #include "model/random.h"
 #include "model/text_file.h"
 
@@ -420,6 +421,7 @@ void ReadLaw(const json& root, Scenario& s) {
 
 Scenario ParseScenario(std::string_view text, std::string_view source,
                        const ScenarioLimits& limits) {
+  const Activity activity("reading the scenario");
   const json root = internal::ParseExactJson(text, source);
   ReadTopLevelKeys(root, source);
   // Free text, not kept; anything but a string is refused.

@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 
 #include "model/input_error.h"
+#include "model/out_of_memory.h"
 #include "model/scenario_json.h"
 
 namespace dpmsr {
@@ -232,16 +233,16 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
     std::string_view line = raw.substr(0, raw.find('#'));
     line = Trim(line);
     if (line.empty()) continue;
-    std::vector<std::string_view> words;
     // The first three words at most: a longer line is refused at its third
     // word, without splitting the rest of it.
+    std::vector<std::string_view> words;
     while (!line.empty() && words.size() < 3) {
       size_t end = line.find_first_of(" \t");
       words.push_back(line.substr(0, end));
       line = end == std::string_view::npos ? std::string_view{} : Trim(line.substr(end));
     }
-    auto number = [&](std::string_view w) {
     const bool more = words.size() == 3;
+    auto number = [&](std::string_view w) {
       long long v = 0;
       // No agent number has more than 19 digits: a longer word is refused
       // without reading it.
@@ -350,6 +351,7 @@ Digraph ParseEdgeList(std::string_view text, std::string_view source,
 
 std::vector<Digraph> ReadGraphs(std::string_view text, GraphFormat format, std::string_view source,
                                 const GraphReadOptions& options) {
+  const Activity activity("reading the graph");
   std::vector<Digraph> graphs;
   switch (format) {
     case GraphFormat::kScenario:
