@@ -154,6 +154,16 @@ json ParseJson(std::string_view text, std::string_view source) {
   }
 }
 
+namespace {
+
+// `s` as a JSON string; a UTF-8 character that the cut of a prefix left
+// incomplete is dropped.
+std::string Quoted(const std::string& s) {
+  return json(s).dump(-1, ' ', false, json::error_handler_t::ignore);
+}
+
+}  // namespace
+
 std::string Describe(const json& v) {
   constexpr size_t kShown = 40;
   // v as JSON text, depth first with an explicit stack of the open lists
@@ -172,7 +182,7 @@ std::string Describe(const json& v) {
         open.push_back({value, value->cbegin()});
       } else if (value->is_string()) {
         const std::string& s = value->get_ref<const std::string&>();
-        text += json(s.substr(0, kShown + 1)).dump();
+        text += Quoted(s.substr(0, kShown + 1));
       } else {
         text += value->dump();
       }
@@ -187,7 +197,7 @@ std::string Describe(const json& v) {
       continue;
     }
     if (top.next != top.container->cbegin()) text += ',';
-    if (top.container->is_object()) text += json(top.next.key().substr(0, kShown + 1)).dump() + ':';
+    if (top.container->is_object()) text += Quoted(top.next.key().substr(0, kShown + 1)) + ':';
     value = &*top.next;
     ++top.next;
   }

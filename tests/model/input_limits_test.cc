@@ -82,6 +82,9 @@ TEST(InputLimits, DescribeShowsFortyCharactersOfAnyValue) {
   EXPECT_EQ(Describe(nlohmann::json(std::string(10'000'000, 'q'))),
             "\"" + std::string(36, 'q') + "...");
   EXPECT_EQ(Describe(nlohmann::json::parse(Nested(99))), std::string(37, '[') + "...");
+  // A two-byte character across the cut of a long string is left out.
+  EXPECT_EQ(Describe(nlohmann::json(std::string(40, 'e') + "\xc3\xa9")),
+            "\"" + std::string(36, 'e') + "...");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
