@@ -1,6 +1,7 @@
 // What every fuzz target asserts besides "no crash": a reader either
 // accepts its input or refuses it with the project's InputError, whose
-// message reads "FIELD: what is wrong" with both parts non-empty. Any other
+// message reads "FIELD: what is wrong" with both parts non-empty and at
+// most kMaxMessageBytes long, whatever the size of the input. Any other
 // exception escaping a reader is a finding: the target prints it and
 // aborts, which libFuzzer reports as a crash and saves the input.
 #ifndef DPMSR_FUZZ_FUZZ_SUPPORT_H_
@@ -30,9 +31,19 @@ inline void Check(bool condition, std::string_view what) {
   if (!condition) Fail(what);
 }
 
-// Fails unless `e` names a field and says what is wrong.
+// The longest message an InputError may have: a message quotes tokens of
+// the input as their Excerpt (model/input_error.h) and a field path holds
+// at most kMaxJsonDepth (100) keys, each an excerpt, so a longer one
+// copies the input.
+inline constexpr size_t kMaxMessageBytes = 10'000;
+
+// Fails unless `e` names a field and says what is wrong, in at most
+// kMaxMessageBytes.
 inline void CheckInputError(const InputError& e) {
   const std::string what = e.what();
+  Check(what.size() <= kMaxMessageBytes,
+        "an InputError of " + std::to_string(what.size()) +
+            " bytes: " + std::string(std::string_view(what).substr(0, 200)) + "...");
   Check(!e.field().empty(), "an InputError with an empty field: " + what);
   Check(what.starts_with(e.field() + ": ") && what.size() > e.field().size() + 2,
         "an InputError whose message is not 'FIELD: what is wrong': " + what);
