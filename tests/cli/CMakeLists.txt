@@ -28,3 +28,12 @@ add_test(NAME interrupts_test
                  $<TARGET_FILE:dpmsr> ${PROJECT_SOURCE_DIR}/tests/verification/digraphs5.d6
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(interrupts_test PROPERTIES LABELS faults TIMEOUT 300)
+
+# Deep and huge inputs and out of memory: values nested 10^6 deep, 100 MB
+# tokens and an address-space limit must each end with one short line
+# "error: ..." and exit status 2, never a crash (label faults).
+add_test(NAME huge_inputs_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/huge_inputs_test.py
+                 $<TARGET_FILE:dpmsr>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(huge_inputs_test PROPERTIES LABELS faults TIMEOUT 600)
