@@ -31,7 +31,9 @@ set_tests_properties(interrupts_test PROPERTIES LABELS faults TIMEOUT 300)
 
 # Deep and huge inputs and out of memory: values nested 10^6 deep, 100 MB
 # tokens and an address-space limit must each end with one short line
-# "error: ..." and exit status 2, never a crash (label faults).
+# "error: ..." and exit status 2, never a crash (label faults). Measured:
+# 103 s in Release on the 2-core machine while others compiled; it writes
+# files of up to 100 MB to the temporary folder.
 add_test(NAME huge_inputs_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/huge_inputs_test.py
                  $<TARGET_FILE:dpmsr>
