@@ -4,7 +4,7 @@
 # input files, input errors and running out of memory.
 dpmsr_add_library(NAME model LAYER model
   SOURCES digraph.cc exact_json.cc graph_generator.cc input_error.cc interrupt.cc
-          out_of_memory.cc rational.cc
+          out_of_memory.cc rational.cc resource_limits.cc
           scenario.cc
           scenario_json_reader.cc scenario_json_writer.cc text_file.cc validation.cc
   PUBLIC fmt::fmt PkgConfig::GMP Boost::headers nlohmann_json::nlohmann_json)

@@ -1,7 +1,5 @@
 #include "model/graph_generator.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +10,7 @@
 #include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/random.h"
+#include "model/resource_limits.h"
 
 namespace dpmsr {
 namespace {
@@ -31,15 +30,6 @@ GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec) {
   return out;
 }
 
-int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges) {
-  return 13 * edges + 400 * agents;
-}
-
-int64_t PhysicalMemoryBytes() {
-  return static_cast<int64_t>(sysconf(_SC_PHYS_PAGES)) *
-         static_cast<int64_t>(sysconf(_SC_PAGE_SIZE));
-}
-
 Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
   if (spec.generator != "k-in") {
     throw WrongType("graph.generator", "\"k-in\"", fmt::format("\"{}\"", Excerpt(spec.generator)));
@@ -57,15 +47,10 @@ Digraph GenerateGraph(const GraphGeneratorSpec& spec) {
                      "the edges a graph can hold");
   }
   const int64_t edges = spec.agents * spec.k;
-  const int64_t need = EstimatedSimulationBytes(spec.agents, edges);
-  const int64_t have = PhysicalMemoryBytes();
-  if (have > 0 && need > have) {
-    throw InputError(
-        "graph.agents",
-        fmt::format("{} agents with k = {} need about {:.1f} GB to simulate, more than "
-                    "this machine's {:.1f} GB of memory",
-                    spec.agents, spec.k, need / 1e9, have / 1e9));
-  }
+  RequireMemory(
+      "graph.agents",
+      fmt::format("{} agents with k = {} (the fast engine's estimate)", spec.agents, spec.k),
+      EstimatedRunBytes(spec.agents, edges, 0, EngineKind::kFast));
   return KInDigraph(static_cast<int>(spec.agents), static_cast<int>(spec.k),
                     static_cast<uint64_t>(spec.seed));
 }

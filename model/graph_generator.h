@@ -36,9 +36,9 @@ GraphGeneratorSpec ParseGraphGenerator(const nlohmann::json& spec);
 
 // Generates the graph. Throws InputError for an unknown generator, agents
 // < 2 or above 2^31 - 1, k < 0 or k >= agents, agents * k above 2^31 - 1
-// edges, a negative seed, and a graph whose simulation would not fit in
-// this machine's physical memory (estimated as 13 bytes per edge plus 400
-// bytes per agent for the scenario and the fast engine).
+// edges, a negative seed, and a graph whose simulation on the fast engine
+// would not fit in the memory this process may use (model/resource_limits.h),
+// before any of it is allocated.
 Digraph GenerateGraph(const GraphGeneratorSpec& spec);
 
 // The k-in digraph itself, the one used everywhere (scenario files,
@@ -47,10 +47,6 @@ Digraph GenerateGraph(const GraphGeneratorSpec& spec);
 // Random(seed). Requires 1 <= n and 0 <= k < n (throws
 // std::invalid_argument otherwise); no memory check.
 Digraph KInDigraph(int n, int k, uint64_t seed);
-
-// Bytes the estimate above gives, and the machine's physical memory.
-int64_t EstimatedSimulationBytes(int64_t agents, int64_t edges);
-int64_t PhysicalMemoryBytes();
 
 }  // namespace dpmsr
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "model/input_error.h"
+#include "model/resource_limits.h"
 
 namespace dpmsr {
 namespace {
@@ -60,14 +61,14 @@ TEST(GraphGeneratorTest, BadOptionsAreClearErrors) {
   ExpectError({"k-in", 10, 2, -3}, "graph.seed");
   ExpectError({"k-in", 3000000000LL, 1, 1}, "graph.agents");
   ExpectError({"k-in", 1000000000, 10, 1}, "graph");  // 10^10 edges: beyond the index range
-  // Beyond memory: 2 * 10^9 agents need about 800 GB by the estimate.
-  ASSERT_GT(EstimatedSimulationBytes(2000000000, 2000000000), PhysicalMemoryBytes());
+  // Beyond memory: 2 * 10^9 agents need 800 GB at 400 bytes per agent alone.
+  ASSERT_GT(int64_t{2000000000} * 400, MemoryLimitBytes());
   try {
     GenerateGraph({"k-in", 2000000000, 1, 1});
     FAIL() << "accepted a graph beyond memory";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "graph.agents");
-    EXPECT_NE(std::string(e.what()).find("GB of memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GB this process may use"), std::string::npos) << e.what();
   }
 }
 
