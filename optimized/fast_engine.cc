@@ -111,7 +111,14 @@ void FastEngine::SetInitialState() {
     velocity_[j] = Convert(s.v0[j], "v0[" + agent + "]");
     ring_[RingIndex(0) * n_ + j] =
         Hat(Convert(s.x0[j], "x0[" + agent + "]"), delta_[j], "x0[" + agent + "]");
+    // Without a history z[0] is x0 repeated: the x0 row's value, with no
+    // conversion per row.
+    const double x_hat0 = ring_[RingIndex(0) * n_ + j];
     for (int64_t l = 1; l <= s.tau; ++l) {
+      if (s.history.empty()) {
+        ring_[RingIndex(-l) * n_ + j] = x_hat0;
+        continue;
+      }
       const std::string field = fmt::format("history[{}][{}]", l, agent);
       ring_[RingIndex(-l) * n_ + j] =
           Hat(Convert(s.HistoryPosition(l, j), field), delta_[j], field);

@@ -43,7 +43,9 @@ Interval DelaySafetyInterval(const Scenario& s) {
     if (s.IsMalicious(i)) continue;
 #endif
     positions.push_back(s.x0[i] - s.delta[i]);
-    for (int64_t l = 1; l <= s.tau; ++l) positions.push_back(s.HistoryPosition(l, i) - s.delta[i]);
+    // Without a history z[0] is x0 repeated: its tau rows add nothing.
+    const int64_t rows = s.history.empty() ? 0 : s.tau;
+    for (int64_t l = 1; l <= rows; ++l) positions.push_back(s.HistoryPosition(l, i) - s.delta[i]);
   }
   return Widen(s, positions);
 }
