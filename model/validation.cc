@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "model/input_error.h"
+#include "model/resource_limits.h"
 
 namespace dpmsr {
 namespace {
@@ -40,12 +41,26 @@ void ValidateGains(const Scenario& s) {
 void ValidateCounts(const Scenario& s) {
   const int n = s.num_agents();
   if (s.f < 0) throw InputError("f", fmt::format("must be >= 0, got {}", s.f));
+  if (s.f > n) {
+    throw OutOfRange("f", s.f, 0, n, "the agents: no agent trims more values than there are");
+  }
   if (s.tau < 0) throw InputError("tau", fmt::format("must be >= 0, got {}", s.tau));
+  if (s.tau > kMaxTau) {
+    throw OutOfRange("tau", s.tau, 0, kMaxTau, "the history ring holds tau + 1 steps");
+  }
   if (s.steps < 0) {
     throw InputError("steps", s.steps == kStepsNotGiven
                                   ? "missing: give \"steps\" in the scenario or --steps"
                                   : fmt::format("must be >= 0, got {}", s.steps));
   }
+  if (s.steps > kMaxAgentSteps / n) {
+    throw OutOfRange("steps", s.steps, 0, kMaxAgentSteps / n,
+                     fmt::format("2^62 agent-steps over {} agents", n));
+  }
+  RequireMemory(s.tau > 0 ? "tau" : "agents",
+                fmt::format("{} agents, {} edges and tau = {} (the fast engine's estimate)", n,
+                            s.graph.num_edges(), s.tau),
+                EstimatedRunBytes(n, s.graph.num_edges(), s.tau, EngineKind::kFast));
   for (const auto& [name, values] :
        {std::pair{"x0", &s.x0}, std::pair{"v0", &s.v0}, std::pair{"delta", &s.delta}}) {
     if (static_cast<int>(values->size()) != n) {
@@ -269,6 +284,24 @@ std::vector<std::string> ModelWarnings(const Scenario& s) {
                         "the theorems make no promise",
                         i + 1, count, s.f));
       }
+    }
+  }
+  return warnings;
+}
+
+std::vector<std::string> UselessValueWarnings(const Scenario& s) {
+  std::vector<std::string> warnings;
+  if (s.steps == 0) warnings.push_back("steps: 0: no step is run, only the initial state");
+  if (s.algorithm == Algorithm::kDpMsr && s.f > 0) {
+    int max_degree = -1;  // over the normal agents
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (!s.IsMalicious(i)) max_degree = std::max(max_degree, s.graph.in_degree(i));
+    }
+    if (max_degree >= 0 && s.f >= max_degree) {
+      warnings.push_back(fmt::format(
+          "f: f = {} is at least the in-degree of every normal agent (at most {}): each trims "
+          "every neighbour's value and moves on its own, never using a neighbour",
+          s.f, max_degree));
     }
   }
   return warnings;

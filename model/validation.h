@@ -13,7 +13,9 @@ namespace dpmsr {
 
 // Checks everything the engines rely on, throwing InputError naming the
 // field: T > 0, alpha > 0, condition `eqn:alpha_T` unless overridden,
-// f >= 0, lengths of x0/v0/delta/history, malicious agents and their
+// 0 <= f <= n, 0 <= tau <= kMaxTau, steps * n <= kMaxAgentSteps, a run
+// whose fast-engine estimate fits in memory (model/resource_limits.h),
+// lengths of x0/v0/delta/history, malicious agents and their
 // strategies, update schedules, delays <= tau including the effective
 // delays of held samples, explicit weights in (0,1) with row sums <= 1,
 // edge sets that are subgraphs of the graph, steps >= 0.
@@ -29,6 +31,12 @@ void RequireScripted(const Scenario& scenario);
 // allows (f-total: more than f in all; f-local: more than f among some
 // normal agent's in-neighbours), so the theorems make no promise.
 std::vector<std::string> ModelWarnings(const Scenario& scenario);
+
+// Warnings "FIELD: what is useless" for legal values that make a run
+// pointless: steps = 0 (only the initial state), and, for DP-MSR, f > 0 at
+// least the in-degree of every normal agent (each trims all its neighbours'
+// values, so no agent ever uses a neighbour).
+std::vector<std::string> UselessValueWarnings(const Scenario& scenario);
 
 }  // namespace dpmsr
 

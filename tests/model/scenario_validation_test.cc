@@ -36,6 +36,22 @@ std::string ValidationField(const Scenario& s) {
 
 const BadScenario kValidationErrors[] = {
     {"FNegative", Set(Base, "/f", "-1"), "f", "must be >= 0, got -1"},
+    // Bounds (model/resource_limits.h): f <= n = 5, tau <= 10^7, steps * n
+    // <= 2^62 (2^62 / 5 = 922337203685477580.8), and the fast engine's
+    // estimate within memory: 50000 agents times 10^7 + 2 history rows of 8
+    // bytes are 4 TB.
+    {"FAboveAgents", Set(Base, "/f", "6"), "f", "6 is outside [0, 5]"},
+    {"FMaxInt", Set(Base, "/f", "2147483647"), "f", "2147483647 is outside [0, 5]"},
+    {"TauAboveBound", Set(Base, "/tau", "10000001"), "tau", "10000001 is outside [0, 10000000]"},
+    {"TauMaxInt64", Set(Base, "/tau", "9223372036854775807"), "tau",
+     "9223372036854775807 is outside [0, 10000000]"},
+    {"TauBeyondMemory",
+     Set(Generated, {{"/graph/agents", "50000"}, {"/graph/k", "1"}, {"/tau", "10000000"}}), "tau",
+     "GB this process may use"},
+    {"StepsTimesAgentsAboveBound", Set(Base, "/steps", "922337203685477581"), "steps",
+     "922337203685477581 is outside [0, 922337203685477580]"},
+    {"StepsMaxInt64", Set(Base, "/steps", "9223372036854775807"), "steps",
+     "is outside [0, 922337203685477580]"},
     {"TZero", Set(Base, "/T", R"("0")"), "T", "must be > 0, got 0"},
     {"TNegative", Set(Base, "/T", R"("-0.3")"), "T", "must be > 0, got -3/10"},
     {"AlphaZero", Set(Base, "/alpha", "0"), "alpha", "must be > 0, got 0"},
@@ -193,6 +209,9 @@ const AcceptedScenario kAccepted[] = {
     {"MaliciousTwoFacedWithSides",
      Set(Base, "/malicious/1", R"({"strategy": "two-faced", "up": [2, 3], "down": [4, 5]})")},
     {"FZero", Set(Base, "/f", "0")},
+    {"FEqualToAgents", Set(Base, "/f", "5")},
+    {"TauAtBound", Set(Base, "/tau", "10000000")},
+    {"StepsTimesAgentsAtBound", Set(Base, "/steps", "922337203685477580")},
     {"StepsZero", Set(Base, "/steps", "0")},
     {"AlphaTLowerBoundary", Set(Base, {{"/T", R"("1/2")"}, {"/alpha", R"("9/4")"}})},
     {"AlphaTUpperBoundary", Set(Base, {{"/T", R"("1/2")"}, {"/alpha", R"("15/4")"}})},
@@ -346,6 +365,36 @@ TEST(ModelWarningsTest, FLocalCountsEveryOverexposedAgent) {
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_THAT(warnings[0], HasSubstr("normal agent 3 has 2"));
   EXPECT_THAT(warnings[1], HasSubstr("normal agent 4 has 2"));
+}
+
+// Warnings on useless values. In Base the normal agents 2..5 receive 2, 3,
+// 2 and 3 agents (edges [1,2],[4,2]; [2,3],[4,3],[5,3]; [1,4],[2,4];
+// [1,5],[2,5],[4,5]).
+
+TEST(UselessValueWarningsTest, QuietOnTheBase) {
+  EXPECT_THAT(UselessValueWarnings(Parse(Base())), IsEmpty());
+}
+
+TEST(UselessValueWarningsTest, FAtLeastEveryNormalInDegree) {
+  json j = Base();
+  j["f"] = 2;  // agents 3 and 5 still use a neighbour
+  EXPECT_THAT(UselessValueWarnings(Parse(j)), IsEmpty());
+  j["f"] = 3;
+  const std::vector<std::string> warnings = UselessValueWarnings(Parse(j));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr("f: f = 3 is at least the in-degree of every normal agent "
+                                     "(at most 3)"));
+  EXPECT_NO_THROW(Validate(Parse(j)));  // a warning, not an error
+  j["algorithm"] = "conventional";      // no trimming: f is not used
+  EXPECT_THAT(UselessValueWarnings(Parse(j)), IsEmpty());
+}
+
+TEST(UselessValueWarningsTest, StepsZero) {
+  json j = Base();
+  j["steps"] = 0;
+  const std::vector<std::string> warnings = UselessValueWarnings(Parse(j));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr("steps: 0: no step is run"));
 }
 
 }  // namespace

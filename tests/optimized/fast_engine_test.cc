@@ -79,8 +79,8 @@ TEST(FastEngineTest, TrimmingRuleByHand) {
   EXPECT_EQ(IgnoredAtFirstStep("0,0,0", 1), (std::vector<int>{1}));
   // Fewer than f values on a side: all of them go; the zero is on both.
   EXPECT_EQ(IgnoredAtFirstStep("0,5", 2), (std::vector<int>{1, 2}));
-  // Larger f than neighbours: everything is dropped.
-  EXPECT_EQ(IgnoredAtFirstStep("3,-2,7", 5), (std::vector<int>{1, 2, 3}));
+  // Larger f than neighbours (f = n = 4, the largest f): everything is dropped.
+  EXPECT_EQ(IgnoredAtFirstStep("3,-2,7", 4), (std::vector<int>{1, 2, 3}));
   // Many values: the two largest and two smallest of 9, ties by agent.
   EXPECT_EQ(IgnoredAtFirstStep("4,-3,4,2,-3,-3,9,0,1", 2), (std::vector<int>{1, 2, 5, 7}));
 }
