@@ -19,6 +19,7 @@
 #include "adversaries/necessity.h"
 #include "cli/graph_input.h"
 #include "model/input_error.h"
+#include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "model/validation.h"
@@ -271,6 +272,9 @@ void RunAttack(const AttackOptions& o) {
     throw InputError("--tau", o.tau ? fmt::format("must be >= 1, got {}", *o.tau)
                                     : std::string("--async needs --tau TAU (>= 1)"));
   }
+  if (o.tau && *o.tau > kMaxTau) {
+    throw OutOfRange("--tau", *o.tau, 1, kMaxTau, "the history ring holds tau + 1 steps");
+  }
   if (strategy.adversarial_timing && !o.async) {
     throw InputError("--timing",
                      "adversarial timing chooses delays within tau: needs --async --tau");
@@ -301,6 +305,15 @@ void RunAttack(const AttackOptions& o) {
   }
   const std::vector<int> given =
       o.malicious.empty() ? std::vector<int>{} : ParseAgentList(o.malicious, n);
+  if (steps > kMaxAgentSteps / n) {
+    throw OutOfRange("--steps", steps, 0, kMaxAgentSteps / n,
+                     fmt::format("2^62 agent-steps over {} agents", n));
+  }
+  const int64_t tau = o.tau.value_or(input.scenario ? input.scenario->tau : 0);
+  RequireMemory(o.tau ? "--tau" : "GRAPH",
+                fmt::format("{} agents, {} edges and tau = {} on the exact engine", n,
+                            input.graph.num_edges(), tau),
+                EstimatedRunBytes(n, input.graph.num_edges(), tau, EngineKind::kExact));
   BeginWork(o.mode);
 
   Scenario s;
@@ -363,7 +376,7 @@ void AddAttackCommand(CLI::App& app, CommandMode mode) {
                   "or the f agents the attack rates worst)");
   cmd->add_flag("--async", o->async,
                 "staggered periodic updates with period TAU + 1, samples held in between");
-  cmd->add_option("--tau", o->tau, "with --async: the delay bound tau (>= 1)");
+  cmd->add_option("--tau", o->tau, "with --async: the delay bound tau (1..10^7)");
   cmd->add_option("--objective", o->objective, "worst-case: spread (default), bias or rate");
   cmd->add_option(
       "--horizon", o->horizon,

@@ -19,8 +19,10 @@
 #include "adversaries/attack_run.h"
 #include "claims/embedded_data.h"
 #include "model/exact_json.h"
+#include "model/input_error.h"
 #include "model/interrupt.h"
 #include "model/out_of_memory.h"
+#include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "model/validation.h"
@@ -465,6 +467,10 @@ void RunSimulate(const SimulateOptions& o) {
   if (o.every && *o.every < 1) {
     throw InputError("--every", fmt::format("must be >= 1, got {}", *o.every));
   }
+  if (o.decimal && (*o.decimal < 1 || *o.decimal > kMaxDecimalDigits)) {
+    throw OutOfRange("--decimal", *o.decimal, 1, kMaxDecimalDigits,
+                     "digits per value; exact fractions are the default");
+  }
   if (o.csv.empty() && o.hdf5.empty()) {
     if (o.every) throw InputError("--every", "needs --csv or --hdf5");
     if (o.agents) throw InputError("--agents", "needs --csv or --hdf5");
@@ -484,11 +490,19 @@ void RunSimulate(const SimulateOptions& o) {
   Scenario scenario = ParseScenario(source.text, source.name);
   if (o.steps) scenario.steps = *o.steps;
   if (o.allow_alpha_t_violation) scenario.allow_alpha_T_violation = true;
-  if (o.decimal && *o.decimal < 1) {
-    throw InputError("--decimal", fmt::format("must be >= 1, got {}", *o.decimal));
-  }
   Validate(scenario);
+  if (o.engine != "fast" || !scenario.IsScripted()) {
+    // The exact engine runs the scenario, or its adaptive adversaries.
+    RequireMemory(scenario.tau > 0 ? "tau" : "agents",
+                  fmt::format("{} agents, {} edges and tau = {} on the exact engine",
+                              scenario.num_agents(), scenario.graph.num_edges(), scenario.tau),
+                  EstimatedRunBytes(scenario.num_agents(), scenario.graph.num_edges(), scenario.tau,
+                                    EngineKind::kExact));
+  }
   for (const std::string& w : ModelWarnings(scenario)) fmt::print(std::cerr, "warning: {}\n", w);
+  for (const std::string& w : UselessValueWarnings(scenario)) {
+    fmt::print(std::cerr, "warning: {}\n", w);
+  }
   if (o.verify_matrices && o.engine != "exact") {
     throw InputError("--verify-matrices", "needs --engine exact");
   }
@@ -554,7 +568,7 @@ void AddSimulateCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--agents", options->agents,
                   "Write only these agents: 1-based numbers and ranges, e.g. 1,5-9");
   cmd->add_option("--decimal", options->decimal,
-                  "Print N significant digits instead of exact fractions");
+                  "Print N significant digits (1..1000) instead of exact fractions");
   cmd->add_flag("--allow-alpha-T-violation", options->allow_alpha_t_violation,
                 "Run even though condition eqn:alpha_T fails");
   cmd->add_flag("--verify-matrices", options->verify_matrices,

@@ -22,9 +22,11 @@
 #include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
+#include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
+#include "robustness/robustness.h"
 #include "verification/verify.h"
 
 namespace dpmsr {
@@ -91,6 +93,22 @@ struct GraphInput {
   Digraph graph;
 };
 
+// Throws InputError(where) for a graph beyond what the robustness decision
+// (the portfolio) accepts, or whose exact runs with delay bounds up to
+// `tau_max` (a delay list of tau + 1 entries per edge) would not fit in
+// memory, as soon as it is read.
+void CheckGraphSize(const Digraph& graph, const std::string& where, int tau_max) {
+  const int n = graph.num_agents();
+  if (n > kMaxSat) {
+    throw OutOfRange(where, fmt::format("{} agents", n), 2, kMaxSat,
+                     "the agents whose robustness verify decides");
+  }
+  const int64_t edges = graph.num_edges();
+  RequireMemory(
+      where, fmt::format("the exact runs of {} agents and {} edges", n, edges),
+      EstimatedRunBytes(n, edges, tau_max, EngineKind::kExact) + edges * (tau_max + 1) * 8);
+}
+
 // The graphs of the input with index = shard.index mod shard.count, parsed
 // (InputError naming the input and the line at fault).
 std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard) {
@@ -102,6 +120,7 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
   std::vector<GraphInput> out;
   if (format == GraphFormat::kEdgeList) {
     out.push_back({o.path, 1, ReadGraphText(o.input, text, format, o.path)[0]});
+    CheckGraphSize(out.back().graph, o.path, o.tau_max);
     return out;
   }
   long index = 0;
@@ -117,6 +136,7 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
     out.push_back(
         {std::string(raw), line,
          format == GraphFormat::kGraph6 ? ParseGraph6(raw, where) : ParseDigraph6(raw, where)});
+    CheckGraphSize(out.back().graph, where, o.tau_max);
   }
   if (index == 0)
     throw InputError(o.path, fmt::format("no {} graph in the input", GraphFormatName(format)));
@@ -275,8 +295,9 @@ void RunVerify(const VerifyCliOptions& o) {
                      fmt::format("unknown value \"{}\" (known: sync, async)", o.theorem));
   }
   const bool async = o.theorem == "async";
-  if (o.tau_max < 1) {
-    throw InputError("--tau-max", fmt::format("must be >= 1, got {}", o.tau_max));
+  if (o.tau_max < 1 || o.tau_max > kMaxVerifyTau) {
+    throw OutOfRange("--tau-max", o.tau_max, 1, kMaxVerifyTau,
+                     "each tau reruns every malicious set against every adversary");
   }
   if (!o.f) throw InputError("--f", "missing (required)");
   if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
@@ -397,7 +418,8 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--freeze-steps", o->freeze_steps,
                   "length of the necessity and gap-attack runs, whose groups must stay frozen "
                   "(default 400)");
-  cmd->add_option("--tau-max", o->tau_max, "async: every delay bound tau = 1..this (default 3)");
+  cmd->add_option("--tau-max", o->tau_max,
+                  "async: every delay bound tau = 1..this (default 3, at most 100)");
   cmd->add_option("--shard", o->shard,
                   "I/N: only the graphs with index = I mod N, 0-based (default 0/1)");
   cmd->add_option("--counterexamples", o->counterexamples,

@@ -39,3 +39,12 @@ add_test(NAME huge_inputs_test
                  $<TARGET_FILE:dpmsr>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(huge_inputs_test PROPERTIES LABELS faults TIMEOUT 600)
+
+# The upper bounds of the numeric inputs: each bad value refused within a
+# second under a 1 GiB address-space limit, before anything is allocated
+# (label faults, with the other fault injection).
+add_test(NAME limits_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py
+                 $<TARGET_FILE:dpmsr>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(limits_test PROPERTIES LABELS faults TIMEOUT 120)
