@@ -314,6 +314,13 @@ void RunAttack(const AttackOptions& o) {
                 fmt::format("{} agents, {} edges and tau = {} on the exact engine", n,
                             input.graph.num_edges(), tau),
                 EstimatedRunBytes(n, input.graph.num_edges(), tau, EngineKind::kExact));
+  // The frozen attack holds every malicious agent's position at every step
+  // (a GMP rational of about 48 bytes; steps * n <= 2^62 checked above).
+  constexpr int64_t kBytesPerPosition = 48;
+  const int64_t agent_steps = steps * n;
+  RequireMemory(
+      "--steps", fmt::format("the positions of {} steps of up to {} malicious agents", steps, n),
+      agent_steps > INT64_MAX / kBytesPerPosition ? INT64_MAX : agent_steps * kBytesPerPosition);
   BeginWork(o.mode);
 
   Scenario s;

@@ -156,6 +156,13 @@ expect("attack --tau 10^7 + 1", attack + ["10000001"], 2,
 expect("attack --tau 10^7", attack + ["10000000"], 2,
        "error: --tau: 5 agents, 13 edges and tau = 10000000 on the exact engine need about 2.4 GB")
 
+# --- attack --steps: the frozen attack's positions, 48 bytes per agent and
+# step: 10^12 steps of 5 agents are 2.4 * 10^14 bytes.
+expect("attack --steps 10^12", ["attack", fig1, "--format", "edgelist", "--f", "1", "--strategy",
+                                "random", "--steps", "1000000000000"], 2,
+       "error: --steps: the positions of 1000000000000 steps of up to 5 malicious agents need "
+       "about 2.4e+05 GB")
+
 # --- verify --tau-max: 1..100.
 k4 = os.path.join(work, "k4.g6")
 with open(k4, "w") as f:
