@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "model/input_error.h"
+#include "model/interrupt.h"
 #include "model/resource_limits.h"
 
 namespace dpmsr {
@@ -222,6 +223,11 @@ void ValidateEffectiveDelays(const Scenario& s) {
     int oldest_from = -1;
     bool holds = false;  // before its first update an agent holds no sample
     for (int64_t k = 0; k < s.steps; ++k) {
+      // The check walks every step: a long run's is interruptible too.
+      StopIfInterrupted([&] {
+        return fmt::format("validating the effective delays of agent {} at k = {} of {}", i + 1, k,
+                           s.steps);
+      });
       if (s.updates[i].IsUpdateTime(k)) {
         holds = true;
         oldest_sample = k;
