@@ -64,8 +64,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> Cores(
 // largest closed subsets (removing an agent only adds outside in-neighbours
 // to its old set): two nonempty cores are a pair.
 std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPair(
-    const Digraph& g, int r, int64_t max_steps,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+    const Digraph& g, int r, int64_t max_steps, const Deadline& deadline) {
   const int n = g.num_agents();
   if (n < 2) return std::nullopt;
   std::vector<std::vector<int>> out(n);
@@ -93,7 +92,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
     }
     int best = energy;
     for (int64_t since = 0; since < restart_steps && step < max_steps; ++since, ++step) {
-      if ((step & 255) == 0 && deadline && std::chrono::steady_clock::now() >= *deadline) {
+      if ((step & 255) == 0 && Passed(deadline)) {
         return std::nullopt;
       }
       if (4 * in_excess <= n) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "robustness/deadline.h"
 
 namespace dpmsr::internal {
 
@@ -24,8 +25,7 @@ namespace dpmsr::internal {
 // graph, r and budget give the same answer (unless the deadline cuts it
 // short). Requires r >= 1 and max_steps >= 0.
 std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPair(
-    const Digraph& g, int r, int64_t max_steps,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline);
+    const Digraph& g, int r, int64_t max_steps, const Deadline& deadline);
 
 }  // namespace dpmsr::internal
 

@@ -16,11 +16,12 @@
 namespace dpmsr::internal {
 namespace {
 
-// `seconds` from now, or `deadline` if that comes first.
+// `seconds` from now, or `deadline` if that comes first (stopping at
+// signals as `deadline` does).
 Deadline Within(double seconds, const Deadline& deadline) {
   const Clock::time_point t = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                  std::chrono::duration<double>(seconds));
-  return deadline && *deadline < t ? deadline : Deadline(t);
+  return deadline.time && *deadline.time < t ? deadline : Deadline(t, deadline.at_signal);
 }
 
 // Keeps the cheaper of two candidate pairs in `into`.
@@ -34,36 +35,37 @@ void KeepCheaper(std::optional<RobustnessPair>& into, std::optional<RobustnessPa
 
 SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only,
                              const RobustnessOptions& o) {
+  const Deadline deadline = DeadlineOf(o);
   const int n = g.num_agents();
   const bool fits_bnb = n <= kMaxBranchAndBound;
   const bool large = n > o.large_graph_agents;
   if (!SatFits(g, r, bound)) {
     // Too large a formula: the branch and bound alone (beyond its own size
     // limit the SAT search throws the error that names the formula size).
-    return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr)
-                    : SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+    return fits_bnb ? BranchAndBoundSearch(g, r, bound, first_only, deadline, nullptr)
+                    : SatSearchResult(g, r, bound, first_only, deadline, nullptr);
   }
   // Above the branch and bound's size limit only the SAT searches run: the
   // plain formula alone, or on threshold searches beside the saturated one.
   const bool saturated_runs = large && bound == 1;
   if (!fits_bnb && !saturated_runs) {
-    return SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+    return SatSearchResult(g, r, bound, first_only, deadline, nullptr);
   }
   SearchResult result;
   if (fits_bnb) {
     result =
-        BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, o.deadline), nullptr);
-    if (result.complete || Passed(o.deadline)) return result;
+        BranchAndBoundSearch(g, r, bound, first_only, Within(o.solo_seconds, deadline), nullptr);
+    if (result.complete || Passed(deadline)) return result;
   }
   if (bound == 1 && o.local_search_steps_per_agent > 0) {
     const int64_t steps = std::min(int64_t{o.local_search_steps_per_agent} * n,
                                    o.local_search_work / (n + g.num_edges()));
-    if (auto pair = LocalSearchClosedPair(g, r, steps, o.deadline)) {
+    if (auto pair = LocalSearchClosedPair(g, r, steps, deadline)) {
       result.best = MakePair(g, r, std::move(pair->first), std::move(pair->second));
       result.complete = true;  // cost 0: nothing is cheaper
       return result;
     }
-    if (Passed(o.deadline)) {
+    if (Passed(deadline)) {
       result.complete = false;
       return result;
     }
@@ -83,14 +85,13 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
   std::exception_ptr sat_error, saturated_error;
   std::thread sat_thread([&] {
     try {
-      sat = SatSearchResult(
-          g, r, bound, first_only,
-          switch_to_worker ? Within(o.sat_partner_seconds, o.deadline) : o.deadline, &control);
-      if (!sat.complete && switch_to_worker && !control.stopped() && !Passed(o.deadline)) {
+      sat = SatSearchResult(g, r, bound, first_only,
+                            switch_to_worker ? Within(o.sat_partner_seconds, deadline) : deadline,
+                            &control);
+      if (!sat.complete && switch_to_worker && !control.stopped() && !Passed(deadline)) {
         second_worker = true;
-        second =
-            BranchAndBoundSearch(g, r, control.current_bound(), first_only, o.deadline, &control,
-                                 /*shared_pairs=*/true);
+        second = BranchAndBoundSearch(g, r, control.current_bound(), first_only, deadline, &control,
+                                      /*shared_pairs=*/true);
       }
     } catch (...) {
       sat_error = std::current_exception();
@@ -101,7 +102,7 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
   if (saturated_runs) {
     saturated_thread = std::thread([&] {
       try {
-        saturated = SatSearchResult(g, r, bound, first_only, o.deadline, &control,
+        saturated = SatSearchResult(g, r, bound, first_only, deadline, &control,
                                     /*saturated=*/true);
       } catch (...) {
         saturated_error = std::current_exception();
@@ -110,7 +111,7 @@ SearchResult PortfolioSearch(const Digraph& g, int r, int bound, bool first_only
     });
   }
   if (fits_bnb) {
-    other = BranchAndBoundSearch(g, r, bound, first_only, o.deadline, &control,
+    other = BranchAndBoundSearch(g, r, bound, first_only, deadline, &control,
                                  /*shared_pairs=*/switch_to_worker);
     if (!second_worker || (first_only && other.best)) control.stop = true;
   }

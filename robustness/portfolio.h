@@ -43,7 +43,8 @@ namespace dpmsr::internal {
 
 // Searches the admissible pairs for r with cost < bound: with first_only
 // the first one any search finds, else a cheapest one. Complete unless
-// options.deadline passes; the other options tune the phases above. Runs
+// DeadlineOf(options) passes (the time limit or, with stop_at_signal, a
+// signal); the other options tune the phases above. Runs
 // the branch and bound alone when the SAT formula would exceed
 // kMaxSatClauses (the SAT search, which then throws InputError("graph"),
 // when n > kMaxBranchAndBound too), and the SAT search alone when

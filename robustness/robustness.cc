@@ -33,13 +33,14 @@ void CheckSize(const Digraph& g, RobustnessAlgorithm a) {
 
 SearchResult Search(const Digraph& g, int r, int bound, bool first_only,
                     const RobustnessOptions& o) {
+  const Deadline deadline = internal::DeadlineOf(o);
   switch (o.algorithm) {
     case RobustnessAlgorithm::kExhaustive:
-      return internal::ExhaustiveSearch(g, r, bound, first_only, o.deadline);
+      return internal::ExhaustiveSearch(g, r, bound, first_only, deadline);
     case RobustnessAlgorithm::kBranchAndBound:
-      return internal::BranchAndBoundSearch(g, r, bound, first_only, o.deadline, nullptr);
+      return internal::BranchAndBoundSearch(g, r, bound, first_only, deadline, nullptr);
     case RobustnessAlgorithm::kSat:
-      return internal::SatSearchResult(g, r, bound, first_only, o.deadline, nullptr);
+      return internal::SatSearchResult(g, r, bound, first_only, deadline, nullptr);
     case RobustnessAlgorithm::kPortfolio:
       return internal::PortfolioSearch(g, r, bound, first_only, o);
   }
@@ -61,10 +62,20 @@ int64_t SeedWork(const Digraph& g, const RobustnessOptions& o) {
 
 // The portfolio's proofs of a whole profile (sufficient_conditions.h).
 std::vector<RobustnessProof> PortfolioProofs(const Digraph& g, const RobustnessOptions& o) {
-  if (SeedWork(g, o) > 0) return ProveRobustness(g, o.proof_work, o.deadline);
+  if (SeedWork(g, o) > 0) return ProveRobustness(g, o.proof_work, internal::DeadlineOf(o));
   std::vector<RobustnessProof> proofs;
   if (std::optional<RobustnessProof> p = MinInDegreeProof(g)) proofs.push_back(std::move(*p));
   return proofs;
+}
+
+// Sets p's bounds of max r from its entries: r-robust iff s_max(r) >= 1,
+// and refuting r refutes every larger r.
+void SetMaxRBounds(RobustnessProfile& p) {
+  const int rmax = static_cast<int>(p.s_lower.size());
+  p.max_r_lower = 0;
+  while (p.max_r_lower < rmax && p.s_lower[p.max_r_lower] >= 1) ++p.max_r_lower;
+  p.max_r_upper = 0;
+  while (p.max_r_upper < rmax && p.s_upper[p.max_r_upper] >= 1) ++p.max_r_upper;
 }
 
 }  // namespace
@@ -158,7 +169,7 @@ RobustnessDecision DecideRobustness(const Digraph& g, int r, int s, const Robust
     // (r,s) follows from (r+s-1)-robustness (Lemma `lemma:robust graphs`).
     std::optional<RobustnessProof> proof = MinInDegreeProof(g);
     if ((!proof || ProvenS(*proof, r, g.num_agents()) < s) && SeedWork(g, o) > 0) {
-      proof = FindPercolatingSeed(g, r + s - 1, SeedWork(g, o), o.deadline);
+      proof = FindPercolatingSeed(g, r + s - 1, SeedWork(g, o), internal::DeadlineOf(o));
     }
     if (proof && ProvenS(*proof, r, g.num_agents()) >= s) {
       d.verdict = Verdict::kRobust;
@@ -206,6 +217,11 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
   p.s_lower.assign(rmax, 0);
   p.s_upper.assign(rmax, n);
   p.witness.assign(rmax, std::nullopt);
+  const auto publish = [&] {
+    if (!o.on_profile_bounds) return;
+    SetMaxRBounds(p);
+    o.on_profile_bounds(p);
+  };
   if (UsesProofs(o)) {
     p.proofs = PortfolioProofs(g, o);
     for (const RobustnessProof& proof : p.proofs) {
@@ -216,6 +232,7 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
     // The searches' size limit applies once some entry needs a search.
     if (std::ranges::any_of(p.s_lower, [n](int s) { return s < n; })) CheckSize(g, o.algorithm);
   }
+  publish();
   if (o.algorithm == RobustnessAlgorithm::kExhaustive) {
     // The baseline computes every r on its own.
     for (int r = 1; r <= rmax; ++r) {
@@ -223,6 +240,7 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
       p.s_lower[r - 1] = m.lower;
       p.s_upper[r - 1] = m.upper;
       p.witness[r - 1] = std::move(m.witness);
+      publish();
     }
   } else {
     // The threshold first: g is r-robust iff m_r >= 1, and the search for a
@@ -238,10 +256,12 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
           p.s_lower[q - 1] = p.s_upper[q - 1] = 0;
           p.witness[q - 1] = MakePair(g, q, res.best->s1, res.best->s2);
         }
+        publish();
         break;
       }
       if (!res.complete) break;
       p.s_lower[r - 1] = 1;
+      publish();
     }
     // Then m_r below the threshold by minimization. m_r <= m_{r-1}: an
     // admissible pair for r-1 is admissible for r and costs no more, so only
@@ -269,13 +289,10 @@ RobustnessProfile ComputeProfile(const Digraph& g, const RobustnessOptions& o) {
         p.s_upper[i] = bound;
       }
       if (res.complete || p.s_upper[i] <= p.s_lower[i]) p.s_lower[i] = p.s_upper[i];
+      publish();
     }
   }
-  // r-robust iff s_max(r) >= 1; refuting r refutes every larger r.
-  p.max_r_lower = 0;
-  while (p.max_r_lower < rmax && p.s_lower[p.max_r_lower] >= 1) ++p.max_r_lower;
-  p.max_r_upper = 0;
-  while (p.max_r_upper < rmax && p.s_upper[p.max_r_upper] >= 1) ++p.max_r_upper;
+  SetMaxRBounds(p);
   return p;
 }
 

@@ -34,6 +34,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -75,6 +76,8 @@ std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s, int r
 // them with the stored ones), else a message saying what is wrong.
 std::string CheckCertificate(const Digraph& g, int r, int s, const RobustnessPair& pair);
 
+struct RobustnessProfile;
+
 struct RobustnessOptions {
   RobustnessAlgorithm algorithm = RobustnessAlgorithm::kPortfolio;
   // kPortfolio: how long the branch and bound runs alone on each search
@@ -107,6 +110,15 @@ struct RobustnessOptions {
   // No deadline when empty. When it passes, the answer is undecided (never
   // guessed) and carries the bounds proven so far.
   std::optional<std::chrono::steady_clock::time_point> deadline;
+  // When set, a received SIGINT or SIGTERM (model/interrupt.h) acts as a
+  // passed deadline: the answer is undecided and carries the bounds proven
+  // so far. Off by default, since callers that give no deadline rely on a
+  // decided answer.
+  bool stop_at_signal = false;
+  // ComputeProfile calls it, on the calling thread, with the bounds proven
+  // so far (max_r_lower/upper set, witnesses and proofs as in the result)
+  // each time they change, and once before the first search.
+  std::function<void(const RobustnessProfile&)> on_profile_bounds;
 };
 
 enum class Verdict { kRobust, kNotRobust, kUndecided };

@@ -15,8 +15,6 @@
 namespace dpmsr::internal {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // Clauses over DIMACS literals (variable v > 0 is literal v, its negation
 // -v), added straight to the solver.
 class Cnf {
@@ -83,14 +81,12 @@ class Cnf {
 
 class StopTerminator : public CaDiCaL::Terminator {
  public:
-  StopTerminator(const std::optional<Clock::time_point>& deadline, const SearchControl* control)
+  StopTerminator(const Deadline& deadline, const SearchControl* control)
       : deadline_(deadline), control_(control) {}
-  bool terminate() override {
-    return (control_ && control_->stopped()) || (deadline_ && Clock::now() >= *deadline_);
-  }
+  bool terminate() override { return (control_ && control_->stopped()) || Passed(deadline_); }
 
  private:
-  std::optional<Clock::time_point> deadline_;
+  Deadline deadline_;
   const SearchControl* control_;
 };
 
@@ -347,9 +343,8 @@ bool SatFits(const Digraph& g, int r, int bound) {
 //    MinimiseCost, one for each case).
 // When bound == 1 no node may cost anything: t1_v is a_v itself, no y, and
 // the pair is two disjoint closed sets.
-SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
-                     const std::optional<Clock::time_point>& deadline, SearchControl* control,
-                     bool saturated) {
+SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only, const Deadline& deadline,
+                     SearchControl* control, bool saturated) {
   const int n = g.num_agents();
   if (n < 2 || bound < 1) return {};
   if (const long clauses = EstimatedClauses(g, r, bound); clauses > kMaxSatClauses) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "robustness/deadline.h"
 #include "robustness/search_control.h"
 
 namespace dpmsr::internal {
@@ -31,8 +32,7 @@ struct SatOutcome {
 // bound is obeyed from the next solver call on. With `saturated` and
 // bound == 1 the formula also says that no agent outside both sets could
 // join one (see sat_search.cc); it changes the speed, never the answer.
-SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only,
-                     const std::optional<std::chrono::steady_clock::time_point>& deadline,
+SatOutcome SatSearch(const Digraph& g, int r, int bound, bool first_only, const Deadline& deadline,
                      SearchControl* control = nullptr, bool saturated = false);
 
 // Whether SatSearch(g, r, bound, ...) stays within kMaxSatClauses (it

@@ -2,8 +2,8 @@
 // branch_and_bound.h, portfolio.h) share: each looks for admissible pairs
 // cheaper than a bound and returns a SearchResult, which is complete when
 // every pair was considered, so that "no pair found" proves that none
-// exists. The deadline is optional (none: no limit); a search that sees it
-// pass stops and says it is incomplete, never guessing.
+// exists. A search that sees its deadline (deadline.h) pass stops and says
+// it is incomplete, never guessing.
 #ifndef DPMSR_ROBUSTNESS_SEARCH_RESULT_H_
 #define DPMSR_ROBUSTNESS_SEARCH_RESULT_H_
 
@@ -13,15 +13,16 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "robustness/deadline.h"
 #include "robustness/robustness.h"
 
 namespace dpmsr::internal {
 
 using Clock = std::chrono::steady_clock;
-using Deadline = std::optional<Clock::time_point>;
 
-// Whether the deadline is set and has passed.
-inline bool Passed(const Deadline& d) { return d && Clock::now() >= *d; }
+// The deadline the options give the searches: their time limit and, with
+// stop_at_signal, a received signal.
+inline Deadline DeadlineOf(const RobustnessOptions& o) { return {o.deadline, o.stop_at_signal}; }
 
 // The outcome of one search for admissible pairs of cost < bound.
 struct SearchResult {

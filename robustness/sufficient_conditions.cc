@@ -18,8 +18,6 @@
 namespace dpmsr {
 namespace {
 
-using TimePoint = std::chrono::steady_clock::time_point;
-
 // Threshold closures of many seeds in one graph: the out-neighbour lists
 // once, and scratch reset in the size of each closure rather than of n.
 class Closer {
@@ -88,7 +86,7 @@ class Closer {
 // the seed's, which is V by the first step, and no scan of the graph is
 // needed. Only the subsets that stall inside the seed get a full closure.
 std::string SeedFailure(const Digraph& g, Closer& closer, const std::vector<int>& seed, int r,
-                        int64_t* work, int64_t limit, const std::optional<TimePoint>& deadline) {
+                        int64_t* work, int64_t limit, const Deadline& deadline) {
   const int n = g.num_agents();
   const int w = static_cast<int>(seed.size());
   if (closer.Size(seed, r, work) != n) {
@@ -132,8 +130,7 @@ std::string SeedFailure(const Digraph& g, Closer& closer, const std::vector<int>
     }
     const uint64_t low = a & -a, ripple = a + low;
     a = ripple | (((a ^ ripple) >> 2) / low);
-    if (a <= all &&
-        (*work > limit || (deadline && std::chrono::steady_clock::now() >= *deadline))) {
+    if (a <= all && (*work > limit || Passed(deadline))) {
       return "out of work";
     }
   }
@@ -293,7 +290,7 @@ std::string CheckRobustnessProof(const Digraph& g, const RobustnessProof& p) {
   Closer closer(g);
   int64_t work = 0;
   return SeedFailure(g, closer, p.seed, p.r, &work, std::numeric_limits<int64_t>::max(),
-                     std::nullopt);
+                     Deadline());
 }
 
 std::optional<RobustnessProof> MinInDegreeProof(const Digraph& g) {
@@ -304,7 +301,7 @@ std::optional<RobustnessProof> MinInDegreeProof(const Digraph& g) {
 }
 
 std::optional<RobustnessProof> FindPercolatingSeed(const Digraph& g, int r, int64_t work,
-                                                   const std::optional<TimePoint>& deadline) {
+                                                   const Deadline& deadline) {
   if (r < 1 || r > kMaxSeedR || 2 * r - 1 > g.num_agents()) return std::nullopt;
   // An r-robust graph (r >= 2) has minimum in-degree >= r; below it no seed
   // can exist, and none is sought.
@@ -322,7 +319,7 @@ std::optional<RobustnessProof> FindPercolatingSeed(const Digraph& g, int r, int6
 }
 
 std::vector<RobustnessProof> ProveRobustness(const Digraph& g, int64_t work,
-                                             const std::optional<TimePoint>& deadline) {
+                                             const Deadline& deadline) {
   const int n = g.num_agents();
   std::vector<RobustnessProof> proofs;
   int proven = 0;
@@ -336,7 +333,7 @@ std::vector<RobustnessProof> ProveRobustness(const Digraph& g, int64_t work,
       proofs.push_back(std::move(*p));
       break;
     }
-    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
+    if (Passed(deadline)) break;
   }
   return proofs;
 }

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "robustness/deadline.h"
 
 namespace dpmsr {
 
@@ -72,17 +73,15 @@ inline constexpr int kMaxSeedR = 10;
 // neighbourhoods of the agents of highest degree), or none; at most
 // `work` elementary steps (about 1 ns each), and never past `deadline`.
 // Requires 1 <= r.
-std::optional<RobustnessProof> FindPercolatingSeed(
-    const Digraph& g, int r, int64_t work,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline = {});
+std::optional<RobustnessProof> FindPercolatingSeed(const Digraph& g, int r, int64_t work,
+                                                   const Deadline& deadline = {});
 
 // Proofs for a whole profile: the minimum in-degree proof, and then a seed
 // for the largest r above it that has one, trying r downward from
 // min(ceil(n/2), minimum in-degree, kMaxSeedR) with `work` per r. Those of
 // the two that exist, in that order.
-std::vector<RobustnessProof> ProveRobustness(
-    const Digraph& g, int64_t work,
-    const std::optional<std::chrono::steady_clock::time_point>& deadline = {});
+std::vector<RobustnessProof> ProveRobustness(const Digraph& g, int64_t work,
+                                             const Deadline& deadline = {});
 
 }  // namespace dpmsr
 

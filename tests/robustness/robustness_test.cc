@@ -2,9 +2,13 @@
 // robustness is computed by hand in the comments.
 #include "robustness/robustness.h"
 
+#include <csignal>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "model/input_error.h"
+#include "model/interrupt.h"
 #include "robustness/constructions.h"
 
 namespace dpmsr {
@@ -162,6 +166,40 @@ TEST(Deadline, PassedDeadlineIsUndecided) {
   for (int r = 5; r <= 6; ++r) {
     EXPECT_EQ(DecideRobustness(k4, r, 1).verdict, Verdict::kNotRobust) << r;
   }
+}
+
+// A received SIGINT acts as a passed deadline where the options ask for it
+// (the CLI), and nowhere else: a caller without a deadline gets decided
+// answers. The bounds are handed to on_profile_bounds as they change.
+TEST(Deadline, ASignalStopsTheSearchesOnlyWithStopAtSignal) {
+  ClearInterrupt();
+  InstallInterruptHandlers();
+  ASSERT_EQ(std::raise(SIGINT), 0);
+  const Digraph g = ErdosRenyiDigraph(12, 0.5, 1);
+  RobustnessOptions o;
+  o.stop_at_signal = true;
+  std::vector<RobustnessProfile> published;
+  o.on_profile_bounds = [&](const RobustnessProfile& bounds) { published.push_back(bounds); };
+  const RobustnessProfile stopped = ComputeProfile(g, o);
+  EXPECT_FALSE(stopped.complete());
+  ASSERT_FALSE(published.empty());
+  EXPECT_EQ(published.back().s_lower, stopped.s_lower);
+  EXPECT_EQ(published.back().s_upper, stopped.s_upper);
+  EXPECT_EQ(published.back().max_r_lower, stopped.max_r_lower);
+  EXPECT_EQ(published.back().max_r_upper, stopped.max_r_upper);
+  EXPECT_EQ(DecideRobustness(g, 2, 1, o).verdict, Verdict::kUndecided);
+  // The same graph, the same signal, without stop_at_signal: decided, and
+  // the stopped bounds hold the decided values.
+  const RobustnessProfile full = ComputeProfile(g);
+  EXPECT_TRUE(full.complete());
+  for (size_t i = 0; i < full.s_upper.size(); ++i) {
+    EXPECT_LE(stopped.s_lower[i], full.s_upper[i]) << i;
+    EXPECT_GE(stopped.s_upper[i], full.s_upper[i]) << i;
+  }
+  EXPECT_NE(DecideRobustness(g, 2, 1).verdict, Verdict::kUndecided);
+  ClearInterrupt();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace
