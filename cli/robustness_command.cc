@@ -1,10 +1,18 @@
 #include "cli/robustness_command.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <condition_variable>
+#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <string>
+#include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,6 +21,7 @@
 #include "cli/graph_input.h"
 #include "model/input_error.h"
 #include "model/out_of_memory.h"
+#include "model/interrupt.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
 #include "robustness/milp.h"
@@ -31,6 +40,7 @@ struct CliOptions {
   std::string algorithm = "portfolio";
   std::optional<double> time_limit;
   bool json = false;
+  bool progress = false;
   std::string export_lp;
   std::string export_opb;
   CommandMode mode = CommandMode::kRun;
@@ -40,6 +50,9 @@ struct CliOptions {
 // small enough that the deadline, now plus the limit in the steady clock's
 // nanoseconds, cannot overflow.
 constexpr double kMaxTimeLimitSeconds = 1e7;
+
+// How often the progress line is printed.
+constexpr auto kProgressPeriod = std::chrono::seconds(2);
 
 std::vector<int> OneBased(const std::vector<int>& a) {
   std::vector<int> b;
@@ -84,6 +97,7 @@ std::string ProofText(const RobustnessProof& p, int n) {
 RobustnessOptions MakeOptions(const CliOptions& o) {
   RobustnessOptions ro;
   ro.algorithm = ParseRobustnessAlgorithm(o.algorithm);
+  ro.stop_at_signal = true;
   if (o.time_limit) {
     ro.deadline = std::chrono::steady_clock::now() +
                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -92,16 +106,102 @@ RobustnessOptions MakeOptions(const CliOptions& o) {
   return ro;
 }
 
+// Why an answer is undecided: a received signal, else the time limit.
 std::string Undecided(const CliOptions& o) {
+  if (const int signal = InterruptSignal(); signal != 0) {
+    return fmt::format("undecided, interrupted by {}", SignalName(signal));
+  }
   return fmt::format("undecided within {} s", *o.time_limit);
 }
 
-void Decide(const CliOptions& o, const Digraph& g, int index) {
+// The bounds of a profile, in the words of the undecided answer: "max r in
+// 4..4, largest s per r 1:16 2:1..11 ...".
+std::string ProfileBoundsText(const RobustnessProfile& p) {
+  std::string text = fmt::format("max r in {}..{}, largest s per r", p.max_r_lower, p.max_r_upper);
+  for (size_t i = 0; i < p.s_upper.size(); ++i) {
+    const int lo = p.s_lower[i], hi = p.s_upper[i];
+    text += lo == hi ? fmt::format(" {}:{}", i + 1, hi) : fmt::format(" {}:{}..{}", i + 1, lo, hi);
+  }
+  return text;
+}
+
+// While alive (when enabled), prints "progress: graph N: T s; STATE" on
+// stderr every kProgressPeriod from a thread of its own, for the graph
+// begun last and not yet answered, T seconds after Begin(), STATE the last
+// Begin() or Update() ("proven: ..."). The searches never wait for it:
+// Update() only copies a string under the lock that the printing thread
+// takes briefly. One thread serves a whole stream of graphs.
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(bool enabled) {
+    if (enabled) thread_ = std::thread([this] { Print(); });
+  }
+  ~ProgressReporter() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    if (thread_.joinable()) thread_.join();
+  }
+  ProgressReporter(const ProgressReporter&) = delete;
+  ProgressReporter& operator=(const ProgressReporter&) = delete;
+
+  bool enabled() const { return thread_.joinable(); }
+  // Graph `index` starts.
+  void Begin(int index, std::string state) {
+    if (!enabled()) return;
+    std::lock_guard lock(mutex_);
+    index_ = index;
+    start_ = std::chrono::steady_clock::now();
+    state_ = std::move(state);
+  }
+  void Update(std::string state) {
+    if (!enabled()) return;
+    std::lock_guard lock(mutex_);
+    state_ = std::move(state);
+  }
+  // The graph begun last is answered: nothing to print until the next.
+  void End() {
+    if (!enabled()) return;
+    std::lock_guard lock(mutex_);
+    index_ = 0;
+  }
+
+ private:
+  void Print() {
+    std::unique_lock lock(mutex_);
+    while (!wake_.wait_for(lock, kProgressPeriod, [this] { return done_; })) {
+      if (index_ == 0) continue;
+      const std::string line = fmt::format(
+          "progress: graph {}: {:.0f} s; {}\n", index_,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(), state_);
+      lock.unlock();  // a slow stderr must not hold up Update()
+      std::fputs(line.c_str(), stderr);
+      std::fflush(stderr);
+      lock.lock();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  int index_ = 0;  // 0: no graph in progress
+  std::chrono::steady_clock::time_point start_;
+  std::string state_;
+  std::thread thread_;
+};
+
+// Prints the answer for graph `index`; returns whether it is decided.
+bool Decide(const CliOptions& o, const Digraph& g, int index, ProgressReporter& progress) {
   const Activity activity("deciding robustness");
   auto start = std::chrono::steady_clock::now();
-  RobustnessDecision d = DecideRobustness(g, *o.r, o.s.value_or(1), MakeOptions(o));
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int s = o.s.value_or(1);
+  progress.Begin(index, fmt::format("({},{})-robust: not decided yet", *o.r, s));
+  RobustnessDecision d = DecideRobustness(g, *o.r, s, MakeOptions(o));
+  progress.End();
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bool decided = d.verdict != Verdict::kUndecided;
   std::string status = d.verdict == Verdict::kRobust      ? "robust"
                        : d.verdict == Verdict::kNotRobust ? "not robust"
                                                           : Undecided(o);
@@ -113,7 +213,7 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
     if (o.certificate && d.certificate) j["certificate"] = PairJson(*d.certificate);
     if (o.certificate && d.proof) j["proof"] = ProofJson(*d.proof);
     std::cout << j.dump() << "\n";
-    return;
+    return decided;
   }
   fmt::print("graph {}: {} agents, {} edges: ({},{})-robust: {} ({:.3f} s)\n", index,
              g.num_agents(), g.num_edges(), *o.r, s,
@@ -127,12 +227,22 @@ void Decide(const CliOptions& o, const Digraph& g, int index) {
   if (o.certificate && d.proof) {
     fmt::print("  proof: {}\n", ProofText(*d.proof, g.num_agents()));
   }
+  return decided;
 }
 
-void Profile(const CliOptions& o, const Digraph& g, int index) {
+// Prints the profile of graph `index`; returns whether it is complete.
+bool Profile(const CliOptions& o, const Digraph& g, int index, ProgressReporter& progress) {
   const Activity activity("computing the robustness profile");
   auto start = std::chrono::steady_clock::now();
-  RobustnessProfile p = ComputeProfile(g, MakeOptions(o));
+  progress.Begin(index, "proven: nothing yet");
+  RobustnessOptions options = MakeOptions(o);
+  if (progress.enabled()) {
+    options.on_profile_bounds = [&](const RobustnessProfile& bounds) {
+      progress.Update("proven: " + ProfileBoundsText(bounds));
+    };
+  }
+  RobustnessProfile p = ComputeProfile(g, options);
+  progress.End();
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int rmax = static_cast<int>(p.s_upper.size());
   if (o.json) {
@@ -166,22 +276,16 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
     j["seconds"] = seconds;
     if (!p.complete()) j["status"] = Undecided(o);
     std::cout << j.dump() << "\n";
-    return;
-  }
-  std::string prof;
-  for (int r = 1; r <= rmax; ++r) {
-    int lo = p.s_lower[r - 1], hi = p.s_upper[r - 1];
-    prof += lo == hi ? fmt::format(" {}:{}", r, hi) : fmt::format(" {}:{}..{}", r, lo, hi);
+    return p.complete();
   }
   if (p.complete()) {
+    std::string prof;
+    for (int r = 1; r <= rmax; ++r) prof += fmt::format(" {}:{}", r, p.s_upper[r - 1]);
     fmt::print("graph {}: {} agents, {} edges, max r {}, largest s per r{} ({:.3f} s)\n", index,
                g.num_agents(), g.num_edges(), p.max_r_upper, prof, seconds);
   } else {
-    fmt::print(
-        "graph {}: {} agents, {} edges: {}; proven: max r in {}..{}, "
-        "largest s per r{} ({:.3f} s)\n",
-        index, g.num_agents(), g.num_edges(), Undecided(o), p.max_r_lower, p.max_r_upper, prof,
-        seconds);
+    fmt::print("graph {}: {} agents, {} edges: {}; proven: {} ({:.3f} s)\n", index, g.num_agents(),
+               g.num_edges(), Undecided(o), ProfileBoundsText(p), seconds);
   }
   if (o.certificate) {
     for (const RobustnessProof& proof : p.proofs) {
@@ -194,6 +298,7 @@ void Profile(const CliOptions& o, const Digraph& g, int index) {
       }
     }
   }
+  return p.complete();
 }
 
 // Writes text_of(g) for the one graph g of `graphs` to `path`; `flag` names
@@ -245,14 +350,21 @@ void Run(const CliOptions& o) {
            [&](const Digraph& g) { return o.r ? MinCostLp(g, *o.r) : MaxRobustnessLp(g); });
     return;
   }
-  int index = 0;
+  const int total = static_cast<int>(graphs.size());
+  int answered = 0;  // in full, before a signal
+  ProgressReporter progress(o.progress || isatty(STDERR_FILENO) == 1);
   for (const Digraph& g : graphs) {
-    ++index;
-    if (o.r) {
-      Decide(o, g, index);
-    } else {
-      Profile(o, g, index);
+    const int index = answered + 1;
+    const bool decided = o.r ? Decide(o, g, index, progress) : Profile(o, g, index, progress);
+    if (const int signal = InterruptSignal(); signal != 0) {
+      // The answer printed stands (undecided, with what was proven); the
+      // exit status says the run was cut short.
+      if (decided) ++answered;
+      FlushStandardOutput();
+      throw Interrupted(signal, fmt::format("stopped at graph {} of {}; {} answered in full", index,
+                                            total, answered));
     }
+    ++answered;
   }
 }
 
@@ -282,6 +394,9 @@ void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
                               "proven bounds",
                               kMaxTimeLimitSeconds));
   cmd->add_flag("--json", o->json, "one JSON line per graph");
+  cmd->add_flag("--progress", o->progress,
+                "print the bounds proven so far on stderr every 2 s (the default when stderr "
+                "is a terminal)");
   cmd->add_option("--export-lp", o->export_lp,
                   "write the Usevitch-Panagou MILP (LP format) instead: the (r,s) "
                   "programme with --r, else the largest-r programme");

@@ -14,6 +14,8 @@ extern "C" void RecordSignal(int signal) {
   std::signal(signal, SIG_DFL);
 }
 
+}  // namespace
+
 std::string SignalName(int signal) {
   switch (signal) {
     case SIGINT:
@@ -24,8 +26,6 @@ std::string SignalName(int signal) {
       return fmt::format("signal {}", signal);
   }
 }
-
-}  // namespace
 
 void InstallInterruptHandlers() {
   std::signal(SIGINT, RecordSignal);

@@ -28,6 +28,9 @@ int InterruptSignal();
 // Forgets a received signal (for tests that raise one).
 void ClearInterrupt();
 
+// "SIGINT", "SIGTERM", or "signal N" for any other.
+std::string SignalName(int signal);
+
 // Thrown by a work loop that stopped because of an interrupt. what() is
 // "interrupted by SIGINT: WHERE".
 class Interrupted : public std::runtime_error {

@@ -48,3 +48,12 @@ add_test(NAME limits_test
                  $<TARGET_FILE:dpmsr>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(limits_test PROPERTIES LABELS faults TIMEOUT 120)
+
+# A profile search of minutes sent SIGINT or SIGTERM: it ends within 2 s
+# with the bounds proven so far as an undecided answer (text, --json, a
+# stream), exit 128 + the signal; --progress shows the bounds (label faults).
+add_test(NAME robustness_interrupt_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robustness_interrupt_test.py
+                 $<TARGET_FILE:dpmsr>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(robustness_interrupt_test PROPERTIES LABELS faults TIMEOUT 180)
