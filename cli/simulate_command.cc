@@ -70,6 +70,7 @@ ScenarioSource ReadScenarioSource(const SimulateOptions& o) {
     throw InputError("--example",
                      fmt::format("unknown example \"{}\" (known:{})", o.example, names));
   }
+  const Activity activity("reading the scenario");
   return {ReadTextFile(o.scenario_path), o.scenario_path};
 }
 

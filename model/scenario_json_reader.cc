@@ -454,6 +454,7 @@ Scenario ParseScenario(std::string_view text, std::string_view source,
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
+  const Activity activity("reading the scenario");
   return ParseScenario(ReadTextFile(path), path);
 }
 

@@ -218,7 +218,8 @@ def memory_tests(folder):
     expect_error("an exact run whose numbers outgrow the address space",
                  run(["simulate", long], address_space=limit),
                  "error: out of memory while running the exact engine at k = ")
-    # The reader: a generated k-in graph of 10^7 agents needs gigabytes.
+    # A generated k-in graph of 10^7 agents needs gigabytes: the memory
+    # estimate refuses it before it is built (model/resource_limits.h).
     generated = write(folder, "generated.json", json.dumps({
         "graph": {"generator": "k-in", "agents": 10**7, "k": 10, "seed": 1},
         "T": "0.1", "alpha": 15, "f": 0,
@@ -226,7 +227,20 @@ def memory_tests(folder):
         "v0": {"generator": "constant", "value": 0}, "steps": 1}))
     expect_error("a generated graph beyond the address space",
                  run(["simulate", generated], address_space=limit),
+                 "error: graph.agents: ")
+    # The reader itself: a valid scenario followed by 200 MB of white space
+    # (legal JSON) does not fit in that address space while it is read.
+    padded = os.path.join(folder, "padded.json")
+    with open(padded, "w", encoding="utf-8") as f:
+        f.write(json.dumps({"agents": 2, "edges": [[1, 2], [2, 1]], "T": "0.1",
+                            "alpha": 15, "f": 0, "x0": [0, 1], "v0": [0, 0], "steps": 1}))
+        block = " " * 2**20
+        for _ in range(200):
+            f.write(block)
+    expect_error("a scenario file larger than the address space",
+                 run(["simulate", padded], address_space=limit),
                  "error: out of memory while reading the scenario")
+    os.remove(padded)
 
 
 def main():

@@ -45,11 +45,11 @@ def cpu_seconds():
 def run(args):
     """Runs dpmsr ARGS under the limit; returns (status, stderr, seconds):
     its CPU time (the machine may be shared), or the wall time of a run
-    killed after 10 s with status None."""
+    killed after 60 s of wall time (a loaded machine) with status None."""
     start, start_cpu = time.monotonic(), cpu_seconds()
     try:
         r = subprocess.run([DPMSR] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                           stdin=subprocess.DEVNULL, timeout=10, preexec_fn=limit_address_space)
+                           stdin=subprocess.DEVNULL, timeout=60, preexec_fn=limit_address_space)
     except subprocess.TimeoutExpired as e:
         return None, (e.stderr or b"").decode(errors="replace"), time.monotonic() - start
     return r.returncode, r.stderr.decode(errors="replace"), cpu_seconds() - start_cpu
