@@ -20,8 +20,8 @@
 
 #include "cli/graph_input.h"
 #include "model/input_error.h"
-#include "model/out_of_memory.h"
 #include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
 #include "robustness/milp.h"
