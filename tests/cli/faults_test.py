@@ -14,6 +14,7 @@ of the small output files is seen to leave nothing. Every failed check is
 reported; the script exits 1 if any failed.
 """
 
+import errno
 import glob
 import json
 import os
@@ -49,14 +50,19 @@ def limit_file_size():
     resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
 
 
-def run(args, stdout_to_full=False, size_limit=False, cwd=None):
-    """Runs dpmsr ARGS; returns (status, stdout, stderr)."""
+def close_stdout():
+    os.close(1)
+
+
+def run(args, stdout_to_full=False, size_limit=False, cwd=None, stdout_closed=False):
+    """Runs dpmsr ARGS; returns (status, stdout, stderr). With `stdout_closed`
+    the child starts with file descriptor 1 closed (as `>&-` does)."""
     out = open("/dev/full", "w") if stdout_to_full else subprocess.PIPE
+    preexec = limit_file_size if size_limit else (close_stdout if stdout_closed else None)
     try:
         r = subprocess.run([DPMSR] + args, stdout=out, stderr=subprocess.PIPE,
                            stdin=subprocess.DEVNULL, timeout=60, cwd=cwd,
-                           restore_signals=not size_limit,
-                           preexec_fn=limit_file_size if size_limit else None)
+                           restore_signals=not size_limit, preexec_fn=preexec)
     finally:
         if stdout_to_full:
             out.close()
@@ -127,6 +133,9 @@ stdout_cases = {
 for name, args in stdout_cases.items():
     expect_failed_write(f"{name} > /dev/full", run(args, stdout_to_full=True),
                         f"error: standard output: {ENOSPC}")
+    # A closed standard output: every write fails with EBADF.
+    expect_failed_write(f"{name} >&-", run(args, stdout_closed=True),
+                        f"error: standard output: {os.strerror(errno.EBADF)}")
 
 # --- output files on /dev/full (a device: written in place).
 file_cases = {
