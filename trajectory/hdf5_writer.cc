@@ -189,7 +189,11 @@ void Hdf5File::WriteGroup() {
   const hsize_t start[2] = {written_, 0};
   const hsize_t count[2] = {buffered_, columns_};
   Id memory(Check(H5Screate_simple(2, count, nullptr), "a dataspace"), H5Sclose);
-  for (const auto& [dataset, buffer] : {std::pair{&x_, &x_buffer_}, std::pair{&v_, &v_buffer_}}) {
+  for (const auto& pair : {std::pair{&x_, &x_buffer_}, std::pair{&v_, &v_buffer_}}) {
+    // Named copies: a lambda may not capture structured bindings (C++20 as
+    // clang 14 implements it).
+    const auto* const dataset = pair.first;
+    const auto* const buffer = pair.second;
     Id rows(Check(H5Dget_space(dataset->get()), "a dataspace"), H5Sclose);
     Check(H5Sselect_hyperslab(rows.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
           "selecting rows");
