@@ -16,9 +16,9 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   claims     claims/      every claim of the paper, its check, the report
 #   testing    test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
-# Tests: tests/ (unit), properties/ (RapidCheck), mutation/ (the mutation
-# harness: mutants.json, run_mutants.py), fuzz/ (libFuzzer targets for every
-# input reader, their corpus and replay); benchmarks: bench/; docs/.
+# Tests: tests/ (unit; tests/mutation/: the mutation harness, its mutants.json
+# and run_mutants.py), properties/ (RapidCheck), fuzz/ (libFuzzer targets for
+# every input reader, their corpus and replay); benchmarks: bench/; docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -40,12 +40,12 @@ option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check
 set(DPMSR_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING
     "Default RC_PARAMS for property tests under ctest")
 
-# Mutation testing (mutation/run_mutants.py): DPMSR_MUTANT=<name> compiles in
-# the mutant <name> of mutation/mutants.json, the code under
+# Mutation testing (tests/mutation/run_mutants.py): DPMSR_MUTANT=<name> compiles in
+# the mutant <name> of tests/mutation/mutants.json, the code under
 # `#if defined(DPMSR_MUTANT_<NAME>)`. Empty (no mutant) in every other build.
-set(DPMSR_MUTANT "" CACHE STRING "The mutant to compile in (mutation/mutants.json), or empty")
+set(DPMSR_MUTANT "" CACHE STRING "The mutant to compile in (tests/mutation/mutants.json), or empty")
 if(DPMSR_MUTANT)
-  file(READ ${PROJECT_SOURCE_DIR}/mutation/mutants.json mutants_json)
+  file(READ ${PROJECT_SOURCE_DIR}/tests/mutation/mutants.json mutants_json)
   string(JSON mutant_count LENGTH "${mutants_json}" mutants)
   set(mutant_names "")
   math(EXPR last "${mutant_count} - 1")
@@ -54,7 +54,7 @@ if(DPMSR_MUTANT)
     list(APPEND mutant_names ${mutant_name})
   endforeach()
   if(NOT DPMSR_MUTANT IN_LIST mutant_names)
-    message(FATAL_ERROR "DPMSR_MUTANT: unknown mutant '${DPMSR_MUTANT}' (mutation/mutants.json "
+    message(FATAL_ERROR "DPMSR_MUTANT: unknown mutant '${DPMSR_MUTANT}' (tests/mutation/mutants.json "
                         "names ${mutant_names})")
   endif()
   string(TOUPPER ${DPMSR_MUTANT} mutant_symbol)

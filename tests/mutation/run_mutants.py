@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The mutation harness: builds each mutant of mutation/mutants.json in its own
-build tree, runs the tests named for it, and writes the kill matrix.
+"""The mutation harness: builds each mutant of tests/mutation/mutants.json in
+its own build tree, runs the tests named for it, and writes the kill matrix.
 
 A mutant is a block under `#if defined(DPMSR_MUTANT_<NAME>)` in the file that
 mutants.json names; CMake compiles it in when configured with
@@ -14,9 +14,9 @@ Exit status: 0 when every mutant was killed, 1 when one survived or a build or
 run failed, 2 on bad input.
 
 Examples:
-  mutation/run_mutants.py                      every mutant; docs/mutation.md
-  mutation/run_mutants.py --mutant trim_strict one mutant, no report
-  mutation/run_mutants.py --ci --no-baseline   the subset ctest runs
+  tests/mutation/run_mutants.py                      every mutant; docs/mutation.md
+  tests/mutation/run_mutants.py --mutant trim_strict one mutant, no report
+  tests/mutation/run_mutants.py --ci --no-baseline   the subset ctest runs
 """
 
 import argparse
@@ -30,8 +30,9 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
-SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MUTANTS = os.path.join(SOURCE, "mutation", "mutants.json")
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(os.path.dirname(HERE))
+MUTANTS = os.path.join(HERE, "mutants.json")
 
 
 class InputError(Exception):
@@ -206,7 +207,7 @@ def write_report(path, records, command, seconds):
         "`#if defined(DPMSR_MUTANT_<NAME>)` in the file named; a normal build compiles "
         "none). The tests named for it run against it; a mutant is killed when at least "
         "one of them fails. Before the mutants, the same tests passed on the unmutated "
-        "code. The mutants and their tests are listed in `mutation/mutants.json`; "
+        "code. The mutants and their tests are listed in `tests/mutation/mutants.json`; "
         "`ctest -L mutation` runs the subset marked `ci` (its `ci_tests` only).",
         "",
         f"Regenerate: `{command}` (one tree per mutant under build/mutants/, reused by later "
@@ -306,7 +307,7 @@ def main(argv):
     if report is None and not args.ci and not args.mutant:
         report = os.path.join(SOURCE, "docs", "mutation.md")
     if report:
-        command = "mutation/run_mutants.py" + (" " + " ".join(argv) if argv else "")
+        command = "tests/mutation/run_mutants.py" + (" " + " ".join(argv) if argv else "")
         write_report(report, records, command, time.monotonic() - start)
         print(f"== kill matrix: {report}")
     survivors = [r["name"] for r in records if not r["killed_by"]]
