@@ -16,9 +16,10 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   claims     claims/      every claim of the paper, its check, the report
 #   testing    test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
-# Tests: tests/ (unit; tests/mutation/: the mutation harness, its mutants.json
-# and run_mutants.py), properties/ (RapidCheck), fuzz/ (libFuzzer targets for
-# every input reader, their corpus and replay); benchmarks: bench/; docs/.
+# Tests: tests/ (unit; tests/mutation/: the mutation harness, its mutants.json,
+# patches/ and run_mutants.py), properties/ (RapidCheck), fuzz/ (libFuzzer
+# targets for every input reader, their corpus and replay); benchmarks:
+# bench/; docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,28 +40,6 @@ option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check
 # RC_PARAMS environment variable (see README).
 set(DPMSR_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING
     "Default RC_PARAMS for property tests under ctest")
-
-# Mutation testing (tests/mutation/run_mutants.py): DPMSR_MUTANT=<name> compiles in
-# the mutant <name> of tests/mutation/mutants.json, the code under
-# `#if defined(DPMSR_MUTANT_<NAME>)`. Empty (no mutant) in every other build.
-set(DPMSR_MUTANT "" CACHE STRING "The mutant to compile in (tests/mutation/mutants.json), or empty")
-if(DPMSR_MUTANT)
-  file(READ ${PROJECT_SOURCE_DIR}/tests/mutation/mutants.json mutants_json)
-  string(JSON mutant_count LENGTH "${mutants_json}" mutants)
-  set(mutant_names "")
-  math(EXPR last "${mutant_count} - 1")
-  foreach(m RANGE ${last})
-    string(JSON mutant_name GET "${mutants_json}" mutants ${m} name)
-    list(APPEND mutant_names ${mutant_name})
-  endforeach()
-  if(NOT DPMSR_MUTANT IN_LIST mutant_names)
-    message(FATAL_ERROR "DPMSR_MUTANT: unknown mutant '${DPMSR_MUTANT}' (tests/mutation/mutants.json "
-                        "names ${mutant_names})")
-  endif()
-  string(TOUPPER ${DPMSR_MUTANT} mutant_symbol)
-  add_compile_definitions(DPMSR_MUTANT_${mutant_symbol}=1)
-  message(STATUS "dpmsr: mutant ${DPMSR_MUTANT} compiled in (DPMSR_MUTANT_${mutant_symbol})")
-endif()
 
 if(DPMSR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -79,9 +79,7 @@ bool Kept(const SampleEvent& event, int m, const Rational& value) {
     received.emplace_back(event.other_agents[q], event.others[q] - event.own);
   }
   received.emplace_back(m, value - event.own);
-#if !defined(DPMSR_MUTANT_KEPT_IGNORES_COLLUDERS)
   for (int c : event.colluders) received.emplace_back(c, value - event.own);
-#endif
   std::sort(received.begin(), received.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Rational> relative;

@@ -2,9 +2,6 @@
 
 #include <cctype>
 #include <cmath>
-#if defined(DPMSR_MUTANT_DECIMAL_VIA_DOUBLE)
-#include <cstdlib>
-#endif
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -98,9 +95,6 @@ Rational ParseRational(std::string_view text) {
     exp10 = std::stoi(std::string(exponent));
     if (exp_negative) exp10 = -exp10;
   }
-#if defined(DPMSR_MUTANT_DECIMAL_VIA_DOUBLE)
-  return Rational(std::strtod(std::string(text).c_str(), nullptr));
-#endif
   std::string digits = std::string(int_part) + std::string(frac_part);
   exp10 -= static_cast<int>(frac_part.size());
   const BigInt num = Decimal(digits.empty() ? std::string("0") : digits);

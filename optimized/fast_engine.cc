@@ -551,9 +551,6 @@ struct NextState {
   } else {
     updated_[i] = UpdatesNow(i);
     if (updated_[i]) SampleAndTrim(i, thread, row_now);
-#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
-    if (!updated_[i]) held_sum_[i] = held_weight_[i] = 0;
-#endif
     const NextState next = UpdateNormal(x, v, held_sum_[i], held_weight_[i], T_, alpha_, half_t2_);
     xn = next.x;
     vn = next.v;
@@ -663,9 +660,6 @@ int FastEngine::StepGroup(int i0, int thread, int64_t row_now, double* x_next) {
   int bad = 0;
   for (int l = 0; l < lanes; ++l) {
     const int i = i0 + l;
-#if defined(DPMSR_MUTANT_HOLD_FORGETS_WEIGHTS)
-    if (!updated[i]) held_sum_[i] = held_weight_[i] = 0;
-#endif
     const bool now = updated[i];
     const NextState next =
         UpdateNormal(x_now[i], velocity_[i], now ? held_sum[l] : held_sum_[i],

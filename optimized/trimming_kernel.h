@@ -83,12 +83,7 @@ template <int kTrim>
 [[gnu::always_inline]] inline TrimThresholds TrimThresholdsOfFixed(const double* v, int n,
                                                                    double own) {
   static_assert(kTrim >= 1 && kTrim <= kMaxThresholdTrim);
-#if defined(DPMSR_MUTANT_FAST_THRESHOLD_OFF_BY_ONE)
-  // The mutant keeps one more upper value for a trim of one and takes it.
-  constexpr int kUpperKept = kTrim == 1 ? 2 : kTrim;
-#else
   constexpr int kUpperKept = kTrim;
-#endif
   double up[kUpperKept], lo[kTrim];
   for (double& u : up) u = own;
   for (double& l : lo) l = own;

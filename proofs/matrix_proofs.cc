@@ -61,11 +61,7 @@ class Prover {
 
 // eqn:alpha_T with T > 0.
 expr AlphaT(const expr& T, const expr& alpha) {
-#if defined(DPMSR_MUTANT_ALPHA_T_UPPER_ONLY)
-  return T > 0 && alpha * T <= 2 - T * T / 2;
-#else
   return T > 0 && 1 + T * T / 2 <= alpha * T && alpha * T <= 2 - T * T / 2;
-#endif
 }
 
 Rational ValueOf(const z3::model& m, const expr& e) {

@@ -137,29 +137,17 @@ void ExactEngine::SampleAndTrim(int i, const Digraph& graph, const StepTiming* t
       continue;
     }
     received.push_back(j);
-#if defined(DPMSR_MUTANT_IGNORE_DELAYS)
-    times.push_back(k_);
-#else
     times.push_back(k_ -
                     (timing ? timing->delay[scenario_.graph.EdgeIndex(j, i)] : delay(j, i, k_)));
-#endif
     oldest_sample_[i] = std::min(oldest_sample_[i], times.back());
   }
   // Relative positions x-hat_j[k - tau_ij] - x-hat_i[k]: numerators over the
   // common denominator D > 0 order exactly as the rationals do.
   std::vector<BigInt> relative(received.size());
   for (size_t q = 0; q < received.size(); ++q) {
-#if defined(DPMSR_MUTANT_TRIM_ABSOLUTE)
-    relative[q] = SlotValue(Slot(received[q], times[q]));
-#else
     relative[q] = SlotValue(Slot(received[q], times[q])) - SlotValue(Slot(i, k_));
-#endif
   }
-#if defined(DPMSR_MUTANT_OMISSIONS_TRIM_F)
-  const int trim = scenario_.algorithm == Algorithm::kDpMsr ? scenario_.f : 0;
-#else
   const int trim = scenario_.algorithm == Algorithm::kDpMsr ? std::max(0, scenario_.f - missed) : 0;
-#endif
   const std::vector<bool> drop = IgnoredByDpMsr<BigInt>(relative, trim);
   held_[i].clear();
   ignored_[i].clear();
@@ -174,11 +162,7 @@ void ExactEngine::SampleAndTrim(int i, const Digraph& graph, const StepTiming* t
   for (HeldSample& h : held_[i]) {
     switch (scenario_.weights) {
       case WeightPolicy::kKept:
-#if defined(DPMSR_MUTANT_WEIGHTS_ABOVE_ONE)
-        h.weight = Rational(2, static_cast<long>(held_[i].size()) + 1);
-#else
         h.weight = Rational(1, static_cast<long>(held_[i].size()) + 1);
-#endif
         break;
       case WeightPolicy::kDegree:
         h.weight = Rational(1, graph.in_degree(i) + 1);
@@ -265,15 +249,8 @@ void ExactEngine::Advance(const std::vector<Rational>& malicious_next, const Ste
     // Control law eqn: DelayControl1 (eq3 when every delay is zero), over the
     // neighbours kept at the last update: u_i = sum_j a_ij (x_j - x_i) - alpha v_i.
     LinearForm u = (-alpha) * V(i);
-#if defined(DPMSR_MUTANT_VELOCITY_SIGN)
-    u = alpha * V(i);
-#endif
     for (const HeldSample& h : held_[i]) {
-#if defined(DPMSR_MUTANT_CONTROL_PREVIOUS_OWN)
-      u = u + h.weight * (X(h.neighbour, h.time) - X(i, h.time));
-#else
       u = u + h.weight * (X(h.neighbour, h.time) - X(i, k_));
-#endif
     }
     // eqn: SecondOrderDynamicsDicrete.
     x_next[i] = X(i, k_) + T * V(i) + half_t2 * u;

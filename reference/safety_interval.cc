@@ -14,11 +14,7 @@ Interval Widen(const Scenario& s, const std::vector<Rational>& positions) {
   Rational lo_shift = 0, hi_shift = 0;                  // min{0, .}, max{0, .}
   for (int i = 0; i < s.num_agents(); ++i) {
     if (s.IsMalicious(i)) continue;
-#if defined(DPMSR_MUTANT_SAFETY_NO_VELOCITY)
-    const Rational step = gain * 0;
-#else
     const Rational step = gain * s.v0[i];
-#endif
     lo_shift = std::min(lo_shift, step);
     hi_shift = std::max(hi_shift, step);
   }
@@ -39,9 +35,7 @@ Interval SafetyInterval(const Scenario& s) {
 Interval DelaySafetyInterval(const Scenario& s) {
   std::vector<Rational> positions;
   for (int i = 0; i < s.num_agents(); ++i) {
-#if !defined(DPMSR_MUTANT_SAFETY_TAU_ALL_AGENTS)
     if (s.IsMalicious(i)) continue;
-#endif
     positions.push_back(s.x0[i] - s.delta[i]);
     // Without a history z[0] is x0 repeated: its tau rows add nothing.
     const int64_t rows = s.history.empty() ? 0 : s.tau;

@@ -29,41 +29,17 @@ std::vector<bool> IgnoredByDpMsr(std::span<const Value> relative, int trim_each_
   std::vector<bool> ignored(relative.size(), false);
   std::vector<size_t> upper, lower;
   for (size_t q = 0; q < relative.size(); ++q) {
-#if defined(DPMSR_MUTANT_TRIM_STRICT)
-    if (zero < relative[q]) upper.push_back(q);
-    if (relative[q] < zero) lower.push_back(q);
-#else
     if (!(relative[q] < zero)) upper.push_back(q);  // r >= 0
     if (!(zero < relative[q])) lower.push_back(q);  // r <= 0
-#endif
   }
   // Largest first; equal values keep ascending agent order (stable sort).
-#if defined(DPMSR_MUTANT_TRIM_TIES_LARGER)
-  std::reverse(upper.begin(), upper.end());
-  std::reverse(lower.begin(), lower.end());
-#endif
   std::stable_sort(upper.begin(), upper.end(),
                    [&](size_t a, size_t b) { return relative[b] < relative[a]; });
   std::stable_sort(lower.begin(), lower.end(),
                    [&](size_t a, size_t b) { return relative[a] < relative[b]; });
-#if defined(DPMSR_MUTANT_TRIM_F_MINUS_ONE)
-  const size_t t = static_cast<size_t>(std::max(0, trim_each_side - 1));
-#else
   const size_t t = static_cast<size_t>(trim_each_side);
-#endif
   for (size_t q = 0; q < std::min(t, upper.size()); ++q) ignored[upper[q]] = true;
-#if defined(DPMSR_MUTANT_TRIM_ZERO_REPLACED)
-  // The lower rule skips a zero the upper rule took and drops the next one.
-  size_t dropped = 0;
-  for (size_t q = 0; q < lower.size() && dropped < t; ++q) {
-    if (!ignored[lower[q]]) {
-      ignored[lower[q]] = true;
-      ++dropped;
-    }
-  }
-#else
   for (size_t q = 0; q < std::min(t, lower.size()); ++q) ignored[lower[q]] = true;
-#endif
   return ignored;
 }
 

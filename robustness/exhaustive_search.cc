@@ -40,15 +40,8 @@ SearchResult ExhaustiveSearch(const Digraph& g, int r, int bound, bool first_onl
     }
     if (cost[s1] == kInadmissible || cost[s1] >= best) continue;
     uint32_t low = s1 & (~s1 + 1);
-#if defined(DPMSR_MUTANT_COVERING_PAIRS_ONLY)
-    // Only S2 = V \ S1 (when it is a candidate).
-    const uint32_t rest = full & ~s1 & ~((low << 1) - 1);
-    const uint32_t cand = rest == (full & ~s1) ? rest : 0;
-    for (uint32_t s2 = cand; s2; s2 = 0) {
-#else
     uint32_t cand = full & ~s1 & ~((low << 1) - 1);
     for (uint32_t s2 = cand; s2; s2 = (s2 - 1) & cand) {
-#endif
       if (cost[s2] != kInadmissible && cost[s1] + cost[s2] < best) {
         best = cost[s1] + cost[s2];
         best1 = s1;

@@ -111,11 +111,7 @@ std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s, int r
   for (int v : s) {
     int outside = 0;
     for (int u : g.in_neighbours(v)) outside += !inside[u];
-#if defined(DPMSR_MUTANT_REACHABLE_STRICT)
-    if (outside > r) x.push_back(v);
-#else
     if (outside >= r) x.push_back(v);
-#endif
   }
   std::sort(x.begin(), x.end());
   return x;
@@ -139,16 +135,8 @@ std::string CheckCertificate(const Digraph& g, int r, int s, const RobustnessPai
     }
   }
   auto x1 = ReachableSet(g, p.s1, r), x2 = ReachableSet(g, p.s2, r);
-#if defined(DPMSR_MUTANT_CERTIFICATE_X_SUBSET)
-  // Accepts X sets listing only some of the r-reachable agents.
-  if (!std::includes(x1.begin(), x1.end(), p.x1.begin(), p.x1.end()))
-    return fmt::format("X^{}_S1 is {}, not {}", r, x1, p.x1);
-  if (!std::includes(x2.begin(), x2.end(), p.x2.begin(), p.x2.end()))
-    return fmt::format("X^{}_S2 is {}, not {}", r, x2, p.x2);
-#else
   if (x1 != p.x1) return fmt::format("X^{}_S1 is {}, not {}", r, x1, p.x1);
   if (x2 != p.x2) return fmt::format("X^{}_S2 is {}, not {}", r, x2, p.x2);
-#endif
   if (x1.size() == p.s1.size()) return "X^r_S1 = S1";
   if (x2.size() == p.s2.size()) return "X^r_S2 = S2";
   if (static_cast<int>(x1.size() + x2.size()) >= s) {

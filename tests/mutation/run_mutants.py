@@ -1,22 +1,32 @@
 #!/usr/bin/env python3
 """The mutation harness: builds each mutant of tests/mutation/mutants.json in
-its own build tree, runs the tests named for it, and writes the kill matrix.
+its own copy of the source tree, runs the tests named for it, and writes the
+kill matrix.
 
-A mutant is a block under `#if defined(DPMSR_MUTANT_<NAME>)` in the file that
-mutants.json names; CMake compiles it in when configured with
--DDPMSR_MUTANT=<name>. Each mutant's tree (BUILD_ROOT/<name>) is configured
-once and rebuilt incrementally on later runs, only for the targets its tests
-need. Before the mutants, the same tests run on an unmutated tree (--baseline,
-default build/release) and must pass there: a test that fails without a
-mutant kills nothing.
+A mutant is the patch tests/mutation/patches/<name>.diff: a unified diff of one
+source file. Every hunk's old lines (context and removed lines) must occur in
+that file exactly once, wherever they have moved to; otherwise the harness
+refuses the mutant before any build (exit status 2, naming the mutant, the
+file and the hunk), so a change to the code cannot silently drop a mutant.
+Every patch is checked on every run, the selected mutants or not.
 
-Exit status: 0 when every mutant was killed, 1 when one survived or a build or
-run failed, 2 on bad input.
+Each mutant gets BUILD_ROOT/<name>/source, a copy of the tree (the files git
+lists, tracked or not ignored) with its patch applied, and the build tree
+BUILD_ROOT/<name>/build. Both are kept: later runs rewrite only the files
+whose content changed and rebuild incrementally, only the targets the
+mutant's tests need. Before the mutants, the same tests run on an unmutated
+tree (--baseline, default build/release) and must pass there: a test that
+fails without a mutant kills nothing.
+
+Exit status: 0 when every mutant was killed (or, with --check, every patch
+applies), 1 when one survived or a build or run failed, 2 on bad input
+(options, mutants.json, a patch that does not apply).
 
 Examples:
   tests/mutation/run_mutants.py                      every mutant; docs/mutation.md
   tests/mutation/run_mutants.py --mutant trim_strict one mutant, no report
   tests/mutation/run_mutants.py --ci --no-baseline   the subset ctest runs
+  tests/mutation/run_mutants.py --check              every patch applies; no build
 """
 
 import argparse
@@ -25,6 +35,7 @@ import json
 import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -33,6 +44,7 @@ import xml.etree.ElementTree as ET
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
 MUTANTS = os.path.join(HERE, "mutants.json")
+PATCHES = os.path.join(HERE, "patches")
 
 
 class InputError(Exception):
@@ -66,6 +78,8 @@ def parse_args(argv):
                    help="skip the baseline run (when the caller has just run the tests)")
     p.add_argument("--jobs", type=positive_int, default=os.cpu_count() or 1,
                    help="parallel build and test jobs (default: the number of cores)")
+    p.add_argument("--check", action="store_true",
+                   help="only check that every mutant's patch applies; build nothing")
     p.add_argument("--report", metavar="FILE",
                    help="write the kill matrix (Markdown) here; default docs/mutation.md "
                         "when every mutant runs, else none")
@@ -75,28 +89,93 @@ def parse_args(argv):
     return args
 
 
+def read_patch(name):
+    """Returns (file, hunks) of patches/<name>.diff, each hunk (line, old, new):
+    the patch's line number of its @@ header and its old and new lines. The
+    patch is `git diff FILE` or `diff -u` output with a/ and b/ prefixes."""
+    rel = os.path.relpath(os.path.join(PATCHES, name + ".diff"), SOURCE)
+    try:
+        with open(os.path.join(SOURCE, rel), encoding="utf-8") as f:
+            lines = f.read().splitlines(keepends=True)
+    except OSError as e:
+        raise InputError(f"mutant '{name}': {rel}: {e.strerror}")
+    start = 0  # git's header lines
+    while start < len(lines) and lines[start].startswith(("diff --git ", "index ")):
+        start += 1
+    head = lines[start:start + 2]
+    if (len(head) < 2 or not head[0].startswith("--- a/") or
+            not head[1].startswith("+++ b/") or head[0][6:] != head[1][6:]):
+        raise InputError(f"mutant '{name}': {rel}: not a unified diff of one file "
+                         "(--- a/FILE, +++ b/FILE, hunks)")
+    file = head[0][6:].rstrip("\n")
+    hunks = []
+    for number, line in enumerate(lines[start + 2:], start + 3):
+        if line.startswith("@@ "):
+            hunks.append((number, [], []))
+        elif hunks and line[:1] in (" ", "-", "+"):
+            if line[0] != "+":
+                hunks[-1][1].append(line[1:])
+            if line[0] != "-":
+                hunks[-1][2].append(line[1:])
+        else:
+            raise InputError(f"mutant '{name}': {rel}:{number}: not a hunk line: "
+                             f"{line.rstrip()!r}")
+    if not hunks or any(old == new for _, old, new in hunks):
+        raise InputError(f"mutant '{name}': {rel}: a hunk that changes nothing")
+    return file, hunks
+
+
+def mutated_text(name):
+    """Returns (file, the file's text with the mutant's patch applied) for the
+    file in SOURCE; raises InputError when a hunk matches it at no place or at
+    more than one."""
+    file, hunks = read_patch(name)
+    patch = os.path.relpath(os.path.join(PATCHES, name + ".diff"), SOURCE)
+    try:
+        with open(os.path.join(SOURCE, file), encoding="utf-8") as f:
+            text = f.read().splitlines(keepends=True)
+    except OSError as e:
+        raise InputError(f"mutant '{name}': {patch} no longer applies: {file}: {e.strerror}")
+    for n, (line, old, new) in enumerate(hunks, 1):
+        at = [i for i in range(len(text) - len(old) + 1) if text[i:i + len(old)] == old]
+        if len(at) != 1:
+            where = "matches nowhere" if not at else f"matches at {len(at)} places"
+            raise InputError(f"mutant '{name}': {patch} no longer applies to {file}: "
+                             f"hunk {n} (line {line} of the patch) {where}")
+        text[at[0]:at[0] + len(old)] = new
+    return file, "".join(text)
+
+
 def load_mutants():
+    """Reads mutants.json and applies every mutant's patch in memory: m["file"] is
+    the file it changes, m["text"] that file mutated. Raises InputError naming
+    every mutant whose patch does not apply, one per line."""
     with open(MUTANTS, encoding="utf-8") as f:
         data = json.load(f)
     names = set()
+    stale = []
     for m in data["mutants"]:
-        for key in ("name", "file", "change", "tests"):
+        for key in ("name", "change", "tests"):
             if key not in m:
                 raise InputError(f"{MUTANTS}: a mutant lacks '{key}': {m}")
         if m["name"] in names:
             raise InputError(f"{MUTANTS}: mutant '{m['name']}' is listed twice")
         names.add(m["name"])
-        symbol = "DPMSR_MUTANT_" + m["name"].upper()
-        path = os.path.join(SOURCE, m["file"])
-        if not os.path.isfile(path):
-            raise InputError(f"mutant '{m['name']}': file {m['file']} does not exist")
-        with open(path, encoding="utf-8") as f:
-            if f"defined({symbol})" not in f.read():
-                raise InputError(f"mutant '{m['name']}': {m['file']} has no block "
-                                 f"under #if defined({symbol})")
+        try:
+            m["file"], m["text"] = mutated_text(m["name"])
+        except InputError as e:
+            stale.append(str(e))
         for t in m.get("ci_tests", []):
             if t not in m["tests"]:
                 raise InputError(f"mutant '{m['name']}': ci test {t} is not among its tests")
+    if stale:
+        raise InputError("\n".join(stale))
+    orphans = sorted(set(f[:-len(".diff")] for f in os.listdir(PATCHES)
+                         if f.endswith(".diff")) - names)
+    if orphans:
+        raise InputError(f"{os.path.relpath(PATCHES, SOURCE)}: "
+                         f"{', '.join(o + '.diff' for o in orphans)} belong to no mutant "
+                         f"of {os.path.relpath(MUTANTS, SOURCE)}")
     return data
 
 
@@ -125,13 +204,55 @@ def run(cmd, log, cwd=None):
         return subprocess.call(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=cwd)
 
 
-def build(tree, mutant, targets, jobs, log):
-    """Configures tree (once) and builds targets; returns (ok, seconds)."""
+def source_files():
+    """The files of the source tree as git lists them (tracked, or untracked
+    and not ignored), relative to SOURCE."""
+    try:
+        out = subprocess.check_output(["git", "-C", SOURCE, "ls-files", "-z", "--cached",
+                                       "--others", "--exclude-standard"])
+    except (OSError, subprocess.CalledProcessError) as e:
+        raise RuntimeError(f"git ls-files in {SOURCE} failed ({e}); the harness copies "
+                           "the files of a git checkout")
+    files = sorted(set(f for f in out.decode("utf-8").split("\0") if f))
+    return [f for f in files if os.path.isfile(os.path.join(SOURCE, f))]
+
+
+def sync_copy(copy, files, mutant):
+    """Makes copy hold exactly files as in SOURCE, with mutant's file replaced by
+    its mutated text. Writes only the files whose content differs (so their
+    modification time tells an incremental build what changed) and removes the
+    files that are no longer in the list."""
+    for rel in files:
+        target = os.path.join(copy, rel)
+        if rel == mutant["file"]:
+            content = mutant["text"].encode("utf-8")
+        else:
+            with open(os.path.join(SOURCE, rel), "rb") as f:
+                content = f.read()
+        try:
+            with open(target, "rb") as f:
+                if f.read() == content:
+                    continue
+        except FileNotFoundError:
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+        with open(target, "wb") as f:
+            f.write(content)
+        shutil.copymode(os.path.join(SOURCE, rel), target)
+    keep = set(files)
+    for root, _, names in os.walk(copy):
+        for name in names:
+            path = os.path.join(root, name)
+            if os.path.relpath(path, copy) not in keep:
+                os.remove(path)
+
+
+def build(source, tree, targets, jobs, log):
+    """Configures tree from source (once) and builds targets; returns (ok, seconds)."""
     start = time.monotonic()
     if not os.path.isfile(os.path.join(tree, "CMakeCache.txt")):
         os.makedirs(tree, exist_ok=True)
-        cmd = ["cmake", "-S", SOURCE, "-B", tree, "-DCMAKE_BUILD_TYPE=Release",
-               "-DDPMSR_BUILD_BENCHMARKS=OFF", f"-DDPMSR_MUTANT={mutant or ''}"]
+        cmd = ["cmake", "-S", source, "-B", tree, "-DCMAKE_BUILD_TYPE=Release",
+               "-DDPMSR_BUILD_BENCHMARKS=OFF"]
         if run(cmd, log) != 0:
             return False, time.monotonic() - start
     ok = run(["cmake", "--build", tree, "-j", str(jobs), "--target", *targets], log) == 0
@@ -202,16 +323,18 @@ def write_report(path, records, command, seconds):
     lines = [
         "# Mutation testing: the kill matrix",
         "",
-        "Each mutant is a realistic mistake compiled into its own build tree "
-        "(`-DDPMSR_MUTANT=<name>` turns on the block under "
-        "`#if defined(DPMSR_MUTANT_<NAME>)` in the file named; a normal build compiles "
-        "none). The tests named for it run against it; a mutant is killed when at least "
-        "one of them fails. Before the mutants, the same tests passed on the unmutated "
-        "code. The mutants and their tests are listed in `tests/mutation/mutants.json`; "
-        "`ctest -L mutation` runs the subset marked `ci` (its `ci_tests` only).",
+        "Each mutant is a realistic mistake: the patch `tests/mutation/patches/<name>.diff` "
+        "of the file named, which the harness applies to its own copy of the source tree "
+        "and builds there (the production code carries no mutant). The tests named for it "
+        "run against it; a mutant is killed when at least one of them fails. Before the "
+        "mutants, the same tests passed on the unmutated code. The mutants and their tests "
+        "are listed in `tests/mutation/mutants.json`; a patch that no longer applies (a hunk "
+        "matching its file at no place or at several) is refused before any build, "
+        "naming the mutant and the file. `ctest -L mutation` runs the subset marked `ci` "
+        "(its `ci_tests` only) and checks that every patch applies.",
         "",
-        f"Regenerate: `{command}` (one tree per mutant under build/mutants/, reused by later "
-        "runs).",
+        f"Regenerate: `{command}` (a copy of the tree and a build tree per mutant under "
+        "build/mutants/, reused by later runs).",
         "",
         f"Generated {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC on commit "
         f"{commit}, machine: {machine()}; {seconds / 60:.0f} min in all.",
@@ -260,8 +383,17 @@ def main(argv):
         data = load_mutants()
         chosen = select(data, args)
     except (InputError, json.JSONDecodeError) as e:
-        print(f"run_mutants: error: {e}", file=sys.stderr)
+        for line in str(e).splitlines():
+            print(f"run_mutants: error: {line}", file=sys.stderr)
         return 2
+    if args.check:
+        print(f"== every patch of the {len(data['mutants'])} mutants applies")
+        return 0
+    try:
+        files = source_files()
+    except RuntimeError as e:
+        print(f"run_mutants: error: {e}", file=sys.stderr)
+        return 1
     os.makedirs(args.build_root, exist_ok=True)
     start = time.monotonic()
     all_tests = []
@@ -271,7 +403,7 @@ def main(argv):
         log = os.path.join(args.build_root, "baseline.log")
         open(log, "w").close()
         print(f"== baseline: {len(all_tests)} tests in {args.baseline}", flush=True)
-        ok, _ = build(args.baseline, None, targets_of(data, all_tests), args.jobs, log)
+        ok, _ = build(SOURCE, args.baseline, targets_of(data, all_tests), args.jobs, log)
         if not ok:
             print(f"run_mutants: error: the baseline build failed (see {log})", file=sys.stderr)
             return 1
@@ -284,12 +416,16 @@ def main(argv):
     records = []
     status = 0
     for n, m in enumerate(chosen, 1):
-        tree = os.path.join(args.build_root, m["name"])
+        copy = os.path.join(args.build_root, m["name"], "source")
+        tree = os.path.join(args.build_root, m["name"], "build")
         os.makedirs(tree, exist_ok=True)
         log = os.path.join(tree, "mutation.log")
         open(log, "w").close()
         print(f"== [{n}/{len(chosen)}] {m['name']}: building", flush=True)
-        ok, build_seconds = build(tree, m["name"], targets_of(data, m["tests"]), args.jobs, log)
+        start_build = time.monotonic()
+        sync_copy(copy, files, m)
+        ok, _ = build(copy, tree, targets_of(data, m["tests"]), args.jobs, log)
+        build_seconds = time.monotonic() - start_build
         if not ok:
             print(f"run_mutants: error: mutant {m['name']} did not build (see {log})",
                   file=sys.stderr)
