@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "model/engine.h"
 #include "optimized/fast_engine.h"
 #include "optimized/forward_error.h"
 #include "optimized/naive_engine.h"
@@ -139,7 +140,7 @@ class Comparison {
   }
 
   // Positions and velocities of `engine` at the current k against its bound.
-  template <typename Engine>
+  template <DpMsrEngine Engine>
   bool CheckValues(const Engine& engine, Pair pair) {
     const int64_t k = exact_.k();
     const double position_bound = PositionBound(pair), velocity_bound = VelocityBound(pair);
@@ -175,7 +176,7 @@ class Comparison {
   // in `engine` (two exact values compare exactly, so exact ties, such as
   // equal initial positions, must agree). `received` are the neighbours i
   // received, `err` the bounds on the values `engine` read at k.
-  template <typename Engine>
+  template <DpMsrEngine Engine>
   bool NearTie(const Engine& engine, int i, int64_t k, int j, const std::vector<int>& received,
                const std::vector<double>& err, double own_error) const {
     auto time = [&](int l) { return k - DelayOf(s_, l, i, k); };
@@ -195,9 +196,9 @@ class Comparison {
   }
 
   // The decisions `engine` took in the step from k against the exact
-  // engine's: update times, missed counts, ignored and kept neighbours with
+  // engine's: update times, missed counts, ignored and used neighbours with
   // their sampling times and weights.
-  template <typename Engine>
+  template <DpMsrEngine Engine>
   bool CheckDecisions(const Engine& engine, Pair pair, int64_t k, const std::vector<double>& err,
                       double own_error) {
     for (int i = 0; i < n_; ++i) {
@@ -213,13 +214,13 @@ class Comparison {
              fmt::format("k = {}: agent {} missed count differs", k, i + 1));
         return false;
       }
-      const std::vector<HeldSample>& used = exact_.used(i);
-      const auto& kept = engine.kept(i);
+      const std::vector<HeldSample>& exact_used = exact_.used(i);
+      const auto& used = engine.used(i);
       const std::vector<int>& exact_ignored = exact_.ignored(i);
       const std::vector<int> ignored = engine.ignored(i);
       if (exact_ignored != ignored) {
         std::vector<int> received = exact_ignored;
-        for (const HeldSample& h : used) received.push_back(h.neighbour);
+        for (const HeldSample& h : exact_used) received.push_back(h.neighbour);
         std::vector<int> differing;
         std::set_symmetric_difference(exact_ignored.begin(), exact_ignored.end(), ignored.begin(),
                                       ignored.end(), std::back_inserter(differing));
@@ -236,11 +237,11 @@ class Comparison {
                          own_error));
         return false;
       }
-      bool same = used.size() == kept.size();
-      for (size_t q = 0; same && q < used.size(); ++q) {
-        const double w = ToDouble(used[q].weight);
-        same = used[q].neighbour == kept[q].neighbour && used[q].time == kept[q].time &&
-               std::abs(kept[q].weight - w) <= 0x1p-50 * w;
+      bool same = exact_used.size() == used.size();
+      for (size_t q = 0; same && q < exact_used.size(); ++q) {
+        const double w = ToDouble(exact_used[q].weight);
+        same = exact_used[q].neighbour == used[q].neighbour && exact_used[q].time == used[q].time &&
+               std::abs(used[q].weight - w) <= 0x1p-50 * w;
       }
       if (!same) {
         Fail(Outcome::kMismatch, pair,

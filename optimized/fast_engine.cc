@@ -266,8 +266,8 @@ const std::vector<int>& FastEngine::ignored(int i) const {
   return ignored_scratch_;
 }
 
-std::vector<FastSample> FastEngine::kept(int i) const {
-  std::vector<FastSample> out;
+std::vector<UsedSample> FastEngine::used(int i) const {
+  std::vector<UsedSample> out;
   if (malicious_index_[i] >= 0 || k_ == 0) return out;
   const Digraph& g = scenario_.graph;
   const auto neighbours = g.in_neighbours(i);
@@ -472,7 +472,7 @@ struct FastEngine::HeldSums {
   const double own = ring_[row_now * n_ + i];
   const Gathered gathered = Gather(i, row_now, a);
   missed_[i] = gathered.missed;
-  // The sampling times need no per-edge store: kept() recomputes them from
+  // The sampling times need no per-edge store: used() recomputes them from
   // the update time and the delays.
   if (!synchronous_) last_update_[i] = k_;
   const Scenario& s = scenario_;

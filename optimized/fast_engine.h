@@ -14,7 +14,7 @@
 //   * State is structure-of-arrays: one array per quantity, indexed by agent.
 //   * Positions live in a ring of the last tau + 2 steps (tau + 1 for
 //     delayed sampling, one more so that the samples used by the last step
-//     stay readable through kept()).
+//     stay readable through used()).
 //   * In-neighbours are read straight from the scenario graph's CSR arrays;
 //     per-edge state (trim status, constant delay) is one array over the
 //     CSR slots.
@@ -44,24 +44,19 @@
 #include <utility>
 #include <vector>
 
+#include "model/engine.h"
 #include "model/scenario.h"
 #include "optimized/huge_page_allocator.h"
 #include "optimized/kernel_path.h"
 #include "optimized/line_aligned_allocator.h"
+#include "optimized/used_sample.h"
 
 namespace dpmsr {
 
-// A neighbour position a normal agent used in the last step: x-hat_j[time]
-// (its value as the engine read it) with weight a_ij.
-struct FastSample {
-  int neighbour = 0;
-  int64_t time = 0;
-  double weight = 0;
-  double value = 0;
-};
-
 class FastEngine {
  public:
+  using Number = double;
+
   // Validates the scenario (throws InputError), converts it to double
   // (throws InputError for a value that is not a finite double) and sets
   // the state at k = 0 from x0, v0, delta and the history z[0]. Taken by
@@ -102,10 +97,10 @@ class FastEngine {
   const std::vector<int>& ignored(int i) const;
   // The number of values agent i missed at its last update (omissions).
   int missed(int i) const { return missed_[i]; }
-  // What normal agent i used in the last step: the kept neighbours,
-  // ascending, with sampling times, weights and the values read. Empty for
-  // malicious agents and before the first step (as ExactEngine::used).
-  std::vector<FastSample> kept(int i) const;
+  // What normal agent i used in the last step: the neighbours it did not
+  // ignore, ascending, with sampling times, weights and the values read.
+  // Empty for malicious agents and before the first step.
+  std::vector<UsedSample> used(int i) const;
 
  private:
   // Per CSR slot of the scenario graph: what agent i did with that
@@ -237,6 +232,8 @@ class FastEngine {
   std::vector<Scratch> scratch_;
   mutable std::vector<int> ignored_scratch_;
 };
+
+static_assert(DpMsrEngine<FastEngine>);
 
 }  // namespace dpmsr
 

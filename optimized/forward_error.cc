@@ -104,7 +104,7 @@ void ForwardErrorBound::Step(FastEngine& engine) {
   for (int i = 0; i < n; ++i) {
     if (s.IsMalicious(i)) continue;
     double read = error_, weighted = 0, weight = 0;
-    for (const FastSample& sample : engine.kept(i)) {
+    for (const UsedSample& sample : engine.used(i)) {
       read = std::max(read, malicious_error_[sample.neighbour]);
       weighted += sample.weight * std::fabs(sample.value);
       weight += sample.weight;

@@ -39,7 +39,7 @@ double Hat(const Rational& x, double delta, const std::string& field) {
 // once. The signs and the order of the r_j are read from the values
 // themselves: comparing the rounded differences fl(x-hat_j - own) could
 // merge two distinct doubles into a tie, comparing the doubles cannot.
-std::vector<bool> Trimmed(const std::vector<NaiveSample>& received, double own, int t) {
+std::vector<bool> Trimmed(const std::vector<UsedSample>& received, double own, int t) {
   std::vector<size_t> upper, lower;
   upper.reserve(received.size());
   lower.reserve(received.size());
@@ -62,7 +62,7 @@ std::vector<bool> Trimmed(const std::vector<NaiveSample>& received, double own, 
 NaiveEngine::NaiveEngine(Scenario scenario)
     : scenario_(std::move(scenario)),
       n_(scenario_.num_agents()),
-      kept_(n_),
+      used_(n_),
       divisor_(n_, 1),
       ignored_(n_),
       missed_(n_, 0),
@@ -129,7 +129,7 @@ int64_t NaiveEngine::DelayOf(int j, int i) const {
 void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
   const Scenario& s = scenario_;
   const double own = hat_.back()[i];
-  std::vector<NaiveSample> received;
+  std::vector<UsedSample> received;
   received.reserve(graph.in_degree(i));
   int missed = 0;
   for (int j : graph.in_neighbours(i)) {
@@ -143,19 +143,19 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
   }
   const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
   const std::vector<bool> drop = Trimmed(received, own, trim);
-  kept_[i].clear();
+  used_[i].clear();
   ignored_[i].clear();
   missed_[i] = missed;
   for (size_t q = 0; q < received.size(); ++q) {
     if (drop[q]) {
       ignored_[i].push_back(received[q].neighbour);
     } else {
-      kept_[i].push_back(received[q]);
+      used_[i].push_back(received[q]);
     }
   }
   divisor_[i] = 1 + (s.weights == WeightPolicy::kDegree ? graph.in_degree(i)
-                                                        : static_cast<int>(kept_[i].size()));
-  for (NaiveSample& sample : kept_[i]) {
+                                                        : static_cast<int>(used_[i].size()));
+  for (UsedSample& sample : used_[i]) {
     sample.weight = s.weights == WeightPolicy::kExplicit
                         ? edge_weight_[s.graph.EdgeIndex(sample.neighbour, i)]
                         : 1.0 / divisor_[i];
@@ -183,7 +183,7 @@ void NaiveEngine::Step() {
       if (updated_[i]) SampleAndTrim(i, graph);
       // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
       double sum = 0;
-      for (const NaiveSample& sample : kept_[i]) {
+      for (const UsedSample& sample : used_[i]) {
         const double r = sample.value - x[i];
         sum += s.weights == WeightPolicy::kExplicit ? sample.weight * r : r;
       }

@@ -42,21 +42,16 @@
 #include <deque>
 #include <vector>
 
+#include "model/engine.h"
 #include "model/scenario.h"
+#include "optimized/used_sample.h"
 
 namespace dpmsr {
 
-// A neighbour value a normal agent kept at its last update: x-hat_j[time]
-// as read then, with weight a_ij.
-struct NaiveSample {
-  int neighbour = 0;
-  int64_t time = 0;
-  double weight = 0;
-  double value = 0;
-};
-
 class NaiveEngine {
  public:
+  using Number = double;
+
   // Validates the scenario (throws InputError), converts it to double
   // (throws InputError for a value that is not a finite double) and sets
   // the state at k = 0 from x0, v0, delta and the history z[0].
@@ -82,9 +77,10 @@ class NaiveEngine {
   const std::vector<int>& ignored(int i) const { return ignored_[i]; }
   // The number of values agent i missed at its last update (omissions).
   int missed(int i) const { return missed_[i]; }
-  // What normal agent i used in the last step: the kept neighbours,
-  // ascending. Empty for malicious agents and before the first step.
-  const std::vector<NaiveSample>& kept(int i) const { return kept_[i]; }
+  // What normal agent i used in the last step: the neighbours it did not
+  // ignore at its last update, ascending, with the values read then. Empty
+  // for malicious agents and before the first step.
+  const std::vector<UsedSample>& used(int i) const { return used_[i]; }
 
  private:
   // Steps 1-2 for normal agent i at an update time k on G0[k].
@@ -103,15 +99,17 @@ class NaiveEngine {
   std::vector<std::vector<double>> targets_;  // malicious x-hat targets, per entry of malicious
   std::vector<double> edge_weight_;           // kExplicit: per graph edge
   std::vector<int> delay_index_;              // per graph edge: index into delays or -1
-  // Per agent, fixed at its last update: the kept samples, the divisor
+  // Per agent, fixed at its last update: the used samples, the divisor
   // 1 + (kept count or d_i[k]) of the uniform weights, the ignored
   // neighbours and the missed count.
-  std::vector<std::vector<NaiveSample>> kept_;
+  std::vector<std::vector<UsedSample>> used_;
   std::vector<int> divisor_;
   std::vector<std::vector<int>> ignored_;
   std::vector<int> missed_;
   std::vector<bool> updated_;
 };
+
+static_assert(DpMsrEngine<NaiveEngine>);
 
 }  // namespace dpmsr
 

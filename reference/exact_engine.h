@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/engine.h"
 #include "model/rational.h"
 #include "model/scenario.h"
 
@@ -51,6 +52,8 @@ struct StepTiming {
 
 class ExactEngine {
  public:
+  using Number = Rational;
+
   // Validates the scenario (throws InputError) and sets the state at k = 0
   // from x0, v0, delta and the history z[0]. The engine keeps its own copy
   // (pass an rvalue to move a large scenario in).
@@ -143,6 +146,8 @@ class ExactEngine {
   std::vector<int> missed_;
   std::vector<int64_t> oldest_sample_;
 };
+
+static_assert(DpMsrEngine<ExactEngine>);
 
 }  // namespace dpmsr
 

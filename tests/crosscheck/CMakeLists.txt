@@ -1,5 +1,4 @@
-# The naive double engine by hand, and the three engines of the differential
-# check (crosscheck/differential.h) on the paper's examples and generated
-# scenarios.
-dpmsr_add_test(NAME naive_engine_test SOURCES naive_engine_test.cc LABEL unit
+# The three engines of the differential check (crosscheck/differential.h) on
+# the paper's examples and generated scenarios.
+dpmsr_add_test(NAME differential_test SOURCES differential_test.cc LABEL unit
                LIBS dpmsr::optimized dpmsr::crosscheck dpmsr::test_support fmt::fmt)

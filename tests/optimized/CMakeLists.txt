@@ -1,5 +1,5 @@
-# Double engine tests: hand-computed steps and trimming, the paper's
-# examples against the exact engine, non-finite and huge values.
+# What only the fast double engine does: the paper's examples against the
+# exact engine, threads, huge values and the forward error bound.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 dpmsr_add_test(NAME fast_engine_test SOURCES fast_engine_test.cc LABEL unit
                LIBS dpmsr::optimized dpmsr::reference dpmsr::crosscheck dpmsr::test_support

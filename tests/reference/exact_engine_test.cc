@@ -1,8 +1,11 @@
-// The exact engine on steps worked out by hand (the arithmetic is written
-// out in the comments), for every algorithm variant: synchronous DP-MSR
-// (the paper's example), the conventional law, asynchronous updates with
+// What only the exact engine does, on steps worked out by hand (the
+// arithmetic is written out in the comments): the paper's example in exact
+// fractions (DP-MSR and the conventional law), its safety intervals, the
+// timing given step by step, and many steps across the common-factor
+// reductions. The hand cases of every engine (asynchronous updates with
 // delays and held samples, omissive faults, time-varying graphs, weight
-// policies and malicious dynamics.
+// policies, malicious dynamics) run on all three in
+// tests/engines/engine_test.cc.
 #include "reference/exact_engine.h"
 
 #include <gtest/gtest.h>
@@ -99,35 +102,10 @@ TEST(ExactEngineTest, SafetyIntervalsSpanOnlyTheNormalAgentsByHand) {
   EXPECT_EQ(delayed.hi, Q("13/4"));
 }
 
-TEST(ExactEngineTest, AsynchronousHoldAndDelayByHand) {
-  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "x0": [0, 4, 8], "v0": [0, 0, 0], "updates": {"1": {"times": [0, 2]}},
-      "delays": [{"edge": [2, 1], "delay": 1}], "tau": 2, "steps": 2})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  // k = 0: agent 1 samples x2[-1] = 4 (history = x0) and x3[0] = 8, a = 1/3:
-  // u = 4/3 + 8/3 = 4, x = 0 + 0 + 4/8 = 1/2, v = 2.
-  EXPECT_EQ(e.used(0)[0].time, -1);
-  EXPECT_EQ(e.position(0), Q("1/2"));
-  EXPECT_EQ(e.velocity(0), Q("2"));
-  EXPECT_EQ(e.position(1), Q("4"));     // u = -4/3 + 4/3 = 0
-  EXPECT_EQ(e.position(2), Q("15/2"));  // u = -8/3 - 4/3 = -4
-  e.Step();
-  // k = 1: agent 1 does not update: it holds x2[-1] = 4, x3[0] = 8 and a = 1/3
-  // with its current x = 1/2, v = 2: u = (7/2 + 15/2)/3 - 6 = -7/3,
-  // x = 1/2 + 1 - 7/24 = 29/24, v = 2 - 7/6 = 5/6.
-  EXPECT_FALSE(e.updated_last_step(0));
-  EXPECT_EQ(e.position(0), Q("29/24"));
-  EXPECT_EQ(e.velocity(0), Q("5/6"));
-  // Agent 2 updates with x1[1] = 1/2, x3[1] = 15/2: u = (-7/2 + 7/2)/3 = 0.
-  EXPECT_TRUE(e.updated_last_step(1));
-  EXPECT_EQ(e.position(1), Q("4"));
-}
-
 // The timing given step by step (as an adversary gives it) in place of the
-// schedule and delays of AsynchronousHoldAndDelayByHand spelled out: the
-// same values, by the same hand arithmetic. Then the model's limits.
+// schedule and delays of EngineTest.AsynchronousHoldAndDelayByHand
+// (tests/engines/engine_test.cc) spelled out: the same values, by the same
+// hand arithmetic. Then the model's limits.
 TEST(ExactEngineTest, GivenTimingEqualsTheScheduleItSpellsOut) {
   const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
       "x0": [0, 4, 8], "v0": [0, 0, 0], "tau": 2, "steps": 3})",
@@ -154,91 +132,6 @@ TEST(ExactEngineTest, GivenTimingEqualsTheScheduleItSpellsOut) {
   // At k = 2 agent 1 would use x2[-1]: effective delay 3 > tau.
   EXPECT_THROW(e.Step({}, second), std::invalid_argument);
   EXPECT_THROW(e.Step({}, StepTiming{{true, true}, first.delay}), std::invalid_argument);
-}
-
-TEST(ExactEngineTest, OmissiveFaultTrimsFMinusMissed) {
-  // Complete graph on 4 agents, f = 1, agent 4 malicious at 100 omitting at
-  // k = 0. Agent 3 (x = 2) receives 1 (-2) and 2 (-1) only: m = 1, so it
-  // trims f - m = 0 and keeps both with a = 1/3: u = -1, x = 2 - 1/8.
-  // (Without the omission it would drop 4 and 1 and keep 2 with a = 1/2.)
-  const Scenario s = ParseScenario(R"({"agents": 4, "edges": [[1,2],[1,3],[1,4],[2,1],[2,3],
-      [2,4],[3,1],[3,2],[3,4],[4,1],[4,2],[4,3]], "T": "1/2", "alpha": 3, "f": 1,
-      "x0": [0, 1, 2, 100], "v0": [0, 0, 0, 0],
-      "malicious": {"4": {"positions": [100], "omit": [0]}}, "steps": 1})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  EXPECT_EQ(e.missed(2), 1);
-  EXPECT_TRUE(e.ignored(2).empty());
-  EXPECT_EQ(Neighbours(e, 2), (std::vector<int>{0, 1}));
-  EXPECT_EQ(e.used(2)[0].weight, Q("1/3"));
-  EXPECT_EQ(e.position(2), Q("15/8"));
-  EXPECT_EQ(e.velocity(2), Q("-1/2"));
-}
-
-TEST(ExactEngineTest, TimeVaryingGraphAndDegreeWeights) {
-  // G0[0] = {(2,1)}, G0[k >= 1] = {(3,1)}; f = 0, weights 1/(1 + d_i[k]).
-  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "weights": "degree", "x0": [0, 4, 8], "v0": [0, 0, 0], "steps": 2,
-      "edge_sets": [{"from": 0, "edges": [[2,1]]}, {"from": 1, "edges": [[3,1]]}]})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  // k = 0: agent 1 hears agent 2 only, a = 1/2: u = 2, x = 1/4, v = 1.
-  EXPECT_EQ(Neighbours(e, 0), (std::vector<int>{1}));
-  EXPECT_EQ(e.used(0)[0].weight, Q("1/2"));
-  EXPECT_EQ(e.position(0), Q("1/4"));
-  EXPECT_TRUE(e.used(1).empty());  // agent 2 has no in-edge in G0[0]
-  e.Step();
-  // k = 1: agent 1 hears agent 3 (x3[1] = 8): u = (8 - 1/4)/2 - 3 = 7/8,
-  // x = 1/4 + 1/2 + 7/64 = 55/64.
-  EXPECT_EQ(Neighbours(e, 0), (std::vector<int>{2}));
-  EXPECT_EQ(e.position(0), Q("55/64"));
-}
-
-TEST(ExactEngineTest, ExplicitWeights) {
-  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "weights": [{"edge": [1,2], "weight": "1/4"}, {"edge": [1,3], "weight": "1/2"},
-                  {"edge": [2,1], "weight": "1/8"}, {"edge": [2,3], "weight": "1/2"},
-                  {"edge": [3,1], "weight": "1/8"}, {"edge": [3,2], "weight": "1/4"}],
-      "x0": [0, 4, 8], "v0": [0, 0, 0], "steps": 1})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  // Agent 1: u = 4/8 + 8/8 = 3/2, x = 3/16. Agent 2: u = -4/4 + 4/4 = 0.
-  EXPECT_EQ(e.position(0), Q("3/16"));
-  EXPECT_EQ(e.position(1), Q("4"));
-}
-
-TEST(ExactEngineTest, MaliciousPositionsCycleAndInputIsDerived) {
-  // Agent 3 malicious with positions 2, 9 cycling from x3[0] = 8, v3[0] = 1:
-  // v[k+1] = (2/T)(x[k+1] - x[k]) - v[k]: v[1] = 4(2 - 8) - 1 = -25,
-  // v[2] = 4(9 - 2) + 25 = 53, x[3] = 2 again.
-  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 1,
-      "x0": [0, 4, 8], "v0": [0, 0, 1], "malicious": {"3": {"positions": [2, 9]}},
-      "steps": 3})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  EXPECT_EQ(e.position(2), Q("2"));
-  EXPECT_EQ(e.velocity(2), Q("-25"));
-  e.Step();
-  EXPECT_EQ(e.position(2), Q("9"));
-  EXPECT_EQ(e.velocity(2), Q("53"));
-  e.Step();
-  EXPECT_EQ(e.position(2), Q("2"));
-}
-
-TEST(ExactEngineTest, FormationOffsetsUseRelativePositions) {
-  // delta = (0, 2, 0): x-hat = x - delta, so agent 2 at x = 6 acts as 4.
-  // With f = 0, agent 1 (x-hat 0) sees 4 and 8: u = 4, x = 1/2 as above.
-  const Scenario s = ParseScenario(std::string("{") + kTriangle + R"(, "f": 0,
-      "x0": [0, 6, 8], "v0": [0, 0, 0], "delta": [0, 2, 0], "steps": 1})",
-                                   "test");
-  ExactEngine e(s);
-  e.Step();
-  EXPECT_EQ(e.position(0), Q("1/2"));
-  EXPECT_EQ(e.position(1), Q("6"));  // x-hat stays 4 (u = 0), x = 4 + 2
 }
 
 TEST(ExactEngineTest, ManyStepsStayExactAcrossReductions) {
