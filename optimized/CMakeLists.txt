@@ -8,7 +8,8 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(hwy REQUIRED)
 dpmsr_add_library(NAME optimized LAYER engines
-  SOURCES fast_engine.cc forward_error.cc trimming_kernel_simd.cc naive_engine.cc
+  SOURCES fast_engine.cc fast_engine_step.cc forward_error.cc trimming_kernel_simd.cc
+          naive_engine.cc
   PUBLIC dpmsr::model PRIVATE OpenMP::OpenMP_CXX hwy::hwy)
 # Every kernel path must compute bit-identical states, so no a * b + c may
 # become an FMA on a target that has one (GCC's default for C++ is

@@ -132,7 +132,8 @@ class FastEngine {
   // Steps 1-2 and the held sums for normal agent i at an update time k;
   // row_now = RingIndex(k).
   void SampleAndTrim(int i, int thread, int64_t row_now);
-  // The stages of SampleAndTrim and what they pass on (fast_engine.cc).
+  // The stages of SampleAndTrim and what they pass on
+  // (optimized/fast_engine_sample_and_trim.h).
   struct SampleArrays;
   struct Gathered;
   struct Marked;

@@ -3,7 +3,7 @@
 // engine's speed is measured against (bench/optimized/fast_engine_bench.cc)
 // and the third engine of the differential check (crosscheck/), an
 // implementation of the same model that shares no code with the fast
-// engine (optimized/fast_engine.cc, optimized/trimming_kernel.h).
+// engine (optimized/fast_engine.h and its sources, optimized/trimming_kernel.h).
 //
 // Contract: the whole scripted model of the exact engine
 // (reference/exact_engine.h), step for step as it states it:
