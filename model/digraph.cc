@@ -58,4 +58,14 @@ Digraph Digraph::Symmetrized() const {
   return Digraph(num_agents_, std::move(all));
 }
 
+// Edges come sorted by (to, from), so appending each edge's `to` to the list
+// of its `from` leaves every list ascending.
+OutNeighbourLists::OutNeighbourLists(const Digraph& g) : offsets_(g.num_agents() + 1, 0) {
+  for (const Edge& e : g.edges()) ++offsets_[e.from + 1];
+  for (int v = 0; v < g.num_agents(); ++v) offsets_[v + 1] += offsets_[v];
+  out_.resize(g.edges().size());
+  std::vector<int> next(offsets_.begin(), offsets_.end() - 1);
+  for (const Edge& e : g.edges()) out_[next[e.from]++] = e.to;
+}
+
 }  // namespace dpmsr

@@ -56,6 +56,27 @@ class Digraph {
   std::vector<int> in_;          // concatenated in-neighbour lists
 };
 
+// The out-neighbour lists of a graph, built once from it (CSR): the agents
+// that receive agent v, ascending. Kept apart from Digraph, which stores the
+// in-neighbour lists the update rules read, so that the graphs the engines
+// run on carry no second copy of their edges (4 bytes an edge); the searches
+// that follow edges forward build one per search.
+class OutNeighbourLists {
+ public:
+  explicit OutNeighbourLists(const Digraph& g);
+
+  // The agents that receive agent v, ascending.
+  std::span<const int> out_neighbours(int v) const {
+    return {out_.data() + offsets_[v], out_.data() + offsets_[v + 1]};
+  }
+  // |{i : v in N_i}|.
+  int out_degree(int v) const { return offsets_[v + 1] - offsets_[v]; }
+
+ private:
+  std::vector<int> offsets_;  // size n + 1, CSR offsets into out_
+  std::vector<int> out_;      // concatenated out-neighbour lists
+};
+
 // "(j,i)" in the paper's 1-based numbering, for error messages.
 std::string EdgeName(const Edge& e);
 

@@ -1,6 +1,6 @@
-// Unit tests of model/digraph.h on the paper's Fig. 1 graph and on the
-// constructor's errors. Agents are 0-based in code; comments use the
-// paper's 1-based numbers.
+// Unit tests of model/digraph.h (the graph and its out-neighbour lists) on
+// the paper's Fig. 1 graph and on the constructor's errors. Agents are
+// 0-based in code; comments use the paper's 1-based numbers.
 #include "model/digraph.h"
 
 #include <algorithm>
@@ -119,6 +119,45 @@ TEST(DigraphTest, NoEdges) {
     EXPECT_EQ(g.in_degree(i), 0);
   }
   EXPECT_FALSE(g.HasEdge(0, 1));
+}
+
+std::vector<int> Receivers(const OutNeighbourLists& out, int v) {
+  const auto span = out.out_neighbours(v);
+  return {span.begin(), span.end()};
+}
+
+TEST(OutNeighbourListsTest, Fig1) {
+  const OutNeighbourLists out(Fig1());
+  // Read off the edge list of Fig1(): agent 1 sends to 2, 4, 5; agent 2 to
+  // 1, 3, 4, 5; agent 3 to nobody; agent 4 to 1, 2, 3, 5; agent 5 to 3.
+  EXPECT_THAT(Receivers(out, 0), ElementsAre(1, 3, 4));
+  EXPECT_THAT(Receivers(out, 1), ElementsAre(0, 2, 3, 4));
+  EXPECT_THAT(Receivers(out, 2), IsEmpty());
+  EXPECT_THAT(Receivers(out, 3), ElementsAre(0, 1, 2, 4));
+  EXPECT_THAT(Receivers(out, 4), ElementsAre(2));
+  EXPECT_EQ(out.out_degree(0), 3);
+  EXPECT_EQ(out.out_degree(1), 4);
+  EXPECT_EQ(out.out_degree(2), 0);
+  EXPECT_EQ(out.out_degree(3), 4);
+  EXPECT_EQ(out.out_degree(4), 1);
+}
+
+TEST(OutNeighbourListsTest, AscendingWhateverTheInputOrder) {
+  // (1,4), (1,2), (3,2), (1,3), (4,1): agent 1 sends to 4, 2, 3 in input order.
+  const OutNeighbourLists out(Digraph(4, {{0, 3}, {0, 1}, {2, 1}, {0, 2}, {3, 0}}));
+  EXPECT_THAT(Receivers(out, 0), ElementsAre(1, 2, 3));
+  EXPECT_THAT(Receivers(out, 1), IsEmpty());
+  EXPECT_THAT(Receivers(out, 2), ElementsAre(1));
+  EXPECT_THAT(Receivers(out, 3), ElementsAre(0));
+}
+
+TEST(OutNeighbourListsTest, NoEdges) {
+  const OutNeighbourLists out(Digraph(3, {}));
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_THAT(Receivers(out, v), IsEmpty());
+    EXPECT_EQ(out.out_degree(v), 0);
+  }
+  EXPECT_THAT(Receivers(OutNeighbourLists(Digraph(1, {})), 0), IsEmpty());
 }
 
 TEST(DigraphTest, EdgeName) {
