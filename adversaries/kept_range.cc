@@ -4,15 +4,17 @@
 #include <optional>
 
 #include "adversaries/sampling.h"
+#include "model/digraph.h"
 
 namespace dpmsr {
 namespace {
 
 // The normal agents that receive agent m in the graph, ascending.
 std::vector<int> NormalOutNeighbours(const Scenario& s, int m) {
+  const OutNeighbourLists lists(s.graph);
   std::vector<int> out;
-  for (int i = 0; i < s.num_agents(); ++i) {
-    if (!s.IsMalicious(i) && s.graph.HasEdge(m, i)) out.push_back(i);
+  for (int i : lists.out_neighbours(m)) {
+    if (!s.IsMalicious(i)) out.push_back(i);
   }
   return out;
 }

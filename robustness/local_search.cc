@@ -19,12 +19,13 @@ struct PeelScratch {
 };
 
 // The two cores of the bisection (side[v]: v's half; other[v]: its
-// in-neighbours in the other half; out: out-neighbour lists), each half
+// in-neighbours in the other half; out: g's out-neighbour lists), each half
 // peeled to its largest subset in which every agent has fewer than r
 // in-neighbours outside, if both are nonempty.
-std::optional<std::pair<std::vector<int>, std::vector<int>>> Cores(
-    const std::vector<std::vector<int>>& out, const std::vector<char>& side,
-    const std::vector<int>& other, int r, PeelScratch& scratch) {
+std::optional<std::pair<std::vector<int>, std::vector<int>>> Cores(const OutNeighbourLists& out,
+                                                                   const std::vector<char>& side,
+                                                                   const std::vector<int>& other,
+                                                                   int r, PeelScratch& scratch) {
   const int n = static_cast<int>(side.size());
   std::vector<int>& outside = scratch.outside;
   std::vector<char>& removed = scratch.removed;
@@ -38,7 +39,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> Cores(
   while (!queue.empty()) {
     const int u = queue.back();
     queue.pop_back();
-    for (int w : out[u]) {
+    for (int w : out.out_neighbours(u)) {
       if (side[w] == side[u] && !removed[w] && ++outside[w] >= r) {
         removed[w] = 1;
         queue.push_back(w);
@@ -67,10 +68,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
     const Digraph& g, int r, int64_t max_steps, const Deadline& deadline) {
   const int n = g.num_agents();
   if (n < 2) return std::nullopt;
-  std::vector<std::vector<int>> out(n);
-  for (int v = 0; v < n; ++v) {
-    for (int u : g.in_neighbours(v)) out[u].push_back(v);
-  }
+  const OutNeighbourLists out(g);
   auto excess = [&](int o) { return std::max(0, o - (r - 1)); };
   std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(r));
   std::vector<char> side(n);
@@ -103,7 +101,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
         // Flipping v turns its same-side in-neighbours into other-side ones
         // and moves v across for each out-neighbour.
         int delta = excess(g.in_degree(v) - other[v]) - excess(other[v]);
-        for (int w : out[v]) {
+        for (int w : out.out_neighbours(v)) {
           const int o = other[w];
           delta += excess(side[w] == side[v] ? o + 1 : o - 1) - excess(o);
         }
@@ -119,7 +117,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> LocalSearchClosedPa
         in_excess += (o >= r) - (other[v] >= r);
         other[v] = o;
       };
-      for (int w : out[move]) {
+      for (int w : out.out_neighbours(move)) {
         set_other(w, side[w] == side[move] ? other[w] + 1 : other[w] - 1);
       }
       set_other(move, g.in_degree(move) - other[move]);

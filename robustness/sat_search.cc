@@ -220,10 +220,7 @@ SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCa
                             Cnf& cnf) {
   const int n = m.n;
   SatOutcome result;
-  std::vector<std::vector<int>> out(n);
-  for (int v = 0; v < n; ++v) {
-    for (int u : g.in_neighbours(v)) out[u].push_back(v);
-  }
+  const OutNeighbourLists out(g);
   std::vector<char> excluded(n, 0);
   std::vector<int> left(n);  // in-neighbours not excluded
   for (int v = 0; v < n; ++v) left[v] = g.in_degree(v);
@@ -240,7 +237,7 @@ SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCa
     while (!queue.empty()) {
       int u = queue.back();
       queue.pop_back();
-      for (int w : out[u]) {
+      for (int w : out.out_neighbours(u)) {
         --left[w];
         if (!excluded[w] && peelable(w)) mark(w);
       }
@@ -258,7 +255,7 @@ SatOutcome SearchClosedPair(const Digraph& g, int r, const Membership& m, CaDiCa
     for (int v = 0; v < n; ++v) {
       if (excluded[v]) continue;
       int64_t score = 0;
-      for (int w : out[v]) {
+      for (int w : out.out_neighbours(v)) {
         if (!excluded[w]) score += 1 + (left[w] == g.in_degree(w) - r + 1 ? int64_t{n} : 0);
       }
       if (score > best_score) best = v, best_score = score;

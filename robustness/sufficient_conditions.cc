@@ -22,15 +22,8 @@ namespace {
 // once, and scratch reset in the size of each closure rather than of n.
 class Closer {
  public:
-  explicit Closer(const Digraph& g) : n_(g.num_agents()), out_offsets_(n_ + 1, 0) {
-    for (const Edge& e : g.edges()) ++out_offsets_[e.from + 1];
-    std::partial_sum(out_offsets_.begin(), out_offsets_.end(), out_offsets_.begin());
-    out_.resize(g.edges().size());
-    std::vector<int> next(out_offsets_.begin(), out_offsets_.end() - 1);
-    for (const Edge& e : g.edges()) out_[next[e.from]++] = e.to;
-    count_.assign(n_, 0);
-    inside_.assign(n_, 0);
-  }
+  explicit Closer(const Digraph& g)
+      : out_(g), count_(g.num_agents(), 0), inside_(g.num_agents(), 0) {}
 
   // The number of agents in the r-threshold closure of `seed`; adds the
   // arcs it scans to *work. With `members`, the closure's membership too.
@@ -40,11 +33,10 @@ class Closer {
     for (int v : seed) Join(v);
     for (size_t head = 0; head < queue_.size(); ++head) {
       const int u = queue_[head];
-      for (int e = out_offsets_[u]; e < out_offsets_[u + 1]; ++e) {
-        const int w = out_[e];
+      for (int w : out_.out_neighbours(u)) {
         if (!inside_[w] && ++count_[w] >= r) Join(w);
       }
-      *work += out_offsets_[u + 1] - out_offsets_[u] + 1;
+      *work += out_.out_degree(u) + 1;
     }
     if (members) *members = inside_;
     const int size = static_cast<int>(queue_.size());
@@ -52,15 +44,13 @@ class Closer {
     for (int u : queue_) {
       inside_[u] = 0;
       count_[u] = 0;
-      for (int e = out_offsets_[u]; e < out_offsets_[u + 1]; ++e) count_[out_[e]] = 0;
+      for (int w : out_.out_neighbours(u)) count_[w] = 0;
     }
     return size;
   }
 
-  int out_degree(int v) const { return out_offsets_[v + 1] - out_offsets_[v]; }
-  std::span<const int> out_neighbours(int v) const {
-    return {out_.data() + out_offsets_[v], out_.data() + out_offsets_[v + 1]};
-  }
+  int out_degree(int v) const { return out_.out_degree(v); }
+  std::span<const int> out_neighbours(int v) const { return out_.out_neighbours(v); }
 
  private:
   void Join(int v) {
@@ -69,8 +59,7 @@ class Closer {
     queue_.push_back(v);
   }
 
-  int n_;
-  std::vector<int> out_offsets_, out_;
+  OutNeighbourLists out_;
   std::vector<int> count_;
   std::vector<char> inside_;
   std::vector<int> queue_;
