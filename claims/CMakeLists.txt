@@ -16,8 +16,9 @@ add_custom_command(
   COMMENT "Embedding examples/*.json and claims/registry.json")
 
 dpmsr_add_library(NAME claims LAYER claims
-  SOURCES checks.cc figures.cc matrix_claims.cc registry.cc report.cc robustness_claims.cc
-          simulation_claims.cc small_graphs.cc theorem_claims.cc ${DPMSR_EMBEDDED}
+  SOURCES checks.cc example_graph_claims.cc figures.cc matrix_claims.cc proposition_claims.cc
+          registry.cc report.cc robustness_claims.cc robustness_decisions.cc simulation_claims.cc
+          small_graphs.cc theorem_claims.cc ${DPMSR_EMBEDDED}
   PUBLIC dpmsr::model
   PRIVATE dpmsr::verification dpmsr::adversaries dpmsr::proofs dpmsr::reference dpmsr::robustness
           nlohmann_json::nlohmann_json fmt::fmt)

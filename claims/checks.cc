@@ -18,6 +18,8 @@ const CheckTable& Table() {
   static const CheckTable table = [] {
     CheckTable t;
     AddRobustnessChecks(t);
+    AddExampleGraphChecks(t);
+    AddPropositionChecks(t);
     AddMatrixChecks(t);
     AddTheoremChecks(t);
     AddSimulationChecks(t);

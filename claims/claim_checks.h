@@ -1,6 +1,7 @@
 // Inside the claims library: the table from label to check, filled by one
-// function per subject (robustness_claims.cc, matrix_claims.cc,
-// theorem_claims.cc, simulation_claims.cc), and helpers they share.
+// function per subject (robustness_claims.cc, example_graph_claims.cc,
+// proposition_claims.cc, matrix_claims.cc, theorem_claims.cc,
+// simulation_claims.cc), and helpers they share.
 #ifndef DPMSR_CLAIMS_CLAIM_CHECKS_H_
 #define DPMSR_CLAIMS_CLAIM_CHECKS_H_
 
@@ -23,6 +24,8 @@ using ClaimCheck = std::function<ClaimResult(ClaimContext&)>;
 using CheckTable = std::map<std::string, ClaimCheck>;
 
 void AddRobustnessChecks(CheckTable& table);
+void AddExampleGraphChecks(CheckTable& table);
+void AddPropositionChecks(CheckTable& table);
 void AddMatrixChecks(CheckTable& table);
 void AddTheoremChecks(CheckTable& table);
 void AddSimulationChecks(CheckTable& table);
@@ -69,7 +72,8 @@ struct FamilyRuns {
   std::map<std::string, std::any> simulations;
 };
 
-// Every 3-robust digraph on 5 agents up to isomorphism (robustness_claims.cc).
+// Every 3-robust digraph on 5 agents up to isomorphism
+// (example_graph_claims.cc).
 std::vector<Digraph> ThreeRobustDigraphsOnFive();
 
 // The scenario of examples/NAME.json (compiled in).
