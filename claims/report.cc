@@ -34,10 +34,12 @@ std::string Links(const std::vector<std::string>& files) {
   return out;
 }
 
+// The anchor GitHub gives a heading `label`: letters lowercased, digits,
+// '_' and '-' kept, spaces turned into '-', everything else dropped.
 std::string Anchor(const std::string& label) {
   std::string a;
   for (char c : label) {
-    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))
+    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')
       a += c;
     else if (c >= 'A' && c <= 'Z')
       a += static_cast<char>(c - 'A' + 'a');
