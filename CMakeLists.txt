@@ -123,4 +123,10 @@ if(DPMSR_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/check_layering.py
                    ${PROJECT_BINARY_DIR}/layering.json)
   set_tests_properties(layering_check PROPERTIES LABELS unit TIMEOUT 60)
+  # Every heading of the documents renders and every link in them resolves
+  # (docs/check_links.py).
+  add_test(NAME doc_links_check
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/check_links.py
+                   ${PROJECT_SOURCE_DIR} README.md docs bench/results)
+  set_tests_properties(doc_links_check PROPERTIES LABELS unit TIMEOUT 60)
 endif()

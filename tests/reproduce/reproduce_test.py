@@ -12,7 +12,8 @@ reproduced carries what its status promises (the hypotheses its
 counterexample meets, the readings, the failing proof step, the missing
 data); the bound claims print their margins and the rate is flagged weak;
 report.md has a table row per claim with the same status, a headline
-counting every status, and shows every figure; the statuses equal those of
+counting every status, shows every figure, and every link in it resolves
+(docs/check_links.py: each `(#anchor)` to a heading as GitHub anchors it); the statuses equal those of
 the committed full-budget report (the table of docs/reproduction.md); and
 an unknown --claim, an unknown --budget and an unwritable --out exit 2
 naming the option. Exits 1 with every failure printed.
@@ -123,6 +124,11 @@ def main():
             for path in claim.get("files", []):
                 if path.endswith(".png") and f"]({path})" not in markdown:
                     failures.append(f"report.md does not show {path}")
+        links = subprocess.run(
+            [sys.executable, os.path.join(os.path.dirname(reproduction_md), "check_links.py"),
+             out, "report.md"], capture_output=True, text=True)
+        if links.returncode != 0:
+            failures += [f"report.md: {line}" for line in links.stdout.splitlines()]
         figures = [p for c in claims for p in c.get("files", []) if p.endswith(".png")]
         for name in ("syncposconventional", "syncposrobust", "syncposnotrobust",
                      "asyncposnotrobust", "asyncposrobust"):
