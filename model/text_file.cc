@@ -1,10 +1,14 @@
 #include "model/text_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -12,6 +16,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -42,7 +47,48 @@ int WriteBytes(int fd, std::string_view bytes) {
   return 0;
 }
 
+// The process ID of a temporary's name tail "PID-N" (the part after
+// ".tmp-"), or 0 when the tail is not of that form.
+pid_t TemporaryPid(std::string_view tail) {
+  const size_t dash = tail.find('-');
+  if (dash == std::string_view::npos || dash == 0 || dash > 10 || dash + 1 == tail.size()) {
+    return 0;
+  }
+  const auto digits = [](std::string_view text) {
+    return text.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  if (!digits(tail.substr(0, dash)) || !digits(tail.substr(dash + 1))) return 0;
+  const long long pid = std::stoll(std::string(tail.substr(0, dash)));
+  return pid > 0 && pid <= INT_MAX ? static_cast<pid_t>(pid) : 0;
+}
+
 }  // namespace
+
+std::vector<std::string> RemoveStaleTemporaries(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string folder =
+      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + ".tmp-";
+  std::vector<std::string> removed;
+  std::unique_ptr<DIR, int (*)(DIR*)> dir(::opendir(folder.c_str()), &::closedir);
+  if (dir == nullptr) return removed;
+  std::vector<std::string> stale;
+  while (const dirent* entry = ::readdir(dir.get())) {
+    const std::string_view name = entry->d_name;
+    if (!name.starts_with(prefix)) continue;
+    const pid_t pid = TemporaryPid(name.substr(prefix.size()));
+    // Alive (kill succeeds), or alive under another user (EPERM): kept.
+    if (pid == 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    stale.push_back(path + ".tmp-" + std::string(name.substr(prefix.size())));
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const std::string& name : stale) {
+    if (::unlink(name.c_str()) != 0) continue;
+    std::fprintf(stderr, "note: removed %s left by a killed run\n", name.c_str());
+    removed.push_back(name);
+  }
+  return removed;
+}
 
 std::string ReadTextFile(const std::string& path) {
   const bool standard_input = path == "-";
@@ -81,6 +127,7 @@ OutputFile::OutputFile(const std::string& path, const std::string& option)
     in_place_ = true;
     return;
   }
+  RemoveStaleTemporaries(path);
   // O_EXCL: a name another process holds is never shared; the next is tried.
   for (int attempt = 0; fd_ < 0; ++attempt) {
     written_name_ = fmt::format("{}.tmp-{}-{}", path, ::getpid(), attempt);

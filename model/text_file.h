@@ -12,6 +12,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dpmsr {
 
@@ -38,6 +39,18 @@ void WriteAll(int fd, std::string_view bytes, const std::string& name);
 // close or the rename fails.
 void WriteTextFile(const std::string& path, std::string_view text, const std::string& option);
 
+// Removes the temporaries of `path` (PATH.tmp-PID-N beside it) whose
+// process PID is no longer alive on this host (kill(PID, 0) fails with
+// ESRCH): the remains of a run killed by SIGKILL. A temporary of a live
+// process (this one, another run writing the same target, or one of
+// another user) is kept, as is every other file. Writes "note: removed
+// NAME left by a killed run" to standard error for each one removed and
+// returns their names, in sorted order. A temporary in a folder shared across hosts or PID
+// namespaces belongs to a process this one cannot see: it counts as dead.
+// Failures to list the folder or remove a file are ignored (the temporary
+// then stays, as before).
+std::vector<std::string> RemoveStaleTemporaries(const std::string& path);
+
 // An output file that appears under its name only once complete: a new
 // file, or an existing regular one, is written under a temporary name
 // beside it (PATH.tmp-PID-N, created exclusively, with the existing file's
@@ -45,7 +58,9 @@ void WriteTextFile(const std::string& path, std::string_view text, const std::st
 // Commit, or onto PATH.incomplete by KeepIncomplete; an existing file of
 // another kind (a device such as /dev/null, a pipe, a symbolic link) is
 // written in place. Destroyed before either, it removes its temporary, so
-// a failed run leaves PATH as it was and no temporary.
+// a failed run leaves PATH as it was and no temporary. A run killed by
+// SIGKILL (or a crash) cannot remove it: the next OutputFile of the same
+// PATH removes it (RemoveStaleTemporaries).
 class OutputFile {
  public:
   // Creates the file that stands for `path`, open for writing. Throws

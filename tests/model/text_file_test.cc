@@ -2,11 +2,13 @@
 // text and no temporary is left; an existing file keeps its mode; a device
 // and a symbolic link are written in place; a file that cannot be created
 // is an InputError naming the option and the path; a failed write is a
-// std::system_error "PATH: REASON".
+// std::system_error "PATH: REASON"; the temporaries a killed run left are
+// removed by the next write of the same target, and only they.
 #include "model/text_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +113,57 @@ TEST(WriteAllTest, AFailedWriteNamesTheGivenName) {
     EXPECT_STREQ(e.what(), "standard output: No space left on device");
   }
   ::close(fd);
+}
+
+// The ID of a process that has exited and been reaped: no process has it
+// (until the system reuses it, which takes a full turn of the PID space).
+pid_t DeadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(RemoveStaleTemporariesTest, TheNextWriteRemovesOnlyTheTargetsTemporariesOfDeadProcesses) {
+  const fs::path folder = Folder("stale");
+  const std::string target = (folder / "out.csv").string();
+  const std::string dead = std::to_string(DeadPid());
+  const std::string alive = std::to_string(::getppid());
+  // Left by a killed run: two temporaries of the target.
+  std::ofstream(folder / ("out.csv.tmp-" + dead + "-0")) << "partial";
+  std::ofstream(folder / ("out.csv.tmp-" + dead + "-1")) << "partial";
+  // Kept: a live process's temporary, another target's, names of other forms.
+  std::ofstream(folder / ("out.csv.tmp-" + alive + "-0")) << "being written";
+  std::ofstream(folder / ("other.csv.tmp-" + dead + "-0")) << "another target";
+  std::ofstream(folder / ("out.csv.tmp-" + dead)) << "no attempt number";
+  std::ofstream(folder / ("out.csv.tmp-" + dead + "-0x")) << "not a number";
+  std::ofstream(folder / ("out.csv.tmp-" + dead + "-0.incomplete")) << "kept";
+  testing::internal::CaptureStderr();
+  WriteTextFile(target, "k,agent,x,v\n", "--csv");
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(Content(target), "k,agent,x,v\n");
+  EXPECT_EQ(err, "note: removed " + target + ".tmp-" + dead + "-0 left by a killed run\n" +
+                     "note: removed " + target + ".tmp-" + dead + "-1 left by a killed run\n")
+      << err;
+  EXPECT_EQ(Names(folder), "other.csv.tmp-" + dead + "-0 out.csv out.csv.tmp-" + alive +
+                               "-0 out.csv.tmp-" + dead + " out.csv.tmp-" + dead +
+                               "-0.incomplete " + "out.csv.tmp-" + dead + "-0x ");
+}
+
+TEST(RemoveStaleTemporariesTest, ATargetInTheWorkingFolderIsNamedAsGiven) {
+  const fs::path folder = Folder("stale_relative");
+  const fs::path previous = fs::current_path();
+  fs::current_path(folder);
+  const std::string dead = std::to_string(DeadPid());
+  std::ofstream("t.json.tmp-" + dead + "-3") << "partial";
+  testing::internal::CaptureStderr();
+  const std::vector<std::string> removed = RemoveStaleTemporaries("t.json");
+  const std::string err = testing::internal::GetCapturedStderr();
+  fs::current_path(previous);
+  EXPECT_EQ(removed, std::vector<std::string>{"t.json.tmp-" + dead + "-3"});
+  EXPECT_EQ(err, "note: removed t.json.tmp-" + dead + "-3 left by a killed run\n");
+  EXPECT_EQ(Names(folder), "");
 }
 
 }  // namespace
