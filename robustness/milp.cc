@@ -97,7 +97,7 @@ std::optional<double> ParseCbcSolution(const std::string& text) {
   const std::string key = "objective value";
   size_t at = first.find(key);
   if (!first.starts_with("Optimal") || at == std::string::npos) {
-    throw InputError(field, fmt::format("CBC did not prove optimality: '{}'", first));
+    throw InputError(field, fmt::format("CBC did not prove optimality: '{}'", Excerpt(first)));
   }
   // The value: one finite number, then nothing but blanks.
   const std::string rest = first.substr(at + key.size());
@@ -107,7 +107,8 @@ std::optional<double> ParseCbcSolution(const std::string& text) {
   const auto [stop, error] = std::from_chars(start, end, value);
   if (error != std::errc() || !std::isfinite(value) ||
       std::string_view(stop, end).find_first_not_of(" \t\r") != std::string_view::npos) {
-    throw InputError(field, fmt::format("expected a finite objective value, got '{}'", first));
+    throw InputError(field,
+                     fmt::format("expected a finite objective value, got '{}'", Excerpt(first)));
   }
   return value;
 }

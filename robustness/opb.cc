@@ -71,7 +71,7 @@ std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, i
       if (!name.starts_with("x") || error != std::errc() || end != name.data() + name.size() ||
           var < 1 || var > 2 * n) {
         throw InputError(LineField(field, lineno),
-                         fmt::format("literal '{}' is not one of x1..x{}", lit, 2 * n));
+                         fmt::format("literal '{}' is not one of x1..x{}", Excerpt(lit), 2 * n));
       }
       if (named[var] != 0) {
         throw InputError(LineField(field, lineno), fmt::format("x{} is assigned twice", var));
@@ -82,8 +82,9 @@ std::optional<RobustnessPair> ParseOpbSolution(const std::string& text, int n, i
   }
   if (status == "UNSATISFIABLE") return std::nullopt;
   if (status != "SATISFIABLE") {
-    throw InputError(field, status.empty() ? std::string("no 's' line")
-                                           : fmt::format("the PB solver reports '{}'", status));
+    throw InputError(field, status.empty()
+                                ? std::string("no 's' line")
+                                : fmt::format("the PB solver reports '{}'", Excerpt(status)));
   }
   if (pair.s1.empty() || pair.s2.empty()) {
     throw InputError(field, "the model leaves S1 or S2 empty (no 'v' lines?)");

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -60,6 +62,25 @@ TEST(Milp, RefusesObjectiveValuesThatAreNoNumber) {
     EXPECT_THROW(ParseCbcSolution(text), InputError) << text;
   }
   EXPECT_EQ(ParseCbcSolution("Optimal - objective value -2.5e1 \r\n"), -25.0);
+}
+
+// A long first line is quoted by its first 60 bytes and its length, never
+// copied whole (found by the fuzz target's 100 KB inputs).
+TEST(Milp, LongLinesAreQuotedByTheirExcerpt) {
+  const std::string digits(100'000, '7');
+  const std::string optimal = "Optimal - objective value ";  // 26 bytes
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {optimal + digits + "\n", "CBC solution: expected a finite objective value, got '" +
+                                         optimal + std::string(34, '7') + "... (100026 bytes)'"},
+           {digits + "\n", "CBC solution: CBC did not prove optimality: '" + std::string(60, '7') +
+                               "... (100000 bytes)'"}}) {
+    try {
+      ParseCbcSolution(text);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 #include "robustness/opb.h"
 
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +110,25 @@ TEST(Opb, RefusesModelsThatAreNoPair) {
             "formula forbids");
   EXPECT_EQ(message("v x1 x4\n"), "PB solver answer: no 's' line");
   EXPECT_EQ(message("s SATISFIABLE\ns UNSATISFIABLE\n"), "PB solver answer:2: a second 's' line");
+}
+
+// A long token of the answer is quoted by its first 60 bytes and its
+// length, never copied whole (found by the fuzz target's 100 KB inputs).
+TEST(Opb, LongTokensAreQuotedByTheirExcerpt) {
+  const std::string digits(100'000, '7');
+  const std::string sixty(59, '7');
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"v x" + digits + "\n",
+            "PB solver answer:1: literal 'x" + sixty + "... (100001 bytes)' is not one of x1..x4"},
+           {"s " + digits + "\n",
+            "PB solver answer: the PB solver reports '" + sixty + "7" + "... (100000 bytes)'"}}) {
+    try {
+      ParseOpbSolution(text, 2, 1);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
 }
 
 }  // namespace
