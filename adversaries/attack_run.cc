@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "adversaries/kept_range.h"
 #include "adversaries/scripted.h"
 #include "adversaries/worst_case.h"
+#include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/validation.h"
 
 namespace dpmsr {
@@ -115,7 +119,18 @@ void AttackRun::Step() {
 }
 
 void AttackRun::Run() {
-  while (engine_.k() < scenario_.steps) Step();
+  Activity activity("running the malicious strategies on the exact engine at k = 0");
+  while (engine_.k() < scenario_.steps) {
+    StopIfInterrupted([&] {
+      return fmt::format(
+          "stopped at k = {} of {} of the malicious strategies' run on the exact engine, before "
+          "any trajectory was written",
+          engine_.k(), scenario_.steps);
+    });
+    activity.Update(fmt::format("running the malicious strategies on the exact engine at k = {}",
+                                engine_.k() + 1));
+    Step();
+  }
 }
 
 Scenario AttackRun::Frozen() const {

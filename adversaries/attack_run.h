@@ -31,7 +31,12 @@ class AttackRun {
 
   // Advances the engine from k to k + 1, the adversaries choosing x_m[k+1].
   void Step();
-  // Steps until k = scenario().steps.
+  // Steps until k = scenario().steps. Between two steps, once SIGINT or
+  // SIGTERM has been received, it throws Interrupted (model/interrupt.h):
+  // "stopped at k = K of N of the malicious strategies' run on the exact
+  // engine, before any trajectory was written". Each step is the current
+  // Activity (model/out_of_memory.h) "running the malicious strategies on
+  // the exact engine at k = K".
   void Run();
 
   // The scenario as given (with its strategies).

@@ -7,6 +7,8 @@
 #include "adversaries/attack_run.h"
 #include "adversaries/measures.h"
 #include "model/input_error.h"
+#include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/random.h"
 #include "model/validation.h"
 
@@ -84,7 +86,16 @@ RatedSet WorstMaliciousSet(const Scenario& scenario, const MaliciousAgent& strat
   std::vector<int> set(f);
   for (int q = 0; q < f; ++q) set[q] = q;
   bool first = true;
+  Activity activity("rating the candidate malicious sets");
   while (true) {
+    StopIfInterrupted([&] {
+      return fmt::format(
+          "stopped while rating the candidate malicious sets ({} of {} rated), "
+          "before the attack; no report",
+          best.sets_rated, count);
+    });
+    activity.Update(
+        fmt::format("rating candidate malicious set {} of {}", best.sets_rated + 1, count));
     Scenario s = scenario;
     SetMalicious(s, set, strategy);
     s.steps = std::min(s.steps, rating_steps);

@@ -49,7 +49,8 @@ struct RatedSet {
 // attack with `strategy` leaves the largest V = x-bar - x-under
 // (`eqn: SecondOrderVariables`) after min(steps, rating_steps) steps; ties
 // go to the first set in lexicographic order. Throws InputError(field) when
-// there are more than kMaxRatedSets sets.
+// there are more than kMaxRatedSets sets, and Interrupted (model/interrupt.h)
+// between two sets once SIGINT or SIGTERM has been received.
 RatedSet WorstMaliciousSet(const Scenario& scenario, const MaliciousAgent& strategy,
                            int64_t rating_steps, const std::string& field);
 

@@ -19,6 +19,8 @@
 #include "adversaries/necessity.h"
 #include "cli/graph_input.h"
 #include "model/input_error.h"
+#include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
@@ -153,8 +155,12 @@ struct Outcome {
 };
 
 // Runs the attack to the end, watching the safety interval and (for the
-// necessity attack) whether S1 and S2 stay exactly at a and b.
-Outcome Watch(AttackRun& run, const std::optional<NecessityAttack>& necessity) {
+// necessity attack) whether S1 and S2 stay exactly at a and b. On SIGINT or
+// SIGTERM it stops at the next step boundary and throws Interrupted saying
+// where; nothing has been written then (`out`, the --out file, is written
+// only after the run).
+Outcome Watch(AttackRun& run, const std::optional<NecessityAttack>& necessity,
+              const std::string& strategy, const std::string& out_path) {
   const Scenario& s = run.scenario();
   const bool asynchronous = s.IsAsynchronous() || s.tau > 0;
   const Interval safe = asynchronous ? DelaySafetyInterval(s) : SafetyInterval(s);
@@ -174,8 +180,19 @@ Outcome Watch(AttackRun& run, const std::optional<NecessityAttack>& necessity) {
       }
     }
   };
+  // The activity an out-of-memory error names.
+  const std::string doing = strategy == "worst-case"
+                                ? std::string("running the worst-case search")
+                                : fmt::format("running the {} attack", strategy);
+  Activity activity(doing + " at k = 0");
   observe();
   while (run.engine().k() < s.steps) {
+    StopIfInterrupted([&] {
+      return fmt::format(
+          "stopped at k = {} of {} of the attack; no report{}", run.engine().k(), s.steps,
+          out_path.empty() ? std::string() : fmt::format(", \"{}\" not written", out_path));
+    });
+    activity.Update(fmt::format("{} at k = {}", doing, run.engine().k() + 1));
     run.Step();
     observe();
   }
@@ -330,6 +347,8 @@ void RunAttack(const AttackOptions& o) {
   if (strategy.strategy == S::kNecessity) {
     const Rational T = input.scenario ? input.scenario->T : Rational(3, 10);
     const Rational alpha = input.scenario ? input.scenario->alpha : Rational(367, 100);
+    const Activity activity(
+        fmt::format("deciding ({0},{0})-robustness for the necessity attack", *o.f + 1));
     necessity = BuildNecessityAttack(input.graph, *o.f, T, alpha, steps);
     s = necessity->scenario;
     s.model = model;
@@ -359,10 +378,17 @@ void RunAttack(const AttackOptions& o) {
     SetMalicious(s, malicious, strategy);
     CheckMaliciousModel(s, "--malicious");
   }
-  AttackRun run(s);
-  const Outcome outcome = Watch(run, necessity);
-  if (!o.out.empty()) WriteTextFile(o.out, ToJson(run.Frozen()) + "\n", "--out");
-  Report(o, run.scenario(), malicious, chosen_by, outcome, necessity);
+  std::optional<AttackRun> run;
+  {
+    const Activity activity(fmt::format("setting up the {} attack", o.strategy));
+    run.emplace(s);
+  }
+  const Outcome outcome = Watch(*run, necessity, o.strategy, o.out);
+  if (!o.out.empty()) {
+    const Activity activity(fmt::format("freezing the attack into \"{}\"", o.out));
+    WriteTextFile(o.out, ToJson(run->Frozen()) + "\n", "--out");
+  }
+  Report(o, run->scenario(), malicious, chosen_by, outcome, necessity);
 }
 
 }  // namespace

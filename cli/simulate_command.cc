@@ -525,7 +525,7 @@ void RunSimulate(const SimulateOptions& o) {
   if (frozen) {
     // Adaptive adversaries read the exact state: they run on the exact
     // engine, and the chosen engine reruns the frozen attack.
-    const Activity activity("running the malicious strategies on the exact engine");
+    const Activity activity("setting up the malicious strategies on the exact engine");
     AttackRun attack(std::move(scenario));
     attack.Run();
     scenario = attack.Frozen();
