@@ -14,6 +14,7 @@
 
 #include "cli/graph_input.h"
 #include "model/input_error.h"
+#include "model/out_of_memory.h"
 #include "model/text_file.h"
 #include "robustness/constructions.h"
 #include "robustness/graph_io.h"
@@ -52,11 +53,19 @@ T Require(const std::optional<T>& value, const char* flag, const std::string& na
   return *value;
 }
 
-// Builds the checked construction: the work of the command (BeginWork).
+// Builds the checked construction: the work of the command (BeginWork),
+// whose activity an out-of-memory error names ("building the kin
+// construction of 100 agents").
 template <typename Build>
-Digraph Built(CommandMode mode, Build build) {
+Digraph Built(CommandMode mode, const std::string& activity, Build build) {
   BeginWork(mode);
+  const Activity doing(activity);
   return build();
+}
+
+// "building the NAME construction of N agents".
+std::string Building(const std::string& name, int n) {
+  return fmt::format("building the {} construction of {} agents", name, n);
 }
 
 Digraph Construct(const GraphOptions& o) {
@@ -84,15 +93,17 @@ Digraph Construct(const GraphOptions& o) {
       throw InputError("--agents", fmt::format("must be in 1..{}, got {}", kMaxGraphAgents, n));
     }
   }
-  if (name == "complete") return Built(o.mode, [&] { return CompleteGraph(n); });
-  if (name == "fig1") return Built(o.mode, [] { return Fig1Graph(); });
+  if (name == "complete") return Built(o.mode, Building(name, n), [&] { return CompleteGraph(n); });
+  if (name == "fig1")
+    return Built(o.mode, "building the fig1 construction", [] { return Fig1Graph(); });
   if (name == "proposition") {
     const int f = Require(o.f, "--f", name);
     if (f < 1 || 7L * f > kMaxGraphAgents) {
       throw InputError("--f",
                        fmt::format("must be in 1..{} (7f agents), got {}", kMaxGraphAgents / 7, f));
     }
-    return Built(o.mode, [&] { return PropositionGraph(f, LiteralPropositionWiring(f)); });
+    return Built(o.mode, fmt::format("building the proposition construction for f = {}", f),
+                 [&] { return PropositionGraph(f, LiteralPropositionWiring(f)); });
   }
   if (name == "circulant") {
     const int k = Require(o.k, "--k", name);
@@ -101,7 +112,7 @@ Digraph Construct(const GraphOptions& o) {
                                           "got {}",
                                           n - 1, k));
     }
-    return Built(o.mode, [&] { return CirculantGraph(n, k); });
+    return Built(o.mode, Building(name, n), [&] { return CirculantGraph(n, k); });
   }
   if (name == "attachment") {
     const int r = Require(o.r, "--r", name);
@@ -110,18 +121,19 @@ Digraph Construct(const GraphOptions& o) {
                                           "got {}",
                                           n, r));
     }
-    return Built(o.mode, [&] { return PreferentialAttachmentGraph(n, r, seed); });
+    return Built(o.mode, Building(name, n),
+                 [&] { return PreferentialAttachmentGraph(n, r, seed); });
   }
   if (name == "er") {
     const double p = Require(o.p, "--p", name);
     if (!(p >= 0 && p <= 1)) throw InputError("--p", fmt::format("must be in [0, 1], got {}", p));
-    return Built(o.mode, [&] { return ErdosRenyiDigraph(n, p, seed); });
+    return Built(o.mode, Building(name, n), [&] { return ErdosRenyiDigraph(n, p, seed); });
   }
   const int k = Require(o.k, "--k", name);  // kin
   if (k < 0 || k >= n) {
     throw InputError("--k", fmt::format("must be in 0..agents - 1 = {}, got {}", n - 1, k));
   }
-  return Built(o.mode, [&] { return KInDigraph(n, k, seed); });
+  return Built(o.mode, Building(name, n), [&] { return KInDigraph(n, k, seed); });
 }
 
 void Run(const GraphOptions& o) {
@@ -147,6 +159,8 @@ void Run(const GraphOptions& o) {
                                          o.to, graphs.size()));
   }
   BeginWork(o.mode);
+  const Activity activity(fmt::format("writing the {} as {}",
+                                      o.construction.empty() ? "graphs" : "construction", o.to));
   for (const Digraph& g : graphs) {
     if (o.to == "edgelist") {
       std::cout << ToEdgeList(g);

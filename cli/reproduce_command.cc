@@ -14,6 +14,7 @@
 #include "claims/report.h"
 #include "cli/version.h"
 #include "model/interrupt.h"
+#include "model/out_of_memory.h"
 
 namespace dpmsr {
 namespace {
@@ -39,6 +40,8 @@ void RunReproduce(const ReproduceCliOptions& o) {
   }
   ClaimContext context(budget, o.out);
   BeginWork(o.mode);
+  // The activity an out-of-memory error names: the claim being checked.
+  Activity activity("checking the claims");
   const std::vector<ClaimReport> reports = RunClaims(
       claims, context,
       [&](size_t i, const Claim& c) {
@@ -47,12 +50,14 @@ void RunReproduce(const ReproduceCliOptions& o) {
               "stopped before claim {} of {} ({}): {} claims checked, no report written to {}",
               i + 1, claims.size(), c.label, i, o.out);
         });
+        activity.Update(fmt::format("checking claim {}", c.label));
         fmt::print(std::cerr, "[{}/{}] {} ...\n", i + 1, claims.size(), c.label);
       },
       [](const ClaimReport& r) {
         fmt::print(std::cerr, "        {} ({:.1f} s){}\n", ClaimStatusName(r.result.status),
                    r.seconds, r.completed ? "" : ": " + r.result.evidence);
       });
+  activity.Update(fmt::format("writing the report to {}", o.out));
   WriteReport(context, reports, fmt::format("dpmsr {} (git {})", kVersion, kRevision));
   int incomplete = 0;
   std::vector<std::string> broken;

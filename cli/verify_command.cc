@@ -22,6 +22,7 @@
 #include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
+#include "model/out_of_memory.h"
 #include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
@@ -112,6 +113,7 @@ void CheckGraphSize(const Digraph& graph, const std::string& where, int tau_max)
 // The graphs of the input with index = shard.index mod shard.count, parsed
 // (InputError naming the input and the line at fault).
 std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard) {
+  const Activity activity(fmt::format("reading the graphs of {}", o.path));
   const std::string text = ReadTextFile(o.path);
   const GraphFormat format = ResolveGraphFormat(o.input, text, o.path);
   if (format == GraphFormat::kScenario) {
@@ -226,6 +228,7 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
   // Where each (input line, graph) was read.
   std::map<std::pair<int64_t, std::string>, std::string> seen;
   for (const std::string& path : paths) {
+    const Activity activity(fmt::format("summarizing {}", path));
     const std::string text = ReadTextFile(path);
     int line = 0;
     for (std::string_view raw : SplitLines(text)) {
@@ -325,6 +328,8 @@ void RunVerify(const VerifyCliOptions& o) {
   options.max_steps = o.steps;
   options.freeze_steps = o.freeze_steps;
   options.tau_max = o.tau_max;
+  // The activity an out-of-memory error names: the graph being verified.
+  Activity activity("verifying the graphs");
   for (const GraphInput& in : inputs) {
     // SIGINT or SIGTERM stops the run between graphs: every line written
     // is a whole graph's, and no summary line follows.
@@ -336,6 +341,8 @@ void RunVerify(const VerifyCliOptions& o) {
           shard.count > 1 ? fmt::format(" (its graph {} of shard {})", summary.graphs + 1, o.shard)
                           : "");
     });
+    activity.Update(fmt::format("verifying graph {} of {} of {} (input line {})",
+                                summary.graphs + 1, inputs.size(), o.path, in.line));
     const auto graph_start = Clock::now();
     const GraphVerdict v =
         async ? VerifyAsynchronous(in.graph, options) : VerifySynchronous(in.graph, options);

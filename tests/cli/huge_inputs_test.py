@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Usage: huge_inputs_test.py DPMSR_BINARY
+"""Usage: huge_inputs_test.py DPMSR_BINARY [deep|huge|memory ...]
 
 Deep and huge inputs, and running out of memory: each input below, made by
 this script, must end dpmsr with exit status 2 and one short line
@@ -14,8 +14,11 @@ string, a key, an edge-list line of many words and one of a single
 number). Out of memory: an address-space limit (RLIMIT_AS) under which a
 generated graph cannot be built (the reader, std::bad_alloc) and under
 which the exact engine's numbers, which grow at every step, cannot (GMP's
-allocation). Every failed check is reported; the script exits 1 if any
-failed.
+allocation), in `simulate` and in `attack`; under which `verify` cannot
+verify a large graph and `graph` cannot build a large construction: each
+message names the activity (the step, the graph, the construction). The
+groups named after the binary run alone (default: all). Every failed
+check is reported; the script exits 1 if any failed.
 """
 
 import json
@@ -27,6 +30,7 @@ import tempfile
 import time
 
 DPMSR = sys.argv[1]
+GROUPS = sys.argv[2:] or ["deep", "huge", "memory"]
 DEPTH = 10**6
 HUGE = 100 * 10**6
 # Longest stderr accepted: one line quoting at most an excerpt of a token.
@@ -241,13 +245,44 @@ def memory_tests(folder):
                  run(["simulate", padded], address_space=limit),
                  "error: out of memory while reading the scenario")
     os.remove(padded)
+    # attack: the growing scenario's numbers, attacked by a constant agent
+    # (the address space of 2 attack steps and 16 MB).
+    growing["steps"] = 2
+    write(folder, "short.json", json.dumps(growing))
+    attack = ["attack", "--format", "scenario", "--f", "1", "--strategy", "constant",
+              "--malicious", "1"]
+    limit = peak_address_space(attack + [short, "--steps", "2"]) + 16 * 2**20
+    expect_error("an attack whose numbers outgrow the address space",
+                 run(attack + [short, "--steps", "1000"], address_space=limit),
+                 "error: out of memory while running the constant attack at k = ")
+    # verify: the complete graph on 200 agents (each malicious set's runs
+    # hold 40,000 edges' values) in the address space of reading it and
+    # 16 MB; the run that measures it stops after reading (f too large).
+    complete = os.path.join(folder, "k200.g6")
+    with open(complete, "w") as f:
+        subprocess.run([DPMSR, "graph", "--construction", "complete", "--agents", "200", "--to",
+                        "graph6"], stdout=f, check=True)
+    verify = ["verify", complete, "--format", "graph6", "--theorem", "sync", "--steps", "20"]
+    limit = peak_address_space(verify + ["--f", "300"]) + 16 * 2**20
+    expect_error("verifying a graph beyond the address space",
+                 run(verify + ["--f", "1"], address_space=limit),
+                 f"error: out of memory while verifying graph 1 of 1 of {complete} (input line 1)")
+    # graph: the complete construction of 10^4 agents (10^8 edges, 2 GB) in
+    # 256 MB.
+    expect_error("a construction beyond the address space",
+                 run(["graph", "--construction", "complete", "--agents", "10000"],
+                     address_space=256 * 2**20),
+                 "error: out of memory while building the complete construction of 10000 agents")
 
 
 def main():
     with tempfile.TemporaryDirectory() as folder:
-        deep_tests(folder)
-        huge_tests(folder)
-        memory_tests(folder)
+        if "deep" in GROUPS:
+            deep_tests(folder)
+        if "huge" in GROUPS:
+            huge_tests(folder)
+        if "memory" in GROUPS:
+            memory_tests(folder)
     if failures:
         print(f"{len(failures)} checks failed")
         return 1
