@@ -3,7 +3,7 @@
 
 SIGINT and SIGTERM sent to long runs of dpmsr at seeded random moments
 (the seed is printed; give it to replay): simulate on both engines with
---csv FILE and --hdf5 FILE, simulate --csv -, verify and reproduce. Each
+--csv FILE and --hdf5 FILE, simulate --csv -, attack, verify and reproduce. Each
 run must exit 128 + the signal, say in its last stderr line where it
 stopped and what it kept, and leave no target file and no temporary: only
 PATH.incomplete, the CSV's rows whole steps up to the comment line "#
@@ -11,6 +11,9 @@ incomplete: ..." that says where it stopped, the HDF5 file an HDF5 file
 (simulate_output_test reads one back). verify's lines must each be a
 whole graph's and the next graph's line the one to resume from; reproduce
 must write no report. A rerun without the signal must then be complete.
+attack must stop at a step boundary of the attack, or between the
+candidate malicious sets it rates, saying where, with nothing on standard
+output and no --out file or temporary, and rerun complete.
 VERIFY_GRAPHS is a digraph6 file of many graphs. Every failed check is
 reported; the script exits 1 if any failed.
 """
@@ -97,6 +100,20 @@ def check_csv_rows(name, text, every, steps, last_written):
              f"k from {ks[:1]} to {ks[-1:]}, {len(ks)} rows")
 
 
+def check_incomplete_csv(name, text, every, steps, k, last_written):
+    """An interrupted run's CSV, kept as PATH.incomplete or streamed to
+    standard output alike: whole written steps up to last_written, then the
+    comment line saying where the run stopped, as the last line."""
+    comment = (f"# incomplete: stopped at k = {k} of {steps}; the rows hold the written "
+               f"steps k = 0..{last_written}")
+    if not text.endswith("\n"):
+        fail(name, "the CSV does not end with a newline")
+    body, _, tail = text.rstrip("\n").rpartition("\n")
+    if tail != comment:
+        fail(name, f"the CSV ends with {tail!r}, expected {comment!r}")
+    check_csv_rows(name, body, every, steps, last_written)
+
+
 # --- simulate: both engines, --csv FILE and --hdf5 FILE, each signal at
 # seeded moments. The paper's example (5 agents); the step counts are far
 # beyond what either engine runs in the delay.
@@ -135,13 +152,7 @@ for engine, options in SIMULATE.items():
             if not (0 <= k - last_written < every):
                 fail(name, f"last written step {last_written} is not the last of k <= {k}")
             with open(csv + ".incomplete") as f:
-                text = f.read()
-            comment = (f"# incomplete: stopped at k = {k} of {steps}; the rows hold the written "
-                       f"steps k = 0..{last_written}")
-            body, _, tail = text.rstrip("\n").rpartition("\n")
-            if tail != comment:
-                fail(name, f"the CSV ends with {tail!r}, expected {comment!r}")
-            check_csv_rows(name, body, every, steps, last_written)
+                check_incomplete_csv(name, f.read(), every, steps, k, last_written)
             if trial == 1 and os.path.exists(h5 + ".incomplete"):
                 with open(h5 + ".incomplete", "rb") as f:
                     if f.read(8) != HDF5_SIGNATURE:
@@ -158,7 +169,8 @@ for engine, options in SIMULATE.items():
             with open(csv) as f:
                 check_csv_rows(name + " (rerun)", f.read(), every, 30, 30)
 
-# --- simulate --csv -: the rows on standard output end with the comment.
+# --- simulate --csv -: the rows on standard output (a pipe) end with the
+# same comment line as the file form's.
 for sig in SIGNALS:
     delay = rng.uniform(0.3, 1.0)
     name = f"simulate --csv - {SIGNALS[sig]} after {delay:.2f} s"
@@ -170,10 +182,8 @@ for sig in SIGNALS:
         r"stopped at k = (\d+) of 4000000000; the CSV on standard output is incomplete "
         r"\(written steps k = 0\.\.(\d+)\)")
     if match:
-        body, _, tail = out.rstrip("\n").rpartition("\n")
-        if not tail.startswith(f"# incomplete: stopped at k = {match.group(1)} of 4000000000"):
-            fail(name, f"standard output ends with {tail!r}")
-        check_csv_rows(name, body, 9973, 4000000000, int(match.group(2)))
+        check_incomplete_csv(name, out, 9973, 4000000000, int(match.group(1)),
+                             int(match.group(2)))
 
 # --- verify: whole graphs' lines, the line to resume from, complete
 # counterexample files; the rest of the input then completes the run.
@@ -225,6 +235,53 @@ for sig in SIGNALS:
     last = out.splitlines()[-1] if out else ""
     if status != 0 or '"summary"' not in last or json.loads(last)["summary"]["graphs"] != 20:
         fail(name + " (rest)", f"exit status {status}; last line {last!r}; stderr {err!r}")
+
+# --- attack: stops at a step boundary of the attack, or between the
+# candidate sets it rates, writing neither a report nor the --out file; a
+# rerun without the signal writes both.
+fig1 = os.path.join(work, "fig1.txt")
+kin = os.path.join(work, "kin60.txt")
+for path, construction in [(fig1, ["fig1"]),
+                           (kin, ["kin", "--agents", "60", "--k", "6", "--seed", "1"])]:
+    with open(path, "w") as f:
+        subprocess.run([DPMSR, "graph", "--construction"] + construction, stdout=f, check=True)
+ATTACKS = {
+    # The run loop: 10^6 exact steps, far beyond the delay.
+    "run": ([fig1, "--f", "1", "--strategy", "two-faced", "--malicious", "1", "--steps",
+             "1000000"], r"stopped at k = (\d+) of 1000000 of the attack; no report, "
+             r'"{out}" not written'),
+    # The rating of the C(60, 2) = 1770 candidate sets, 20 steps each.
+    "rating": ([kin, "--f", "2", "--strategy", "constant", "--steps", "30"],
+               r"stopped while rating the candidate malicious sets \((\d+) of 1770 rated\), "
+               r"before the attack; no report"),
+}
+for phase, (options, pattern) in ATTACKS.items():
+    for sig in SIGNALS:
+        delay = rng.uniform(0.3, 1.5)
+        name = f"attack ({phase}) {SIGNALS[sig]} after {delay:.2f} s"
+        folder = tempfile.mkdtemp(dir=work)
+        out_path = os.path.join(folder, "frozen.json")
+        args = ["attack", "--format", "edgelist"] + options + ["--out", out_path]
+        status, out, err = interrupted_run(args, sig, delay)
+        match = expect_interrupted(name, status, err, sig,
+                                   pattern.replace("{out}", re.escape(out_path)))
+        if out:
+            fail(name, f"standard output is not empty: {out[:200]!r}")
+        if os.listdir(folder):
+            fail(name, f"the folder holds {sorted(os.listdir(folder))}, expected nothing")
+        if match and phase == "run" and not int(match.group(1)) < 1000000:
+            fail(name, f"stopped at k = {match.group(1)}, not before the end")
+    # A rerun without the signal (few steps; the sets given) is complete.
+    folder = tempfile.mkdtemp(dir=work)
+    out_path = os.path.join(folder, "frozen.json")
+    rerun = [a if a not in ("1000000", "30") else "20" for a in options]
+    if phase == "rating":
+        rerun += ["--malicious", "1,2"]
+    status, out, err = run(["attack", "--format", "edgelist"] + rerun + ["--out", out_path])
+    if status != 0 or "frozen scenario written" not in out:
+        fail(f"attack ({phase}) rerun", f"exit status {status}; stdout {out!r}; stderr {err!r}")
+    elif os.listdir(folder) != ["frozen.json"]:
+        fail(f"attack ({phase}) rerun", f"the folder holds {sorted(os.listdir(folder))}")
 
 # --- reproduce: stops between claims and writes no report.
 for sig in SIGNALS:
