@@ -4,6 +4,8 @@
 #include "trajectory/hdf5_writer.h"
 
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -245,9 +247,26 @@ std::unique_ptr<Hdf5TrajectoryWriter> OpenHdf5Trajectory(const std::string& path
   if (path == "-") {
     throw InputError(option, "HDF5 needs a file, not standard output");
   }
+  // HDF5 writes a file at offsets and rewrites its header at the close: a
+  // pipe or socket (also as /dev/stdout) cannot take it, and opening a pipe
+  // with no reader would block, so both are refused before the open.
+  const auto not_seekable = [&](const char* kind) {
+    return InputError(option, fmt::format("\"{}\" is {}: HDF5 writes a file at offsets, which "
+                                          "it cannot take (give a file; --csv - streams)",
+                                          path, kind));
+  };
+  struct stat target {};
+  if (::stat(path.c_str(), &target) == 0) {
+    if (S_ISFIFO(target.st_mode)) throw not_seekable("a pipe");
+    if (S_ISSOCK(target.st_mode)) throw not_seekable("a socket");
+  }
   // Created by hand first for the reason of a failure (HDF5 reports only
   // that it failed).
   auto output = std::make_unique<OutputFile>(path, option);
+  // Another file written in place that cannot seek (a terminal).
+  if (::lseek(output->fd(), 0, SEEK_CUR) < 0 && errno == ESPIPE) {
+    throw not_seekable("a device that cannot seek");
+  }
   // No HDF5 cleanup at exit: a file whose close failed (a full disk) stays
   // in HDF5's tables half closed, and closing it again at exit crashes
   // (HDF5 1.10, H5F__close_cb). Every file is closed before a normal exit;

@@ -63,8 +63,9 @@ bool Hdf5Available();
 
 // Creates the temporary file of `path` with the datasets for `selection`: k and
 // agent written, x and v to be filled by WriteStep. Throws InputError(option, ...) when the file
-// cannot be created, when `path` is "-" (HDF5 needs a file), and in a build without HDF5: "this
-// dpmsr was built without HDF5 (install libhdf5-dev and reconfigure)".
+// cannot be created, when `path` is "-" (HDF5 needs a file) or a target that cannot seek (a pipe
+// or socket, also as /dev/stdout, refused before it is opened; a terminal), and in a build without
+// HDF5: "this dpmsr was built without HDF5 (install libhdf5-dev and reconfigure)".
 std::unique_ptr<Hdf5TrajectoryWriter> OpenHdf5Trajectory(const std::string& path,
                                                          const std::string& option,
                                                          const TrajectorySelection& selection);

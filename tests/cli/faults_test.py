@@ -10,8 +10,9 @@ Two faults: /dev/full, where every write fails with ENOSPC ("No space left
 on device"), and a file-size limit of 0 bytes (RLIMIT_FSIZE, SIGXFSZ
 ignored), where every write to a regular file fails with EFBIG ("File too
 large") while creating one still works, so that the temporary-then-rename
-of the small output files is seen to leave nothing. Every failed check is
-reported; the script exits 1 if any failed.
+of the small output files is seen to leave nothing. `--hdf5` to a pipe,
+which HDF5 cannot write, is refused before it is opened. Every failed
+check is reported; the script exits 1 if any failed.
 """
 
 import errno
@@ -266,6 +267,29 @@ for name, (args, error_line) in same_file_cases.items():
     if after != before:
         fail(f"same file: {name}", f"files touched: {sorted(set(after) ^ set(before))} or changed")
         before = after
+
+# --- --hdf5 to a target that cannot seek: HDF5 writes at offsets, so a
+# pipe (a FIFO with no reader, which an open would wait for; /dev/stdout
+# when standard output is a pipe) is refused before it is opened, exit 2,
+# and nothing is created.
+folder = tempfile.mkdtemp(dir=work)
+fifo = os.path.join(folder, "run.h5")
+os.mkfifo(fifo)
+for target in (fifo, "/dev/stdout"):
+    name = f"--hdf5 {'a FIFO' if target == fifo else '/dev/stdout to a pipe'}"
+    status, out, err = run(["simulate", "--example", "paper-sync-dpmsr", "--steps", "3",
+                            "--hdf5", target])
+    if "built without HDF5" in err:
+        print(f"skipped {name}: this dpmsr has no HDF5")
+        continue
+    expected = (f'error: --hdf5: "{target}" is a pipe: HDF5 writes a file at offsets, which it '
+                "cannot take (give a file; --csv - streams)")
+    if status != 2 or err.splitlines() != [expected]:
+        fail(name, f"exit status {status}, stderr {err!r}; expected 2 and {expected!r}")
+    if out:
+        fail(name, f"standard output {out[:200]!r}")
+    if os.listdir(folder) != ["run.h5"] or not stat.S_ISFIFO(os.stat(fifo).st_mode):
+        fail(name, f"the folder holds {sorted(os.listdir(folder))}")
 
 # --- a full small filesystem (a 64 KB tmpfs, mounted when running as
 # root): every simulate output kind fails naming its path, and leaves no
