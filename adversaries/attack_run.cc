@@ -9,6 +9,7 @@
 #include "adversaries/scripted.h"
 #include "adversaries/worst_case.h"
 #include "model/interrupt.h"
+#include "model/names.h"
 #include "model/out_of_memory.h"
 #include "model/validation.h"
 
@@ -75,24 +76,7 @@ std::vector<std::unique_ptr<Adversary>> MakeAdversaries(const Scenario& s) {
 }  // namespace
 
 std::string StrategyName(MaliciousAgent::Strategy strategy) {
-  using S = MaliciousAgent::Strategy;
-  switch (strategy) {
-    case S::kPositions:
-      return "positions";
-    case S::kConstant:
-      return "constant";
-    case S::kRandom:
-      return "random";
-    case S::kNecessity:
-      return "necessity";
-    case S::kInsideTrim:
-      return "inside-trim";
-    case S::kTwoFaced:
-      return "two-faced";
-    case S::kWorstCase:
-      return "worst-case";
-  }
-  return "";
+  return std::string(NameOf(kStrategyNames, strategy));
 }
 
 AttackRun::AttackRun(Scenario scenario)

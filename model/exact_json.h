@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/input_error.h"
+#include "model/names.h"
 #include "model/rational.h"
 
 namespace dpmsr::internal {
@@ -54,16 +56,14 @@ int64_t ReadInt(const nlohmann::json& v, const std::string& field, int64_t lo = 
 bool ReadBool(const nlohmann::json& v, const std::string& field);
 std::string ReadString(const nlohmann::json& v, const std::string& field);
 
-// One of the named string values of an enumeration.
-template <typename E>
-E ReadChoice(const nlohmann::json& v, const std::string& field,
-             std::initializer_list<std::pair<const char*, E>> choices) {
-  std::string names;
-  for (const auto& [name, value] : choices) {
-    if (v.is_string() && v.get<std::string>() == name) return value;
-    names += (names.empty() ? "\"" : " or \"") + std::string(name) + "\"";
+// One of the named string values of an enumeration (model/names.h), else
+// WrongType(field, "\"a\" or \"b\"", ...).
+template <typename E, size_t N>
+E ReadChoice(const nlohmann::json& v, const std::string& field, const NameTable<E, N>& table) {
+  if (v.is_string()) {
+    if (const std::optional<E> value = FindNamed(table, v.get<std::string>())) return *value;
   }
-  throw WrongType(field, names, Describe(v));
+  throw WrongType(field, NamesList(table, " or ", "\""), Describe(v));
 }
 
 // `v` itself when it is a list (an object), for chaining.

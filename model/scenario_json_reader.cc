@@ -15,6 +15,7 @@
 
 #include "model/exact_json.h"
 #include "model/graph_generator.h"
+#include "model/names.h"
 #include "model/out_of_memory.h"
 #include "model/random.h"
 #include "model/text_file.h"
@@ -224,7 +225,7 @@ void ReadStrategyParameters(const json& v, const std::string& field, int n, Mali
     case S::kInsideTrim:
       ReadObject(v, field, {"strategy", "side", "targets", "omit"}, {});
       if (v.contains("side")) {
-        agent.side = ReadChoice<int>(v["side"], field + ".side", {{"up", 1}, {"down", -1}});
+        agent.side = ReadChoice(v["side"], field + ".side", kSideNames);
       }
       if (v.contains("targets")) agent.targets = ReadAgentList(v["targets"], field + ".targets", n);
       return;
@@ -236,18 +237,14 @@ void ReadStrategyParameters(const json& v, const std::string& field, int n, Mali
     case S::kWorstCase:
       ReadObject(v, field, {"strategy", "objective", "horizon", "timing", "omit"}, {});
       if (v.contains("objective")) {
-        agent.objective = ReadChoice<AttackObjective>(v["objective"], field + ".objective",
-                                                      {{"spread", AttackObjective::kSpread},
-                                                       {"bias", AttackObjective::kBias},
-                                                       {"rate", AttackObjective::kRate}});
+        agent.objective = ReadChoice(v["objective"], field + ".objective", kObjectiveNames);
       }
       if (v.contains("horizon")) {
         agent.horizon =
             static_cast<int>(ReadInt(v["horizon"], field + ".horizon", 1, kMaxAttackHorizon));
       }
       if (v.contains("timing")) {
-        agent.adversarial_timing = ReadChoice<bool>(v["timing"], field + ".timing",
-                                                    {{"scenario", false}, {"adversarial", true}});
+        agent.adversarial_timing = ReadChoice(v["timing"], field + ".timing", kTimingNames);
       }
       return;
   }
@@ -256,7 +253,6 @@ void ReadStrategyParameters(const json& v, const std::string& field, int n, Mali
 // {"m": {"strategy": NAME, ...its parameters, "omit": [...]}}, sorted by
 // agent. Without "strategy", the strategy is "positions".
 std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
-  using S = MaliciousAgent::Strategy;
   std::vector<MaliciousAgent> out;
   ExpectObject(m, "malicious");
   for (const auto& [key, value] : m.items()) {
@@ -265,14 +261,7 @@ std::vector<MaliciousAgent> ReadMalicious(const json& m, int n) {
     agent.agent = ReadAgentKey(key, field, n);
     ExpectObject(value, field);
     if (value.contains("strategy")) {
-      agent.strategy = ReadChoice<S>(value["strategy"], field + ".strategy",
-                                     {{"positions", S::kPositions},
-                                      {"constant", S::kConstant},
-                                      {"random", S::kRandom},
-                                      {"necessity", S::kNecessity},
-                                      {"inside-trim", S::kInsideTrim},
-                                      {"two-faced", S::kTwoFaced},
-                                      {"worst-case", S::kWorstCase}});
+      agent.strategy = ReadChoice(value["strategy"], field + ".strategy", kStrategyNames);
     }
     ReadStrategyParameters(value, field, n, agent);
     if (value.contains("omit")) agent.omit_times = ReadTimes(value["omit"], field + ".omit");
@@ -406,14 +395,10 @@ void ReadLaw(const json& root, Scenario& s) {
   s.alpha = ReadRational(root["alpha"], "alpha");
   s.f = static_cast<int>(ReadInt(root["f"], "f", INT32_MIN, INT32_MAX));
   if (root.contains("model")) {
-    s.model = ReadChoice<MaliciousModel>(
-        root["model"], "model",
-        {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
+    s.model = ReadChoice(root["model"], "model", kMaliciousModelNames);
   }
   if (root.contains("algorithm")) {
-    s.algorithm = ReadChoice<Algorithm>(
-        root["algorithm"], "algorithm",
-        {{"dp-msr", Algorithm::kDpMsr}, {"conventional", Algorithm::kConventional}});
+    s.algorithm = ReadChoice(root["algorithm"], "algorithm", kAlgorithmNames);
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/names.h"
+
 namespace dpmsr {
 namespace {
 
@@ -29,6 +31,10 @@ json AgentsJson(const std::vector<int>& agents) {
   return out;
 }
 
+std::string StrategyName(const MaliciousAgent& agent) {
+  return std::string(NameOf(kStrategyNames, agent.strategy));
+}
+
 // One malicious agent's entry: the strategy by name (omitted for the
 // scripted "positions", the default) and the parameters it reads.
 json MaliciousJson(const MaliciousAgent& agent) {
@@ -39,34 +45,33 @@ json MaliciousJson(const MaliciousAgent& agent) {
       a["positions"] = RationalsJson(agent.positions);
       break;
     case S::kConstant:
-      a["strategy"] = "constant";
+      a["strategy"] = StrategyName(agent);
       if (agent.value) a["value"] = RationalJson(*agent.value);
       break;
     case S::kRandom:
-      a = {{"strategy", "random"},
+      a = {{"strategy", StrategyName(agent)},
            {"lo", RationalJson(agent.lo)},
            {"hi", RationalJson(agent.hi)},
            {"seed", agent.seed}};
       break;
     case S::kNecessity:
-      a["strategy"] = "necessity";
+      a["strategy"] = StrategyName(agent);
       break;
     case S::kInsideTrim:
-      a = {{"strategy", "inside-trim"}, {"side", agent.side > 0 ? "up" : "down"}};
+      a = {{"strategy", StrategyName(agent)},
+           {"side", std::string(NameOf(kSideNames, agent.side > 0 ? 1 : -1))}};
       if (!agent.targets.empty()) a["targets"] = AgentsJson(agent.targets);
       break;
     case S::kTwoFaced:
-      a["strategy"] = "two-faced";
+      a["strategy"] = StrategyName(agent);
       if (!agent.up_targets.empty()) a["up"] = AgentsJson(agent.up_targets);
       if (!agent.down_targets.empty()) a["down"] = AgentsJson(agent.down_targets);
       break;
     case S::kWorstCase:
-      a = {{"strategy", "worst-case"},
-           {"objective", agent.objective == AttackObjective::kSpread ? "spread"
-                         : agent.objective == AttackObjective::kBias ? "bias"
-                                                                     : "rate"},
+      a = {{"strategy", StrategyName(agent)},
+           {"objective", std::string(NameOf(kObjectiveNames, agent.objective))},
            {"horizon", agent.horizon}};
-      if (agent.adversarial_timing) a["timing"] = "adversarial";
+      if (agent.adversarial_timing) a["timing"] = std::string(NameOf(kTimingNames, true));
       break;
   }
   if (!agent.omit_times.empty()) a["omit"] = agent.omit_times;
@@ -82,8 +87,8 @@ std::string ToJson(const Scenario& s) {
   out["T"] = RationalJson(s.T);
   out["alpha"] = RationalJson(s.alpha);
   out["f"] = s.f;
-  out["model"] = s.model == MaliciousModel::kFTotal ? "f-total" : "f-local";
-  out["algorithm"] = s.algorithm == Algorithm::kDpMsr ? "dp-msr" : "conventional";
+  out["model"] = std::string(NameOf(kMaliciousModelNames, s.model));
+  out["algorithm"] = std::string(NameOf(kAlgorithmNames, s.algorithm));
   if (s.weights == WeightPolicy::kExplicit) {
     json w = json::array();
     for (int e = 0; e < s.graph.num_edges(); ++e) {
