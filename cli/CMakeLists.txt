@@ -11,15 +11,13 @@ add_custom_target(dpmsr_version_file
   BYPRODUCTS ${DPMSR_VERSION_CC}
   COMMENT "Recording the git revision")
 
-# OpenMP: simulate's per-step safety check runs across the engine's threads.
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 dpmsr_add_library(NAME cli LAYER cli
-  SOURCES attack_command.cc graph_command.cc graph_input.cc robustness_command.cc run_dpmsr.cc
-          simulate_command.cc
+  SOURCES attack_command.cc graph_command.cc graph_input.cc options.cc robustness_command.cc
+          run_dpmsr.cc simulate_command.cc
           reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
-  PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::reference dpmsr::optimized dpmsr::robustness
-          dpmsr::trajectory OpenMP::OpenMP_CXX
+  PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::simulation dpmsr::reference
+          dpmsr::robustness dpmsr::trajectory
           nlohmann_json::nlohmann_json
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)

@@ -5,7 +5,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,8 +17,10 @@
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
 #include "cli/graph_input.h"
+#include "cli/options.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
+#include "model/names.h"
 #include "model/out_of_memory.h"
 #include "model/resource_limits.h"
 #include "model/scenario_json.h"
@@ -27,25 +28,26 @@
 #include "model/validation.h"
 #include "reference/safety_interval.h"
 #include "robustness/graph_io.h"
+#include "trajectory/selection.h"
 
 namespace dpmsr {
 namespace {
 
 using S = MaliciousAgent::Strategy;
 
-struct AttackOptions {
+struct AttackCommandOptions {
   std::string path;
   GraphInputOptions input;
   std::optional<int> f;
-  std::string model = "f-total";
+  std::string model{NameOf(kMaliciousModelNames, MaliciousModel::kFTotal)};
   std::string strategy;
   std::string malicious;
   bool async = false;
   std::optional<int64_t> tau;
-  std::string objective = "spread";
+  std::string objective{NameOf(kObjectiveNames, AttackObjective::kSpread)};
   int horizon = 1;
-  std::string timing = "scenario";
-  std::string side = "up";
+  std::string timing{NameOf(kTimingNames, false)};
+  std::string side{NameOf(kSideNames, 1)};
   std::optional<int64_t> steps;
   uint64_t seed = 1;
   std::string out;
@@ -58,39 +60,26 @@ constexpr int64_t kRatingSteps = 20;
 // Steps of an attack on a bare graph without --steps.
 constexpr int64_t kDefaultSteps = 100;
 
-template <typename E>
-E Choice(const std::string& field, const std::string& value,
-         const std::vector<std::pair<std::string, E>>& choices) {
-  std::string names;
-  for (const auto& [name, e] : choices) {
-    if (name == value) return e;
-    names += (names.empty() ? "" : ", ") + name;
+// The strategies of --strategy: the scenario format's, but the scripted
+// "positions".
+constexpr NameTable<S, kStrategyNames.size() - 1> AttackStrategyNames() {
+  NameTable<S, kStrategyNames.size() - 1> out{};
+  size_t at = 0;
+  for (const NamedValue<S>& entry : kStrategyNames) {
+    if (entry.value != S::kPositions) out[at++] = entry;
   }
-  throw InputError(field, fmt::format("unknown value \"{}\" (known: {})", value, names));
+  return out;
 }
+constexpr auto kAttackStrategyNames = AttackStrategyNames();
 
 // The strategy template: every malicious agent of the attack is a copy.
-MaliciousAgent StrategyOf(const AttackOptions& o) {
+MaliciousAgent StrategyOf(const AttackCommandOptions& o) {
   MaliciousAgent a;
-  a.strategy = Choice<S>("--strategy", o.strategy,
-                         {{"constant", S::kConstant},
-                          {"random", S::kRandom},
-                          {"necessity", S::kNecessity},
-                          {"inside-trim", S::kInsideTrim},
-                          {"two-faced", S::kTwoFaced},
-                          {"worst-case", S::kWorstCase}});
-  a.objective = Choice<AttackObjective>("--objective", o.objective,
-                                        {{"spread", AttackObjective::kSpread},
-                                         {"bias", AttackObjective::kBias},
-                                         {"rate", AttackObjective::kRate}});
-  a.side = Choice<int>("--side", o.side, {{"up", 1}, {"down", -1}});
-  if (o.horizon < 1 || o.horizon > kMaxAttackHorizon) {
-    throw InputError("--horizon",
-                     fmt::format("{} is outside [1, {}]", o.horizon, kMaxAttackHorizon));
-  }
+  a.strategy = ParseChoice("--strategy", o.strategy, kAttackStrategyNames);
+  a.objective = ParseChoice("--objective", o.objective, kObjectiveNames);
+  a.side = ParseChoice("--side", o.side, kSideNames);
   a.horizon = o.horizon;
-  a.adversarial_timing =
-      Choice<bool>("--timing", o.timing, {{"scenario", false}, {"adversarial", true}});
+  a.adversarial_timing = ParseChoice("--timing", o.timing, kTimingNames);
   if (a.adversarial_timing && a.strategy != S::kWorstCase) {
     throw InputError("--timing", "adversarial timing is an option of --strategy worst-case");
   }
@@ -102,37 +91,13 @@ MaliciousAgent StrategyOf(const AttackOptions& o) {
   return a;
 }
 
-// "1,3,4" as 0-based agents of an n-agent graph.
-std::vector<int> ParseAgentList(const std::string& text, int n) {
-  std::vector<int> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    int64_t value = -1;
-    if (!item.empty() && item.size() < 10 &&
-        std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-      value = std::stoll(item);
-    }
-    if (value < 1 || value > n) {
-      throw InputError("--malicious",
-                       fmt::format("\"{}\" is not an agent of the graph (1..{})", item, n));
-    }
-    out.push_back(static_cast<int>(value - 1));
-  }
-  std::sort(out.begin(), out.end());
-  if (std::adjacent_find(out.begin(), out.end()) != out.end()) {
-    throw InputError("--malicious", "lists an agent twice");
-  }
-  return out;
-}
-
 // The graph, and the whole scenario when the input is one.
 struct Input {
   Digraph graph;
   std::optional<Scenario> scenario;
 };
 
-Input ReadInput(const AttackOptions& o) {
+Input ReadInput(const AttackCommandOptions& o) {
   if (o.path.empty()) throw InputError("GRAPH", "give a graph or scenario file, or - for stdin");
   const std::string text = ReadTextFile(o.path);
   const GraphFormat format = ResolveGraphFormat(o.input, text, o.path);
@@ -214,14 +179,14 @@ nlohmann::json AgentsJson(const std::vector<int>& agents) {
   return out;
 }
 
-void Report(const AttackOptions& o, const Scenario& s, const std::vector<int>& malicious,
+void Report(const AttackCommandOptions& o, const Scenario& s, const std::vector<int>& malicious,
             const std::string& chosen_by, const Outcome& r,
             const std::optional<NecessityAttack>& necessity) {
   // Agreement as `dpmsr simulate` judges it: the final spread at most 1/1000
   // of the initial one.
   const bool agreed =
       r.initial_spread > 0 ? r.final_spread * 1000 <= r.initial_spread : r.final_spread == 0;
-  const char* model = s.model == MaliciousModel::kFTotal ? "f-total" : "f-local";
+  const std::string model(NameOf(kMaliciousModelNames, s.model));
   if (o.json) {
     nlohmann::ordered_json j;
     j["strategy"] = o.strategy;
@@ -273,25 +238,16 @@ void Report(const AttackOptions& o, const Scenario& s, const std::vector<int>& m
   if (!o.out.empty()) fmt::print("frozen scenario written to {}\n", o.out);
 }
 
-void RunAttack(const AttackOptions& o) {
+void RunAttackCommand(const AttackCommandOptions& o) {
   if (SameFile(o.out, o.path)) {
     throw InputError("--out", fmt::format("\"{}\" is also the input file \"{}\"", o.out, o.path));
   }
   if (!o.f) throw InputError("--f", "missing (required)");
-  if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
   if (o.strategy.empty()) throw InputError("--strategy", "missing (required)");
   const MaliciousAgent strategy = StrategyOf(o);
-  const MaliciousModel model = Choice<MaliciousModel>(
-      "--model", o.model,
-      {{"f-total", MaliciousModel::kFTotal}, {"f-local", MaliciousModel::kFLocal}});
+  const MaliciousModel model = ParseChoice("--model", o.model, kMaliciousModelNames);
   if (o.tau && !o.async) throw InputError("--tau", "needs --async");
-  if (o.async && (!o.tau || *o.tau < 1)) {
-    throw InputError("--tau", o.tau ? fmt::format("must be >= 1, got {}", *o.tau)
-                                    : std::string("--async needs --tau TAU (>= 1)"));
-  }
-  if (o.tau && *o.tau > kMaxTau) {
-    throw OutOfRange("--tau", *o.tau, 1, kMaxTau, "the history ring holds tau + 1 steps");
-  }
+  if (o.async && !o.tau) throw InputError("--tau", "--async needs --tau TAU (>= 1)");
   if (strategy.adversarial_timing && !o.async) {
     throw InputError("--timing",
                      "adversarial timing chooses delays within tau: needs --async --tau");
@@ -306,12 +262,9 @@ void RunAttack(const AttackOptions& o) {
       StaggerUpdates(s, *o.tau);
     }
   };
-  if (o.steps && *o.steps < 0) {
-    throw InputError("--steps", fmt::format("must be >= 0, got {}", *o.steps));
-  }
   Input input = ReadInput(o);
   const int n = input.graph.num_agents();
-  if (*o.f >= n) throw InputError("--f", fmt::format("must be below n = {}, got {}", n, *o.f));
+  CheckBounds("--f", *o.f, 0, n - 1, "below the graph's agents");
   int64_t steps = o.steps.value_or(kDefaultSteps);
   if (!o.steps && input.scenario && input.scenario->steps != kStepsNotGiven) {
     steps = input.scenario->steps;
@@ -321,11 +274,9 @@ void RunAttack(const AttackOptions& o) {
     throw InputError("--malicious", "the necessity attack takes X_S1 and X_S2 of its certificate");
   }
   const std::vector<int> given =
-      o.malicious.empty() ? std::vector<int>{} : ParseAgentList(o.malicious, n);
-  if (steps > kMaxAgentSteps / n) {
-    throw OutOfRange("--steps", steps, 0, kMaxAgentSteps / n,
-                     fmt::format("2^62 agent-steps over {} agents", n));
-  }
+      o.malicious.empty() ? std::vector<int>{} : ParseAgentList(o.malicious, n, "--malicious");
+  CheckBounds("--steps", steps, 0, kMaxAgentSteps / n,
+              fmt::format("2^62 agent-steps over {} agents", n));
   const int64_t tau = o.tau.value_or(input.scenario ? input.scenario->tau : 0);
   RequireMemory(o.tau ? "--tau" : "GRAPH",
                 fmt::format("{} agents, {} edges and tau = {} on the exact engine", n,
@@ -394,38 +345,43 @@ void RunAttack(const AttackOptions& o) {
 }  // namespace
 
 void AddAttackCommand(CLI::App& app, CommandMode mode) {
-  auto o = std::make_shared<AttackOptions>();
+  auto o = std::make_shared<AttackCommandOptions>();
   o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "attack", "Run an omniscient adversary on a graph or scenario and freeze the attack");
   cmd->add_option("GRAPH", o->path, "graph or scenario file, or - for standard input");
   AddGraphInputOptions(cmd, &o->input, "scenario, edgelist, graph6 or digraph6");
-  cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
-  cmd->add_option("--model", o->model, "f-total (default) or f-local");
+  cmd->add_option("--f", o->f, "trimming parameter f (0..n - 1, n the graph's agents; required)");
+  cmd->add_option("--model", o->model,
+                  fmt::format("{} (default {})", NamesList(kMaliciousModelNames, " or "),
+                              kMaliciousModelNames[0].name));
   cmd->add_option("--strategy", o->strategy,
-                  "constant, random, necessity, inside-trim, two-faced or worst-case (required)");
+                  fmt::format("{} (required)", NamesList(kAttackStrategyNames, ", ")));
   cmd->add_option("--malicious", o->malicious,
-                  "malicious agents, e.g. 1,4 (default: the necessity certificate's X sets, "
-                  "or the f agents the attack rates worst)");
+                  "malicious agents: 1-based numbers and ranges, e.g. 1,4-5 (default: the "
+                  "necessity certificate's X sets, or the f agents the attack rates worst)");
   cmd->add_flag("--async", o->async,
                 "staggered periodic updates with period TAU + 1, samples held in between");
-  cmd->add_option("--tau", o->tau, "with --async: the delay bound tau (1..10^7)");
-  cmd->add_option("--objective", o->objective, "worst-case: spread (default), bias or rate");
-  cmd->add_option(
-      "--horizon", o->horizon,
-      fmt::format("worst-case: look-ahead steps, 1..{} (default 1)", kMaxAttackHorizon));
+  AddBoundedOption(cmd, "--tau", &o->tau, 1, kMaxTau, "with --async: the delay bound tau ({range})",
+                   "the history ring holds tau + 1 steps");
+  cmd->add_option("--objective", o->objective,
+                  fmt::format("worst-case: {} (default {})", NamesList(kObjectiveNames, ", "),
+                              kObjectiveNames[0].name));
+  AddBoundedOption(cmd, "--horizon", &o->horizon, 1, kMaxAttackHorizon,
+                   "worst-case: look-ahead steps, {range} (default 1)");
   cmd->add_option("--timing", o->timing,
                   "worst-case with --async: scenario (default: staggered updates) or adversarial "
                   "(the search also chooses update times and delays within tau)");
   cmd->add_option("--side", o->side, "inside-trim: pull the targets up (default) or down");
-  cmd->add_option("--steps", o->steps,
-                  fmt::format("steps K (default: the scenario's, else {})", kDefaultSteps));
-  cmd->add_option("--seed", o->seed,
-                  "seed of the initial positions of a bare graph and of the random attacker "
-                  "(default 1)");
+  cmd->add_option(
+      "--steps", o->steps,
+      fmt::format("steps K, 0..2^62 / n (default: the scenario's, else {})", kDefaultSteps));
+  AddSeedOption(cmd, "--seed", &o->seed,
+                "seed of the initial positions of a bare graph and of the random attacker, "
+                "{range} (default 1)");
   cmd->add_option("--out", o->out, "write the frozen scenario (explicit positions) to FILE");
   cmd->add_flag("--json", o->json, "one JSON line");
-  cmd->callback([o] { RunAttack(*o); });
+  cmd->callback([o] { RunAttackCommand(*o); });
 }
 
 }  // namespace dpmsr

@@ -14,7 +14,8 @@
 //   attachment --agents N --r R [--seed S]  LeBlanc's growth, r-robust
 //   er --agents N --p P [--seed S]          Erdos-Renyi digraph
 //   kin --agents N --k K [--seed S]         every agent receives K agents
-// (--seed defaults to 1). At most kMaxGraphAgents agents. graph6 needs an
+// (--seed defaults to 1). At most kMaxGraphAgents agents, and edges that fit
+// in memory (48 bytes each, checked before the build). graph6 needs an
 // undirected graph; an edge list or DOT file holds one graph, graph6 and
 // digraph6 one per line. Bad input throws InputError naming the option.
 #ifndef DPMSR_CLI_GRAPH_COMMAND_H_

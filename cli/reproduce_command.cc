@@ -19,7 +19,7 @@
 namespace dpmsr {
 namespace {
 
-struct ReproduceCliOptions {
+struct ReproduceCommandOptions {
   std::string out = "reproduction";
   std::string budget = "quick";
   std::string claim;
@@ -30,7 +30,7 @@ struct ReproduceCliOptions {
 // control did not come out as it must, after writing the report. On SIGINT
 // or SIGTERM it stops between claims and throws Interrupted without writing
 // a report: a report always covers every claim asked for.
-void RunReproduce(const ReproduceCliOptions& o) {
+void RunReproduceCommand(const ReproduceCommandOptions& o) {
   const Budget budget = ParseBudget(o.budget);
   std::vector<Claim> claims;
   if (o.claim.empty()) {
@@ -79,7 +79,7 @@ void RunReproduce(const ReproduceCliOptions& o) {
 }  // namespace
 
 void AddReproduceCommand(CLI::App& app, CommandMode mode) {
-  auto o = std::make_shared<ReproduceCliOptions>();
+  auto o = std::make_shared<ReproduceCommandOptions>();
   o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "reproduce",
@@ -88,7 +88,7 @@ void AddReproduceCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--budget", o->budget,
                   "quick (small families, under 5 minutes) or full (the exhaustive checks)");
   cmd->add_option("--claim", o->claim, "check only the claim with this label");
-  cmd->callback([o] { RunReproduce(*o); });
+  cmd->callback([o] { RunReproduceCommand(*o); });
 }
 
 }  // namespace dpmsr

@@ -15,10 +15,12 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ostream.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/graph_input.h"
+#include "cli/options.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
 #include "model/out_of_memory.h"
@@ -31,7 +33,7 @@
 namespace dpmsr {
 namespace {
 
-struct CliOptions {
+struct RobustnessCommandOptions {
   std::string path;
   std::optional<int> r, s;
   bool profile = false;
@@ -50,6 +52,10 @@ struct CliOptions {
 // small enough that the deadline, now plus the limit in the steady clock's
 // nanoseconds, cannot overflow.
 constexpr double kMaxTimeLimitSeconds = 1e7;
+
+// The largest --r: no graph the decision searches has more than kMaxSat
+// agents, and none of n agents is r-robust for r > ceil(n/2).
+constexpr int kMaxR = (kMaxSat + 1) / 2;
 
 // How often the progress line is printed.
 constexpr auto kProgressPeriod = std::chrono::seconds(2);
@@ -94,7 +100,7 @@ std::string ProofText(const RobustnessProof& p, int n) {
       p.r, p.r, p.r, fmt::join(OneBased(p.seed), ","));
 }
 
-RobustnessOptions MakeOptions(const CliOptions& o) {
+RobustnessOptions MakeOptions(const RobustnessCommandOptions& o) {
   RobustnessOptions ro;
   ro.algorithm = ParseRobustnessAlgorithm(o.algorithm);
   ro.stop_at_signal = true;
@@ -107,7 +113,7 @@ RobustnessOptions MakeOptions(const CliOptions& o) {
 }
 
 // Why an answer is undecided: a received signal, else the time limit.
-std::string Undecided(const CliOptions& o) {
+std::string Undecided(const RobustnessCommandOptions& o) {
   if (const int signal = InterruptSignal(); signal != 0) {
     return fmt::format("undecided, interrupted by {}", SignalName(signal));
   }
@@ -193,7 +199,8 @@ class ProgressReporter {
 };
 
 // Prints the answer for graph `index`; returns whether it is decided.
-bool Decide(const CliOptions& o, const Digraph& g, int index, ProgressReporter& progress) {
+bool Decide(const RobustnessCommandOptions& o, const Digraph& g, int index,
+            ProgressReporter& progress) {
   const Activity activity("deciding robustness");
   auto start = std::chrono::steady_clock::now();
   const int s = o.s.value_or(1);
@@ -231,7 +238,8 @@ bool Decide(const CliOptions& o, const Digraph& g, int index, ProgressReporter& 
 }
 
 // Prints the profile of graph `index`; returns whether it is complete.
-bool Profile(const CliOptions& o, const Digraph& g, int index, ProgressReporter& progress) {
+bool Profile(const RobustnessCommandOptions& o, const Digraph& g, int index,
+             ProgressReporter& progress) {
   const Activity activity("computing the robustness profile");
   auto start = std::chrono::steady_clock::now();
   progress.Begin(index, "proven: nothing yet");
@@ -311,12 +319,10 @@ void Export(const char* flag, const std::string& path, const std::vector<Digraph
   WriteTextFile(path, text_of(graphs[0]), flag);
 }
 
-void Run(const CliOptions& o) {
+void RunRobustnessCommand(const RobustnessCommandOptions& o) {
   if (o.path.empty()) throw InputError("FILE", "give a graph file, or - for stdin");
   if (o.r && o.profile) throw InputError("--profile", "give either --r (and --s) or --profile");
   if (o.s && !o.r) throw InputError("--s", "needs --r");
-  if (o.r && *o.r <= 0) throw InputError("--r", fmt::format("must be >= 1, got {}", *o.r));
-  if (o.s && *o.s <= 0) throw InputError("--s", fmt::format("must be >= 1, got {}", *o.s));
   // (Also refuses nan and inf.)
   if (o.time_limit && !(*o.time_limit > 0 && *o.time_limit <= kMaxTimeLimitSeconds)) {
     throw InputError("--time-limit", fmt::format("must be in (0, {}] seconds, got {}",
@@ -324,9 +330,22 @@ void Run(const CliOptions& o) {
   }
   ParseRobustnessAlgorithm(o.algorithm);
   std::vector<Digraph> graphs = ReadGraphFile(o.input, o.path);
-  for (const Digraph& g : graphs) {
-    if (o.s && *o.s > g.num_agents()) {
-      throw InputError("--s", fmt::format("must be <= n = {}, got {}", g.num_agents(), *o.s));
+  // s counts agents: the decision takes 1 <= s <= n, so an s beyond some
+  // graph is refused before any graph is decided. An r beyond ceil(n/2) is
+  // a question with an answer, no (the two halves are a certificate): a
+  // stream of graphs of several sizes answers its small graphs rather than
+  // stopping at them, and the first is noted.
+  bool noted = false;
+  for (size_t i = 0; i < graphs.size(); ++i) {
+    const int n = graphs[i].num_agents();
+    if (o.s) CheckBounds("--s", *o.s, 1, n, fmt::format("the agents of graph {}", i + 1));
+    if (o.r && !noted && *o.r > (n + 1) / 2 && o.export_lp.empty() && o.export_opb.empty()) {
+      fmt::print(std::cerr,
+                 "warning: --r: {} is above ceil(n/2) = {} for graph {} ({} agents), which is "
+                 "therefore not {}-robust{}\n",
+                 *o.r, (n + 1) / 2, i + 1, n, *o.r,
+                 graphs.size() > 1 ? " (nor is any later graph of fewer than 2r - 1 agents)" : "");
+      noted = true;
     }
   }
   if (!o.export_lp.empty() && !o.export_opb.empty()) {
@@ -371,13 +390,18 @@ void Run(const CliOptions& o) {
 }  // namespace
 
 void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
-  auto o = std::make_shared<CliOptions>();
+  auto o = std::make_shared<RobustnessCommandOptions>();
   o->mode = mode;
   CLI::App* cmd =
       app.add_subcommand("robustness", "Exact (r,s)-robustness: decide, profile, certify");
   cmd->add_option("FILE", o->path, "graph file, or - for standard input");
-  cmd->add_option("--r", o->r, "decide (r,s)-robustness for this r (>= 1)");
-  cmd->add_option("--s", o->s, "with --r: the s to decide (1..n, default 1)");
+  AddBoundedOption(cmd, "--r", &o->r, 1, kMaxR,
+                   "decide (r,s)-robustness for this r, {range} (above ceil(n/2): no)",
+                   fmt::format("no graph robustness searches is more than {}-robust", kMaxR));
+  AddBoundedOption(cmd, "--s", &o->s, 1, kMaxSat,
+                   "with --r: the s to decide, {range} and at most each graph's agents "
+                   "(default 1)",
+                   "the agents of the largest graph robustness searches");
   cmd->add_flag("--profile", o->profile,
                 "largest s for each r = 1..ceil(n/2) and the largest r (default)");
   AddGraphInputOptions(cmd, &o->input, "scenario, edgelist, graph6 or digraph6");
@@ -403,7 +427,7 @@ void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--export-opb", o->export_opb,
                   "with --r: write the question 'two disjoint closed sets?' as a "
                   "pseudo-Boolean problem (OPB) instead; unsatisfiable iff r-robust");
-  cmd->callback([o] { Run(*o); });
+  cmd->callback([o] { RunRobustnessCommand(*o); });
 }
 
 }  // namespace dpmsr

@@ -19,15 +19,18 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/graph_input.h"
+#include "cli/options.h"
 #include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
+#include "model/names.h"
 #include "model/out_of_memory.h"
 #include "model/resource_limits.h"
 #include "model/scenario_json.h"
 #include "model/text_file.h"
 #include "robustness/graph_io.h"
 #include "robustness/robustness.h"
+#include "simulation/progress_line.h"
 #include "verification/verify.h"
 
 namespace dpmsr {
@@ -35,7 +38,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct VerifyCliOptions {
+// The theorems of --theorem: Theorem NecSufSynch and Theorem DelaySuf
+// (with the search of the gap between its two conditions).
+enum class Theorem { kSynchronous, kAsynchronous };
+constexpr NameTable<Theorem, 2> kTheoremNames = {{
+    {"sync", Theorem::kSynchronous},
+    {"async", Theorem::kAsynchronous},
+}};
+
+// The largest --steps and --freeze-steps: an exact run's fractions grow
+// with every step, so its time grows with the square of the steps (the
+// paper's 5-agent example: 1000 steps in 0.3 s, 2000 in 1.2 s on the
+// 2-core machine), and 10^6 steps of one run would take days.
+constexpr int64_t kMaxVerifySteps = 1'000'000;
+
+// The most shards of --shard I/N: nauty's own split (geng's res/mod) takes
+// a C int, and more shards than graphs leave shards empty.
+constexpr int64_t kMaxShards = INT32_MAX;
+
+struct VerifyCommandOptions {
   std::string path;
   std::string theorem;
   std::optional<int> f;
@@ -51,24 +72,27 @@ struct VerifyCliOptions {
 };
 
 struct Shard {
-  long index = 0, count = 1;
+  int64_t index = 0, count = 1;
 };
 
-// "I/N" with 0 <= I < N.
+// "I/N" with 1 <= N <= kMaxShards and 0 <= I < N.
 Shard ParseShard(const std::string& text) {
   Shard s;
   const size_t slash = text.find('/');
   try {
     size_t used = 0;
     if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    s.index = std::stol(text.substr(0, slash), &used);
+    s.index = std::stoll(text.substr(0, slash), &used);
     if (used != slash) throw std::invalid_argument("index");
-    s.count = std::stol(text.substr(slash + 1), &used);
+    s.count = std::stoll(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("count");
   } catch (const std::logic_error&) {
-    throw InputError("--shard", fmt::format("expected I/N, got \"{}\"", text));
+    throw InputError("--shard", fmt::format("expected I/N, got \"{}\"", Excerpt(text)));
   }
-  if (s.count < 1 || s.index < 0 || s.index >= s.count) {
+  if (s.count < 1 || s.count > kMaxShards) {
+    throw InputError("--shard", fmt::format("N must be in [1, {}], got {}", kMaxShards, s.count));
+  }
+  if (s.index < 0 || s.index >= s.count) {
     throw InputError("--shard", fmt::format("need 0 <= I < N, got {}/{}", s.index, s.count));
   }
   return s;
@@ -112,7 +136,7 @@ void CheckGraphSize(const Digraph& graph, const std::string& where, int tau_max)
 
 // The graphs of the input with index = shard.index mod shard.count, parsed
 // (InputError naming the input and the line at fault).
-std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard) {
+std::vector<GraphInput> ReadShard(const VerifyCommandOptions& o, const Shard& shard) {
   const Activity activity(fmt::format("reading the graphs of {}", o.path));
   const std::string text = ReadTextFile(o.path);
   const GraphFormat format = ResolveGraphFormat(o.input, text, o.path);
@@ -125,7 +149,7 @@ std::vector<GraphInput> ReadShard(const VerifyCliOptions& o, const Shard& shard)
     CheckGraphSize(out.back().graph, o.path, o.tau_max);
     return out;
   }
-  long index = 0;
+  int64_t index = 0;
   int line = 0;
   for (std::string_view raw : SplitLines(text)) {
     ++line;
@@ -287,41 +311,26 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
   return summary;
 }
 
-void RunVerify(const VerifyCliOptions& o) {
+void RunVerifyCommand(const VerifyCommandOptions& o) {
   if (!o.summarize.empty()) {
     SummarizeFiles(o.summarize).Print(o.json);
     return;
   }
   if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
-  if (o.theorem != "sync" && o.theorem != "async") {
-    throw InputError("--theorem",
-                     fmt::format("unknown value \"{}\" (known: sync, async)", o.theorem));
-  }
-  const bool async = o.theorem == "async";
-  if (o.tau_max < 1 || o.tau_max > kMaxVerifyTau) {
-    throw OutOfRange("--tau-max", o.tau_max, 1, kMaxVerifyTau,
-                     "each tau reruns every malicious set against every adversary");
-  }
+  const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
   if (!o.f) throw InputError("--f", "missing (required)");
-  if (*o.f < 0) throw InputError("--f", fmt::format("must be >= 0, got {}", *o.f));
-  if (o.steps < 1) throw InputError("--steps", fmt::format("must be >= 1, got {}", o.steps));
-  if (o.freeze_steps < 1) {
-    throw InputError("--freeze-steps", fmt::format("must be >= 1, got {}", o.freeze_steps));
-  }
   if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
   const Shard shard = ParseShard(o.shard);
   const std::vector<GraphInput> inputs = ReadShard(o, shard);
   for (const GraphInput& in : inputs) {
-    if (*o.f + 1 > in.graph.num_agents()) {
+    if (*o.f >= in.graph.num_agents()) {
       throw InputError("--f", fmt::format("f = {} needs at least {} agents; the graph on line {} "
                                           "has {}",
                                           *o.f, *o.f + 1, in.line, in.graph.num_agents()));
     }
   }
   BeginWork(o.mode);
-  const bool progress = isatty(STDERR_FILENO);
-  const auto start = Clock::now();
-  auto last_report = start;
+  ProgressLine progress(isatty(STDERR_FILENO) == 1);
   Summary summary;
   VerifyOptions options;
   options.f = *o.f;
@@ -393,22 +402,20 @@ void RunVerify(const VerifyCliOptions& o) {
     // Whole lines reach the output as each graph ends: a run stopped early
     // keeps every graph it finished, and a failed write stops the run.
     FlushStandardOutput();
-    const auto now = Clock::now();
-    if (progress && now - last_report >= std::chrono::seconds(1)) {
-      last_report = now;
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      fmt::print(std::cerr, "\r{}/{} graphs, {} violations, {:.3g} graphs/s   ", summary.graphs,
-                 inputs.size(), summary.violations, summary.graphs / elapsed);
+    if (progress.Due()) {
+      progress.Draw(fmt::format("{}/{} graphs, {} violations, {:.3g} graphs/s", summary.graphs,
+                                inputs.size(), summary.violations,
+                                summary.graphs / progress.seconds()));
     }
   }
-  if (progress && last_report != start) fmt::print(std::cerr, "\n");
+  progress.Finish();
   summary.Print(o.json);
 }
 
 }  // namespace
 
 void AddVerifyCommand(CLI::App& app, CommandMode mode) {
-  auto o = std::make_shared<VerifyCliOptions>();
+  auto o = std::make_shared<VerifyCommandOptions>();
   o->mode = mode;
   CLI::App* cmd = app.add_subcommand(
       "verify",
@@ -418,24 +425,32 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--theorem", o->theorem,
                   "sync: Theorem NecSufSynch; async: Theorem DelaySuf and the search of the gap "
                   "(required)");
-  cmd->add_option("--f", o->f, "trimming parameter f (>= 0, required)");
+  AddBoundedOption(cmd, "--f", &o->f, 0, kMaxSat - 1,
+                   "trimming parameter f, {range} and below every graph's agents (required)",
+                   "below the agents of the largest graph verify decides");
   AddGraphInputOptions(cmd, &o->input, "graph6, digraph6 or edgelist");
-  cmd->add_option("--steps", o->steps,
-                  "step cap of the runs that must agree; they stop at agreement (default 3000)");
-  cmd->add_option("--freeze-steps", o->freeze_steps,
-                  "length of the necessity and gap-attack runs, whose groups must stay frozen "
-                  "(default 400)");
-  cmd->add_option("--tau-max", o->tau_max,
-                  "async: every delay bound tau = 1..this (default 3, at most 100)");
+  AddBoundedOption(cmd, "--steps", &o->steps, 1, kMaxVerifySteps,
+                   "step cap of the runs that must agree, {range}; they stop at agreement "
+                   "(default 3000)",
+                   "an exact run's time grows with the square of its steps");
+  AddBoundedOption(cmd, "--freeze-steps", &o->freeze_steps, 1, kMaxVerifySteps,
+                   "length of the necessity and gap-attack runs, whose groups must stay frozen, "
+                   "{range} (default 400)",
+                   "an exact run's time grows with the square of its steps");
+  AddBoundedOption(cmd, "--tau-max", &o->tau_max, 1, kMaxVerifyTau,
+                   "async: every delay bound tau = 1..this, {range} (default 3)",
+                   "each tau reruns every malicious set against every adversary");
   cmd->add_option("--shard", o->shard,
-                  "I/N: only the graphs with index = I mod N, 0-based (default 0/1)");
+                  fmt::format("I/N: only the graphs with index = I mod N, 0-based, N in 1..{} "
+                              "(default 0/1)",
+                              kMaxShards));
   cmd->add_option("--counterexamples", o->counterexamples,
                   "folder for the frozen attacks of violations and gap findings (default: .)");
   cmd->add_flag("--json", o->json, "one JSON line per graph and a summary line");
   cmd->add_option("--summarize", o->summarize,
                   "print the summary of the per-graph lines of these --json outputs")
       ->expected(1, -1);
-  cmd->callback([o] { RunVerify(*o); });
+  cmd->callback([o] { RunVerifyCommand(*o); });
 }
 
 }  // namespace dpmsr

@@ -16,8 +16,9 @@
 // a family splits over processes; --summarize reads the per-graph lines of
 // any number of shard outputs and prints the summary of one run over them.
 // A progress line on a terminal. Bad input (a malformed graph line, named
-// by its number; --shard outside 0 <= I < N; f too large for a graph; an
-// unknown theorem) throws InputError: exit 2.
+// by its number; --shard outside 0 <= I < N <= 2^31 - 1; f too large for a
+// graph; an option outside its bounds, docs/scenario-format.md; an unknown
+// theorem) throws InputError: exit 2.
 #ifndef DPMSR_CLI_VERIFY_COMMAND_H_
 #define DPMSR_CLI_VERIFY_COMMAND_H_
 

@@ -140,6 +140,15 @@ TEST(AttackCliTest, AsynchronousTwoFacedAttackOnAScenario) {
   EXPECT_EQ(j["inside_safety_interval"], true);
 }
 
+// --malicious reads the agent lists of `simulate --agents`: numbers and
+// ranges, in any order.
+TEST(AttackCliTest, MaliciousTakesRanges) {
+  const nlohmann::json j = Attack({K(7), "--format", "edgelist", "--f", "3", "--strategy",
+                                   "constant", "--malicious", "6,1-2", "--steps", "3"});
+  EXPECT_EQ(j["malicious"], nlohmann::json::array({1, 2, 6}));
+  EXPECT_EQ(j["chosen_by"], "given");
+}
+
 TEST(AttackCliTest, BadInputNamesTheOption) {
   const std::string k5 = K(5);
   ExpectError({k5, "--format", "edgelist", "--f", "1", "--strategy", "sneaky"}, "--strategy");
@@ -151,6 +160,9 @@ TEST(AttackCliTest, BadInputNamesTheOption) {
       "--malicious");
   ExpectError(
       {k5, "--format", "edgelist", "--f", "1", "--strategy", "constant", "--malicious", "1,2"},
+      "--malicious");
+  ExpectError(
+      {k5, "--format", "edgelist", "--f", "2", "--strategy", "constant", "--malicious", "1-2,2"},
       "--malicious");
   ExpectError(
       {k5, "--format", "edgelist", "--f", "1", "--strategy", "worst-case", "--horizon", "17"},

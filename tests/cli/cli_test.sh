@@ -68,7 +68,7 @@ expect_error "unknown --example" 2 "error: --example: unknown example \"no-such-
 
 # --- --decimal 0
 run simulate --example paper-sync-dpmsr --decimal 0 --csv -
-expect_error "--decimal 0" 2 "error: --decimal: 0 is outside [1, 1000]"
+expect_error "--decimal 0" 2 "error: --decimal: must be in [1, 1000], got 0"
 if [ -s "$work/out" ]; then fail "--decimal 0: wrote a CSV anyway"; fi
 
 # --- options CLI11 itself refuses: exit 2, "error: ", the option named

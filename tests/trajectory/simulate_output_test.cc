@@ -241,8 +241,10 @@ void ExpectRefused(std::vector<std::string> args, const std::string& option,
 
 TEST(SimulateOutputTest, BadOptionsAreRefusedNamingThem) {
   const std::string csv = testing::TempDir() + "refused.csv";
-  ExpectRefused({"--csv", csv, "--every", "0"}, "--every", "must be >= 1, got 0");
-  ExpectRefused({"--csv", csv, "--every", "-3"}, "--every", "must be >= 1, got -3");
+  ExpectRefused({"--csv", csv, "--every", "0"}, "--every",
+                "must be in [1, 4611686018427387904], got 0");
+  ExpectRefused({"--csv", csv, "--every", "-3"}, "--every",
+                "must be in [1, 4611686018427387904], got -3");
   ExpectRefused({"--every", "2"}, "--every", "needs --csv or --hdf5");
   ExpectRefused({"--agents", "2"}, "--agents", "needs --csv or --hdf5");
   ExpectRefused({"--csv", csv, "--agents", "0"}, "--agents", "agent 0 (in \"0\") is outside 1..5");
