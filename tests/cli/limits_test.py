@@ -125,9 +125,9 @@ expect("steps * n above 2^62", ["simulate", scenario("steps-above"), "--steps",
 
 # --- --decimal: 1..1000 digits.
 expect("--decimal 2000000000", ["simulate", scenario("decimal"), "--decimal", "2000000000"], 2,
-       "error: --decimal: 2000000000 is outside [1, 1000]")
+       "error: --decimal: must be in [1, 1000], got 2000000000")
 expect("--decimal 1001", ["simulate", scenario("decimal"), "--decimal", "1001"], 2,
-       "error: --decimal: 1001 is outside [1, 1000]")
+       "error: --decimal: must be in [1, 1000], got 1001")
 expect("--decimal 1000", ["simulate", scenario("decimal"), "--decimal", "1000", "--csv", "-"],
        0, "outcome")
 
@@ -150,9 +150,9 @@ with open(fig1, "w") as f:
 attack = ["attack", fig1, "--format", "edgelist", "--f", "1", "--strategy", "constant",
           "--async", "--tau"]
 expect("attack --tau 10^9", attack + ["1000000000"], 2,
-       "error: --tau: 1000000000 is outside [1, 10000000]")
+       "error: --tau: must be in [1, 10000000], got 1000000000")
 expect("attack --tau 10^7 + 1", attack + ["10000001"], 2,
-       "error: --tau: 10000001 is outside [1, 10000000]")
+       "error: --tau: must be in [1, 10000000], got 10000001")
 expect("attack --tau 10^7", attack + ["10000000"], 2,
        "error: --tau: 5 agents, 13 edges and tau = 10000000 on the exact engine need about 2.4 GB")
 
@@ -169,8 +169,8 @@ with open(k4, "w") as f:
     f.write("C~\n")
 verify = ["verify", k4, "--theorem", "async", "--f", "1", "--tau-max"]
 expect("verify --tau-max 2000000000", verify + ["2000000000"], 2,
-       "error: --tau-max: 2000000000 is outside [1, 100]")
-expect("verify --tau-max 101", verify + ["101"], 2, "error: --tau-max: 101 is outside [1, 100]")
+       "error: --tau-max: must be in [1, 100], got 2000000000")
+expect("verify --tau-max 101", verify + ["101"], 2, "error: --tau-max: must be in [1, 100], got 101")
 
 # --- verify: a graph beyond 16384 agents is refused as it is read, naming
 # its line, before the graphs ahead of it run. graph6 of n = 16385 without
@@ -183,6 +183,122 @@ with open(big, "w") as f:
             "?" * -(-(n * (n - 1) // 2) // 6) + "\n")
 expect("verify oversized graph", ["verify", big, "--theorem", "sync", "--f", "1"], 2,
        f"error: {big}:2: 16385 agents is outside [2, 16384]")
+
+# --- simulate --every: 1..2^62, the most steps of a run (a larger N
+# writes only k = 0 and the last step, as 2^62 does).
+every_csv = os.path.join(work, "every.csv")
+expect("simulate --every 2^62", ["simulate", scenario("every"), "--csv", every_csv, "--every",
+                                 str(2**62)], 0, "outcome")
+expect("simulate --every 2^62 + 1", ["simulate", scenario("every"), "--csv", every_csv,
+                                     "--every", str(2**62 + 1)], 2,
+       f"error: --every: must be in [1, {2**62}], got {2**62 + 1}")
+expect("simulate --every 2^64", ["simulate", scenario("every"), "--csv", every_csv, "--every",
+                                 str(2**64)], 2,
+       f"error: --every: must be in [1, {2**62}], got {2**64}")
+
+# --- updates.period: any int64 >= 1. The fast engine adds the period to k
+# only below 2^31 (k + period <= 2^62 + 2^31 cannot overflow); beyond, the
+# agent's update times are computed as k = offset + m * period by
+# division. Agent 2 updates at k = 0 and never again: with tau = 3 and 3
+# steps its effective delay reaches 3.
+for engine in ("exact", "fast"):
+    expect(f"updates.period 2^63 - 1 ({engine})",
+           ["simulate", scenario("period-max", steps=3, tau=3,
+                                 updates={"2": {"period": 2**63 - 1, "offset": 2**63 - 2}}),
+            "--engine", engine], 0, "outcome")
+expect("updates.period 2^63", ["simulate", scenario("period-above", steps=3, tau=3,
+                                                    updates={"2": {"period": 2**63}})], 2,
+       f"error: updates.2.period: expected an integer, got {2**63}")
+
+# --- robustness --r: 1..8192 = ceil(16384 / 2), the largest graph the
+# decision searches having 16384 agents. Above ceil(n/2) of a graph the
+# answer is no, with a warning (a stream of graphs of several sizes
+# answers its small graphs rather than stopping). --s: 1..16384, and at most
+# each graph's agents (the decision's contract), refused before any graph
+# is decided.
+robust = ["robustness", fig1, "--format", "edgelist"]
+expect("robustness --r 8192", robust + ["--r", "8192"], 0,
+       "warning: --r: 8192 is above ceil(n/2) = 3 for graph 1 (5 agents), which is therefore "
+       "not 8192-robust")
+expect("robustness --r 8193", robust + ["--r", "8193"], 2,
+       "error: --r: must be in [1, 8192], got 8193")
+expect("robustness --r 2^63 - 1", robust + ["--r", str(2**63 - 1)], 2,
+       f"error: --r: must be in [1, 8192], got {2**63 - 1}")
+expect("robustness --s 5 of 5 agents", robust + ["--r", "1", "--s", "5"], 0, "")
+expect("robustness --s 6 of 5 agents", robust + ["--r", "1", "--s", "6"], 2,
+       "error: --s: must be in [1, 5], got 6 (the agents of graph 1)")
+expect("robustness --s 16384", robust + ["--r", "1", "--s", "16384"], 2,
+       "error: --s: must be in [1, 5], got 16384 (the agents of graph 1)")
+expect("robustness --s 16385", robust + ["--r", "1", "--s", "16385"], 2,
+       "error: --s: must be in [1, 16384], got 16385")
+
+# --- graph: --agents 1..10000, --f 1..1428 (7f agents), --seed 0..2^64 - 1
+# (CLI11 alone reads -1 and 2^64 as 2^64 - 1); and the construction's
+# edges, 48 bytes each, within memory: the complete graph on 10^4 agents
+# has 99990000 edges (4.8 GB), the proposition's graph of f = 1428 has
+# 7 * 1428 * 5711 = 57087156 edges (2.74 GB).
+expect("graph --agents 10000", ["graph", "--construction", "kin", "--agents", "10000", "--k",
+                                "1"], 0, "")
+expect("graph --agents 10001", ["graph", "--construction", "kin", "--agents", "10001", "--k",
+                                "1"], 2, "error: --agents: must be in [1, 10000], got 10001")
+expect("graph complete 10000 agents", ["graph", "--construction", "complete", "--agents",
+                                       "10000"], 2,
+       "error: --agents: the complete construction's 99990000 edges need about 4.8 GB")
+expect("graph --f 1428", ["graph", "--construction", "proposition", "--f", "1428"], 2,
+       "error: --f: the proposition construction's 57087156 edges need about 2.74 GB")
+expect("graph --f 1429", ["graph", "--construction", "proposition", "--f", "1429"], 2,
+       "error: --f: must be in [1, 1428], got 1429 (7f agents)")
+kin = ["graph", "--construction", "kin", "--agents", "5", "--k", "1", "--seed"]
+expect("graph --seed 2^64 - 1", kin + [str(2**64 - 1)], 0, "")
+expect("graph --seed 2^64", kin + [str(2**64)], 2,
+       f"error: --seed: must be in [0, {2**64 - 1}], got {2**64}")
+expect("graph --seed -1", kin + ["-1"], 2, f"error: --seed: must be in [0, {2**64 - 1}], got -1")
+
+# --- attack: --f below the graph's agents, --horizon 1..16, --steps
+# 0..2^62 / n, --seed 0..2^64 - 1.
+bare = ["attack", fig1, "--format", "edgelist"]
+expect("attack --f 4 of 5 agents", bare + ["--f", "4", "--strategy", "constant", "--steps", "2"],
+       0, "")
+expect("attack --f 5 of 5 agents", bare + ["--f", "5", "--strategy", "constant"], 2,
+       "error: --f: must be in [0, 4], got 5 (below the graph's agents)")
+worst = bare + ["--f", "1", "--strategy", "worst-case", "--malicious", "1", "--steps", "0",
+                "--horizon"]
+expect("attack --horizon 16", worst + ["16"], 0, "")
+expect("attack --horizon 17", worst + ["17"], 2, "error: --horizon: must be in [1, 16], got 17")
+steps = bare + ["--f", "1", "--strategy", "constant", "--steps"]
+expect("attack --steps 2^62 / 5", steps + ["922337203685477580"], 2,
+       "error: --steps: the positions of 922337203685477580 steps of up to 5 malicious agents")
+expect("attack --steps 2^62 / 5 + 1", steps + ["922337203685477581"], 2,
+       "error: --steps: must be in [0, 922337203685477580], got 922337203685477581 (2^62 "
+       "agent-steps over 5 agents)")
+seed = bare + ["--f", "1", "--strategy", "random", "--steps", "2", "--seed"]
+expect("attack --seed 2^64 - 1", seed + [str(2**64 - 1)], 0, "")
+expect("attack --seed 2^64", seed + [str(2**64)], 2,
+       f"error: --seed: must be in [0, {2**64 - 1}], got {2**64}")
+
+# --- verify: --steps and --freeze-steps 1..10^6 (an exact run's time grows
+# with the square of its steps: days at 10^6); --f 0..16383, below every
+# graph's agents; --shard I/N with N in 1..2^31 - 1. K4 is (2,2)-robust:
+# its runs agree within a few steps, and it has no frozen runs.
+sync = ["verify", k4, "--theorem", "sync"]
+expect("verify --steps 10^6", sync + ["--f", "0", "--steps", "1000000"], 0, "")
+expect("verify --steps 10^6 + 1", sync + ["--f", "1", "--steps", "1000001"], 2,
+       "error: --steps: must be in [1, 1000000], got 1000001")
+expect("verify --steps 2^63 - 1", sync + ["--f", "1", "--steps", str(2**63 - 1)], 2,
+       f"error: --steps: must be in [1, 1000000], got {2**63 - 1}")
+expect("verify --freeze-steps 10^6", sync + ["--f", "0", "--freeze-steps", "1000000"], 0, "")
+expect("verify --freeze-steps 10^6 + 1", sync + ["--f", "1", "--freeze-steps", "1000001"], 2,
+       "error: --freeze-steps: must be in [1, 1000000], got 1000001")
+expect("verify --f 16383", sync + ["--f", "16383"], 2,
+       "error: --f: f = 16383 needs at least 16384 agents; the graph on line 1 has 4")
+expect("verify --f 16384", sync + ["--f", "16384"], 2,
+       "error: --f: must be in [0, 16383], got 16384")
+# Shard 1 of 2^31 - 1 holds no graph of the one-graph input.
+expect("verify --shard 1/2^31 - 1", sync + ["--f", "1", "--shard", f"1/{2**31 - 1}"], 0, "")
+expect("verify --shard 0/2^31", sync + ["--f", "1", "--shard", f"0/{2**31}"], 2,
+       f"error: --shard: N must be in [1, {2**31 - 1}], got {2**31}")
+expect("verify --shard 0/2^63 - 1", sync + ["--f", "1", "--shard", f"0/{2**63 - 1}"], 2,
+       f"error: --shard: N must be in [1, {2**31 - 1}], got {2**63 - 1}")
 
 shutil.rmtree(work)
 if failures:
