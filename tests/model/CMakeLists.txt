@@ -7,6 +7,8 @@ dpmsr_add_test(NAME scenario_json_test
                SOURCES scenario_json_test.cc scenario_reader_errors_test.cc
                        scenario_validation_test.cc
                LABEL unit LIBS dpmsr::model dpmsr::test_support GTest::gmock)
+# The name tables of the format's enums (model/names.h).
+dpmsr_add_test(NAME names_test SOURCES names_test.cc LABEL unit LIBS dpmsr::model)
 dpmsr_add_test(NAME random_test SOURCES random_test.cc LABEL unit LIBS dpmsr::model)
 dpmsr_add_test(NAME graph_generator_test SOURCES graph_generator_test.cc LABEL unit LIBS dpmsr::model)
 # Writing files whole (model/text_file.h): temporary and rename, modes,
