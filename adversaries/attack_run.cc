@@ -26,8 +26,8 @@ MaliciousAgent ScriptedAgent(int agent, std::vector<Rational> positions,
   return m;
 }
 
-// The scenario the engine runs: every malicious agent scripted (at its x0,
-// never used: the adversaries give every position).
+}  // namespace
+
 Scenario Scripted(Scenario s) {
   for (MaliciousAgent& m : s.malicious) {
     const Rational x0 = s.x0[m.agent];
@@ -72,8 +72,6 @@ std::vector<std::unique_ptr<Adversary>> MakeAdversaries(const Scenario& s) {
   if (!worst_case.empty()) out.push_back(std::make_unique<WorstCaseAdversary>(s, worst_case));
   return out;
 }
-
-}  // namespace
 
 std::string StrategyName(MaliciousAgent::Strategy strategy) {
   return std::string(NameOf(kStrategyNames, strategy));

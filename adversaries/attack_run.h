@@ -22,6 +22,17 @@ namespace dpmsr {
 // "positions", "constant", ..., the names of the scenario format.
 std::string StrategyName(MaliciousAgent::Strategy strategy);
 
+// The scenario an engine of an attack runs: every malicious agent scripted
+// at its x0 (never used: the adversaries give every position), with its
+// omissions.
+Scenario Scripted(Scenario scenario);
+
+// The adversaries of `scenario`, in the order AttackRun calls them: one per
+// malicious agent, except that every "worst-case" agent is moved by one
+// colluding search (adversaries/worst_case.h), which comes last so that it
+// sees the others' choices.
+std::vector<std::unique_ptr<Adversary>> MakeAdversaries(const Scenario& scenario);
+
 class AttackRun {
  public:
   // Validates the scenario (InputError naming the field) and builds its

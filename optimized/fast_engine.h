@@ -77,6 +77,13 @@ class FastEngine {
   // value is not finite (see the file comment).
   void Step();
 
+  // Replaces the script of malicious index m (into scenario().malicious):
+  // from the next Step() on, the agent moves to x-hat_m = x_hat at every
+  // step until the next call. For adversaries that choose each move from
+  // the double state; the forward error bound of the run stays valid only
+  // when x_hat is the exact value meant.
+  void SetMaliciousTarget(int m, double x_hat) { targets_[m].assign(1, x_hat); }
+
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
   double position(int i) const { return position_hat(i, k_) + delta_[i]; }
   double velocity(int i) const { return velocity_[i]; }

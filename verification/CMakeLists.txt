@@ -2,6 +2,6 @@
 # (docs/verification.md): each graph's class decided exactly, then the
 # checks its class implies, against the adversary library.
 dpmsr_add_library(NAME verification LAYER studies
-  SOURCES verify.cc
+  SOURCES verify.cc certified.cc
   PUBLIC dpmsr::model
-  PRIVATE dpmsr::adversaries dpmsr::reference dpmsr::robustness fmt::fmt)
+  PRIVATE dpmsr::adversaries dpmsr::optimized dpmsr::reference dpmsr::robustness fmt::fmt)

@@ -14,6 +14,7 @@
 #include "model/input_error.h"
 #include "reference/safety_interval.h"
 #include "robustness/robustness.h"
+#include "verification/certified.h"
 
 namespace dpmsr {
 namespace {
@@ -96,6 +97,7 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
   AttackRun run(attack.scenario);
   verdict.checked = {"necessity"};
   verdict.checks = 1;
+  verdict.runs_exact = 1;
   const RobustnessPair& c = attack.certificate;
   const std::string moved = GroupsMove(run, c, attack.a, attack.b, o.freeze_steps);
   if (!moved.empty()) {
@@ -106,11 +108,18 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
   }
 }
 
-// Runs `s` under the sufficiency checks; on a failure records the violation
-// and returns false.
-bool Sufficient(Scenario s, const std::string& what, int64_t cap, GraphVerdict& verdict) {
-  AttackRun run(std::move(s));
+// Runs `s` under the sufficiency checks, certified in doubles when
+// `arithmetic` says so and the filter decides it, else exactly; on a
+// failure records the violation and returns false.
+bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic arithmetic,
+                GraphVerdict& verdict) {
   ++verdict.checks;
+  if (arithmetic == Arithmetic::kCertified && RunCertified(s, cap).decided) {
+    ++verdict.runs_in_doubles;
+    return true;
+  }
+  ++verdict.runs_exact;
+  AttackRun run(std::move(s));
   const std::string failure = RunSufficiency(run, cap);
   if (failure.empty()) return true;
   verdict.holds = false;
@@ -145,6 +154,7 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
     AttackRun run(attack->scenario);
     verdict.checked = {"gap attack"};
     verdict.checks = 1;
+    verdict.runs_exact = 1;
     const std::string moved = GroupsMove(run, c, attack->a, attack->b, o.freeze_steps);
     if (!moved.empty()) {
       // The construction's induction failed: a defect of the construction
@@ -170,6 +180,7 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
       SetMalicious(s, set, AdversarialTiming());
       AttackRun run(s);
       ++verdict.checks;
+      ++verdict.runs_exact;
       bool unagreed = false;
       const std::string failure = RunSufficiency(run, o.max_steps, &unagreed);
       const std::string how = AdversarialTimingName(tau, set);
@@ -214,9 +225,17 @@ GraphClass Classify(const Digraph& g, int f) {
   return GraphClass::kSyncRobustOnly;
 }
 
-AgreementRun RunToAgreement(Scenario scenario, int64_t cap) {
-  AttackRun run(std::move(scenario));
+AgreementRun RunToAgreement(Scenario scenario, int64_t cap, Arithmetic arithmetic) {
   AgreementRun result;
+  if (arithmetic == Arithmetic::kCertified) {
+    const CertifiedRun certified = RunCertified(scenario, cap);
+    if (certified.decided) {
+      result.steps = certified.steps;
+      result.in_doubles = true;
+      return result;
+    }
+  }
+  AttackRun run(std::move(scenario));
   result.failure = RunSufficiency(run, cap);
   result.steps = run.engine().k();
   if (!result.failure.empty()) result.counterexample = run.Frozen();
@@ -299,7 +318,7 @@ GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& o) {
       SetMalicious(s, set, adversary.strategy);
       if (!Sufficient(std::move(s),
                       fmt::format("{}, malicious {}", adversary.name, AgentsText(set)), o.max_steps,
-                      verdict)) {
+                      o.arithmetic, verdict)) {
         return verdict;
       }
     }
@@ -340,7 +359,7 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
           if (!Sufficient(std::move(s),
                           fmt::format("{}, {} schedule, tau = {}, malicious {}", adversary.name,
                                       schedule.name, tau, AgentsText(set)),
-                          o.max_steps, verdict)) {
+                          o.max_steps, o.arithmetic, verdict)) {
             return verdict;
           }
         }
@@ -348,7 +367,8 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
       Scenario s = base;
       s.tau = tau;
       SetMalicious(s, set, AdversarialTiming());
-      if (!Sufficient(std::move(s), AdversarialTimingName(tau, set), o.max_steps, verdict)) {
+      if (!Sufficient(std::move(s), AdversarialTimingName(tau, set), o.max_steps, o.arithmetic,
+                      verdict)) {
         return verdict;
       }
     }

@@ -59,8 +59,14 @@ std::string GraphClassName(GraphClass c, int f);
 // (2f+1)-robust.
 GraphClass Classify(const Digraph& g, int f);
 
+// How the runs that must agree are decided: certified in doubles with an
+// exact rerun of each run the filter leaves undecided
+// (verification/certified.h), or exact from the first step.
+enum class Arithmetic { kCertified, kExact };
+
 struct VerifyOptions {
   int f = 1;
+  Arithmetic arithmetic = Arithmetic::kCertified;
   // Cap of the runs that must agree (they stop at agreement, so a large cap
   // costs only where agreement is slow).
   int64_t max_steps = 3000;
@@ -119,6 +125,11 @@ struct GraphVerdict {
   GraphClass graph_class = GraphClass::kNeither;
   std::vector<std::string> checked;  // what was checked, for a report
   int checks = 0;                    // runs made
+  // Of the runs made: decided in doubles (certified), and run exactly
+  // (the freeze runs, the adversarial timing, the runs the filter left
+  // undecided and, with Arithmetic::kExact, every run).
+  int runs_in_doubles = 0;
+  int runs_exact = 0;
   bool holds = true;
   std::string violation;                   // empty when holds
   std::optional<Scenario> counterexample;  // the frozen run of the violation
@@ -131,13 +142,18 @@ struct GraphVerdict {
 // the normal agents agree or `cap` steps have passed. `failure` is the
 // first check that failed, or "no agreement to V(1)/64 within CAP steps",
 // or empty when the run agreed with every check holding; `counterexample`
-// is the frozen run when it failed.
+// is the frozen run when it failed. With Arithmetic::kCertified the run is
+// first certified in doubles (verification/certified.h; `in_doubles` when
+// that decided it, `steps` then the certified run's, which may pass the
+// exact run's first agreed step) and else run exactly.
 struct AgreementRun {
   std::string failure;
   int64_t steps = 0;
   std::optional<Scenario> counterexample;
+  bool in_doubles = false;
 };
-AgreementRun RunToAgreement(Scenario scenario, int64_t cap);
+AgreementRun RunToAgreement(Scenario scenario, int64_t cap,
+                            Arithmetic arithmetic = Arithmetic::kExact);
 
 // The checks above on g (Theorem `NecSufSynch`, f-total).
 GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& options);

@@ -1,0 +1,209 @@
+// Certified runs (verification/certified.h): the trimming decision from
+// bounded doubles against step 2 of DP-MSR on the exact values
+// (reference/trimming.h, the definition), by hand, on seeded random
+// near-ties, and with a bound too small, which must give a wrong decision
+// (so the agreement of the decision with the exact one is a check that can
+// fail); a run whose trimming has a near tie that the filter cannot decide
+// (two agents whose states stay equal) going to the exact path; and the
+// counts of runs decided in doubles and exactly on a whole graph, with the
+// verdicts of both arithmetics equal.
+#include "verification/certified.h"
+
+#include <cmath>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "model/rational.h"
+#include "reference/trimming.h"
+#include "robustness/constructions.h"
+#include "verification/verify.h"
+
+namespace dpmsr {
+namespace {
+
+// The exact decision: the agents IgnoredByDpMsr drops from the exact values.
+std::vector<int> ExactIgnored(const Rational& own, const std::vector<int>& agents,
+                              const std::vector<Rational>& values, int trim) {
+  std::vector<Rational> relative;
+  for (const Rational& v : values) relative.push_back(v - own);
+  const std::vector<bool> ignored =
+      IgnoredByDpMsr<Rational>(std::span<const Rational>(relative), trim);
+  std::vector<int> out;
+  for (size_t q = 0; q < agents.size(); ++q) {
+    if (ignored[q]) out.push_back(agents[q]);
+  }
+  return out;
+}
+
+TEST(CertainIgnoredTest, ExactValuesDecideAsStepTwoByHand) {
+  // own 0: above 2 and 3 (drop the larger, agent 3), below -1 (agent 2).
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 2.0, 0}, {2, -1.0, 0}, {3, 3.0, 0}}, 1),
+            (std::vector<int>{2, 3}));
+  // An exact tie between neighbours: the smaller number goes first.
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 1.0, 0}, {2, 1.0, 0}}, 1), (std::vector<int>{1}));
+  // An exact zero is on both sides and dropped once.
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 0.0, 0}}, 1), (std::vector<int>{1}));
+  // Fewer than f above: all of them.
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 1.0, 0}, {2, 2.0, 0}}, 2), (std::vector<int>{1, 2}));
+}
+
+TEST(CertainIgnoredTest, SeparatedValuesAreDecidedNearTiesAreNot) {
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0, 1e-12}, {2, 1.5, 1e-12}}, 1), (std::vector<int>{2}));
+  // The two largest within their bounds: which one is dropped is open.
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0, 1e-12}, {2, 1.0 + 1e-13, 1e-12}}, 1), std::nullopt);
+  // A sign within the bounds.
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 5e-13, 0}}, 1), std::nullopt);
+  // Equal doubles that are not exact: a near tie, not the tie rule.
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 1.0, 1e-15}, {2, 1.0, 1e-15}}, 1), std::nullopt);
+  // A decision only the kept order needs: the third value is far from the
+  // second, and the two near ones are both dropped.
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, 2.0, 1e-12}, {2, 2.0, 1e-12}, {3, 1.0, 0}}, 2),
+            (std::vector<int>{1, 2}));
+}
+
+// b = 1 + 2^-60 is 1.0 in double; with its true bound the decision is
+// open, with bound 0 the filter believes in a tie that the tie rule gives
+// to agent 1, while the exact values drop agent 2.
+TEST(CertainIgnoredTest, ABoundTooSmallGivesAWrongDecision) {
+  const Rational a(1), b = Rational(1) + Rational(1, 1L << 60);
+  const std::vector<int> exact = ExactIgnored(0, {1, 2}, {a, b}, 1);
+  ASSERT_EQ(exact, (std::vector<int>{2}));
+  const double error_b = ToDouble(b - FromDouble(ToDouble(b)));
+  EXPECT_EQ(CertainIgnored(0, 0, {{1, ToDouble(a), 0}, {2, ToDouble(b), error_b}}, 1),
+            std::nullopt);
+  const std::optional<std::vector<int>> wrong =
+      CertainIgnored(0, 0, {{1, ToDouble(a), 0}, {2, ToDouble(b), 0}}, 1);
+  ASSERT_TRUE(wrong);
+  EXPECT_NE(*wrong, exact);
+}
+
+// Seeded random exact values on fine grids around a few centres (many
+// near ties, many equal doubles of different exact values), rounded to
+// doubles moved by up to 3e-14 with their true bounds: every decided case
+// is the exact decision.
+TEST(CertainIgnoredTest, RandomNearTiesAreUndecidedOrExact) {
+  std::mt19937_64 random(20261223);
+  int decided = 0, open = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int m = 1 + static_cast<int>(random() % 6);
+    const int trim = static_cast<int>(random() % 3);
+    auto value = [&] {
+      // centre in {-1, 0, 1}, offsets multiples of 3^-30 (about 5e-15) and
+      // of 3^-38 (about 7e-19, below the doubles' spacing near 1)
+      const long centre = static_cast<long>(random() % 3) - 1;
+      const long coarse = static_cast<long>(random() % 41) - 20;
+      const long fine = static_cast<long>(random() % 41) - 20;
+      return Rational(centre) + Rational(coarse, 205891132094649L) +
+             Rational(fine, 1350851717672992089L);
+    };
+    const Rational own = value();
+    std::vector<int> agents;
+    std::vector<Rational> values;
+    std::vector<BoundedSample> samples;
+    // A double within a few 1e-14 of x, as an engine's accumulated error
+    // leaves it (so doubles need not keep the exact values' order), with
+    // its true bound |double - x| and, for half of them, a random extra.
+    auto sample = [&](int agent, const Rational& x) {
+      const double error = 1e-15 * (static_cast<double>(random() % 61) - 30);
+      const double d = ToDouble(x) + error;
+      const Rational e = FromDouble(d) - x;
+      return BoundedSample{agent, d,
+                           ToDouble(e < 0 ? Rational(-e) : e) * (1 + 0x1p-40) +
+                               (random() % 2 ? 1e-14 * static_cast<double>(random() % 10) : 0.0)};
+    };
+    for (int q = 0; q < m; ++q) {
+      agents.push_back(q);
+      values.push_back(value());
+      samples.push_back(sample(q, values.back()));
+    }
+    const BoundedSample self = sample(-1, own);
+    const std::optional<std::vector<int>> got =
+        CertainIgnored(self.value, self.error, samples, trim);
+    if (!got) {
+      ++open;
+      continue;
+    }
+    ++decided;
+    ASSERT_EQ(*got, ExactIgnored(own, agents, values, trim)) << "trial " << trial;
+  }
+  // Both kinds occur, so the comparison is exercised.
+  EXPECT_GT(decided, 1000);
+  EXPECT_GT(open, 1000);
+}
+
+// K4 with agent 4 malicious at 0 and agents 2 and 3 both at 8: the two
+// keep the same neighbours and stay equal for ever, so agent 1 ranks two
+// equal doubles known only within the bound from k = 1 on, a near tie the
+// filter cannot decide: the run goes to the exact path, which decides it.
+// With agent 3 at 9 instead the same run is decided in doubles.
+Scenario K4Run(const Rational& x3) {
+  Scenario s;
+  s.graph = CompleteGraph(4);
+  s.T = Rational(3, 10);
+  s.alpha = Rational(367, 100);
+  s.f = 1;
+  s.steps = 3000;
+  s.x0 = {Rational(1, 2), Rational(8), x3, Rational(0)};
+  s.v0.assign(4, Rational(0));
+  s.delta.assign(4, Rational(0));
+  s.updates.assign(4, UpdateSchedule{});
+  MaliciousAgent m;
+  m.agent = 3;
+  m.strategy = MaliciousAgent::Strategy::kConstant;
+  m.value = Rational(0);
+  s.malicious = {m};
+  return s;
+}
+
+TEST(CertifiedRunTest, ANearTieInTheTrimmingGoesToTheExactPath) {
+  const CertifiedRun tie = RunCertified(K4Run(Rational(8)), 3000);
+  EXPECT_FALSE(tie.decided);
+  EXPECT_NE(tie.undecided.find("near tie"), std::string::npos) << tie.undecided;
+  const AgreementRun run = RunToAgreement(K4Run(Rational(8)), 3000, Arithmetic::kCertified);
+  EXPECT_FALSE(run.in_doubles);
+  EXPECT_EQ(run.failure, "");
+  EXPECT_EQ(run.steps, RunToAgreement(K4Run(Rational(8)), 3000).steps);
+
+  const CertifiedRun apart = RunCertified(K4Run(Rational(9)), 3000);
+  EXPECT_TRUE(apart.decided) << apart.undecided;
+  EXPECT_TRUE(RunToAgreement(K4Run(Rational(9)), 3000, Arithmetic::kCertified).in_doubles);
+  EXPECT_EQ(RunToAgreement(K4Run(Rational(9)), 3000).failure, "");
+}
+
+TEST(CertifiedRunTest, VerifyCountsTheRunsOfBothArithmeticsWithTheSameVerdicts) {
+  VerifyOptions certified, exact;
+  exact.arithmetic = Arithmetic::kExact;
+  for (const Digraph& g : {CompleteGraph(4), CompleteGraph(5)}) {
+    const GraphVerdict c = VerifySynchronous(g, certified);
+    const GraphVerdict e = VerifySynchronous(g, exact);
+    EXPECT_EQ(c.holds, e.holds);
+    EXPECT_EQ(c.violation, e.violation);
+    EXPECT_EQ(c.checks, e.checks);
+    EXPECT_EQ(c.runs_in_doubles + c.runs_exact, c.checks);
+    EXPECT_GT(c.runs_in_doubles, 0);
+    EXPECT_EQ(e.runs_in_doubles, 0);
+    EXPECT_EQ(e.runs_exact, e.checks);
+  }
+}
+
+// A violation is never decided in doubles: two steps cannot bring
+// agreement, and the exact path reports it as without the filter.
+TEST(CertifiedRunTest, AViolationIsReportedByTheExactPath) {
+  VerifyOptions certified, exact;
+  certified.max_steps = exact.max_steps = 2;
+  exact.arithmetic = Arithmetic::kExact;
+  const GraphVerdict c = VerifySynchronous(CompleteGraph(4), certified);
+  const GraphVerdict e = VerifySynchronous(CompleteGraph(4), exact);
+  EXPECT_FALSE(c.holds);
+  EXPECT_EQ(c.violation, e.violation);
+  EXPECT_EQ(c.runs_exact, 1);
+  ASSERT_TRUE(c.counterexample);
+}
+
+}  // namespace
+}  // namespace dpmsr

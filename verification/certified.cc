@@ -1,0 +1,496 @@
+#include "verification/certified.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "adversaries/adversary.h"
+#include "adversaries/attack_run.h"
+#include "adversaries/measures.h"
+#include "adversaries/sampling.h"
+#include "optimized/fast_engine.h"
+#include "optimized/forward_error.h"
+#include "reference/exact_engine.h"
+#include "reference/safety_interval.h"
+
+namespace dpmsr {
+namespace {
+
+// Relative slack of the filter's own double arithmetic: a few roundings of
+// 2^-53 each, far within it.
+constexpr double kRoundUp = 1 + 0x1p-50;
+constexpr double kRoundDown = 1 - 0x1p-50;
+
+// Whether every exact a within ea of double a exceeds every exact b within
+// eb of double b. With both bounds 0 the doubles are the exact values.
+bool CertainlyGreater(double a, double ea, double b, double eb) {
+  if (ea == 0 && eb == 0) return a > b;
+  return (a - b) * kRoundDown > (ea + eb) * kRoundUp;
+}
+
+// The same for a >= b.
+bool CertainlyAtLeast(double a, double ea, double b, double eb) {
+  return ea == 0 && eb == 0 ? a >= b : CertainlyGreater(a, ea, b, eb);
+}
+
+// A double value with a bound on its distance from the exact one. For a
+// normal agent's position at k, also what is proven about its exact
+// displacement from earlier times: steps[d - 1] for x[k] - x[k-d], kUp
+// (>= 0), kDown (<= 0), kStill (= 0) or kUnknown.
+enum StepSign { kUnknown, kUp, kDown, kStill };
+struct Bounded {
+  double value = 0;
+  double error = 0;
+  std::vector<StepSign> steps;
+};
+
+// double(r), with a double upper bound of |double(r) - r|.
+Bounded BoundedOf(const Rational& r) {
+  const double d = ToDouble(r);
+  const Rational e = FromDouble(d) - r;
+  if (e == 0) return {d, 0, {}};
+  return {d, ToDouble(e < 0 ? Rational(-e) : e) * kRoundUp + 0x1p-1074, {}};
+}
+
+// The ConsensusWatch checks on the double trajectory, each proven for every
+// exact state within the bound (see certified.h).
+class CertifiedWatch {
+ public:
+  // `row`: the normal agents' x-hat[0] (ascending agent order) with their
+  // bounds.
+  CertifiedWatch(const FastEngine& engine, const Interval& safe, int window,
+                 const std::vector<Bounded>& row)
+      : lo_(BoundedOf(safe.lo)), hi_(BoundedOf(safe.hi)), window_(window) {
+    const Rational factor = SpeedBoundFactor(engine.scenario());
+    speed_factor_lo_ = ToDouble(factor) * kRoundDown;
+    agreement_factor_hi_ = std::max(ToDouble(factor) * kRoundUp, 1.0);
+    for (int w = 0; w < window; ++w) history_.push_back(row);
+  }
+
+  // After each step, with `row` the normal agents' x-hat[k] and their
+  // bounds, E a bound on every x-hat the window holds and ev on every
+  // normal velocity: empty when every check is proven, else why not.
+  std::string Observe(const FastEngine& e, std::vector<Bounded> row, double E, double ev) {
+    const Scenario& s = e.scenario();
+    const int64_t k = e.k();
+    for (const Bounded& x : row) {
+      if (!CertainlyAtLeast(x.value, x.error, lo_.value, lo_.error) ||
+          !CertainlyAtLeast(hi_.value, hi_.error, x.value, x.error)) {
+        return fmt::format("safety undecided at k = {}", k);
+      }
+    }
+    // Monotone: the new x-bar is at most the last one iff every new
+    // position is (the rest of the window was in the last one), that is
+    // iff each is at most some value of the last window; x-under alike.
+    if (k >= 2) {
+      for (const Bounded& x : row) {
+        bool below = false, above = false;
+        for (size_t r = 0; r < history_.size(); ++r) {
+          const std::vector<Bounded>& old = history_[r];
+          // The agent's own displacement from that time, when proven.
+          const size_t d = history_.size() - r;
+          const StepSign step = d <= x.steps.size() ? x.steps[d - 1] : kUnknown;
+          below = below || step == kDown || step == kStill;
+          above = above || step == kUp || step == kStill;
+          for (const Bounded& y : old) {
+            below = below || CertainlyAtLeast(y.value, y.error, x.value, x.error);
+            above = above || CertainlyAtLeast(x.value, x.error, y.value, y.error);
+          }
+        }
+        if (!below || !above) return fmt::format("monotone extremes undecided at k = {}", k);
+      }
+    }
+    history_.push_back(std::move(row));
+    if (static_cast<int>(history_.size()) > window_) history_.pop_front();
+    const auto [lo, hi] = Extremes();
+    // V within [V_d - 2E, V_d + 2E], V_d evaluated with slack.
+    const double v_lo = ((hi - lo) * kRoundDown - 2 * E * kRoundUp) * kRoundDown;
+    const double v_hi = ((hi - lo) * kRoundUp + 2 * E * kRoundUp) * kRoundUp;
+    double speed = 0;
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (!s.IsMalicious(i)) speed = std::max(speed, std::fabs(e.velocity(i)));
+    }
+    const double speed_hi = speed == 0 && ev == 0 ? 0 : (speed + ev) * kRoundUp;
+    if (speed_hi != 0 && !(speed_hi < speed_factor_lo_ * std::max(v_lo, 0.0) * kRoundDown)) {
+      return fmt::format("speed bound undecided at k = {}", k);
+    }
+    if (k == 1) eps_lo_ = std::max(v_lo, 0.0) / 64 * kRoundDown;
+    agreed_ = k >= 1 && agreement_factor_hi_ * v_hi * kRoundUp <= eps_lo_;
+    return "";
+  }
+  bool agreed() const { return agreed_; }
+
+ private:
+  std::pair<double, double> Extremes() const {
+    double lo = history_.front().front().value, hi = lo;
+    for (const auto& row : history_) {
+      for (const Bounded& x : row) {
+        lo = std::min(lo, x.value);
+        hi = std::max(hi, x.value);
+      }
+    }
+    return {lo, hi};
+  }
+
+  Bounded lo_, hi_;
+  int window_;
+  double speed_factor_lo_ = 0, agreement_factor_hi_ = 0;
+  std::deque<std::vector<Bounded>> history_;
+  double eps_lo_ = 0;
+  bool agreed_ = false;
+};
+
+bool Adaptive(MaliciousAgent::Strategy strategy) {
+  using S = MaliciousAgent::Strategy;
+  return strategy == S::kInsideTrim || strategy == S::kTwoFaced || strategy == S::kWorstCase;
+}
+
+int64_t DelayOf(const Scenario& s, int j, int i, int64_t k) {
+  for (const EdgeDelay& d : s.delays) {
+    if (d.edge.from == j && d.edge.to == i) return d.At(k);
+  }
+  return 0;
+}
+
+// The run itself: the double engine and its bound, the adversaries and the
+// exact engine they read.
+class Certifier {
+ public:
+  explicit Certifier(const Scenario& scenario)
+      : s_(scenario),
+        scripted_(Scripted(scenario)),
+        fast_(scripted_),
+        bound_(fast_),
+        initial_(scripted_),
+        adversaries_(MakeAdversaries(s_)),
+        exact_(InitiallyExact()),
+        velocity_error_(s_.num_agents(), bound_.velocity_error()),
+        moves_(s_.num_agents()),
+        watch_(fast_, s_.tau > 0 ? DelaySafetyInterval(s_) : SafetyInterval(s_),
+               static_cast<int>(s_.tau) + 2, Row()) {
+    for (const MaliciousAgent& m : s_.malicious) adaptive_ = adaptive_ || Adaptive(m.strategy);
+    const Rational damping = 1 - s_.alpha * s_.T;
+    damping_ = ToDouble(damping < 0 ? Rational(-damping) : damping) * kRoundUp;
+    rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 0x1p-49;
+    window_ = static_cast<size_t>(s_.tau) + 2;
+  }
+
+  CertifiedRun Run(int64_t cap) {
+    CertifiedRun out;
+    while (fast_.k() < cap) {
+      std::string why = Step();
+      if (why.empty()) {
+        why = watch_.Observe(fast_, Row(), bound_.position_hat_error(), bound_.velocity_error());
+      }
+      out.steps = fast_.k();
+      if (!why.empty()) {
+        out.undecided = why;
+        return out;
+      }
+      if (watch_.agreed()) {
+        out.decided = true;
+        return out;
+      }
+    }
+    out.undecided = fmt::format("no proven agreement within {} steps", cap);
+    return out;
+  }
+
+ private:
+  // Per agent: whether its double x-hat (at every time so far) and v are
+  // its exact ones. At k = 0 for the normal agents whose inputs convert
+  // exactly; it stays so while the agent keeps no neighbour and has v = 0,
+  // as then u = 0 and the state does not change in either engine. These
+  // agents are where exact ties last (an agent that trims every
+  // neighbour stays where it is), which no error bound decides.
+  std::vector<char> InitiallyExact() const {
+    std::vector<char> out(s_.num_agents(), 0);
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      if (s_.IsMalicious(i)) continue;
+      bool exact = FromDouble(fast_.velocity(i)) == s_.v0[i];
+      for (int64_t t = -s_.tau; exact && t <= 0; ++t) {
+        const Rational x = t == 0 ? s_.x0[i] : s_.HistoryPosition(-t, i);
+        exact = FromDouble(fast_.position_hat(i, t)) == x - s_.delta[i];
+      }
+      out[i] = exact;
+    }
+    return out;
+  }
+  double ErrorOf(int i) const { return exact_[i] ? 0.0 : bound_.position_hat_error(); }
+  // The normal agents' x-hat[k] with their bounds, ascending agent order.
+  std::vector<Bounded> Row() const {
+    std::vector<Bounded> out;
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      if (!s_.IsMalicious(i)) {
+        out.push_back({fast_.position_hat(i, fast_.k()), ErrorOf(i), Displacements(i)});
+      }
+    }
+    return out;
+  }
+
+  // What is proven about x_i[k] - x_i[k-d], d = 1, 2, ...: while agent i
+  // kept no neighbour over the steps from k-d, the exact displacement is
+  // (T - alpha T^2/2) times the sum of its exact velocities, whose sign the
+  // velocities' bounds may decide.
+  std::vector<StepSign> Displacements(int i) const {
+    std::vector<StepSign> out;
+    double sum = 0, error = 0, magnitude = 0;
+    bool still = true;
+    for (auto move = moves_[i].rbegin(); move != moves_[i].rend(); ++move) {
+      if (!move->decoupled) break;
+      still = still && move->still;
+      sum += move->v;
+      error += move->error;
+      magnitude += std::fabs(move->v);
+      const double slack = (error + magnitude * 0x1p-50 * static_cast<double>(out.size() + 1));
+      out.push_back(still                                           ? kStill
+                    : CertainlyGreater(sum, slack * kRoundUp, 0, 0) ? kUp
+                    : CertainlyGreater(0, 0, sum, slack * kRoundUp) ? kDown
+                                                                    : kUnknown);
+    }
+    return out;
+  }
+
+  // The exact engine the adaptive adversaries read: the double state at k
+  // as exact dyadic values (synchronous scenarios only, see Certifiable).
+  ExactEngine Shadow() const {
+    Scenario s = scripted_;
+    for (int i = 0; i < s.num_agents(); ++i) {
+      s.x0[i] = FromDouble(fast_.position_hat(i, fast_.k())) + s.delta[i];
+      s.v0[i] = FromDouble(fast_.velocity(i));
+    }
+    return ExactEngine(std::move(s));
+  }
+
+  // An adaptive adversary often moves onto a value it will be compared
+  // with (a kept-range end at a normal agent's position, the normal
+  // extremes), an exact tie in its exact engine but, against positions
+  // known only within the bound, a near tie no filter decides. Such a move
+  // of an adaptive agent is moved off by a margin far above the bound
+  // (8 E + 2^-40 (1 + |x|), about 1e-12), to the side that keeps it at the
+  // same predicted samplings (adversaries/sampling.h), else at these and
+  // more, when a side does; the attack then differs from the chosen one by
+  // that margin.
+  void MoveOffTies(const ExactEngine& shadow, std::vector<Rational>& next) const {
+    const std::vector<std::vector<SampleEvent>> events = PredictSamples(shadow);
+    const double E = bound_.position_hat_error();
+    for (size_t m = 0; m < next.size(); ++m) {
+      const MaliciousAgent& agent = s_.malicious[m];
+      if (!Adaptive(agent.strategy) || events[m].empty()) continue;
+      const Rational hat = next[m] - s_.delta[agent.agent];
+      const double x = ToDouble(hat);
+      const double margin = 8 * E + 0x1p-40 * (1 + std::fabs(x));
+      bool near = false;
+      for (const SampleEvent& e : events[m]) {
+        near = near || std::fabs(ToDouble(e.own) - x) <= 2 * margin;
+        for (const Rational& y : e.others) near = near || std::fabs(ToDouble(y) - x) <= 2 * margin;
+      }
+      if (!near) continue;
+      auto kept = [&](const Rational& value) {
+        std::vector<bool> out;
+        for (const SampleEvent& e : events[m]) out.push_back(Kept(e, agent.agent, value));
+        return out;
+      };
+      // Kept by the same targets, else by these and more.
+      const std::vector<bool> wanted = kept(hat);
+      std::optional<Rational> best;
+      for (double side : {-1.0, 1.0}) {
+        const Rational moved = FromDouble(x + side * 4 * margin);
+        bool clear = true;
+        for (const SampleEvent& e : events[m]) {
+          clear = clear && std::fabs(ToDouble(e.own - moved)) > 2 * margin;
+          for (const Rational& y : e.others) {
+            clear = clear && std::fabs(ToDouble(y - moved)) > 2 * margin;
+          }
+        }
+        const std::vector<bool> now = kept(moved);
+        bool superset = true;
+        for (size_t q = 0; q < now.size(); ++q) superset = superset && (now[q] || !wanted[q]);
+        if (!clear || !superset) continue;
+        if (now == wanted) {
+          best = moved;
+          break;
+        }
+        if (!best) best = moved;
+      }
+      if (best) next[m] = *best + s_.delta[agent.agent];
+    }
+  }
+
+  // The adversaries' moves for the step from k, rounded to doubles and set
+  // as the malicious targets; then the step, and the check of every
+  // trimming decision it made. Returns why the step is undecided, or empty.
+  std::string Step() {
+    const int64_t k = fast_.k();
+    std::vector<Rational> next;
+    for (const MaliciousAgent& m : s_.malicious) {
+      next.push_back(FromDouble(fast_.position_hat(m.agent, k)) + s_.delta[m.agent]);
+    }
+    if (adaptive_) {
+      const ExactEngine shadow = Shadow();
+      for (const auto& adversary : adversaries_) adversary->Choose(shadow, next);
+      MoveOffTies(shadow, next);
+    } else {
+      for (const auto& adversary : adversaries_) adversary->Choose(initial_, next);
+    }
+    for (size_t m = 0; m < next.size(); ++m) {
+      const int agent = s_.malicious[m].agent;
+      const Rational hat = FromDouble(ToDouble(next[m])) - s_.delta[agent];
+      const double target = ToDouble(hat);
+      if (FromDouble(target) != hat) {
+        return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
+      }
+      fast_.SetMaliciousTarget(static_cast<int>(m), target);
+    }
+    const int n = s_.num_agents();
+    std::vector<double> error(n), own(n), speed(n);
+    for (int j = 0; j < n; ++j) {
+      error[j] = s_.IsMalicious(j) ? bound_.sample_error(j) : ErrorOf(j);
+      own[j] = fast_.position_hat(j, k);
+      speed[j] = fast_.velocity(j);
+    }
+    try {
+      bound_.Step(fast_);
+    } catch (const std::overflow_error& e) {
+      return e.what();
+    }
+    const int trim = s_.f;
+    std::vector<BoundedSample> samples;
+    for (int i = 0; i < n; ++i) {
+      if (s_.IsMalicious(i) || !fast_.updated_last_step(i)) continue;
+      samples.clear();
+      for (int j : s_.graph.in_neighbours(i)) {
+        const int64_t t = k - DelayOf(s_, j, i, k);
+        samples.push_back({j, fast_.position_hat(j, t), error[j]});
+      }
+      const std::optional<std::vector<int>> ignored =
+          CertainIgnored(own[i], error[i], samples, trim);
+      if (!ignored) return fmt::format("agent {}'s trimming at k = {} is a near tie", i + 1, k);
+      if (*ignored != fast_.ignored(i)) {
+        return fmt::format("agent {}'s trimming at k = {} is not the exact one", i + 1, k);
+      }
+    }
+    // An agent that kept no neighbour moved by u = -alpha v in both
+    // engines: exactly x' - x = (T - alpha T^2/2) v and v' = (1 - alpha T) v,
+    // so the sign of its exact step is that of v (T - alpha T^2/2 > 0 under
+    // eqn:alpha_T), and the error of v contracts by |1 - alpha T| plus the
+    // step's rounding (four operations on v, each within 2^-53, and the
+    // conversions of T and alpha).
+    for (int i = 0; i < n; ++i) {
+      if (s_.IsMalicious(i)) continue;
+      const bool decoupled = fast_.kept(i).empty();
+      exact_[i] = exact_[i] && speed[i] == 0 && decoupled && fast_.velocity(i) == 0 &&
+                  fast_.position_hat(i, k + 1) == own[i];
+      const double ev = velocity_error_[i];
+      moves_[i].push_back({speed[i], ev, decoupled, static_cast<bool>(exact_[i])});
+      if (moves_[i].size() > window_) moves_[i].pop_front();
+      velocity_error_[i] = bound_.velocity_error();
+      if (decoupled) {
+        velocity_error_[i] = std::min(velocity_error_[i],
+                                      (damping_ * ev + std::fabs(speed[i]) * rounding_) * kRoundUp);
+      }
+    }
+    return "";
+  }
+
+  const Scenario& s_;
+  Scenario scripted_;
+  FastEngine fast_;
+  ForwardErrorBound bound_;
+  ExactEngine initial_;
+  std::vector<std::unique_ptr<Adversary>> adversaries_;
+  std::vector<char> exact_;
+  // Per normal agent at k: a bound on |v - exact v| (at most the global
+  // one), and what is proven about its last step.
+  std::vector<double> velocity_error_;
+  // Per normal agent, its last tau + 2 steps, oldest first: v and its bound
+  // at the start, whether it kept no neighbour, whether it stayed exactly.
+  struct Move {
+    double v = 0, error = 0;
+    bool decoupled = false, still = false;
+  };
+  std::vector<std::deque<Move>> moves_;
+  size_t window_ = 0;
+  double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
+  bool adaptive_ = false;
+  CertifiedWatch watch_;
+};
+
+}  // namespace
+
+std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
+                                               const std::vector<BoundedSample>& samples,
+                                               int trim) {
+  const size_t t = static_cast<size_t>(std::max(trim, 0));
+  std::vector<size_t> upper, lower;  // r >= 0, r <= 0, each proven
+  for (size_t q = 0; q < samples.size(); ++q) {
+    const BoundedSample& x = samples[q];
+    const bool exact_tie = x.error == 0 && own_error == 0 && x.value == own;
+    const bool above = CertainlyGreater(x.value, x.error, own, own_error);
+    const bool below = CertainlyGreater(own, own_error, x.value, x.error);
+    if (!above && !below && !exact_tie) return std::nullopt;
+    if (above || exact_tie) upper.push_back(q);
+    if (below || exact_tie) lower.push_back(q);
+  }
+  // Whether sample a goes before sample b on a side (the larger first on the
+  // upper side, the smaller on the lower; equal values in list order), for
+  // every exact value within the bounds.
+  auto before = [&](size_t a, size_t b, int side) {
+    const BoundedSample &x = samples[a], &y = samples[b];
+    if (x.error == 0 && y.error == 0 && x.value == y.value) return a < b;
+    return side > 0 ? CertainlyGreater(x.value, x.error, y.value, y.error)
+                    : CertainlyGreater(y.value, y.error, x.value, x.error);
+  };
+  std::vector<bool> ignored(samples.size(), false);
+  for (auto [side, list] : {std::pair{1, &upper}, std::pair{-1, &lower}}) {
+    std::vector<size_t>& l = *list;
+    std::stable_sort(l.begin(), l.end(), [&](size_t a, size_t b) {
+      return side > 0 ? samples[a].value > samples[b].value : samples[a].value < samples[b].value;
+    });
+    const size_t dropped = std::min(t, l.size());
+    for (size_t a = 0; a < dropped; ++a) {
+      for (size_t b = dropped; b < l.size(); ++b) {
+        if (!before(l[a], l[b], side)) return std::nullopt;
+      }
+      ignored[l[a]] = true;
+    }
+  }
+  std::vector<int> out;
+  for (size_t q = 0; q < samples.size(); ++q) {
+    if (ignored[q]) out.push_back(samples[q].agent);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool Certifiable(const Scenario& s) {
+  using S = MaliciousAgent::Strategy;
+  if (s.algorithm != Algorithm::kDpMsr || !s.edge_sets.empty()) return false;
+  const bool asynchronous = s.IsAsynchronous() || s.tau > 0;
+  for (const MaliciousAgent& m : s.malicious) {
+    if (!m.omit_times.empty() || m.adversarial_timing) return false;
+    if (m.strategy != S::kConstant && m.strategy != S::kRandom && !Adaptive(m.strategy)) {
+      return false;
+    }
+    if (asynchronous && Adaptive(m.strategy)) return false;
+  }
+  return true;
+}
+
+CertifiedRun RunCertified(const Scenario& scenario, int64_t cap) {
+  if (!Certifiable(scenario)) return {.decided = false, .steps = 0, .undecided = "not handled"};
+  try {
+    Certifier certifier(scenario);
+    return certifier.Run(cap);
+  } catch (const std::invalid_argument& e) {
+    // No forward error bound (eqn:alpha_T violated) or no speed bound.
+    return {.decided = false, .steps = 0, .undecided = e.what()};
+  }
+}
+
+}  // namespace dpmsr

@@ -1,0 +1,80 @@
+// Certified runs: the verdicts of a run that must agree (verify.h's
+// RunToAgreement) decided on the double engine, filtered by its proven
+// forward error bound (optimized/forward_error.h), in the manner of
+// filtered geometric predicates: each comparison a verdict needs is decided
+// in doubles when the error bound cannot flip it, and the run is undecided
+// otherwise, for the caller to rerun exactly. A decided run is a proof
+// about the exact run of the same attack:
+//   trimming  at every update, the set of neighbours the exact engine
+//             ignores is determined by the double values and their bounds
+//             (CertainIgnored) and the double engine ignored that set, so
+//             the double state stays within the bound of the exact one;
+//   verdicts  every check of ConsensusWatch (adversaries/measures.h) holds
+//             for every exact state within the bound: each normal agent
+//             inside S (or S_tau), x-bar and x-under not moving outward
+//             from k = 2 on, max |v_i| <= SpeedBoundFactor * V, and
+//             agreement c V(k) <= V(1) / 64 at the last step.
+// Only success is decided in doubles; a failing check, a near tie, a
+// non-finite value or a scenario outside what the filter handles makes the
+// run undecided, so every violation is found and reported by the exact
+// path, which stays the definition.
+//
+// The adversaries are those of AttackRun (adversaries/attack_run.h),
+// choosing from the double positions: before each step they read an exact
+// engine built from the double state (x-hat, v, as dyadic rationals), and
+// each move is rounded to a double, so the frozen attack is a scripted
+// scenario with dyadic positions that both engines represent exactly. For
+// the oblivious strategies (constant, random) the moves are those of the
+// exact path; the adaptive ones (inside-trim, two-faced, worst-case) choose
+// from positions within the error bound of the exact ones, so their attack
+// may differ from the exact path's in the last bits of a move.
+#ifndef DPMSR_VERIFICATION_CERTIFIED_H_
+#define DPMSR_VERIFICATION_CERTIFIED_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/scenario.h"
+
+namespace dpmsr {
+
+// A value a normal agent received at an update: the sender, the double
+// value read and a bound on its distance from the exact value.
+struct BoundedSample {
+  int agent = 0;
+  double value = 0;
+  double error = 0;
+};
+
+// The neighbours step 2 of DP-MSR (reference/trimming.h) drops, ascending,
+// when that set is the same for every choice of exact values within the
+// bounds (own within own_error of `own`, each sample within its error of
+// its value); nullopt when the bounds allow two outcomes. Values with error
+// 0 are exact, so ties between them are decided by the tie rule. `samples`
+// are in ascending agent order; `trim` >= 0 values are dropped per side.
+std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
+                                               const std::vector<BoundedSample>& samples, int trim);
+
+// Whether the filter handles `scenario`: DP-MSR or the conventional law,
+// no omissions, a fixed graph, malicious strategies constant, random,
+// inside-trim, two-faced or worst-case, and no adaptive strategy when the
+// scenario is asynchronous or delayed (the exact engine built from a
+// double state has no held samples or history); adversarial timing is
+// never handled.
+bool Certifiable(const Scenario& scenario);
+
+struct CertifiedRun {
+  bool decided = false;   // every check proven for the exact run of the attack
+  int64_t steps = 0;      // the steps run in doubles
+  std::string undecided;  // why not decided, for a report
+};
+
+// Runs `scenario` in doubles until its normal agents provably agree or
+// `cap` steps have passed (see the file comment).
+CertifiedRun RunCertified(const Scenario& scenario, int64_t cap);
+
+}  // namespace dpmsr
+
+#endif  // DPMSR_VERIFICATION_CERTIFIED_H_
