@@ -46,6 +46,12 @@ constexpr NameTable<Theorem, 2> kTheoremNames = {{
     {"async", Theorem::kAsynchronous},
 }};
 
+// The arithmetics of `verify --arithmetic`.
+constexpr NameTable<Arithmetic, 2> kArithmeticNames = {{
+    {"certified", Arithmetic::kCertified},
+    {"exact", Arithmetic::kExact},
+}};
+
 // The largest --steps and --freeze-steps: an exact run's fractions grow
 // with every step, so its time grows with the square of the steps (the
 // paper's 5-agent example: 1000 steps in 0.3 s, 2000 in 1.2 s on the
@@ -64,6 +70,7 @@ struct VerifyCommandOptions {
   int64_t steps = 3000;
   int64_t freeze_steps = 400;
   int tau_max = 3;
+  std::string arithmetic = "certified";
   std::string shard = "0/1";
   std::string counterexamples = ".";
   bool json = false;
@@ -175,12 +182,23 @@ struct Summary {
   std::map<std::string, long> classes;
   std::map<std::string, long> gap;  // outcome of the gap search (async)
   long runs = 0;
+  // Of the runs: decided in doubles, and run exactly; absent from lines of
+  // outputs that do not count them (then neither is printed).
+  long runs_in_doubles = 0, runs_exact = 0;
+  bool counted = true;
   long violations = 0;
   double seconds = 0;
 
   void Add(const std::string& graph_class, const std::optional<std::string>& gap_outcome,
-           long graph_runs, bool holds, double graph_seconds) {
+           long graph_runs, bool holds, double graph_seconds,
+           std::optional<std::pair<long, long>> doubles_exact) {
     ++graphs;
+    if (doubles_exact) {
+      runs_in_doubles += doubles_exact->first;
+      runs_exact += doubles_exact->second;
+    } else {
+      counted = false;
+    }
     ++classes[graph_class];
     if (gap_outcome) ++gap[*gap_outcome];
     runs += graph_runs;
@@ -194,6 +212,10 @@ struct Summary {
       j["classes"] = classes;
       if (!gap.empty()) j["gap"] = gap;
       j["runs"] = runs;
+      if (counted) {
+        j["runs_in_doubles"] = runs_in_doubles;
+        j["runs_exact"] = runs_exact;
+      }
       j["violations"] = violations;
       j["seconds"] = seconds;
       fmt::print("{}\n", nlohmann::ordered_json{{"summary", j}}.dump());
@@ -207,8 +229,11 @@ struct Summary {
     for (const auto& [name, count] : gap) {
       gaps += fmt::format("{}{}: {}", gaps.empty() ? "; gap: " : ", ", name, count);
     }
-    fmt::print("verified {} graphs ({}{}), {} runs, {} violations, {:.1f} s\n", graphs, counts,
-               gaps, runs, violations, seconds);
+    const std::string split =
+        counted ? fmt::format(" ({} decided in doubles, {} exact)", runs_in_doubles, runs_exact)
+                : "";
+    fmt::print("verified {} graphs ({}{}), {} runs{}, {} violations, {:.1f} s\n", graphs, counts,
+               gaps, runs, split, violations, seconds);
   }
 };
 
@@ -305,7 +330,18 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
         throw InputError(where, fmt::format("seconds: expected a number >= 0, got {}",
                                             internal::Describe(seconds)));
       }
-      summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds.get<double>());
+      std::optional<std::pair<long, long>> doubles_exact;
+      if (j.contains("runs_in_doubles") || j.contains("runs_exact")) {
+        const int64_t in_doubles = LineInteger(j, where, "runs_in_doubles", 0);
+        const int64_t exact = LineInteger(j, where, "runs_exact", 0);
+        if (in_doubles > runs || exact != runs - in_doubles) {
+          throw InputError(where, fmt::format("runs_in_doubles + runs_exact: expected runs = {}, "
+                                              "got {} + {}",
+                                              runs, in_doubles, exact));
+        }
+        doubles_exact = std::pair<long, long>(in_doubles, exact);
+      }
+      summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds.get<double>(), doubles_exact);
     }
   }
   return summary;
@@ -319,6 +355,7 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
   const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
   if (!o.f) throw InputError("--f", "missing (required)");
+  const Arithmetic arithmetic = ParseChoice("--arithmetic", o.arithmetic, kArithmeticNames);
   if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
   const Shard shard = ParseShard(o.shard);
   const std::vector<GraphInput> inputs = ReadShard(o, shard);
@@ -337,6 +374,7 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   options.max_steps = o.steps;
   options.freeze_steps = o.freeze_steps;
   options.tau_max = o.tau_max;
+  options.arithmetic = arithmetic;
   // The activity an out-of-memory error names: the graph being verified.
   Activity activity("verifying the graphs");
   for (const GraphInput& in : inputs) {
@@ -369,7 +407,7 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
     const bool searched = v.gap.outcome != GapOutcome::kNotSearched;
     summary.Add(class_name,
                 searched ? std::optional<std::string>(GapOutcomeName(v.gap.outcome)) : std::nullopt,
-                v.checks, v.holds, seconds);
+                v.checks, v.holds, seconds, std::pair<long, long>(v.runs_in_doubles, v.runs_exact));
     if (o.json) {
       nlohmann::ordered_json j;
       j["graph"] = in.text;
@@ -386,6 +424,8 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
         j["gap"] = gap;
       }
       j["runs"] = v.checks;
+      j["runs_in_doubles"] = v.runs_in_doubles;
+      j["runs_exact"] = v.runs_exact;
       j["holds"] = v.holds;
       j["violation"] =
           v.holds ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v.violation);
@@ -440,6 +480,10 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   AddBoundedOption(cmd, "--tau-max", &o->tau_max, 1, kMaxVerifyTau,
                    "async: every delay bound tau = 1..this, {range} (default 3)",
                    "each tau reruns every malicious set against every adversary");
+  cmd->add_option("--arithmetic", o->arithmetic,
+                  "certified: each run that must agree decided in doubles under the proven error "
+                  "bound, rerun exactly when that cannot decide it; exact: every run exact "
+                  "(default certified; the verdicts are the same)");
   cmd->add_option("--shard", o->shard,
                   fmt::format("I/N: only the graphs with index = I mod N, 0-based, N in 1..{} "
                               "(default 0/1)",

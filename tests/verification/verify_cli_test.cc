@@ -50,10 +50,18 @@ bool Exhaustive(const Digraph& g, int r, int s) {
   return DecideRobustness(g, r, s, options).verdict == Verdict::kRobust;
 }
 
-// The summary without its wall time.
+// The summary without its wall time and the split of its runs by
+// arithmetic.
 nlohmann::json Counts(nlohmann::json summary) {
-  summary["summary"].erase("seconds");
+  for (const char* key : {"seconds", "runs_in_doubles", "runs_exact"})
+    summary["summary"].erase(key);
   return summary;
+}
+
+// A per-graph line without what differs between the arithmetics.
+nlohmann::json Verdict(nlohmann::json line) {
+  for (const char* key : {"seconds", "runs_in_doubles", "runs_exact"}) line.erase(key);
+  return line;
 }
 
 TEST(VerifyCliTest, EveryGraphOnFourAgentsClassifiedAsTheExhaustiveSearchSaysWithoutViolation) {
@@ -199,6 +207,33 @@ TEST(VerifyFamilyTest, FiveAgentDigraphShardMatchesTheRecordedCounts) {
   }
 }
 
+// The same shard, synchronously, with both arithmetics: every graph's line
+// is the same but for the times and the split of the runs, and the
+// certified runs decide most runs in doubles.
+TEST(VerifyFamilyTest, CertifiedAndExactVerdictsAgreeLineForLine) {
+  std::vector<std::vector<nlohmann::json>> lines;
+  for (const char* arithmetic : {"certified", "exact"}) {
+    lines.push_back(JsonLines(Verify({DPMSR_DIGRAPHS5, "--format", "digraph6", "--theorem", "sync",
+                                      "--f", "1", "--shard", "0/64", "--json", "--arithmetic",
+                                      arithmetic, "--counterexamples", testing::TempDir()})));
+  }
+  ASSERT_EQ(lines[0].size(), lines[1].size());
+  ASSERT_EQ(lines[0].size(), 152u);
+  for (size_t q = 0; q + 1 < lines[0].size(); ++q) {
+    EXPECT_EQ(Verdict(lines[0][q]), Verdict(lines[1][q])) << "line " << q + 1;
+  }
+  const nlohmann::json& certified = lines[0].back()["summary"];
+  const nlohmann::json& exact = lines[1].back()["summary"];
+  EXPECT_EQ(Counts(lines[0].back()), Counts(lines[1].back()));
+  EXPECT_EQ(exact["runs_in_doubles"], 0);
+  EXPECT_EQ(exact["runs_exact"], exact["runs"]);
+  EXPECT_EQ(certified["runs_in_doubles"].get<long>() + certified["runs_exact"].get<long>(),
+            certified["runs"].get<long>());
+  // The 141 non-robust graphs' necessity runs are exact; of the 350 runs
+  // on the 10 robust ones most are decided in doubles.
+  EXPECT_GT(certified["runs_in_doubles"].get<long>(), 300) << certified.dump();
+}
+
 TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   const std::string bad = testing::TempDir() + "bad.g6";
   std::ofstream(bad) << "C~\nC!!\n";
@@ -213,6 +248,8 @@ TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   ExpectError({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--tau-max", "0"}, "--tau-max");
   ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--freeze-steps", "0"},
               "--freeze-steps");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--arithmetic", "float"},
+              "--arithmetic");
 }
 
 }  // namespace
