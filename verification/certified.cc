@@ -171,6 +171,7 @@ class Certifier {
         exact_(InitiallyExact()),
         velocity_error_(s_.num_agents(), bound_.velocity_error()),
         moves_(s_.num_agents()),
+        moves_made_(s_.malicious.size()),
         watch_(fast_, s_.tau > 0 ? DelaySafetyInterval(s_) : SafetyInterval(s_),
                static_cast<int>(s_.tau) + 2, Row()) {
     for (const MaliciousAgent& m : s_.malicious) adaptive_ = adaptive_ || Adaptive(m.strategy);
@@ -201,18 +202,38 @@ class Certifier {
     return out;
   }
 
+  // The attack alone for `steps` steps, whatever the checks say: the
+  // moves as a scripted scenario (see ChosenInDoubles).
+  Scenario Attack(int64_t steps) {
+    while (fast_.k() < steps) {
+      const std::string why = Step();
+      if (why.find("is not a double") != std::string::npos) break;
+    }
+    Scenario out = s_;
+    for (size_t m = 0; m < out.malicious.size(); ++m) {
+      MaliciousAgent scripted;
+      scripted.agent = out.malicious[m].agent;
+      scripted.positions = moves_made_[m];
+      if (scripted.positions.empty()) scripted.positions.push_back(out.x0[scripted.agent]);
+      out.malicious[m] = std::move(scripted);
+    }
+    out.steps = fast_.k();
+    return out;
+  }
+
  private:
   // Per agent: whether its double x-hat (at every time so far) and v are
   // its exact ones. At k = 0 for the normal agents whose inputs convert
   // exactly; it stays so while the agent keeps no neighbour and has v = 0,
-  // as then u = 0 and the state does not change in either engine. These
+  // as then u = 0 and the state does not change in either engine. For a
+  // malicious agent: whether its x-hat at times <= 0 (what a step may read
+  // before its moves) convert exactly; its moves are exact doubles. These
   // agents are where exact ties last (an agent that trims every
   // neighbour stays where it is), which no error bound decides.
   std::vector<char> InitiallyExact() const {
     std::vector<char> out(s_.num_agents(), 0);
     for (int i = 0; i < s_.num_agents(); ++i) {
-      if (s_.IsMalicious(i)) continue;
-      bool exact = FromDouble(fast_.velocity(i)) == s_.v0[i];
+      bool exact = s_.IsMalicious(i) || FromDouble(fast_.velocity(i)) == s_.v0[i];
       for (int64_t t = -s_.tau; exact && t <= 0; ++t) {
         const Rational x = t == 0 ? s_.x0[i] : s_.HistoryPosition(-t, i);
         exact = FromDouble(fast_.position_hat(i, t)) == x - s_.delta[i];
@@ -273,9 +294,9 @@ class Certifier {
   // known only within the bound, a near tie no filter decides. Such a move
   // of an adaptive agent is moved off by a margin far above the bound
   // (8 E + 2^-40 (1 + |x|), about 1e-12), to the side that keeps it at the
-  // same predicted samplings (adversaries/sampling.h), else at these and
-  // more, when a side does; the attack then differs from the chosen one by
-  // that margin.
+  // same predicted samplings (adversaries/sampling.h), else at as many,
+  // when a side does; the attack then differs from the chosen one by that
+  // margin.
   void MoveOffTies(const ExactEngine& shadow, std::vector<Rational>& next) const {
     const std::vector<std::vector<SampleEvent>> events = PredictSamples(shadow);
     const double E = bound_.position_hat_error();
@@ -296,7 +317,7 @@ class Certifier {
         for (const SampleEvent& e : events[m]) out.push_back(Kept(e, agent.agent, value));
         return out;
       };
-      // Kept by the same targets, else by these and more.
+      // Kept by the same targets, else by as many.
       const std::vector<bool> wanted = kept(hat);
       std::optional<Rational> best;
       for (double side : {-1.0, 1.0}) {
@@ -309,9 +330,10 @@ class Certifier {
           }
         }
         const std::vector<bool> now = kept(moved);
-        bool superset = true;
-        for (size_t q = 0; q < now.size(); ++q) superset = superset && (now[q] || !wanted[q]);
-        if (!clear || !superset) continue;
+        if (!clear || std::count(now.begin(), now.end(), true) <
+                          std::count(wanted.begin(), wanted.end(), true)) {
+          continue;
+        }
         if (now == wanted) {
           best = moved;
           break;
@@ -346,6 +368,7 @@ class Certifier {
         return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
       }
       fast_.SetMaliciousTarget(static_cast<int>(m), target);
+      moves_made_[m].push_back(hat + s_.delta[agent]);
     }
     const int n = s_.num_agents();
     std::vector<double> error(n), own(n), speed(n);
@@ -366,7 +389,9 @@ class Certifier {
       samples.clear();
       for (int j : s_.graph.in_neighbours(i)) {
         const int64_t t = k - DelayOf(s_, j, i, k);
-        samples.push_back({j, fast_.position_hat(j, t), error[j]});
+        // A malicious value read from k >= 1 on is a move, an exact double.
+        const double e = s_.IsMalicious(j) && (t >= 1 || exact_[j]) ? 0.0 : error[j];
+        samples.push_back({j, fast_.position_hat(j, t), e});
       }
       const std::optional<std::vector<int>> ignored =
           CertainIgnored(own[i], error[i], samples, trim);
@@ -415,6 +440,7 @@ class Certifier {
     bool decoupled = false, still = false;
   };
   std::vector<std::deque<Move>> moves_;
+  std::vector<std::vector<Rational>> moves_made_;  // per malicious index, x_m[1..k]
   size_t window_ = 0;
   double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
   bool adaptive_ = false;
@@ -491,6 +517,12 @@ CertifiedRun RunCertified(const Scenario& scenario, int64_t cap) {
     // No forward error bound (eqn:alpha_T violated) or no speed bound.
     return {.decided = false, .steps = 0, .undecided = e.what()};
   }
+}
+
+Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps) {
+  if (!Certifiable(scenario)) throw std::invalid_argument("ChosenInDoubles: not handled");
+  Certifier certifier(scenario);
+  return certifier.Attack(steps);
 }
 
 }  // namespace dpmsr

@@ -75,6 +75,14 @@ struct CertifiedRun {
 // `cap` steps have passed (see the file comment).
 CertifiedRun RunCertified(const Scenario& scenario, int64_t cap);
 
+// The attack of `scenario` as a certified run chooses it, for `steps` steps
+// whatever the checks find: every malicious agent scripted with its moves
+// x_m[1..k] (dyadic), steps = k (fewer than `steps` only if a move was not
+// a double). Its exact rerun measures how strong the attack chosen from
+// double positions is. Requires Certifiable(scenario)
+// (std::invalid_argument otherwise).
+Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps);
+
 }  // namespace dpmsr
 
 #endif  // DPMSR_VERIFICATION_CERTIFIED_H_
