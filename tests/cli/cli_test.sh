@@ -234,6 +234,25 @@ if [ "$(cat "$work/out")" != "verified 4 graphs (3-robust: 3, neither: 1), 13 ru
   fail "--summarize disjoint shards: $(cat "$work/out")"
 fi
 
+# The split of the runs by arithmetic: both counts or neither, summing to runs.
+split() {  # split IN_DOUBLES_AND_EXACT
+  printf '{"graph": "C~", "line": 1, "class": "3-robust", "runs": 3, %s "holds": true, "seconds": 0}\n' "$1"
+}
+split '"runs_in_doubles": 2, "runs_exact": 2,' >"$work/bad.jsonl"
+run verify --summarize "$work/bad.jsonl"
+expect_error "--summarize runs_in_doubles + runs_exact != runs" 2 \
+  "error: $work/bad.jsonl:1: runs_in_doubles + runs_exact: expected runs = 3, got 2 + 2"
+split '"runs_in_doubles": 2,' >"$work/bad.jsonl"
+run verify --summarize "$work/bad.jsonl"
+expect_error "--summarize runs_exact missing" 2 \
+  "error: $work/bad.jsonl:1: runs_exact: missing (required)"
+split '"runs_in_doubles": 2, "runs_exact": 1,' >"$work/good.jsonl"
+run verify --summarize "$work/good.jsonl"
+expect_error "--summarize with the split" 0
+if [ "$(cat "$work/out")" != "verified 1 graphs (3-robust: 1), 3 runs (2 decided in doubles, 1 exact), 0 violations, 0.0 s" ]; then
+  fail "--summarize with the split: $(cat "$work/out")"
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
