@@ -408,7 +408,7 @@ class Certifier {
     // conversions of T and alpha).
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i)) continue;
-      const bool decoupled = fast_.kept(i).empty();
+      const bool decoupled = fast_.used(i).empty();
       exact_[i] = exact_[i] && speed[i] == 0 && decoupled && fast_.velocity(i) == 0 &&
                   fast_.position_hat(i, k + 1) == own[i];
       const double ev = velocity_error_[i];
