@@ -18,9 +18,9 @@ add_test(NAME faults_test
 set_tests_properties(faults_test PROPERTIES LABELS faults TIMEOUT 120)
 
 # Interrupts: SIGINT and SIGTERM sent at seeded random moments to long
-# simulate (both engines, --csv and --hdf5), verify and reproduce runs must
-# exit 128 + the signal saying where they stopped, leave no target file
-# (only PATH.incomplete, marked) and rerun complete. The seed is printed;
+# simulate (both engines, --csv and --hdf5), attack, verify and reproduce
+# runs must exit 128 + the signal saying where they stopped, leave no
+# target file (only PATH.incomplete, marked) and rerun complete. The seed is printed;
 # replay with it as the third argument. Measured: 70 s in Release on the
 # 2-core machine while other builds ran.
 add_test(NAME interrupts_test
@@ -30,8 +30,9 @@ add_test(NAME interrupts_test
 set_tests_properties(interrupts_test PROPERTIES LABELS faults TIMEOUT 300)
 
 # Deep and huge inputs and out of memory: values nested 10^6 deep, 100 MB
-# tokens and an address-space limit must each end with one short line
-# "error: ..." and exit status 2, never a crash (label faults). Measured:
+# tokens and an address-space limit (simulate, attack, verify, graph) must
+# each end with one short line "error: ..." and exit status 2, never a
+# crash (label faults). Measured:
 # 103 s in Release on the 2-core machine while others compiled; it writes
 # files of up to 100 MB to the temporary folder.
 add_test(NAME huge_inputs_test

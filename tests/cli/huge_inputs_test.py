@@ -246,12 +246,13 @@ def memory_tests(folder):
                  "error: out of memory while reading the scenario")
     os.remove(padded)
     # attack: the growing scenario's numbers, attacked by a constant agent
-    # (the address space of 2 attack steps and 16 MB).
+    # (the address space of 2 attack steps and 8 MB: each step of these
+    # numbers takes seconds).
     growing["steps"] = 2
     write(folder, "short.json", json.dumps(growing))
     attack = ["attack", "--format", "scenario", "--f", "1", "--strategy", "constant",
               "--malicious", "1"]
-    limit = peak_address_space(attack + [short, "--steps", "2"]) + 16 * 2**20
+    limit = peak_address_space(attack + [short, "--steps", "2"]) + 8 * 2**20
     expect_error("an attack whose numbers outgrow the address space",
                  run(attack + [short, "--steps", "1000"], address_space=limit),
                  "error: out of memory while running the constant attack at k = ")
