@@ -11,6 +11,10 @@
 #                    and, built by clang under ASan + UBSan, the unit tests
 #                    and the fuzz targets' CI budget
 #   ./run.sh bench   the benchmarks, results to bench/results/
+#   ./run.sh fuzz-long [MINUTES]   every fuzz target under ASan + UBSan for
+#                    MINUTES each (default 10), two side by side, with the
+#                    generated deep and huge inputs (fuzz/run_fuzz.py --deep);
+#                    the figures to build/asan-ubsan/fuzz-long.json
 #   ./run.sh check-format   fails when a source differs from clang-format's
 #                    output (.clang-format)
 # Property budgets: RC_PARAMS="seed=N max_success=M" ./run.sh test overrides
@@ -110,8 +114,21 @@ PY
     /usr/bin/python3 bench/optimized/throughput_report.py --build build/release \
       --plot docs/benchmarks-throughput.svg
     ;;
+  fuzz-long)
+    minutes=${2:-10}
+    case "$minutes" in
+      '' | *[!0-9]* | 0) echo "error: MINUTES: must be a whole number >= 1, got '$minutes'" >&2
+                         exit 2 ;;
+    esac
+    install_packages
+    cmake --preset asan-ubsan -DDPMSR_WERROR="${DPMSR_WERROR:-OFF}" >/dev/null
+    cmake --build --preset asan-ubsan -j "$JOBS" --target fuzz_scenario fuzz_graph fuzz_number \
+      fuzz_solver_answer fuzz_cli
+    fuzz/run_fuzz.py --build-dir build/asan-ubsan --target all --seconds $((minutes * 60)) \
+      --jobs 2 --deep --report build/asan-ubsan/fuzz-long.json
+    ;;
   *)
-    echo "usage: $0 main|test|bench|check-format|reproduction-docs" >&2
+    echo "usage: $0 main|test|bench|check-format|reproduction-docs|fuzz-long [MINUTES]" >&2
     exit 2
     ;;
 esac

@@ -3,7 +3,7 @@
 
 Usage:
   fuzz/run_fuzz.py [--build-dir DIR] [--target NAME ...] [--seconds S | --runs N]
-                   [--jobs J] [--ci] [--minimize] [--report FILE]
+                   [--jobs J] [--ci] [--minimize] [--deep] [--report FILE]
 
 Needs a build with DPMSR_FUZZ=ON (the `fuzz` preset: build/fuzz, the
 default; or `asan-ubsan`). Each target starts from its hand-written seeds
@@ -16,6 +16,13 @@ into a work folder, and stops after S seconds or N executions. Limits of every r
   --minimize  after the run, merges the corpus and the new inputs into the
               smallest set with the same coverage (libFuzzer -merge=1) and
               replaces fuzz/corpus/NAME/ with it; the seeds stay as written.
+  --deep      the long budget for depth and size: each target also starts
+              from inputs generated here (deep_inputs: values nested 99 to
+              10^5 deep, tokens, keys, lines and argument lists of 10^4 to
+              10^5 bytes, none committed) and may grow any
+              input to DEEP_MAX_LEN (256 KB) instead of MAX_LEN, so that
+              libFuzzer mutates inputs of the depth and size the
+              huge_inputs_test gives the commands. ./run.sh fuzz-long runs it.
 
 A finding (crash, leak, timeout, out of memory, a target's "fuzz finding")
 is copied to fuzz/regressions/NAME/, where ctest fuzz_replay_NAME replays it
@@ -45,7 +52,88 @@ TIMEOUT_S = 10
 # The longest input each target is given: a scenario file of 16 KB covers
 # every section; the others are line formats and argument lists.
 MAX_LEN = {"scenario": 16384, "graph": 4096, "number": 512, "solver_answer": 4096, "cli": 1024}
+# The longest input with --deep: above the largest generated input.
+DEEP_MAX_LEN = 262144
 ARTIFACT = re.compile(r"^(crash|leak|timeout|oom|slow-unit)-")
+
+
+def nested(depth, inner="1"):
+    """A JSON list nested `depth` deep around `inner`."""
+    return "[" * depth + inner + "]" * depth
+
+
+def deep_inputs(target):
+    """The generated inputs of --deep for `target`: name -> bytes. Each is
+    within DEEP_MAX_LEN; the depths straddle the reader's limit of 100
+    (model/exact_json.h) and go far beyond it, the sizes beyond MAX_LEN."""
+    depths = [99, 100, 101, 1000, 10**4, 10**5]
+    long = 10**5
+    out = {}
+    if target == "scenario":
+        def scenario(**fields):
+            s = {"agents": "3", "edges": "[[1,2],[2,1],[2,3],[3,2],[1,3],[3,1]]", "T": '"0.1"',
+                 "alpha": "15", "f": "0", "x0": "[1,2,3]", "v0": "[0,0,0]", "steps": "2"}
+            s.update(fields)
+            return "{" + ",".join(f'"{k}":{v}' for k, v in s.items()) + "}"
+        for d in depths:
+            out[f"x0-entry-nested-{d}"] = scenario(x0=f"[1,2,{nested(d)}]")
+            out[f"description-nested-{d}"] = scenario(description=nested(d, '"a"'))
+            out[f"malicious-nested-{d}"] = scenario(malicious='{"1":' + nested(d, "{}") + "}")
+            # 6 bytes a level: at most 4 * 10^4 levels.
+            objects = min(d, 4 * 10**4)
+            out[f"objects-nested-{objects}"] = '{"a":' * objects + "1" + "}" * objects
+        out["long-description"] = scenario(description='"' + "d" * long + '"')
+        out["long-key"] = scenario(**{"k" * long: "1"})
+        out["long-number"] = scenario(x0="[1,2," + "7" * long + "]")
+        out["long-decimal"] = scenario(x0="[1,2,0." + "7" * long + "]")
+        out["long-fraction"] = scenario(T='"1/' + "7" * long + '"')
+        out["many-edges"] = scenario(agents="300", x0='{"generator":"constant","value":1}',
+                                     v0='{"generator":"constant","value":0}',
+                                     edges="[" + ",".join(
+                                         f"[{1 + i % 300},{1 + (i * 7 + 1) % 300}]"
+                                         for i in range(10**4)) + "]")
+    elif target == "number":
+        for d in depths:
+            out[f"nested-{d}"] = nested(d)
+        out["long-integer"] = "7" * long
+        out["long-decimal"] = "0." + "7" * long
+        out["long-string"] = '"' + "7" * long + '"'
+        out["long-fraction"] = '"1/' + "7" * long + '"'
+        out["long-exponent"] = '"1e' + "9" * long + '"'
+    elif target == "graph":
+        # The first byte chooses the format: '1' an edge list, '2' graph6,
+        # '3' digraph6 (graph_fuzz.cc).
+        out["edgelist-many-words"] = "1" + "1 2\n" + "3 " * (long // 2) + "\n"
+        out["edgelist-long-agent"] = "1" + "1 2\n2 " + "7" * long + "\n"
+        out["edgelist-many-lines"] = "1" + "".join(f"{i} {i + 1}\n" for i in range(1, 10**4))
+        out["edgelist-long-comment"] = "1" + "# " + "c" * long + "\n1 2\n"
+        out["graph6-long"] = "2" + "~?" + "@" * long + "\n"
+        out["digraph6-long"] = "3" + "&~?" + "@" * long + "\n"
+        # 2500 graphs: each is read and written back three times, so that
+        # 25,000 took 1.2 s of CPU under the sanitizers, beyond the 10 s
+        # timeout on a loaded machine.
+        out["graph6-many-lines"] = "2" + "D~{\n" * 2500
+    elif target == "solver_answer":
+        # Byte 0: bit 0 the reader (0 the PB model, 1 CBC), n = 1 + byte / 2.
+        out["pb-many-literals"] = chr(254) + "s SATISFIABLE\nv " + " ".join(
+            f"-x{i}" for i in range(1, 10**4)) + "\n"
+        out["pb-long-variable"] = chr(254) + "v x" + "7" * long + "\n"
+        out["cbc-long-value"] = chr(1) + "Optimal - objective value " + "7" * long + "\n"
+        out["cbc-many-lines"] = chr(1) + "Optimal - objective value 1\n" + "".join(
+            f"{i} x{i} 1 0\n" for i in range(10**4))
+    elif target == "cli":
+        # Arguments one a line (cli_fuzz.cc); the folder holds fig1.txt,
+        # k5.g6, family.d6 and the examples as NAME.json.
+        out["long-agent-list"] = ("simulate\n--example\npaper-sync-dpmsr\n--csv\nx.csv\n--agents\n"
+                                  + ",".join(str(1 + i % 5) for i in range(2 * 10**4)))
+        out["long-option-value"] = "attack\nfig1.txt\n--f\n1\n--strategy\n" + "c" * long
+        out["long-number-option"] = "graph\n--construction\nkin\n--agents\n" + "9" * long
+        out["long-path"] = "robustness\n" + "p" * long
+        out["long-malicious"] = ("attack\nfig1.txt\n--f\n1\n--strategy\nconstant\n--malicious\n"
+                                 + ",".join(str(1 + i % 9) for i in range(2 * 10**4)))
+    for name, text in out.items():
+        assert len(text.encode("latin-1")) <= DEEP_MAX_LEN, name
+    return {name: text.encode("latin-1") for name, text in out.items()}
 
 
 def fail_input(field, message):
@@ -63,6 +151,8 @@ def parse_args():
     p.add_argument("--jobs", type=int, default=1, help="targets run side by side")
     p.add_argument("--ci", action="store_true", help="temporary work folder, corpus unchanged")
     p.add_argument("--minimize", action="store_true", help="merge and replace the corpus")
+    p.add_argument("--deep", action="store_true",
+                   help=f"also generated deep and long inputs, -max_len={DEEP_MAX_LEN}")
     p.add_argument("--report", help="write the figures as JSON to FILE")
     try:
         a = p.parse_args()
@@ -109,10 +199,20 @@ def run_target(a, target):
     new = os.path.join(work, "new")
     os.makedirs(artifacts)
     os.makedirs(new)
-    cmd = [binary(a, target), new, corpus, seeds,
+    inputs = [new, corpus, seeds]
+    max_len = MAX_LEN[target]
+    if a.deep:
+        generated = os.path.join(work, "generated")
+        os.makedirs(generated)
+        for name, data in deep_inputs(target).items():
+            with open(os.path.join(generated, name), "wb") as f:
+                f.write(data)
+        inputs.append(generated)
+        max_len = DEEP_MAX_LEN
+    cmd = [binary(a, target)] + inputs + [
            f"-dict={os.path.join(HERE, 'dictionaries', target + '.dict')}",
            f"-artifact_prefix={artifacts}", f"-rss_limit_mb={RSS_LIMIT_MB}",
-           f"-timeout={TIMEOUT_S}", f"-max_len={MAX_LEN[target]}", "-print_final_stats=1"]
+           f"-timeout={TIMEOUT_S}", f"-max_len={max_len}", "-print_final_stats=1"]
     cmd.append(f"-runs={a.runs}" if a.runs else f"-max_total_time={int(max(1, a.seconds))}")
     start = time.monotonic()
     run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
@@ -141,6 +241,8 @@ def run_target(a, target):
         "peak_rss_mb": int(stats.get("peak_rss_mb", 0)),
         "slowest_input_s": int(stats.get("slowest_unit_time_sec", 0)),
         "findings": findings,
+        "max_len": max_len,
+        "generated_inputs": len(deep_inputs(target)) if a.deep else 0,
     }
     if findings:
         tail = "\n".join(log.splitlines()[-40:])
@@ -148,7 +250,7 @@ def run_target(a, target):
     if a.minimize and not findings:
         merged = os.path.join(work, "merged")
         os.makedirs(merged)
-        subprocess.run([binary(a, target), "-merge=1", f"-max_len={MAX_LEN[target]}",
+        subprocess.run([binary(a, target), "-merge=1", f"-max_len={max_len}",
                         f"-rss_limit_mb={RSS_LIMIT_MB}", f"-timeout={TIMEOUT_S}", merged, corpus,
                         new], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
         for f in corpus_files(corpus):
