@@ -13,7 +13,8 @@ whole graph's and the next graph's line the one to resume from; reproduce
 must write no report. A rerun without the signal must then be complete.
 attack must stop at a step boundary of the attack, or between the
 candidate malicious sets it rates, saying where, with nothing on standard
-output and no --out file or temporary, and rerun complete.
+output and no --out file or temporary, and rerun complete; so must the
+adaptive attack's run of simulate, before any output.
 VERIFY_GRAPHS is a digraph6 file of many graphs. Every failed check is
 reported; the script exits 1 if any failed.
 """
@@ -282,6 +283,26 @@ for phase, (options, pattern) in ATTACKS.items():
         fail(f"attack ({phase}) rerun", f"exit status {status}; stdout {out!r}; stderr {err!r}")
     elif os.listdir(folder) != ["frozen.json"]:
         fail(f"attack ({phase}) rerun", f"the folder holds {sorted(os.listdir(folder))}")
+
+# --- simulate with an adaptive malicious agent: the attack's run on the
+# exact engine comes before any output and stops at a step boundary too.
+adaptive = os.path.join(work, "adaptive.json")
+with open(adaptive, "w") as f:
+    json.dump({"agents": 5, "edges": [[i, j] for i in range(1, 6) for j in range(1, 6) if i != j],
+               "T": "0.3", "alpha": "3.67",
+               "f": 1, "x0": [0, 2, 4, 6, 8], "v0": [0, 0, 0, 0, 0], "steps": 1000000,
+               "malicious": {"1": {"strategy": "random", "lo": 0, "hi": 10, "seed": 3}}}, f)
+for sig in SIGNALS:
+    delay = rng.uniform(0.3, 1.5)
+    name = f"simulate (adaptive attack) {SIGNALS[sig]} after {delay:.2f} s"
+    folder = tempfile.mkdtemp(dir=work)
+    status, out, err = interrupted_run(
+        ["simulate", adaptive, "--csv", os.path.join(folder, "run.csv")], sig, delay)
+    expect_interrupted(name, status, err, sig,
+                       r"stopped at k = \d+ of 1000000 of the malicious strategies' run on the "
+                       r"exact engine, before any trajectory was written")
+    if os.listdir(folder):
+        fail(name, f"the folder holds {sorted(os.listdir(folder))}, expected nothing")
 
 # --- reproduce: stops between claims and writes no report.
 for sig in SIGNALS:
