@@ -473,8 +473,11 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
                     : CertainlyGreater(y.value, y.error, x.value, x.error);
   };
   std::vector<bool> ignored(samples.size(), false);
-  for (auto [side, list] : {std::pair{1, &upper}, std::pair{-1, &lower}}) {
-    std::vector<size_t>& l = *list;
+  // (Named copies, not structured bindings: the sort's lambda captures
+  // the side, which clang 14 refuses for a binding.)
+  for (const auto& entry : {std::pair{1, &upper}, std::pair{-1, &lower}}) {
+    const int side = entry.first;
+    std::vector<size_t>& l = *entry.second;
     std::stable_sort(l.begin(), l.end(), [&](size_t a, size_t b) {
       return side > 0 ? samples[a].value > samples[b].value : samples[a].value < samples[b].value;
     });
