@@ -269,11 +269,13 @@ def memory_tests(folder):
                  run(verify + ["--f", "1"], address_space=limit),
                  f"error: out of memory while verifying graph 1 of 1 of {complete} (input line 1)")
     # graph: the complete construction of 10^4 agents (10^8 edges, 2 GB) in
-    # 256 MB.
+    # 256 MB is refused by its memory estimate before it is built (48 bytes
+    # an edge, above the 26-33 measured, so a construction the estimate
+    # admits is not cut short by memory).
     expect_error("a construction beyond the address space",
                  run(["graph", "--construction", "complete", "--agents", "10000"],
                      address_space=256 * 2**20),
-                 "error: out of memory while building the complete construction of 10000 agents")
+                 "error: --agents: the complete construction's 99990000 edges need about ")
 
 
 def main():
