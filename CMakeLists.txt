@@ -14,10 +14,10 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #              adversaries/ omniscient malicious strategies, frozen attacks
 #   studies    verification/ the theorems checked over whole graph families
 #   claims     claims/      every claim of the paper, its check, the report
-#   testing    test_support/, properties/ (generators): for tests and benches
+#   testing    tests/test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
 # Tests: tests/ (unit; tests/mutation/: the mutation harness, its mutants.json,
-# patches/ and run_mutants.py), properties/ (RapidCheck), fuzz/ (libFuzzer
+# patches/ and run_mutants.py), properties/ (RapidCheck), tests/fuzz/ (libFuzzer
 # targets for every input reader, their corpus and replay); benchmarks:
 # bench/; docs/.
 
@@ -33,7 +33,7 @@ option(DPMSR_BUILD_TESTS "Build unit tests and properties" ON)
 option(DPMSR_BUILD_PROPERTIES "Build the RapidCheck property suites" ON)
 option(DPMSR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(DPMSR_FUZZ "Build the libFuzzer targets (fuzz/; needs clang)" OFF)
+option(DPMSR_FUZZ "Build the libFuzzer targets (tests/fuzz/; needs clang)" OFF)
 option(DPMSR_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check.h)" OFF)
 # The seeded property budget used by ctest; override per run with the
@@ -48,7 +48,7 @@ if(DPMSR_SANITIZE)
 endif()
 # libFuzzer's coverage instrumentation in every library, so that a fuzz
 # target is guided through the code it calls; the targets link libFuzzer
-# itself (fuzz/CMakeLists.txt).
+# itself (tests/fuzz/CMakeLists.txt).
 if(DPMSR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DPMSR_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
@@ -86,7 +86,7 @@ include(cmake/DpmsrLibrary.cmake)
 include(cmake/DpmsrTesting.cmake)
 
 # ctest (before the folders that add tests): the tests, and the fuzz
-# targets' replays and CI runs (fuzz/).
+# targets' replays and CI runs (tests/fuzz/).
 enable_testing()
 
 add_subdirectory(model)
@@ -101,9 +101,11 @@ add_subdirectory(verification)
 add_subdirectory(simulation)
 add_subdirectory(claims)
 add_subdirectory(cli)
-add_subdirectory(fuzz)
+# The fuzz targets and their replays, in every build (the fuzz preset builds
+# them alone, without the tests).
+add_subdirectory(tests/fuzz)
 if(DPMSR_BUILD_TESTS OR DPMSR_BUILD_BENCHMARKS)
-  add_subdirectory(test_support)
+  add_subdirectory(tests/test_support)
 endif()
 if(DPMSR_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -13,7 +13,7 @@
 #   ./run.sh bench   the benchmarks, results to bench/results/
 #   ./run.sh fuzz-long [MINUTES]   every fuzz target under ASan + UBSan for
 #                    MINUTES each (default 10), two side by side, with the
-#                    generated deep and huge inputs (fuzz/run_fuzz.py --deep);
+#                    generated deep and huge inputs (tests/fuzz/run_fuzz.py --deep);
 #                    the figures to build/asan-ubsan/fuzz-long.json
 #   ./run.sh check-format   fails when a source differs from clang-format's
 #                    output (.clang-format)
@@ -124,7 +124,7 @@ PY
     cmake --preset asan-ubsan -DDPMSR_WERROR="${DPMSR_WERROR:-OFF}" >/dev/null
     cmake --build --preset asan-ubsan -j "$JOBS" --target fuzz_scenario fuzz_graph fuzz_number \
       fuzz_solver_answer fuzz_cli
-    fuzz/run_fuzz.py --build-dir build/asan-ubsan --target all --seconds $((minutes * 60)) \
+    tests/fuzz/run_fuzz.py --build-dir build/asan-ubsan --target all --seconds $((minutes * 60)) \
       --jobs 2 --deep --report build/asan-ubsan/fuzz-long.json
     ;;
   *)

@@ -4,7 +4,7 @@
 // checks its input files and refuses what is wrong exactly as in kRun, then
 // stops where its work would begin (a simulation step, a robustness search,
 // an attack, a report, a graph construction) by throwing InputChecked. The
-// argument fuzz target (fuzz/) runs the commands so: the whole argument
+// argument fuzz target (tests/fuzz/) runs the commands so: the whole argument
 // layer, with no input able to start a long run.
 #ifndef DPMSR_CLI_COMMAND_MODE_H_
 #define DPMSR_CLI_COMMAND_MODE_H_

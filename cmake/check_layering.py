@@ -25,7 +25,7 @@ import re
 import sys
 
 # The executables that may link the CLI library: the dpmsr binary, and the
-# fuzz target of its argument layer (fuzz/targets/cli_fuzz.cc), which runs
+# fuzz target of its argument layer (tests/fuzz/targets/cli_fuzz.cc), which runs
 # the commands in-process.
 CLI_EXECUTABLES = {"dpmsr", "fuzz_cli", "fuzz_cli_replay"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"/]+)/[^"]*"', re.MULTILINE)
@@ -90,7 +90,7 @@ def main():
             with open(path, errors="replace") as f:
                 text = f.read()
             for folder in INCLUDE.findall(text):
-                if folder not in top_folders:
+                if folder not in top_folders and folder not in exported:
                     continue  # a system or third-party header
                 lib = exported.get(folder)
                 if lib is None or lib not in allowed:

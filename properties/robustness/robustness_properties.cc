@@ -95,7 +95,7 @@ int VertexConnectivity(const Digraph& g) {
   return n - 1;
 }
 
-// Every variant of test_support/algorithm_variants.h against the
+// Every variant of tests/test_support/algorithm_variants.h against the
 // exhaustive profile.
 RC_GTEST_PROP(RobustnessProperties, EveryAlgorithmAgreesWithExhaustive, ()) {
   Sample s = *GenSample(13, false);

@@ -28,7 +28,7 @@ def main():
     failures = 0
     with tempfile.TemporaryDirectory() as empty:
         cases = CASES + [(["--build-dir", empty, "--seconds", "1"],
-                          f"error: --build-dir: no fuzz target {empty}/fuzz/fuzz_scenario")]
+                          f"error: --build-dir: no fuzz target {empty}/tests/fuzz/fuzz_scenario")]
         for args, expected in cases:
             run = subprocess.run([sys.executable, SCRIPT] + args, capture_output=True, text=True)
             lines = [l for l in run.stderr.splitlines() if "error" in l]

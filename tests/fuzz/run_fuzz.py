@@ -1,21 +1,21 @@
 #!/usr/bin/env python3
-"""Runs the fuzz targets (fuzz/targets/) with libFuzzer, and minimises the corpus.
+"""Runs the fuzz targets (tests/fuzz/targets/) with libFuzzer, and minimises the corpus.
 
 Usage:
-  fuzz/run_fuzz.py [--build-dir DIR] [--target NAME ...] [--seconds S | --runs N]
+  tests/fuzz/run_fuzz.py [--build-dir DIR] [--target NAME ...] [--seconds S | --runs N]
                    [--jobs J] [--ci] [--minimize] [--deep] [--report FILE]
 
 Needs a build with DPMSR_FUZZ=ON (the `fuzz` preset: build/fuzz, the
 default; or `asan-ubsan`). Each target starts from its hand-written seeds
-fuzz/seeds/NAME/ and the corpus grown by earlier runs fuzz/corpus/NAME/, with
-the dictionary fuzz/dictionaries/NAME.dict, writes the new inputs it finds
+tests/fuzz/seeds/NAME/ and the corpus grown by earlier runs tests/fuzz/corpus/NAME/, with
+the dictionary tests/fuzz/dictionaries/NAME.dict, writes the new inputs it finds
 into a work folder, and stops after S seconds or N executions. Limits of every run: 2048 MB of memory, 10 s per input.
 
   --ci        the CI budget: the work folder is temporary and the committed
               seeds and corpus are not changed.
   --minimize  after the run, merges the corpus and the new inputs into the
               smallest set with the same coverage (libFuzzer -merge=1) and
-              replaces fuzz/corpus/NAME/ with it; the seeds stay as written.
+              replaces tests/fuzz/corpus/NAME/ with it; the seeds stay as written.
   --deep      the long budget for depth and size: each target also starts
               from inputs generated here (deep_inputs: values nested 99 to
               10^5 deep, tokens, keys, lines and argument lists of 10^4 to
@@ -25,7 +25,7 @@ into a work folder, and stops after S seconds or N executions. Limits of every r
               huge_inputs_test gives the commands. ./run.sh fuzz-long runs it.
 
 A finding (crash, leak, timeout, out of memory, a target's "fuzz finding")
-is copied to fuzz/regressions/NAME/, where ctest fuzz_replay_NAME replays it
+is copied to tests/fuzz/regressions/NAME/, where ctest fuzz_replay_NAME replays it
 in every build from the next configure on: commit it with the fix. Prints per
 target the executions, executions per second, coverage (libFuzzer's cov and
 ft), corpus size and findings; --report writes them as JSON.
@@ -46,6 +46,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))  # the source tree
 TARGETS = ["scenario", "graph", "number", "solver_answer", "cli"]
 RSS_LIMIT_MB = 2048
 TIMEOUT_S = 10
@@ -143,7 +144,7 @@ def fail_input(field, message):
 
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--build-dir", default=os.path.join(os.path.dirname(HERE), "build", "fuzz"))
+    p.add_argument("--build-dir", default=os.path.join(ROOT, "build", "fuzz"))
     p.add_argument("--target", action="append", default=[],
                    help=f"a target ({', '.join(TARGETS)}) or all; repeatable (default all)")
     p.add_argument("--seconds", type=float, help="seconds per target (default 60)")
@@ -183,7 +184,7 @@ def parse_args():
 
 
 def binary(a, target):
-    return os.path.join(os.path.abspath(a.build_dir), "fuzz", f"fuzz_{target}")
+    return os.path.join(os.path.abspath(a.build_dir), "tests", "fuzz", f"fuzz_{target}")
 
 
 def corpus_files(folder):
@@ -227,7 +228,7 @@ def run_target(a, target):
         if ARTIFACT.match(f):
             os.makedirs(regressions, exist_ok=True)
             shutil.copy(os.path.join(artifacts, f), os.path.join(regressions, f))
-            findings.append(os.path.join("fuzz", "regressions", target, f))
+            findings.append(os.path.join("tests", "fuzz", "regressions", target, f))
     if run.returncode != 0 and not findings:
         findings.append(f"libFuzzer exited {run.returncode} without an artifact")
     result = {
@@ -278,7 +279,7 @@ def main():
             print(f"\n== {r['target']}: the last lines of libFuzzer's output\n{r['log_tail']}",
                   file=sys.stderr)
     if any(r["findings"] for r in results):
-        print("\nfindings were copied to fuzz/regressions/; ctest fuzz_replay_NAME replays them "
+        print("\nfindings were copied to tests/fuzz/regressions/; ctest fuzz_replay_NAME replays them "
               "after the next configure", file=sys.stderr)
     if a.report:
         with open(a.report, "w", encoding="utf-8") as f:
