@@ -141,8 +141,7 @@ Digraph Construct(const GraphCommandOptions& o) {
     // K_{2r-1}, then 2r edges per further agent.
     const int64_t core = 2 * int64_t{r} - 1;
     return Built(o.mode, "--agents", name, core * (core - 1) + 2 * int64_t{r} * (agents - core),
-                 Building(name, n),
-                 [&] { return PreferentialAttachmentGraph(n, r, seed); });
+                 Building(name, n), [&] { return PreferentialAttachmentGraph(n, r, seed); });
   }
   if (name == "er") {
     const double p = Require(o.p, "--p", name);
