@@ -102,7 +102,7 @@ std::string ProofText(const RobustnessProof& p, int n) {
 
 RobustnessOptions MakeOptions(const RobustnessCommandOptions& o) {
   RobustnessOptions ro;
-  ro.algorithm = ParseRobustnessAlgorithm(o.algorithm);
+  ro.algorithm = ParseChoice("--algorithm", o.algorithm, kRobustnessAlgorithmNames);
   ro.stop_at_signal = true;
   if (o.time_limit) {
     ro.deadline = std::chrono::steady_clock::now() +
@@ -328,7 +328,7 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
     throw InputError("--time-limit", fmt::format("must be in (0, {}] seconds, got {}",
                                                  kMaxTimeLimitSeconds, *o.time_limit));
   }
-  ParseRobustnessAlgorithm(o.algorithm);
+  ParseChoice("--algorithm", o.algorithm, kRobustnessAlgorithmNames);
   std::vector<Digraph> graphs = ReadGraphFile(o.input, o.path);
   // s counts agents: the decision takes 1 <= s <= n, so an s beyond some
   // graph is refused before any graph is decided. An r beyond ceil(n/2) is

@@ -81,27 +81,7 @@ void SetMaxRBounds(RobustnessProfile& p) {
 }  // namespace
 
 std::string_view AlgorithmName(RobustnessAlgorithm a) {
-  switch (a) {
-    case RobustnessAlgorithm::kExhaustive:
-      return "exhaustive";
-    case RobustnessAlgorithm::kBranchAndBound:
-      return "bnb";
-    case RobustnessAlgorithm::kSat:
-      return "sat";
-    case RobustnessAlgorithm::kPortfolio:
-      return "portfolio";
-  }
-  return "";
-}
-
-RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name) {
-  if (name == "exhaustive") return RobustnessAlgorithm::kExhaustive;
-  if (name == "bnb") return RobustnessAlgorithm::kBranchAndBound;
-  if (name == "sat") return RobustnessAlgorithm::kSat;
-  if (name == "portfolio") return RobustnessAlgorithm::kPortfolio;
-  throw InputError("algorithm", fmt::format("unknown algorithm '{}' (expected exhaustive, "
-                                            "bnb, sat or portfolio)",
-                                            name));
+  return NameOf(kRobustnessAlgorithmNames, a);
 }
 
 std::vector<int> ReachableSet(const Digraph& g, const std::vector<int>& s, int r) {

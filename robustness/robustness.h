@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "model/names.h"
 #include "robustness/sufficient_conditions.h"
 
 namespace dpmsr {
@@ -54,10 +55,17 @@ inline constexpr int kMaxSat = 16384;
 // in the solver); beyond it the search throws InputError("graph").
 inline constexpr long kMaxSatClauses = 20'000'000;
 
-// "exhaustive" / "bnb" / "sat" / "portfolio"; ParseRobustnessAlgorithm
-// throws InputError("algorithm") for any other name.
+// The searches' names, as `dpmsr robustness --algorithm` and the JSON
+// answers spell them.
+inline constexpr NameTable<RobustnessAlgorithm, 4> kRobustnessAlgorithmNames = {{
+    {"exhaustive", RobustnessAlgorithm::kExhaustive},
+    {"bnb", RobustnessAlgorithm::kBranchAndBound},
+    {"sat", RobustnessAlgorithm::kSat},
+    {"portfolio", RobustnessAlgorithm::kPortfolio},
+}};
+
+// The name of `a` in kRobustnessAlgorithmNames.
 std::string_view AlgorithmName(RobustnessAlgorithm a);
-RobustnessAlgorithm ParseRobustnessAlgorithm(std::string_view name);
 
 // A pair (S1, S2) with its X^r sets, agents 0-based and ascending. As a
 // certificate against (r,s)-robustness it claims: S1, S2 nonempty and

@@ -188,7 +188,8 @@ TEST(RobustnessCli, BadInput) {
   ExpectError({path, "--format", "edgelist", "--r", "1", "--s", "0"}, "--s");
   ExpectError({path, "--format", "edgelist", "--s", "1"}, "--s");
   ExpectError({path, "--format", "nope"}, "format");
-  ExpectError({path, "--format", "edgelist", "--algorithm", "nope"}, "algorithm");
+  ExpectError({path, "--format", "edgelist", "--algorithm", "nope"},
+              "--algorithm: unknown value \"nope\" (known: exhaustive, bnb, sat, portfolio)");
   const std::string missing = testing::TempDir() + "does-not-exist";
   ExpectError({missing, "--format", "edgelist"}, missing);
   std::string big = "agents 21\n1 2\n";

@@ -117,7 +117,8 @@ TEST(Decide, RejectsBadParameters) {
   EXPECT_THROW(DecideRobustness(g, 0, 1), InputError);
   EXPECT_THROW(DecideRobustness(g, 1, 0), InputError);
   EXPECT_THROW(DecideRobustness(g, 1, 5), InputError);
-  EXPECT_THROW(ParseRobustnessAlgorithm("magic"), InputError);
+  EXPECT_FALSE(FindNamed(kRobustnessAlgorithmNames, "magic").has_value());
+  EXPECT_EQ(AlgorithmName(RobustnessAlgorithm::kBranchAndBound), "bnb");
   RobustnessOptions ex = With(RobustnessAlgorithm::kExhaustive);
   EXPECT_THROW(ComputeProfile(CompleteGraph(kMaxExhaustive + 1), ex), InputError);
   EXPECT_THROW(ComputeProfile(CompleteGraph(kMaxBranchAndBound + 1),
