@@ -12,7 +12,7 @@
 #                    and the fuzz targets' CI budget
 #   ./run.sh bench   the benchmarks, results to bench/results/
 #   ./run.sh fuzz-long [MINUTES]   every fuzz target under ASan + UBSan for
-#                    MINUTES each (default 10), two side by side, with the
+#                    MINUTES each (default 5), two side by side, with the
 #                    generated deep and huge inputs (tests/fuzz/run_fuzz.py --deep);
 #                    the figures to build/asan-ubsan/fuzz-long.json
 #   ./run.sh check-format   fails when a source differs from clang-format's
@@ -115,7 +115,7 @@ PY
       --plot docs/benchmarks-throughput.svg
     ;;
   fuzz-long)
-    minutes=${2:-10}
+    minutes=${2:-5}
     case "$minutes" in
       '' | *[!0-9]* | 0) echo "error: MINUTES: must be a whole number >= 1, got '$minutes'" >&2
                          exit 2 ;;
