@@ -6,6 +6,10 @@ dpmsr_add_test(NAME robustness_test SOURCES robustness_test.cc
                LABEL unit LIBS dpmsr::robustness)
 dpmsr_add_test(NAME robustness_sufficient_conditions_test SOURCES sufficient_conditions_test.cc
                LABEL unit LIBS dpmsr::robustness)
+dpmsr_add_test(NAME robustness_removal_test SOURCES removal_test.cc
+               LABEL unit LIBS dpmsr::robustness)
+target_compile_definitions(robustness_removal_test PRIVATE
+                           DPMSR_DIGRAPHS5="${PROJECT_SOURCE_DIR}/tests/verification/digraphs5.d6")
 dpmsr_add_test(NAME robustness_local_search_test SOURCES local_search_test.cc
                LABEL unit LIBS dpmsr::robustness)
 # Needs nauty-geng and nauty-directg (Debian package nauty) on PATH. The
