@@ -26,6 +26,7 @@
 #include "reference/safety_interval.h"
 #include "robustness/constructions.h"
 #include "robustness/graph_io.h"
+#include "robustness/removal.h"
 #include "robustness/robustness.h"
 
 namespace dpmsr {
@@ -851,6 +852,119 @@ ClaimResult Omissions(ClaimContext& context) {
                 scenarios);
 }
 
+// The paper's remark after Theorem `Theorem: DelaySuf` ("there is a gap
+// between the sufficient condition and the necessary condition. However,
+// this gap may be essential to the problem"), checked against the condition
+// of robustness/removal.h, C: G - F is (f+1)-robust for every F of at most f
+// agents. The graph implications (2f+1)-robust => C => (f+1,f+1)-robust are
+// checked on every graph of the families; on the asynchronous runs of every
+// digraph on 4 agents, the graphs of the gap split exactly where C fails
+// (the gap attack's proof) and the search found nothing wherever it holds;
+// docs/verification.md has the proof sketch that C is also sufficient.
+ClaimResult Gap(ClaimContext& c) {
+  struct Family {
+    std::string name;
+    std::vector<Digraph> graphs;
+  };
+  std::vector<Family> families = {{"every digraph on 4 agents", AllDigraphs(4)},
+                                  {"every graph on 5 agents", AllGraphs(5)}};
+  if (c.full()) families.push_back({"every graph on 6 agents", AllGraphs(6)});
+  int graphs = 0, robust3 = 0, between = 0, fails = 0;
+  std::vector<std::string> names;
+  for (const Family& family : families) {
+    names.push_back(fmt::format("{} ({})", family.name, family.graphs.size()));
+    for (const Digraph& g : family.graphs) {
+      ++graphs;
+      const bool condition = !FindNonRobustRemoval(g, 1, 2).has_value();
+      const bool r3 = IsRobust(g, 3, 1);
+      const bool r22 = IsRobust(g, 2, 2);
+      if ((r3 && !condition) || (condition && !r22)) {
+        ClaimResult r = Result(
+            ClaimStatus::kRefuted,
+            fmt::format("A graph of {} (edges {}) is {}3-robust, {}meets C and is {}(2,2)-robust: "
+                        "(2f+1)-robust => C => (f+1,f+1)-robust fails, so C does not sit in the "
+                        "gap.",
+                        family.name, EdgeText(g), r3 ? "" : "not ", condition ? "" : "fails, ",
+                        r22 ? "" : "not "));
+        r.files.push_back(c.Write("evidence/gap-condition-graph.edgelist", ToEdgeList(g)));
+        return r;
+      }
+      robust3 += r3;
+      between += condition && !r3;
+      fails += r22 && !condition;
+    }
+  }
+  // The asynchronous verdicts: on a graph of the gap, split <=> C fails.
+  int split = 0, nothing = 0;
+  for (const FamilyRun& run : AsynchronousRuns(c)) {
+    for (size_t i = 0; i < run.graphs.size(); ++i) {
+      const GraphVerdict& v = run.verdicts[i];
+      if (v.graph_class != GraphClass::kSyncRobustOnly) continue;
+      const bool condition = !FindNonRobustRemoval(run.graphs[i], 1, 2).has_value();
+      const bool as_c_says =
+          condition ? v.gap.outcome == GapOutcome::kNothing : v.gap.outcome == GapOutcome::kSplit;
+      if (!as_c_says) {
+        ClaimResult r = Result(
+            ClaimStatus::kRefuted,
+            fmt::format("A graph of {} (edges {}) of the gap {} C, yet its search came out `{}`.",
+                        run.family, EdgeText(run.graphs[i]), condition ? "meets" : "fails",
+                        GapOutcomeName(v.gap.outcome)));
+        if (v.gap.counterexample)
+          r.files.push_back(c.Write("evidence/gap-condition.json", ToJson(*v.gap.counterexample)));
+        return r;
+      }
+      ++(condition ? nothing : split);
+    }
+  }
+  ClaimResult r = Result(
+      ClaimStatus::kReproduced,
+      fmt::format(
+          "The gap is real on both sides, and the condition C (G - F is (f+1)-robust for every "
+          "set F of at most f agents) lies inside it. Over {} graphs ({}), f = 1: every 3-robust "
+          "graph meets C ({} graphs) and every graph meeting C is (2,2)-robust; graphs meeting C "
+          "without being 3-robust: {}; (2,2)-robust but failing C: {}. On the asynchronous runs "
+          "of the (2,2)-robust, not 3-robust digraphs on 4 agents (tau = {}), the {} that fail C "
+          "are split by the gap attack at tau = 1 (a proof of non-consensus at every tau >= 1, so "
+          "(f+1,f+1)-robustness does not suffice) and on the {} that meet C the worst-case "
+          "search with adversarial timing found nothing. C is the exact condition: necessary by "
+          "the gap attack, and sufficient by the proof of Theorem `Theorem: DelaySuf`, whose one "
+          "use of (2f+1)-robustness (an agent of X_1tau or X_2tau with f + 1 normal "
+          "in-neighbours outside its set) C gives directly (docs/verification.md, \"The gap's "
+          "characterisation\": a proof sketch beyond the paper, checked here on the small "
+          "families).",
+          graphs, fmt::join(names, ", "), robust3, between, fails, c.full() ? "1..3" : "1", split,
+          nothing));
+  r.values["graphs"] = std::to_string(graphs);
+  r.values["C without 3-robust"] = std::to_string(between);
+  r.values["(2,2)-robust failing C"] = std::to_string(fails);
+  r.hypotheses = {{"the f-total model, f = 1", "one malicious agent, every choice of it"},
+                  {"partial asynchrony with delays bounded by tau",
+                   "tau = 1 for the splits (valid for every "
+                   "tau >= 1); the search at the runs' taus"},
+                  {"the graph (f+1,f+1)-robust and not (2f+1)-robust (the gap)",
+                   "decided exactly for every graph of the families"}};
+  r.readings = {
+      {"(f+1,f+1)-robustness, the necessary condition, does not suffice under asynchrony", true,
+       fmt::format("{} (2,2)-robust graphs fail C; those among the asynchronous runs are split by "
+                   "the gap attack",
+                   fails)},
+      {"(2f+1)-robustness cannot be weakened to 2f-robustness", true,
+       "Fig. 1 is 2-robust and (2,2)-robust and split at tau = 1 (claim `fig:asyncposnotrobust`)"},
+      {"neither condition is the exact one: the answer lies strictly between", true,
+       fmt::format("C is weaker than 3-robustness on {} graphs and stronger than (2,2) on {}",
+                   between, fails)}};
+  // Control: C with f-robustness in place of (f+1) is too weak to
+  // characterise: a graph meeting it that the gap attack splits.
+  r.control = VerdictControl(
+      AsynchronousRuns(c), "It suffices that G - F is f-robust for every F of at most f agents",
+      [](const Digraph& g, const GraphVerdict& v) {
+        return v.gap.outcome == GapOutcome::kSplit && !FindNonRobustRemoval(g, 1, 1).has_value();
+      },
+      "has G - F 1-robust for every F of at most one agent, yet the gap attack split it at tau = 1",
+      "meets the weaker condition and was split");
+  return r;
+}
+
 }  // namespace
 
 void AddTheoremChecks(CheckTable& t) {
@@ -930,6 +1044,7 @@ void AddTheoremChecks(CheckTable& t) {
         "is (2,2)-robust and split by the gap attack");
     return r;
   };
+  t["Theorem: DelaySuf (gap)"] = Gap;
   t["eqn:  DelaySafetyInterval"] = [](ClaimContext& c) {
     ClaimResult r =
         OverClass(c, AsynchronousRuns(c), {GraphClass::kAsyncRobust}, "eqn:  DelaySafetyInterval",
