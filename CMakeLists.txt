@@ -17,7 +17,8 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 #   testing    tests/test_support/, properties/ (generators): for tests and benches
 #   cli        cli/         the dpmsr command
 # Tests: tests/ (unit; tests/mutation/: the mutation harness, its mutants.json,
-# patches/ and run_mutants.py), properties/ (RapidCheck), tests/fuzz/ (libFuzzer
+# patches/ and run_mutants.py; tests/consumer/: a project built against the
+# installed package), properties/ (RapidCheck), tests/fuzz/ (libFuzzer
 # targets for every input reader, their corpus and replay); benchmarks:
 # bench/; docs/.
 
@@ -82,6 +83,10 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+# The find modules of dependencies without a package of their own
+# (FindCaDiCaL.cmake, installed with the package too).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(cmake/DpmsrLibrary.cmake)
 include(cmake/DpmsrTesting.cmake)
 
@@ -121,6 +126,9 @@ if(DPMSR_BUILD_BENCHMARKS)
 endif()
 
 dpmsr_write_layering_manifest()
+# `cmake --install`: the libraries, their headers and the dpmsr binary, and
+# the CMake package (find_package(dpmsr); docs/library.md).
+dpmsr_install_package()
 if(DPMSR_BUILD_TESTS)
   add_test(NAME layering_check
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/check_layering.py

@@ -22,4 +22,4 @@ dpmsr_add_library(NAME cli LAYER cli
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)
 
-dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::model)
+dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::model INSTALL)

@@ -8,7 +8,16 @@
 # `#include "<folder>/x.h"` compiles only in targets that link the library.
 # The layering check (cmake/check_layering.py, ctest test layering_check)
 # reads what this helper records.
+#
+# Every library outside the testing layer is also installed (`cmake
+# --install`): the library into CMAKE_INSTALL_LIBDIR, every header of its
+# folder into CMAKE_INSTALL_INCLUDEDIR/dpmsr/<folder>/ (so that installed
+# code includes "<folder>/x.h" as the tree does), and the target into the
+# export set dpmsrTargets as dpmsr::<name> (dpmsr_install_package writes
+# the package). The project's warnings stay in the build tree.
 set(DPMSR_LAYERS model engines analyses studies claims testing cli)
+set(DPMSR_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/dpmsr)
+set(DPMSR_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dpmsr)
 
 function(dpmsr_add_library)
   cmake_parse_arguments(L "INTERFACE" "NAME;LAYER" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -20,28 +29,72 @@ function(dpmsr_add_library)
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${folder} SYMBOLIC)
   set(target dpmsr_${L_NAME})
+  set(includes $<BUILD_INTERFACE:${root}> $<INSTALL_INTERFACE:${DPMSR_INSTALL_INCLUDEDIR}>)
   if(L_INTERFACE)
     add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE ${root})
+    target_include_directories(${target} INTERFACE ${includes})
     target_link_libraries(${target} INTERFACE ${L_PUBLIC})
   else()
     add_library(${target} ${L_SOURCES})
-    target_include_directories(${target} PUBLIC ${root})
-    target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE} dpmsr::warnings)
+    target_include_directories(${target} PUBLIC ${includes})
+    target_link_libraries(${target} PUBLIC ${L_PUBLIC}
+                          PRIVATE ${L_PRIVATE} $<BUILD_INTERFACE:dpmsr::warnings>)
   endif()
   add_library(dpmsr::${L_NAME} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES DPMSR_LAYER ${L_LAYER} DPMSR_FOLDER ${folder})
+  set_target_properties(${target} PROPERTIES DPMSR_LAYER ${L_LAYER} DPMSR_FOLDER ${folder}
+                                             EXPORT_NAME ${L_NAME})
   set_property(GLOBAL APPEND PROPERTY DPMSR_LIBRARIES ${target})
+  if(NOT L_LAYER STREQUAL "testing")
+    install(TARGETS ${target} EXPORT dpmsrTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+    install(FILES ${headers} DESTINATION ${DPMSR_INSTALL_INCLUDEDIR}/${folder})
+  endif()
 endfunction()
 
-# dpmsr_add_executable(NAME <name> SOURCES <files...> [LIBS <libs...>]):
+# dpmsr_add_executable(NAME <name> SOURCES <files...> [LIBS <libs...>]
+#                      [INSTALL]):
 # an executable built with the project's warnings and seen by the layering
-# check.
+# check; with INSTALL, `cmake --install` puts it into CMAKE_INSTALL_BINDIR.
 function(dpmsr_add_executable)
-  cmake_parse_arguments(E "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(E "INSTALL" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${E_NAME} ${E_SOURCES})
   target_link_libraries(${E_NAME} PRIVATE ${E_LIBS} dpmsr::warnings)
   set_property(GLOBAL APPEND PROPERTY DPMSR_EXECUTABLES ${E_NAME})
+  if(E_INSTALL)
+    install(TARGETS ${E_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endfunction()
+
+# dpmsr_install_package(): installs the CMake package of the libraries that
+# dpmsr_add_library installed, into DPMSR_INSTALL_CMAKEDIR:
+# dpmsrConfig.cmake (cmake/dpmsrConfig.cmake.in: finds the libraries'
+# dependencies, then loads the targets), dpmsrConfigVersion.cmake (the
+# project's version; a 0.y release accepts requests of the same 0.y, as
+# minor versions may change the interface), the exported targets
+# dpmsrTargets.cmake with the namespace dpmsr::, and the find module of
+# each dependency that has no package of its own (cmake/FindCaDiCaL.cmake).
+# Call once, after every library is defined.
+function(dpmsr_install_package)
+  include(CMakePackageConfigHelpers)
+  set(dir ${PROJECT_BINARY_DIR}/package)
+  # Substituted into the config: the static dpmsr::trajectory links libhdf5
+  # only when the build found it (trajectory/CMakeLists.txt).
+  set(DPMSR_PKG_CONFIG_HDF5 "")
+  if(DPMSR_HAVE_HDF5)
+    set(DPMSR_PKG_CONFIG_HDF5 dpmsr_hdf5:hdf5:libhdf5-dev)
+  endif()
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/dpmsrConfig.cmake.in
+                                ${dir}/dpmsrConfig.cmake
+                                INSTALL_DESTINATION ${DPMSR_INSTALL_CMAKEDIR})
+  write_basic_package_version_file(${dir}/dpmsrConfigVersion.cmake
+                                   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES ${dir}/dpmsrConfig.cmake ${dir}/dpmsrConfigVersion.cmake
+                ${PROJECT_SOURCE_DIR}/cmake/FindCaDiCaL.cmake
+          DESTINATION ${DPMSR_INSTALL_CMAKEDIR})
+  install(EXPORT dpmsrTargets NAMESPACE dpmsr:: DESTINATION ${DPMSR_INSTALL_CMAKEDIR})
 endfunction()
 
 # Writes ${PROJECT_BINARY_DIR}/layering.json: for every library and

@@ -8,3 +8,8 @@ dpmsr_add_library(NAME model LAYER model
           scenario.cc
           scenario_json_reader.cc scenario_json_writer.cc text_file.cc validation.cc
   PUBLIC fmt::fmt PkgConfig::GMP Boost::headers nlohmann_json::nlohmann_json)
+# The invariant checks change inline code (model/debug_check.h): code built
+# against the installed headers gets the same setting as the libraries.
+if(DPMSR_DCHECKS)
+  target_compile_definitions(dpmsr_model INTERFACE $<INSTALL_INTERFACE:DPMSR_DCHECKS=1>)
+endif()

@@ -5,12 +5,10 @@
 # closed-pair pseudo-Boolean exporter (opb.h), the sufficient conditions
 # proved without search (sufficient_conditions.h), robustness after removing
 # agents (removal.h). The SAT search links Debian's static CaDiCaL
-# (libcadical-dev).
-find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
-find_library(CADICAL_LIBRARY cadical REQUIRED)
+# (libcadical-dev; cmake/FindCaDiCaL.cmake).
+find_package(CaDiCaL REQUIRED)
 dpmsr_add_library(NAME robustness LAYER engines
   SOURCES branch_and_bound.cc constructions.cc exhaustive_search.cc graph_io.cc local_search.cc
-          milp.cc opb.cc portfolio.cc profile_lemmas.cc robustness.cc sat_search.cc
-          removal.cc sufficient_conditions.cc
-  PUBLIC dpmsr::model PRIVATE ${CADICAL_LIBRARY})
-target_include_directories(dpmsr_robustness SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})
+          milp.cc opb.cc portfolio.cc profile_lemmas.cc removal.cc robustness.cc sat_search.cc
+          sufficient_conditions.cc
+  PUBLIC dpmsr::model PRIVATE CaDiCaL::CaDiCaL)

@@ -27,9 +27,13 @@ endif()
 set(DPMSR_HAVE_HDF5 ${DPMSR_HAVE_HDF5} PARENT_SCOPE)
 message(STATUS "dpmsr: HDF5 trajectories ${DPMSR_HAVE_HDF5} (DPMSR_HDF5=${DPMSR_HDF5})")
 
+# The build links FindHDF5's HDF5::HDF5, which needs the C language; the
+# installed static library asks for libhdf5 through pkg-config instead
+# (PkgConfig::dpmsr_hdf5, made by dpmsrConfig.cmake), so that a C++-only
+# project can link it.
 if(DPMSR_HAVE_HDF5)
   set(hdf5_source hdf5_writer.cc)
-  set(hdf5_library HDF5::HDF5)
+  set(hdf5_library $<BUILD_INTERFACE:HDF5::HDF5>)
 else()
   set(hdf5_source hdf5_absent.cc)
   set(hdf5_library "")
@@ -38,3 +42,7 @@ dpmsr_add_library(NAME trajectory LAYER engines
   SOURCES csv_writer.cc exact_doubles.cc selection.cc ${hdf5_source}
   PUBLIC dpmsr::model
   PRIVATE fmt::fmt ${hdf5_library})
+if(DPMSR_HAVE_HDF5)
+  target_link_libraries(dpmsr_trajectory
+                        INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:PkgConfig::dpmsr_hdf5>>)
+endif()
