@@ -20,7 +20,9 @@ add_subdirectory(mutation)
 # of this build into a fresh prefix, the installed binary run, then
 # tests/consumer/ configured with find_package(dpmsr) against that prefix,
 # built and run. Not in sanitized builds, whose libraries need the
-# sanitizers' runtime.
+# sanitizers' runtime. Measured: 62 s with a cold compiler cache on the
+# 2-core machine at a load average of 10-13 (15 s of CPU, nearly all the
+# consumer's two files).
 if(NOT DPMSR_SANITIZE)
   add_test(NAME package_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
