@@ -5,28 +5,13 @@
 #include <system_error>
 
 namespace dpmsr {
-namespace {
-
-std::string BoundsText(std::string_view value, int64_t lo, int64_t hi, std::string_view note) {
-  return fmt::format("must be in [{}, {}], got {}{}", lo, hi, value,
-                     note.empty() ? std::string() : fmt::format(" ({})", note));
-}
-
-}  // namespace
-
-void CheckBounds(std::string_view option, int64_t value, int64_t lo, int64_t hi,
-                 std::string_view note) {
-  if (value < lo || value > hi) {
-    throw InputError(std::string(option), BoundsText(std::to_string(value), lo, hi, note));
-  }
-}
 
 std::string BoundsMessage(const std::string& text, int64_t lo, int64_t hi, std::string_view note) {
   // Read as CLI11 reads the option's value, so that the bounds hold for
   // exactly the number it stores.
   int64_t value = 0;
   if (CLI::detail::lexical_cast(text, value)) {
-    return value >= lo && value <= hi ? "" : BoundsText(Excerpt(text), lo, hi, note);
+    return value >= lo && value <= hi ? "" : BoundsWords(Excerpt(text), lo, hi, note);
   }
   // Not a 64-bit integer: beyond the bounds when it is all digits (after a
   // sign), else CLI11's conversion refuses it.
@@ -34,7 +19,7 @@ std::string BoundsMessage(const std::string& text, int64_t lo, int64_t hi, std::
   const bool integer =
       text.size() > digits &&
       std::all_of(text.begin() + digits, text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  return integer ? BoundsText(Excerpt(text), lo, hi, note) : "";
+  return integer ? BoundsWords(Excerpt(text), lo, hi, note) : "";
 }
 
 std::string SeedMessage(const std::string& text) {

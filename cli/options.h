@@ -25,12 +25,6 @@
 
 namespace dpmsr {
 
-// Throws InputError(option, "must be in [lo, hi], got VALUE"), followed by
-// " (NOTE)" when `note` is given, unless lo <= value <= hi. For bounds that
-// depend on the input (an f below the graph's agents).
-void CheckBounds(std::string_view option, int64_t value, int64_t lo, int64_t hi,
-                 std::string_view note = {});
-
 // The validator of AddBoundedOption: "" when `text` is an integer in
 // [lo, hi] as CLI11 reads it, or not an integer at all (CLI11's conversion
 // then refuses it); else the words of CheckBounds, for a value beyond 64
@@ -59,12 +53,6 @@ CLI::Option* AddBoundedOption(CLI::App* cmd, const std::string& name, T* value, 
           [lo, hi, why](std::string& text) { return BoundsMessage(text, lo, hi, why); }, ""));
 }
 
-// The engines of `simulate --engine`.
-inline constexpr NameTable<EngineKind, 2> kEngineNames = {{
-    {"exact", EngineKind::kExact},
-    {"fast", EngineKind::kFast},
-}};
-
 // The validator of AddSeedOption: "" when `text` is a decimal number in
 // 0..2^64 - 1, else "must be in [0, 18446744073709551615], got TEXT".
 std::string SeedMessage(const std::string& text);
@@ -80,15 +68,6 @@ CLI::Option* AddSeedOption(CLI::App* cmd, const std::string& name, T* value, std
   if (at != std::string::npos) help.replace(at, 7, "0..2^64 - 1");
   return cmd->add_option(name, *value, help)
       ->check(CLI::Validator([](std::string& text) { return SeedMessage(text); }, ""));
-}
-
-// The value named `text` in `table`, else InputError(option, "unknown
-// value \"TEXT\" (known: a, b, c)").
-template <typename E, size_t N>
-E ParseChoice(std::string_view option, std::string_view text, const NameTable<E, N>& table) {
-  if (const std::optional<E> value = FindNamed(table, text)) return *value;
-  throw InputError(std::string(option), fmt::format("unknown value \"{}\" (known: {})",
-                                                    Excerpt(text), NamesList(table, ", ")));
 }
 
 }  // namespace dpmsr

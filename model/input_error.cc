@@ -103,4 +103,16 @@ InputError OutOfRange(std::string field, int64_t value, int64_t lo, int64_t hi,
   return OutOfRange(std::move(field), std::to_string(value), lo, hi, note);
 }
 
+std::string BoundsWords(std::string_view value, int64_t lo, int64_t hi, std::string_view note) {
+  return fmt::format("must be in [{}, {}], got {}{}", lo, hi, value,
+                     note.empty() ? std::string() : fmt::format(" ({})", note));
+}
+
+void CheckBounds(std::string_view option, int64_t value, int64_t lo, int64_t hi,
+                 std::string_view note) {
+  if (value < lo || value > hi) {
+    throw InputError(std::string(option), BoundsWords(std::to_string(value), lo, hi, note));
+  }
+}
+
 }  // namespace dpmsr

@@ -77,6 +77,16 @@ InputError OutOfRange(std::string field, std::string_view value, int64_t lo, int
 InputError OutOfRange(std::string field, int64_t value, int64_t lo, int64_t hi,
                       std::string_view note = {});
 
+// "must be in [lo, hi], got VALUE", followed by " (NOTE)" when `note` is
+// given: the words of every bound of a number.
+std::string BoundsWords(std::string_view value, int64_t lo, int64_t hi, std::string_view note = {});
+
+// Throws InputError(option, "must be in [lo, hi], got VALUE"), followed by
+// " (NOTE)" when `note` is given, unless lo <= value <= hi. For bounds that
+// depend on the input (an f below the graph's agents).
+void CheckBounds(std::string_view option, int64_t value, int64_t lo, int64_t hi,
+                 std::string_view note = {});
+
 }  // namespace dpmsr
 
 #endif  // DPMSR_MODEL_INPUT_ERROR_H_

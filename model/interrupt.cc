@@ -36,6 +36,10 @@ int InterruptSignal() { return received; }
 
 void ClearInterrupt() { received = 0; }
 
+void RecordInterrupt(int signal) {
+  if (received == 0) received = signal;
+}
+
 Interrupted::Interrupted(int signal, const std::string& where)
     : std::runtime_error(fmt::format("interrupted by {}: {}", SignalName(signal), where)),
       signal_(signal) {}

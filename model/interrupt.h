@@ -25,8 +25,14 @@ void InstallInterruptHandlers();
 // installed, 0 when none was.
 int InterruptSignal();
 
-// Forgets a received signal (for tests that raise one).
+// Forgets a received signal (for tests that raise one, and for a caller
+// that has reported it, such as the Python module).
 void ClearInterrupt();
+
+// Records `signal` as received, as the handlers do (async-signal-safe): for
+// a handler of the embedding program's own, such as the Python module's,
+// which chains to the interpreter's.
+void RecordInterrupt(int signal);
 
 // "SIGINT", "SIGTERM", or "signal N" for any other.
 std::string SignalName(int signal);

@@ -11,6 +11,10 @@
 #include <string>
 #include <string_view>
 
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+#include "model/resource_limits.h"
 #include "model/scenario.h"
 
 namespace dpmsr {
@@ -85,6 +89,21 @@ inline constexpr NameTable<int, 2> kSideNames = {{{"up", 1}, {"down", -1}}};
 
 // MaliciousAgent::adversarial_timing.
 inline constexpr NameTable<bool, 2> kTimingNames = {{{"scenario", false}, {"adversarial", true}}};
+
+// The value named `text` in `table`, else InputError(option, "unknown
+// value \"TEXT\" (known: a, b, c)").
+template <typename E, size_t N>
+E ParseChoice(std::string_view option, std::string_view text, const NameTable<E, N>& table) {
+  if (const std::optional<E> value = FindNamed(table, text)) return *value;
+  throw InputError(std::string(option), fmt::format("unknown value \"{}\" (known: {})",
+                                                    Excerpt(text), NamesList(table, ", ")));
+}
+
+// The engines of `simulate --engine`.
+inline constexpr NameTable<EngineKind, 2> kEngineNames = {{
+    {"exact", EngineKind::kExact},
+    {"fast", EngineKind::kFast},
+}};
 
 }  // namespace dpmsr
 
