@@ -79,14 +79,7 @@ void RunSimulateCommand(const SimulateCommandOptions& o) {
   if (o.steps) scenario.steps = *o.steps;
   if (o.allow_alpha_t_violation) scenario.allow_alpha_T_violation = true;
   Validate(scenario);
-  if (engine == EngineKind::kExact || !scenario.IsScripted()) {
-    // The exact engine runs the scenario, or its adaptive adversaries.
-    RequireMemory(scenario.tau > 0 ? "tau" : "agents",
-                  fmt::format("{} agents, {} edges and tau = {} on the exact engine",
-                              scenario.num_agents(), scenario.graph.num_edges(), scenario.tau),
-                  EstimatedRunBytes(scenario.num_agents(), scenario.graph.num_edges(), scenario.tau,
-                                    EngineKind::kExact));
-  }
+  RequireSimulationMemory(scenario, engine);
   for (const std::string& w : ModelWarnings(scenario)) fmt::print(std::cerr, "warning: {}\n", w);
   for (const std::string& w : UselessValueWarnings(scenario)) {
     fmt::print(std::cerr, "warning: {}\n", w);

@@ -136,10 +136,28 @@ FinalState Summarize(const FastEngine& engine, const std::vector<uint8_t>& malic
   return end;
 }
 
+// The summary of a run from its safety watch and final state.
+SimulationSummary MakeSummary(bool asynchronous, const Interval& safe, const SafetyWatch& watch,
+                              const FinalState& end) {
+  SimulationSummary s;
+  s.asynchronous = asynchronous;
+  s.safe_lo = safe.lo;
+  s.safe_hi = safe.hi;
+  s.inside = watch.inside;
+  s.first_exit_k = watch.first_exit;
+  s.first_exit_agent = watch.first_exit_agent;
+  s.final_lo = end.lo;
+  s.final_hi = end.hi;
+  s.initial_lo = end.lo0;
+  s.initial_hi = end.hi0;
+  s.max_speed = end.max_speed;
+  return s;
+}
+
 // The summary on stderr: the scenario, the safety interval and whether the
 // normal agents stayed inside it, the final spread and speeds, the outcome.
 void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const Interval& safe,
-                  const SafetyWatch& watch, const FinalState& end) {
+                  const SafetyWatch& watch, const FinalState& end, bool agreed) {
   const Rational spread = end.hi - end.lo;
   const Rational initial_spread = end.hi0 - end.lo0;
   fmt::print(
@@ -174,10 +192,6 @@ void PrintSummary(const Scenario& scenario, bool exact, bool asynchronous, const
   fmt::print(std::cerr, "final normal positions in [{}, {}]\n", Approx(end.lo), Approx(end.hi));
   fmt::print(std::cerr, "max |v| of normal agents at k = {}: {}\n", scenario.steps,
              Approx(end.max_speed));
-  // Agreement is judged as a final spread below 1/1000 of the initial one;
-  // the theorems promise only the limit, so this reports what the run
-  // shows, not a proof.
-  const bool agreed = initial_spread > 0 ? spread * 1000 <= initial_spread : spread == 0;
   fmt::print(
       std::cerr, "outcome: normal agents {} {} at k = {} (spread {}, initial {}){}\n", end.normal,
       agreed ? "agree to 1/1000 of their initial spread" : "do not agree", scenario.steps,
@@ -258,6 +272,8 @@ class StepWriter {
   }
 
   void Write(const ExactEngine& engine) {
+    double* const x_row = MemoryRow(out_.x);
+    double* const v_row = MemoryRow(out_.v);
     for (size_t a = 0; a < out_.selection.agents.size(); ++a) {
       const int i = out_.selection.agents[a];
       const Rational x = engine.position(i);
@@ -267,10 +283,19 @@ class StepWriter {
         x_[a] = ToDouble(x);
         v_[a] = ToDouble(v);
       }
+      if (x_row) {
+        x_row[a] = ToDouble(x);
+        v_row[a] = ToDouble(v);
+      }
+      if (out_.exact_x) out_.exact_x->push_back(x);
+      if (out_.exact_v) out_.exact_v->push_back(v);
     }
     if (out_.hdf5) out_.hdf5->WriteStep(x_, v_);
+    ++written_;
   }
   void Write(const FastEngine& engine) {
+    double* const x_row = MemoryRow(out_.x);
+    double* const v_row = MemoryRow(out_.v);
     for (size_t a = 0; a < out_.selection.agents.size(); ++a) {
       const int i = out_.selection.agents[a];
       const double x = engine.position(i);
@@ -286,18 +311,30 @@ class StepWriter {
         x_[a] = x;
         v_[a] = v;
       }
+      if (x_row) {
+        x_row[a] = x;
+        v_row[a] = v;
+      }
     }
     if (out_.hdf5) out_.hdf5->WriteStep(x_, v_);
+    ++written_;
   }
 
  private:
   std::string Text(const Rational& value) const {
     return decimal_ ? FormatSignificant(value, *decimal_) : FormatExact(value);
   }
+  // The start of the next written step's row of a memory output, or null
+  // when the run keeps none.
+  double* MemoryRow(std::span<double> memory) const {
+    if (out_.x.empty() || out_.v.empty()) return nullptr;
+    return memory.data() + written_ * out_.selection.agents.size();
+  }
 
   SimulationOutputs& out_;
   std::optional<int> decimal_;
   std::vector<double> x_, v_;  // a step's HDF5 row
+  size_t written_ = 0;         // steps written so far
 };
 
 // Ends the outputs of a run stopped at step k of `steps`, whose last
@@ -329,7 +366,7 @@ std::string KeepIncomplete(SimulationOutputs& out, int64_t k, int64_t steps, int
 // SIGTERM the run stops at the next step boundary, keeps its outputs
 // incomplete (KeepIncomplete) and throws Interrupted.
 template <typename Engine>
-void Run(const SimulationOptions& o, Scenario moved_scenario, SimulationOutputs& out) {
+SimulationSummary Run(const SimulationOptions& o, Scenario moved_scenario, SimulationOutputs& out) {
   constexpr bool kExact = std::is_same_v<Engine, ExactEngine>;
   // The engine takes the scenario over, so a large generated network is not
   // held twice; everything below reads the engine's copy.
@@ -342,7 +379,8 @@ void Run(const SimulationOptions& o, Scenario moved_scenario, SimulationOutputs&
   for (const MaliciousAgent& m : scenario.malicious) malicious[m.agent] = 1;
   const SafetyCheck check(safe, malicious);
   StepWriter writer(out, o.decimal);
-  const bool writes = out.csv || out.hdf5;
+  const bool writes =
+      out.csv || out.hdf5 || (!out.x.empty() && !out.v.empty()) || out.exact_x || out.exact_v;
 
   // --verify-matrices comes with --engine exact (RunSimulate checks it).
   std::optional<MatrixFormVerifier> verifier;
@@ -404,16 +442,41 @@ void Run(const SimulationOptions& o, Scenario moved_scenario, SimulationOutputs&
   if (out.csv) out.csv->Finish();
   if (out.hdf5) out.hdf5->Finish();
   if (o.timing) PrintTiming(out, n, scenario.steps, std::chrono::steady_clock::now() - start);
-  PrintSummary(scenario, kExact, asynchronous, safe, watch, Summarize(engine, malicious));
-  if constexpr (kExact) {
-    if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
+  const FinalState end = Summarize(engine, malicious);
+  const SimulationSummary summary = MakeSummary(asynchronous, safe, watch, end);
+  if (o.report) {
+    PrintSummary(scenario, kExact, asynchronous, safe, watch, end, summary.agreed());
+    if constexpr (kExact) {
+      if (verifier) fmt::print(std::cerr, "{}", verifier->Summary());
+    }
   }
+  return summary;
 }
 
 }  // namespace
 
-void Simulate(Scenario scenario, const ScenarioSource& source, const SimulationOptions& o,
-              SimulationOutputs& out) {
+void RequireSimulationMemory(const Scenario& scenario, EngineKind engine) {
+  if (engine == EngineKind::kExact || !scenario.IsScripted()) {
+    // The exact engine runs the scenario, or its adaptive adversaries.
+    RequireMemory(scenario.tau > 0 ? "tau" : "agents",
+                  fmt::format("{} agents, {} edges and tau = {} on the exact engine",
+                              scenario.num_agents(), scenario.graph.num_edges(), scenario.tau),
+                  EstimatedRunBytes(scenario.num_agents(), scenario.graph.num_edges(), scenario.tau,
+                                    EngineKind::kExact));
+  }
+}
+
+bool SimulationSummary::agreed() const {
+  // Agreement is judged as a final spread below 1/1000 of the initial one;
+  // the theorems promise only the limit, so this reports what the run
+  // shows, not a proof.
+  const Rational spread = final_spread();
+  const Rational initial = initial_spread();
+  return initial > 0 ? spread * 1000 <= initial : spread == 0;
+}
+
+SimulationSummary Simulate(Scenario scenario, const ScenarioSource& source,
+                           const SimulationOptions& o, SimulationOutputs& out) {
   const bool frozen = !scenario.IsScripted();
   if (frozen) {
     // Adaptive adversaries read the exact state: they run on the exact
@@ -422,8 +485,10 @@ void Simulate(Scenario scenario, const ScenarioSource& source, const SimulationO
     AttackRun attack(std::move(scenario));
     attack.Run();
     scenario = attack.Frozen();
-    fmt::print(std::cerr,
-               "malicious strategies ran on the exact engine and were frozen into positions\n");
+    if (o.report) {
+      fmt::print(std::cerr,
+                 "malicious strategies ran on the exact engine and were frozen into positions\n");
+    }
   }
   const bool fast = o.engine == EngineKind::kFast;
   if (out.hdf5) {
@@ -432,11 +497,10 @@ void Simulate(Scenario scenario, const ScenarioSource& source, const SimulationO
          fast ? "the fast engine's doubles, as computed"
               : "the exact engine's rationals, each rounded to the nearest double"});
   }
-  if (fast) {
-    Run<FastEngine>(o, std::move(scenario), out);
-  } else {
-    Run<ExactEngine>(o, std::move(scenario), out);
-  }
+  SimulationSummary summary = fast ? Run<FastEngine>(o, std::move(scenario), out)
+                                   : Run<ExactEngine>(o, std::move(scenario), out);
+  summary.frozen = frozen;
+  return summary;
 }
 
 }  // namespace dpmsr
