@@ -3,7 +3,7 @@
 # a scripted scenario, and the construction of the proof of NecSufSynch from
 # a robustness certificate.
 dpmsr_add_library(NAME adversaries LAYER analyses
-  SOURCES attack_run.cc attack_setup.cc kept_range.cc measures.cc necessity.cc sampling.cc scripted.cc
+  SOURCES attack.cc attack_run.cc attack_setup.cc kept_range.cc measures.cc necessity.cc sampling.cc scripted.cc
           gap_attack.cc proposition_attack.cc timing.cc worst_case.cc
   PUBLIC dpmsr::model dpmsr::reference dpmsr::robustness
-  PRIVATE fmt::fmt)
+  PRIVATE dpmsr::trajectory fmt::fmt)
