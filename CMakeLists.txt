@@ -37,6 +37,10 @@ option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(DPMSR_FUZZ "Build the libFuzzer targets (tests/fuzz/; needs clang)" OFF)
 option(DPMSR_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check.h)" OFF)
+# The Python module dpmsr (python/, docs/python.md).
+set(DPMSR_PYTHON AUTO CACHE STRING
+    "Build the Python module: AUTO (when pybind11 and the Python headers are found), ON or OFF")
+set_property(CACHE DPMSR_PYTHON PROPERTY STRINGS AUTO ON OFF)
 # The seeded property budget used by ctest; override per run with the
 # RC_PARAMS environment variable (see README).
 set(DPMSR_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING
@@ -106,6 +110,7 @@ add_subdirectory(verification)
 add_subdirectory(simulation)
 add_subdirectory(claims)
 add_subdirectory(cli)
+add_subdirectory(python)
 # The fuzz targets and their replays, in every build (the fuzz preset builds
 # them alone, without the tests).
 add_subdirectory(tests/fuzz)

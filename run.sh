@@ -27,7 +27,8 @@ PACKAGES=(build-essential cmake pkg-config git python3 libeigen3-dev libboost-de
           libgmp-dev librapidcheck-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libcadical-dev nauty gnuplot-nox
           coinor-cbc clasp clang-format libz3-dev clang libfuzzer-14-dev libomp-dev
-          libhwy-dev libhdf5-dev python3-numpy)
+          libhwy-dev libhdf5-dev python3-numpy pybind11-dev python3-dev python3-networkx
+          python3-pytest)
 JOBS=$(nproc)
 
 install_packages() {
