@@ -301,8 +301,8 @@ def test_attack_on_networkx_graph_names_labels():
 # ---- verify ----------------------------------------------------------------
 
 def test_verify_as_the_cli():
-    # The connected graphs on 4 agents: 3-robust, (2,2)-robust only and
-    # neither for f = 1.
+    # The 6 connected graphs on 4 agents: for f = 1, four are neither and
+    # two (2,2)-robust only (the CLI's classes).
     lines = geng("-c", "4")
     cli = [json.loads(l) for l in run_cli("verify", "-", "--theorem", "sync", "--f", 1, "--json",
                                           "--format", "graph6",
