@@ -277,6 +277,7 @@ py::dict SimulateScenario(const PyScenario& p, const std::string& engine_name,
   d["initial_range"] = std::pair(Exact(summary.initial_lo), Exact(summary.initial_hi));
   d["max_speed"] = Exact(summary.max_speed);
   d["agreed"] = summary.agreed();
+  d["loop_seconds"] = summary.loop_seconds;
   if (exact_values) {
     std::vector<std::string> xs, vs;
     xs.reserve(exact_x.size());

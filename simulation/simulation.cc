@@ -441,9 +441,11 @@ SimulationSummary Run(const SimulationOptions& o, Scenario moved_scenario, Simul
   progress.Finish();
   if (out.csv) out.csv->Finish();
   if (out.hdf5) out.hdf5->Finish();
-  if (o.timing) PrintTiming(out, n, scenario.steps, std::chrono::steady_clock::now() - start);
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  if (o.timing) PrintTiming(out, n, scenario.steps, elapsed);
   const FinalState end = Summarize(engine, malicious);
-  const SimulationSummary summary = MakeSummary(asynchronous, safe, watch, end);
+  SimulationSummary summary = MakeSummary(asynchronous, safe, watch, end);
+  summary.loop_seconds = std::chrono::duration<double>(elapsed).count();
   if (o.report) {
     PrintSummary(scenario, kExact, asynchronous, safe, watch, end, summary.agreed());
     if constexpr (kExact) {

@@ -83,6 +83,9 @@ struct SimulationSummary {
   Rational final_lo, final_hi, initial_lo, initial_hi;
   // Their largest |v| at the last step.
   Rational max_speed;
+  // The run loop's wall time, as --timing prints it: steps, checks and
+  // outputs from k = 0 to the outputs' last byte.
+  double loop_seconds = 0;
   Rational final_spread() const { return final_hi - final_lo; }
   Rational initial_spread() const { return initial_hi - initial_lo; }
   // The final spread at most 1/1000 of the initial one (0 when that is 0):

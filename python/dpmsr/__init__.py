@@ -279,8 +279,9 @@ class SimulationResult:
     engine's rounded to nearest); k: the written steps; agents: their node
     labels. The safety interval (S, or S_tau for asynchronous or delayed
     runs), the spreads and speeds are exact Fractions (the fast engine's
-    doubles read exactly). exact_x, exact_v: the exact engine's values as
-    Fractions (lists of rows), with exact=True."""
+    doubles read exactly). loop_seconds: the run loop's wall time, as
+    `dpmsr simulate --timing` measures it. exact_x, exact_v: the exact
+    engine's values as Fractions (lists of rows), with exact=True."""
     engine: str
     x: np.ndarray
     v: np.ndarray
@@ -296,6 +297,7 @@ class SimulationResult:
     agreed: bool
     asynchronous: bool
     frozen: bool
+    loop_seconds: float
     exact_x: Optional[List[List[Fraction]]] = None
     exact_v: Optional[List[List[Fraction]]] = None
 
@@ -349,6 +351,7 @@ def simulate(scenario: Scenario, engine: str = "exact", steps: Optional[int] = N
         agreed=d["agreed"],
         asynchronous=d["asynchronous"],
         frozen=d["frozen"],
+        loop_seconds=d["loop_seconds"],
         exact_x=rows(d["exact_x"]) if exact else None,
         exact_v=rows(d["exact_v"]) if exact else None,
     )

@@ -55,6 +55,7 @@ class SimulationResult:
     agreed: bool
     asynchronous: bool
     frozen: bool
+    loop_seconds: float
     exact_x: Optional[List[List[Fraction]]]
     exact_v: Optional[List[List[Fraction]]]
 
