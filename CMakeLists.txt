@@ -5,6 +5,7 @@ project(dpmsr LANGUAGES CXX VERSION 0.1.0)
 # of Dibaji & Ishii (2017). The libraries, by layer (each links only lower
 # layers; cmake/check_layering.py checks it under ctest):
 #   model      model/       rationals, digraphs, scenarios, their formats
+#   distribution distributed/ work streams over processes (MPI), resumable outputs
 #   engines    reference/   exact engine, matrix forms, safety intervals
 #              optimized/   double engine
 #              robustness/  (r,s)-robustness, graph formats, constructions
@@ -36,6 +37,10 @@ option(DPMSR_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DPMSR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(DPMSR_FUZZ "Build the libFuzzer targets (tests/fuzz/; needs clang)" OFF)
 option(DPMSR_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+# MPI ranks for verify and stream robustness (distributed/,
+# docs/scale-out.md): AUTO builds them when an MPI C library is found.
+set(DPMSR_MPI AUTO CACHE STRING "Build the MPI distribution (AUTO, ON or OFF)")
+set_property(CACHE DPMSR_MPI PROPERTY STRINGS AUTO ON OFF)
 option(DPMSR_DCHECKS "Check internal invariants (DPMSR_DCHECK, model/debug_check.h)" OFF)
 # The Python module dpmsr (python/, docs/python.md).
 set(DPMSR_PYTHON AUTO CACHE STRING
@@ -86,6 +91,22 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# (FindMPI's C component needs the C language.)
+if(DPMSR_MPI STREQUAL "ON")
+  enable_language(C)
+  find_package(MPI REQUIRED COMPONENTS C)
+elseif(DPMSR_MPI STREQUAL "AUTO")
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+elseif(NOT DPMSR_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "DPMSR_MPI must be AUTO, ON or OFF, got '${DPMSR_MPI}'")
+endif()
+set(DPMSR_HAVE_MPI OFF)
+if(NOT DPMSR_MPI STREQUAL "OFF" AND MPI_C_FOUND)
+  set(DPMSR_HAVE_MPI ON)
+  find_program(DPMSR_MPIEXEC NAMES mpirun mpiexec)
+endif()
+message(STATUS "dpmsr: MPI distribution ${DPMSR_HAVE_MPI}")
 
 # The find modules of dependencies without a package of their own
 # (FindCaDiCaL.cmake, installed with the package too).
@@ -99,6 +120,7 @@ include(cmake/DpmsrTesting.cmake)
 enable_testing()
 
 add_subdirectory(model)
+add_subdirectory(distributed)
 add_subdirectory(reference)
 add_subdirectory(optimized)
 add_subdirectory(robustness)

@@ -28,7 +28,7 @@ PACKAGES=(build-essential cmake pkg-config git python3 libeigen3-dev libboost-de
           nlohmann-json3-dev libcli11-dev libfmt-dev libcadical-dev nauty gnuplot-nox
           coinor-cbc clasp clang-format libz3-dev clang libfuzzer-14-dev libomp-dev
           libhwy-dev libhdf5-dev python3-numpy pybind11-dev python3-dev python3-networkx
-          python3-pytest)
+          python3-pytest libopenmpi-dev openmpi-bin)
 JOBS=$(nproc)
 
 install_packages() {

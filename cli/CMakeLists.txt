@@ -16,10 +16,11 @@ dpmsr_add_library(NAME cli LAYER cli
           run_dpmsr.cc simulate_command.cc
           reproduce_command.cc verify_command.cc ${DPMSR_VERSION_CC}
   PUBLIC CLI11::CLI11
-  PRIVATE dpmsr::claims dpmsr::adversaries dpmsr::verification dpmsr::simulation dpmsr::reference
+  PRIVATE dpmsr::claims dpmsr::distributed dpmsr::adversaries dpmsr::verification dpmsr::simulation dpmsr::reference
           dpmsr::robustness dpmsr::trajectory
           nlohmann_json::nlohmann_json
           fmt::fmt)
 add_dependencies(dpmsr_cli dpmsr_version_file)
 
-dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::model INSTALL)
+dpmsr_add_executable(NAME dpmsr SOURCES main.cc LIBS dpmsr::cli dpmsr::distributed dpmsr::model
+                     INSTALL)

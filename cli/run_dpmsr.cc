@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -14,6 +15,7 @@
 #include "cli/simulate_command.h"
 #include "cli/verify_command.h"
 #include "cli/version.h"
+#include "distributed/distribution.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
 #include "model/out_of_memory.h"
@@ -48,6 +50,21 @@ int Parse(CLI::App& app, int argc, char** argv) {
   return 0;
 }
 
+// Under MPI ranks, only the commands that distribute their work run:
+// any other would run once on every rank. Throws InputError("mpirun")
+// for the others.
+void RequireDistributable(int argc, char** argv) {
+  if (CurrentDistribution().size() == 1) return;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.empty() || arg[0] == '-') continue;
+    if (arg == "verify" || arg == "robustness") return;
+    throw InputError("mpirun", fmt::format("{} runs in one process: only verify and robustness "
+                                           "run on MPI ranks",
+                                           Excerpt(arg)));
+  }
+}
+
 }  // namespace
 
 int RunDpmsr(int argc, char** argv, CommandMode mode) {
@@ -62,6 +79,7 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
   AddVerifyCommand(app, mode);
   AddReproduceCommand(app, mode);
   try {
+    RequireDistributable(argc, argv);
     const int status = Parse(app, argc, argv);
     // What the command printed must all reach standard output: a failed
     // write (a full disk, /dev/full) is an error, never a silent loss.
@@ -78,6 +96,12 @@ int RunDpmsr(int argc, char** argv, CommandMode mode) {
     return 2;
   } catch (const InputChecked&) {
     return 0;
+  } catch (const QuietExit& e) {
+    // A rank other than 0, ended by rank 0, which printed the error.
+    return e.status();
+  } catch (const RankFailed& e) {
+    fmt::print(std::cerr, "error: {}\n", e.what());
+    return e.status();
   } catch (const Interrupted& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());
     return 128 + e.signal();

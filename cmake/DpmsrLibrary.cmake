@@ -15,7 +15,7 @@
 # code includes "<folder>/x.h" as the tree does), and the target into the
 # export set dpmsrTargets as dpmsr::<name> (dpmsr_install_package writes
 # the package). The project's warnings stay in the build tree.
-set(DPMSR_LAYERS model engines analyses studies claims testing cli)
+set(DPMSR_LAYERS model distribution engines analyses studies claims testing cli)
 set(DPMSR_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/dpmsr)
 set(DPMSR_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dpmsr)
 

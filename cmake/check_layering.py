@@ -8,7 +8,7 @@ lists every project library with its layer and folder, and every project
 executable, each with its sources and direct links. Exits 1, printing every
 violation, when
   * a library links a project library of the same or a higher layer
-    (layers, lowest first: model, engines, analyses, studies, claims, testing,
+    (layers, lowest first: model, distribution, engines, analyses, studies, claims, testing,
     cli), or one of
     the testing layer (test support is for test, property and bench
     executables only);
