@@ -21,6 +21,9 @@
 
 #include "cli/graph_input.h"
 #include "cli/options.h"
+#include "distributed/distribution.h"
+#include "distributed/resume.h"
+#include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
 #include "model/out_of_memory.h"
@@ -42,6 +45,8 @@ struct RobustnessCommandOptions {
   std::string algorithm = "portfolio";
   std::optional<double> time_limit;
   bool json = false;
+  bool omit_times = false;
+  std::string resume;
   bool progress = false;
   std::string export_lp;
   std::string export_opb;
@@ -110,6 +115,11 @@ RobustnessOptions MakeOptions(const RobustnessCommandOptions& o) {
                       std::chrono::duration<double>(*o.time_limit));
   }
   return ro;
+}
+
+// A text answer's wall time, " (0.123 s)", or nothing with --omit-times.
+std::string Seconds(const RobustnessCommandOptions& o, double seconds) {
+  return o.omit_times ? std::string() : fmt::format(" ({:.3f} s)", seconds);
 }
 
 // Why an answer is undecided: a received signal, else the time limit.
@@ -198,9 +208,16 @@ class ProgressReporter {
   std::thread thread_;
 };
 
-// Prints the answer for graph `index`; returns whether it is decided.
-bool Decide(const RobustnessCommandOptions& o, const Digraph& g, int index,
-            ProgressReporter& progress) {
+// The output of one graph: its lines, and whether its answer is decided
+// (complete, for a profile).
+struct GraphAnswer {
+  std::string text;
+  bool decided = false;
+};
+
+// The answer for graph `index`.
+GraphAnswer Decide(const RobustnessCommandOptions& o, const Digraph& g, int64_t index,
+                   ProgressReporter& progress) {
   const Activity activity("deciding robustness");
   auto start = std::chrono::steady_clock::now();
   const int s = o.s.value_or(1);
@@ -213,33 +230,36 @@ bool Decide(const RobustnessCommandOptions& o, const Digraph& g, int index,
                        : d.verdict == Verdict::kNotRobust ? "not robust"
                                                           : Undecided(o);
   if (o.json) {
-    nlohmann::json j = {{"agents", g.num_agents()}, {"edges", g.num_edges()}, {"r", *o.r}, {"s", s},
-                        {"status", status},         {"seconds", seconds}};
+    nlohmann::json j = {{"agents", g.num_agents()},
+                        {"edges", g.num_edges()},
+                        {"r", *o.r},
+                        {"s", s},
+                        {"status", status}};
+    if (!o.omit_times) j["seconds"] = seconds;
     j["robust"] = d.verdict == Verdict::kUndecided ? nlohmann::json(nullptr)
                                                    : nlohmann::json(d.verdict == Verdict::kRobust);
     if (o.certificate && d.certificate) j["certificate"] = PairJson(*d.certificate);
     if (o.certificate && d.proof) j["proof"] = ProofJson(*d.proof);
-    std::cout << j.dump() << "\n";
-    return decided;
+    return {j.dump() + "\n", decided};
   }
-  fmt::print("graph {}: {} agents, {} edges: ({},{})-robust: {} ({:.3f} s)\n", index,
-             g.num_agents(), g.num_edges(), *o.r, s,
-             d.verdict == Verdict::kRobust      ? "yes"
-             : d.verdict == Verdict::kNotRobust ? "no"
-                                                : status,
-             seconds);
+  std::string text = fmt::format("graph {}: {} agents, {} edges: ({},{})-robust: {}{}\n", index,
+                                 g.num_agents(), g.num_edges(), *o.r, s,
+                                 d.verdict == Verdict::kRobust      ? "yes"
+                                 : d.verdict == Verdict::kNotRobust ? "no"
+                                                                    : status,
+                                 Seconds(o, seconds));
   if (o.certificate && d.certificate) {
-    fmt::print("  certificate: {}\n", PairText(*d.certificate));
+    text += fmt::format("  certificate: {}\n", PairText(*d.certificate));
   }
   if (o.certificate && d.proof) {
-    fmt::print("  proof: {}\n", ProofText(*d.proof, g.num_agents()));
+    text += fmt::format("  proof: {}\n", ProofText(*d.proof, g.num_agents()));
   }
-  return decided;
+  return {text, decided};
 }
 
-// Prints the profile of graph `index`; returns whether it is complete.
-bool Profile(const RobustnessCommandOptions& o, const Digraph& g, int index,
-             ProgressReporter& progress) {
+// The profile of graph `index`.
+GraphAnswer Profile(const RobustnessCommandOptions& o, const Digraph& g, int64_t index,
+                    ProgressReporter& progress) {
   const Activity activity("computing the robustness profile");
   auto start = std::chrono::steady_clock::now();
   progress.Begin(index, "proven: nothing yet");
@@ -281,32 +301,32 @@ bool Profile(const RobustnessCommandOptions& o, const Digraph& g, int index,
       }
       j["profile_bounds"] = prof;
     }
-    j["seconds"] = seconds;
+    if (!o.omit_times) j["seconds"] = seconds;
     if (!p.complete()) j["status"] = Undecided(o);
-    std::cout << j.dump() << "\n";
-    return p.complete();
+    return {j.dump() + "\n", p.complete()};
   }
+  std::string text;
   if (p.complete()) {
     std::string prof;
     for (int r = 1; r <= rmax; ++r) prof += fmt::format(" {}:{}", r, p.s_upper[r - 1]);
-    fmt::print("graph {}: {} agents, {} edges, max r {}, largest s per r{} ({:.3f} s)\n", index,
-               g.num_agents(), g.num_edges(), p.max_r_upper, prof, seconds);
+    text = fmt::format("graph {}: {} agents, {} edges, max r {}, largest s per r{}{}\n", index,
+                       g.num_agents(), g.num_edges(), p.max_r_upper, prof, Seconds(o, seconds));
   } else {
-    fmt::print("graph {}: {} agents, {} edges: {}; proven: {} ({:.3f} s)\n", index, g.num_agents(),
-               g.num_edges(), Undecided(o), ProfileBoundsText(p), seconds);
+    text = fmt::format("graph {}: {} agents, {} edges: {}; proven: {}{}\n", index, g.num_agents(),
+                       g.num_edges(), Undecided(o), ProfileBoundsText(p), Seconds(o, seconds));
   }
   if (o.certificate) {
     for (const RobustnessProof& proof : p.proofs) {
-      fmt::print("  proof: {}\n", ProofText(proof, g.num_agents()));
+      text += fmt::format("  proof: {}\n", ProofText(proof, g.num_agents()));
     }
     for (int r = 1; r <= rmax; ++r) {
       if (p.witness[r - 1]) {
-        fmt::print("  r = {}: not ({},{})-robust: {}\n", r, r, p.s_upper[r - 1] + 1,
-                   PairText(*p.witness[r - 1]));
+        text += fmt::format("  r = {}: not ({},{})-robust: {}\n", r, r, p.s_upper[r - 1] + 1,
+                            PairText(*p.witness[r - 1]));
       }
     }
   }
-  return p.complete();
+  return {text, p.complete()};
 }
 
 // Writes text_of(g) for the one graph g of `graphs` to `path`; `flag` names
@@ -319,7 +339,90 @@ void Export(const char* flag, const std::string& path, const std::vector<Digraph
   WriteTextFile(path, text_of(graphs[0]), flag);
 }
 
+// What an earlier, possibly cut, output of this run holds (--resume): its
+// first `graphs` answers, in `bytes`.
+struct Held {
+  size_t graphs = 0;
+  size_t bytes = 0;
+};
+
+// Reads the output at o.resume: every answer must be of this run's graphs,
+// in order (the index of a text answer, and the agents and edges of
+// either, the same). An answer cut short by a signal, a last line cut or
+// not parseable, and with --certificate in text the last answer (whose
+// certificate lines may be cut) are dropped and computed again.
+Held ReadHeld(const RobustnessCommandOptions& o, const std::vector<Digraph>& graphs) {
+  const Activity activity(fmt::format("reading {}", o.resume));
+  const std::string text = ReadHeldOutput(o.resume, "--resume");
+  const std::vector<std::string_view> lines = HeldLines(text);
+  Held held;
+  size_t bytes = 0;  // through the line read last
+  for (size_t k = 0; k < lines.size(); ++k) {
+    const std::string where = fmt::format("{}:{}", o.resume, k + 1);
+    const std::string_view line = lines[k];
+    if (!o.json && line.starts_with("  ")) {
+      if (held.graphs == 0) throw InputError("--resume", where + ": not an answer's line");
+      bytes += line.size() + 1;
+      held.bytes = bytes;
+      continue;
+    }
+    int agents = -1;
+    int64_t edges = -1;
+    bool interrupted = false;
+    if (o.json) {
+      nlohmann::json j;
+      try {
+        j = internal::ParseJson(line, where);
+      } catch (const InputError&) {
+        if (k + 1 == lines.size()) break;  // the last line, not trusted
+        throw InputError("--resume", where + ": not a line of dpmsr robustness --json");
+      }
+      if (!j.is_object() || !j.contains("agents") || !j["agents"].is_number_integer() ||
+          !j.contains("edges") || !j["edges"].is_number_integer()) {
+        throw InputError("--resume", where + ": not a line of dpmsr robustness --json");
+      }
+      agents = j["agents"].get<int>();
+      edges = j["edges"].get<int64_t>();
+      interrupted = j.contains("status") && j["status"].is_string() &&
+                    j["status"].get<std::string>().find("interrupted by") != std::string::npos;
+    } else {
+      const std::string prefix = fmt::format("graph {}: ", held.graphs + 1);
+      if (!line.starts_with(prefix) || std::sscanf(std::string(line.substr(prefix.size())).c_str(),
+                                                   "%d agents, %ld edges", &agents, &edges) != 2) {
+        if (k + 1 == lines.size()) break;
+        throw InputError("--resume",
+                         fmt::format("{}: expected the answer \"{}...\"", where, prefix));
+      }
+      interrupted = line.find(", interrupted by ") != std::string_view::npos;
+    }
+    if (interrupted) break;
+    if (held.graphs >= graphs.size() || graphs[held.graphs].num_agents() != agents ||
+        graphs[held.graphs].num_edges() != edges) {
+      throw InputError(
+          "--resume",
+          held.graphs >= graphs.size()
+              ? fmt::format("{}: an answer beyond the input's {} graphs", where, graphs.size())
+              : fmt::format("{}: an answer of {} agents and {} edges, but the input's graph {} "
+                            "has {} and {} (not an output of this input)",
+                            where, agents, edges, held.graphs + 1, graphs[held.graphs].num_agents(),
+                            graphs[held.graphs].num_edges()));
+    }
+    ++held.graphs;
+    bytes += line.size() + 1;
+    held.bytes = bytes;
+  }
+  if (!o.json && o.certificate && held.graphs > 0) {
+    // The last answer's certificate lines may be cut: it starts again.
+    --held.graphs;
+    const std::string prefix = fmt::format("graph {}: ", held.graphs + 1);
+    const size_t before = text.rfind("\n" + prefix, held.bytes);
+    held.bytes = before == std::string::npos ? 0 : before + 1;
+  }
+  return held;
+}
+
 void RunRobustnessCommand(const RobustnessCommandOptions& o) {
+  Distribution& distribution = CurrentDistribution();
   if (o.path.empty()) throw InputError("FILE", "give a graph file, or - for stdin");
   if (o.r && o.profile) throw InputError("--profile", "give either --r (and --s) or --profile");
   if (o.s && !o.r) throw InputError("--s", "needs --r");
@@ -329,7 +432,18 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
                                                  kMaxTimeLimitSeconds, *o.time_limit));
   }
   ParseChoice("--algorithm", o.algorithm, kRobustnessAlgorithmNames);
-  std::vector<Digraph> graphs = ReadGraphFile(o.input, o.path);
+  if (distribution.size() > 1) {
+    for (const auto& [flag, path] :
+         {std::pair("--export-lp", o.export_lp), std::pair("--export-opb", o.export_opb)}) {
+      if (!path.empty()) throw InputError(flag, "runs in one process: run it without mpirun");
+    }
+  }
+  if (!o.resume.empty() && !(o.export_lp.empty() && o.export_opb.empty())) {
+    throw InputError("--resume", "continues a stream's answers, not an export");
+  }
+  // The root reads and checks the input; the other ranks get its graphs.
+  std::vector<Digraph> graphs;
+  if (distribution.is_root()) graphs = ReadGraphFile(o.input, o.path);
   // s counts agents: the decision takes 1 <= s <= n, so an s beyond some
   // graph is refused before any graph is decided. An r beyond ceil(n/2) is
   // a question with an answer, no (the two halves are a certificate): a
@@ -358,6 +472,8 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
       throw InputError("--s", fmt::format("--export-opb asks (r,1)-robustness only, got {}", *o.s));
     }
   }
+  Held held;
+  if (!o.resume.empty() && distribution.is_root()) held = ReadHeld(o, graphs);
   BeginWork(o.mode);
   if (!o.export_opb.empty()) {
     Export("--export-opb", o.export_opb, graphs,
@@ -369,22 +485,57 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
            [&](const Digraph& g) { return o.r ? MinCostLp(g, *o.r) : MaxRobustnessLp(g); });
     return;
   }
-  const int total = static_cast<int>(graphs.size());
-  int answered = 0;  // in full, before a signal
-  ProgressReporter progress(o.progress || isatty(STDERR_FILENO) == 1);
-  for (const Digraph& g : graphs) {
-    const int index = answered + 1;
-    const bool decided = o.r ? Decide(o, g, index, progress) : Profile(o, g, index, progress);
+  const size_t total = graphs.size();
+  size_t answered = held.graphs;  // in full, before a signal
+  std::optional<StreamOutput> out;
+  if (distribution.is_root()) {
+    if (o.resume.empty()) {
+      out.emplace();
+    } else {
+      out.emplace(o.resume, static_cast<int64_t>(held.bytes), "--resume");
+    }
+  }
+  // One process shows the bounds proven so far; ranks do not.
+  auto progress = std::make_shared<ProgressReporter>(distribution.size() == 1 &&
+                                                     (o.progress || isatty(STDERR_FILENO) == 1));
+  WorkStream stream;
+  for (size_t k = held.graphs; k < total; ++k) {
+    stream.payloads.push_back(
+        nlohmann::json{{"digraph6", ToDigraph6(graphs[k])}, {"index", k + 1}}.dump());
+  }
+  stream.work = [o, progress](const std::string& payload) {
+    const nlohmann::json in = nlohmann::json::parse(payload);
+    const Digraph g = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
+    const int64_t index = in["index"].get<int64_t>();
+    const GraphAnswer answer =
+        o.r ? Decide(o, g, index, *progress) : Profile(o, g, index, *progress);
+    return nlohmann::json{{"text", answer.text}, {"decided", answer.decided}}.dump();
+  };
+  const auto stopped_at = [&](size_t index) {
+    std::string where =
+        fmt::format("stopped at graph {} of {}; {} answered in full", index, total, answered);
+    if (!o.resume.empty()) {
+      where += fmt::format("; rerun the same command to continue {}", o.resume);
+    } else if (distribution.size() > 1) {
+      where += "; rerun with --resume FILE to continue an output FILE";
+    }
+    return where;
+  };
+  stream.emit = [&](int64_t i, const std::string& bytes) {
+    const nlohmann::json result = nlohmann::json::parse(bytes);
+    out->Write(result["text"].get<std::string>());
+    const bool decided = result["decided"].get<bool>();
     if (const int signal = InterruptSignal(); signal != 0) {
       // The answer printed stands (undecided, with what was proven); the
       // exit status says the run was cut short.
       if (decided) ++answered;
-      FlushStandardOutput();
-      throw Interrupted(signal, fmt::format("stopped at graph {} of {}; {} answered in full", index,
-                                            total, answered));
+      throw Interrupted(signal, stopped_at(held.graphs + i + 1));
     }
     ++answered;
-  }
+  };
+  stream.interrupted_where = [&](int64_t emitted) { return stopped_at(held.graphs + emitted + 1); };
+  distribution.Run(stream);
+  if (out) out->Close();
 }
 
 }  // namespace
@@ -418,6 +569,11 @@ void AddRobustnessCommand(CLI::App& app, CommandMode mode) {
                               "proven bounds",
                               kMaxTimeLimitSeconds));
   cmd->add_flag("--json", o->json, "one JSON line per graph");
+  cmd->add_flag("--omit-times", o->omit_times,
+                "leave out the wall times (seconds), so that outputs compare byte for byte");
+  cmd->add_option("--resume", o->resume,
+                  "write to FILE, continuing the answers an earlier run of the same command left "
+                  "there (a cut last answer dropped), or all of them when absent");
   cmd->add_flag("--progress", o->progress,
                 "print the bounds proven so far on stderr every 2 s (the default when stderr "
                 "is a terminal)");

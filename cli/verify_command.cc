@@ -20,6 +20,8 @@
 
 #include "cli/graph_input.h"
 #include "cli/options.h"
+#include "distributed/distribution.h"
+#include "distributed/resume.h"
 #include "model/exact_json.h"
 #include "model/input_error.h"
 #include "model/interrupt.h"
@@ -74,6 +76,8 @@ struct VerifyCommandOptions {
   std::string shard = "0/1";
   std::string counterexamples = ".";
   bool json = false;
+  bool omit_times = false;
+  std::string resume;
   std::vector<std::string> summarize;
   CommandMode mode = CommandMode::kRun;
 };
@@ -188,9 +192,12 @@ struct Summary {
   bool counted = true;
   long violations = 0;
   double seconds = 0;
+  // Whether every line held its wall time (absent with --omit-times); the
+  // summary's seconds are printed only then.
+  bool timed = true;
 
   void Add(const std::string& graph_class, const std::optional<std::string>& gap_outcome,
-           long graph_runs, bool holds, double graph_seconds,
+           long graph_runs, bool holds, std::optional<double> graph_seconds,
            std::optional<std::pair<long, long>> doubles_exact) {
     ++graphs;
     if (doubles_exact) {
@@ -203,9 +210,14 @@ struct Summary {
     if (gap_outcome) ++gap[*gap_outcome];
     runs += graph_runs;
     violations += holds ? 0 : 1;
-    seconds += graph_seconds;
+    if (graph_seconds) {
+      seconds += *graph_seconds;
+    } else {
+      timed = false;
+    }
   }
-  void Print(bool json) const {
+  // The summary line (with its '\n').
+  std::string Text(bool json) const {
     if (json) {
       nlohmann::ordered_json j;
       j["graphs"] = graphs;
@@ -217,9 +229,8 @@ struct Summary {
         j["runs_exact"] = runs_exact;
       }
       j["violations"] = violations;
-      j["seconds"] = seconds;
-      fmt::print("{}\n", nlohmann::ordered_json{{"summary", j}}.dump());
-      return;
+      if (timed) j["seconds"] = seconds;
+      return nlohmann::ordered_json{{"summary", j}}.dump() + "\n";
     }
     std::string counts;
     for (const auto& [name, count] : classes) {
@@ -232,8 +243,9 @@ struct Summary {
     const std::string split =
         counted ? fmt::format(" ({} decided in doubles, {} exact)", runs_in_doubles, runs_exact)
                 : "";
-    fmt::print("verified {} graphs ({}{}), {} runs{}, {} violations, {:.1f} s\n", graphs, counts,
-               gaps, runs, split, violations, seconds);
+    return fmt::format("verified {} graphs ({}{}), {} runs{}, {} violations{}\n", graphs, counts,
+                       gaps, runs, split, violations,
+                       timed ? fmt::format(", {:.1f} s", seconds) : std::string());
   }
 };
 
@@ -267,6 +279,77 @@ std::string LineString(const nlohmann::json& j, const std::string& where, const 
   return v.get<std::string>();
 }
 
+// A per-graph JSON line of `verify --json`, as read back: the graph and its
+// input line, which identify it.
+struct HeldGraph {
+  int64_t line = 0;
+  std::string graph;
+};
+
+// Parses one line of `verify --json` at `where` (FILE:LINE): nullopt for a
+// summary line, else the graph it is of, its counts added to `summary`.
+// Each field is checked (InputError "FILE:LINE: KEY: ...").
+std::optional<HeldGraph> ReadLine(std::string_view raw, const std::string& where,
+                                  Summary& summary) {
+  nlohmann::json j;
+  try {
+    j = internal::ParseJson(raw, where);
+  } catch (const InputError& e) {
+    throw InputError(where, fmt::format("not a line of dpmsr verify --json: {}",
+                                        std::string_view(e.what()).substr(e.field().size() + 2)));
+  }
+  if (!j.is_object()) {
+    throw InputError(where,
+                     fmt::format("not a line of dpmsr verify --json: {}", internal::Describe(j)));
+  }
+  if (j.contains("summary")) return std::nullopt;
+  HeldGraph held;
+  held.line = LineInteger(j, where, "line", 1);
+  held.graph = LineString(j, where, "graph");
+  std::optional<std::string> gap;
+  if (j.contains("gap")) {
+    const nlohmann::json& g = j["gap"];
+    if (!g.is_object()) {
+      throw InputError(where,
+                       fmt::format("gap: expected an object, got {}", internal::Describe(g)));
+    }
+    gap = LineString(g, where + ": gap", "outcome");
+  }
+  const std::string graph_class = LineString(j, where, "class");
+  const int64_t runs = LineInteger(j, where, "runs", 0);
+  if (runs > INT64_MAX - summary.runs) {
+    throw InputError(where, fmt::format("runs: the total exceeds {}", INT64_MAX));
+  }
+  const nlohmann::json& holds = LineKey(j, where, "holds");
+  if (!holds.is_boolean()) {
+    throw InputError(
+        where, fmt::format("holds: expected true or false, got {}", internal::Describe(holds)));
+  }
+  // Absent from the lines of --omit-times.
+  std::optional<double> seconds;
+  if (j.contains("seconds")) {
+    const nlohmann::json& s = j["seconds"];
+    if (!s.is_number() || !(s.get<double>() >= 0) || !std::isfinite(s.get<double>())) {
+      throw InputError(
+          where, fmt::format("seconds: expected a number >= 0, got {}", internal::Describe(s)));
+    }
+    seconds = s.get<double>();
+  }
+  std::optional<std::pair<long, long>> doubles_exact;
+  if (j.contains("runs_in_doubles") || j.contains("runs_exact")) {
+    const int64_t in_doubles = LineInteger(j, where, "runs_in_doubles", 0);
+    const int64_t exact = LineInteger(j, where, "runs_exact", 0);
+    if (in_doubles > runs || exact != runs - in_doubles) {
+      throw InputError(where, fmt::format("runs_in_doubles + runs_exact: expected runs = {}, "
+                                          "got {} + {}",
+                                          runs, in_doubles, exact));
+    }
+    doubles_exact = std::pair<long, long>(in_doubles, exact);
+  }
+  summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds, doubles_exact);
+  return held;
+}
+
 // The summary of the per-graph JSON lines in `paths` (summary lines
 // skipped). Each line's fields are checked (InputError "FILE:LINE: KEY:
 // ..."), and a graph at the same line of its input read twice (the same
@@ -284,135 +367,119 @@ Summary SummarizeFiles(const std::vector<std::string>& paths) {
       ++line;
       if (raw.empty()) continue;
       const std::string where = fmt::format("{}:{}", path, line);
-      nlohmann::json j;
-      try {
-        j = internal::ParseJson(raw, where);
-      } catch (const InputError& e) {
-        throw InputError(where,
-                         fmt::format("not a line of dpmsr verify --json: {}",
-                                     std::string_view(e.what()).substr(e.field().size() + 2)));
-      }
-      if (!j.is_object()) {
-        throw InputError(
-            where, fmt::format("not a line of dpmsr verify --json: {}", internal::Describe(j)));
-      }
-      if (j.contains("summary")) continue;
-      const int64_t input_line = LineInteger(j, where, "line", 1);
-      const std::string graph = LineString(j, where, "graph");
-      const auto [first, inserted] = seen.emplace(std::pair(input_line, graph), where);
+      const std::optional<HeldGraph> held = ReadLine(raw, where, summary);
+      if (!held) continue;
+      const auto [first, inserted] = seen.emplace(std::pair(held->line, held->graph), where);
       if (!inserted) {
-        throw InputError(where, fmt::format("graph {} of input line {} is already summarized "
-                                            "from {} (the same shard twice, or overlapping shards)",
-                                            internal::Describe(graph), input_line, first->second));
+        throw InputError(where,
+                         fmt::format("graph {} of input line {} is already summarized "
+                                     "from {} (the same shard twice, or overlapping shards)",
+                                     internal::Describe(held->graph), held->line, first->second));
       }
-      std::optional<std::string> gap;
-      if (j.contains("gap")) {
-        const nlohmann::json& g = j["gap"];
-        if (!g.is_object()) {
-          throw InputError(where,
-                           fmt::format("gap: expected an object, got {}", internal::Describe(g)));
-        }
-        gap = LineString(g, where + ": gap", "outcome");
-      }
-      const std::string graph_class = LineString(j, where, "class");
-      const int64_t runs = LineInteger(j, where, "runs", 0);
-      if (runs > INT64_MAX - summary.runs) {
-        throw InputError(where, fmt::format("runs: the total exceeds {}", INT64_MAX));
-      }
-      const nlohmann::json& holds = LineKey(j, where, "holds");
-      if (!holds.is_boolean()) {
-        throw InputError(
-            where, fmt::format("holds: expected true or false, got {}", internal::Describe(holds)));
-      }
-      const nlohmann::json& seconds = LineKey(j, where, "seconds");
-      if (!seconds.is_number() || !(seconds.get<double>() >= 0) ||
-          !std::isfinite(seconds.get<double>())) {
-        throw InputError(where, fmt::format("seconds: expected a number >= 0, got {}",
-                                            internal::Describe(seconds)));
-      }
-      std::optional<std::pair<long, long>> doubles_exact;
-      if (j.contains("runs_in_doubles") || j.contains("runs_exact")) {
-        const int64_t in_doubles = LineInteger(j, where, "runs_in_doubles", 0);
-        const int64_t exact = LineInteger(j, where, "runs_exact", 0);
-        if (in_doubles > runs || exact != runs - in_doubles) {
-          throw InputError(where, fmt::format("runs_in_doubles + runs_exact: expected runs = {}, "
-                                              "got {} + {}",
-                                              runs, in_doubles, exact));
-        }
-        doubles_exact = std::pair<long, long>(in_doubles, exact);
-      }
-      summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds.get<double>(), doubles_exact);
     }
   }
   return summary;
 }
 
-void RunVerifyCommand(const VerifyCommandOptions& o) {
-  if (!o.summarize.empty()) {
-    SummarizeFiles(o.summarize).Print(o.json);
-    return;
-  }
-  if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
-  const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
-  if (!o.f) throw InputError("--f", "missing (required)");
-  const Arithmetic arithmetic = ParseChoice("--arithmetic", o.arithmetic, kArithmeticNames);
-  if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
-  const Shard shard = ParseShard(o.shard);
-  const std::vector<GraphInput> inputs = ReadShard(o, shard);
-  for (const GraphInput& in : inputs) {
-    if (*o.f >= in.graph.num_agents()) {
-      throw InputError("--f", fmt::format("f = {} needs at least {} agents; the graph on line {} "
-                                          "has {}",
-                                          *o.f, *o.f + 1, in.line, in.graph.num_agents()));
+// What an earlier, possibly cut, output of this run holds (--resume).
+struct Held {
+  size_t graphs = 0;      // its first graphs, each checked against the input's
+  size_t bytes = 0;       // the bytes trusted: those graphs' lines, and the summary's
+  bool complete = false;  // it ends with the summary: nothing to add
+};
+
+// Reads the output at o.resume: every whole line must be of this run's
+// graphs, in order (the graph and its input line the same), a summary line
+// only the last; a last line cut or not parseable is dropped. Adds the
+// held graphs' counts to `summary`.
+Held ReadHeld(const VerifyCommandOptions& o, const std::vector<GraphInput>& inputs,
+              Summary& summary) {
+  const Activity activity(fmt::format("reading {}", o.resume));
+  const std::string text = ReadHeldOutput(o.resume, "--resume");
+  const std::vector<std::string_view> lines = HeldLines(text);
+  Held held;
+  for (size_t k = 0; k < lines.size(); ++k) {
+    const std::string where = fmt::format("--resume: {}:{}", o.resume, k + 1);
+    std::optional<HeldGraph> graph;
+    try {
+      graph = ReadLine(lines[k], where, summary);
+    } catch (const InputError&) {
+      if (k + 1 == lines.size()) break;  // the last line, not trusted
+      throw;
     }
+    if (!graph) {
+      if (held.graphs != inputs.size() || k + 1 != lines.size()) {
+        throw InputError(where, fmt::format("a summary after {} of the input's {} graphs",
+                                            held.graphs, inputs.size()));
+      }
+      held.complete = true;
+    } else if (held.graphs >= inputs.size() || graph->graph != inputs[held.graphs].text ||
+               graph->line != inputs[held.graphs].line) {
+      throw InputError(
+          where, held.graphs >= inputs.size()
+                     ? fmt::format("graph {} of input line {}, beyond the input's {} graphs",
+                                   internal::Describe(graph->graph), graph->line, inputs.size())
+                     : fmt::format(
+                           "graph {} of input line {}, but the input's graph {} is {} of line {} "
+                           "(not an output of this input and shard)",
+                           internal::Describe(graph->graph), graph->line, held.graphs + 1,
+                           internal::Describe(inputs[held.graphs].text), inputs[held.graphs].line));
+    } else {
+      ++held.graphs;
+    }
+    held.bytes += lines[k].size() + 1;
   }
-  BeginWork(o.mode);
-  ProgressLine progress(isatty(STDERR_FILENO) == 1);
-  Summary summary;
+  return held;
+}
+
+// The work of one graph, on any rank: the payload is a JSON object with
+// the graph ("digraph6"), its text as given, input line and activity; the
+// result a JSON object with the graph's output text ("out"), its counts
+// and its counterexample file's name and content.
+struct GraphWork {
+  bool async = false;
+  int f = 1;
   VerifyOptions options;
-  options.f = *o.f;
-  options.max_steps = o.steps;
-  options.freeze_steps = o.freeze_steps;
-  options.tau_max = o.tau_max;
-  options.arithmetic = arithmetic;
-  // The activity an out-of-memory error names: the graph being verified.
-  Activity activity("verifying the graphs");
-  for (const GraphInput& in : inputs) {
-    // SIGINT or SIGTERM stops the run between graphs: every line written
-    // is a whole graph's, and no summary line follows.
-    StopIfInterrupted([&] {
-      return fmt::format(
-          "stopped after {} of {} graphs (each graph's line written whole, no summary); resume "
-          "from input line {}{}",
-          summary.graphs, inputs.size(), in.line,
-          shard.count > 1 ? fmt::format(" (its graph {} of shard {})", summary.graphs + 1, o.shard)
-                          : "");
-    });
-    activity.Update(fmt::format("verifying graph {} of {} of {} (input line {})",
-                                summary.graphs + 1, inputs.size(), o.path, in.line));
+  std::string counterexamples;
+  bool json = false;
+  bool omit_times = false;
+
+  std::string operator()(const std::string& payload) const {
+    const nlohmann::json in = nlohmann::json::parse(payload);
+    const std::string text = in["text"].get<std::string>();
+    const int line = in["line"].get<int>();
+    const Activity activity(in["activity"].get<std::string>());
+    const Digraph graph = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
     const auto graph_start = Clock::now();
     const GraphVerdict v =
-        async ? VerifyAsynchronous(in.graph, options) : VerifySynchronous(in.graph, options);
+        async ? VerifyAsynchronous(graph, options) : VerifySynchronous(graph, options);
     const double seconds = std::chrono::duration<double>(Clock::now() - graph_start).count();
     // The frozen run of a violation, else of the gap search's finding.
     const std::optional<Scenario>& frozen =
         v.counterexample ? v.counterexample : v.gap.counterexample;
+    nlohmann::ordered_json result;
     std::optional<std::string> file;
     if (frozen) {
-      file = fmt::format("{}/{}-{}.json", o.counterexamples, v.counterexample ? "verify" : "gap",
-                         in.line);
-      WriteTextFile(*file, ToJson(*frozen) + "\n", "--counterexamples");
+      file =
+          fmt::format("{}/{}-{}.json", counterexamples, v.counterexample ? "verify" : "gap", line);
+      result["file"] = *file;
+      result["counterexample"] = ToJson(*frozen) + "\n";
     }
-    const std::string class_name = GraphClassName(v.graph_class, *o.f);
+    const std::string class_name = GraphClassName(v.graph_class, f);
     const bool searched = v.gap.outcome != GapOutcome::kNotSearched;
-    summary.Add(class_name,
-                searched ? std::optional<std::string>(GapOutcomeName(v.gap.outcome)) : std::nullopt,
-                v.checks, v.holds, seconds, std::pair<long, long>(v.runs_in_doubles, v.runs_exact));
-    if (o.json) {
+    result["class"] = class_name;
+    if (searched) result["gap"] = GapOutcomeName(v.gap.outcome);
+    result["runs"] = v.checks;
+    result["holds"] = v.holds;
+    result["seconds"] = seconds;
+    result["runs_in_doubles"] = v.runs_in_doubles;
+    result["runs_exact"] = v.runs_exact;
+    std::string out;
+    if (json) {
       nlohmann::ordered_json j;
-      j["graph"] = in.text;
-      j["line"] = in.line;
-      j["agents"] = in.graph.num_agents();
+      j["graph"] = text;
+      j["line"] = line;
+      j["agents"] = graph.num_agents();
       j["class"] = class_name;
       j["checked"] = v.checked;
       if (searched) {
@@ -430,26 +497,132 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
       j["violation"] =
           v.holds ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v.violation);
       j["counterexample"] = file ? nlohmann::ordered_json(*file) : nlohmann::ordered_json(nullptr);
-      j["seconds"] = seconds;
-      fmt::print("{}\n", j.dump());
+      if (!omit_times) j["seconds"] = seconds;
+      out = j.dump() + "\n";
     } else if (!v.holds) {
-      fmt::print("line {} ({}): {}: {}{}\n", in.line, in.text, class_name, v.violation,
-                 file ? ", counterexample " + *file : std::string());
+      out = fmt::format("line {} ({}): {}: {}{}\n", line, text, class_name, v.violation,
+                        file ? ", counterexample " + *file : std::string());
     } else if (v.gap.counterexample) {
-      fmt::print("line {} ({}): {}: {} at tau = {} ({}), {}\n", in.line, in.text, class_name,
-                 GapOutcomeName(v.gap.outcome), v.gap.tau, v.gap.how, *file);
+      out = fmt::format("line {} ({}): {}: {} at tau = {} ({}), {}\n", line, text, class_name,
+                        GapOutcomeName(v.gap.outcome), v.gap.tau, v.gap.how, *file);
     }
+    result["out"] = out;
+    return result.dump();
+  }
+};
+
+void RunVerifyCommand(const VerifyCommandOptions& o) {
+  Distribution& distribution = CurrentDistribution();
+  if (!o.summarize.empty()) {
+    if (distribution.size() > 1) {
+      throw InputError("--summarize", "runs in one process: run it without mpirun");
+    }
+    fmt::print("{}", SummarizeFiles(o.summarize).Text(o.json));
+    return;
+  }
+  if (o.theorem.empty()) throw InputError("--theorem", "missing (required)");
+  const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
+  if (!o.f) throw InputError("--f", "missing (required)");
+  const Arithmetic arithmetic = ParseChoice("--arithmetic", o.arithmetic, kArithmeticNames);
+  if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
+  const Shard shard = ParseShard(o.shard);
+  if (!o.resume.empty() && !o.json) {
+    throw InputError("--resume",
+                     "needs --json: the plain output has no line for a graph that holds");
+  }
+  // The root reads and checks the input; the other ranks get its graphs.
+  std::vector<GraphInput> inputs;
+  Summary summary;
+  Held held;
+  if (distribution.is_root()) {
+    inputs = ReadShard(o, shard);
+    for (const GraphInput& in : inputs) {
+      if (*o.f >= in.graph.num_agents()) {
+        throw InputError("--f", fmt::format("f = {} needs at least {} agents; the graph on line {} "
+                                            "has {}",
+                                            *o.f, *o.f + 1, in.line, in.graph.num_agents()));
+      }
+    }
+    if (!o.resume.empty()) held = ReadHeld(o, inputs, summary);
+  }
+  BeginWork(o.mode);
+  if (held.complete) return;
+  std::optional<StreamOutput> out;
+  if (distribution.is_root()) {
+    if (o.resume.empty()) {
+      out.emplace();
+    } else {
+      out.emplace(o.resume, static_cast<int64_t>(held.bytes), "--resume");
+    }
+  }
+  ProgressLine progress(distribution.is_root() && isatty(STDERR_FILENO) == 1);
+  GraphWork work;
+  work.async = async;
+  work.f = *o.f;
+  work.options.f = *o.f;
+  work.options.max_steps = o.steps;
+  work.options.freeze_steps = o.freeze_steps;
+  work.options.tau_max = o.tau_max;
+  work.options.arithmetic = arithmetic;
+  work.counterexamples = o.counterexamples;
+  work.json = o.json;
+  work.omit_times = o.omit_times;
+  WorkStream stream;
+  for (size_t k = held.graphs; k < inputs.size(); ++k) {
+    const GraphInput& in = inputs[k];
+    stream.payloads.push_back(nlohmann::json{
+        {"digraph6", ToDigraph6(in.graph)},
+        {"text", in.text},
+        {"line", in.line},
+        {"activity",
+         fmt::format("verifying graph {} of {} of {} (input line {})", k + 1, inputs.size(), o.path,
+                     in.line)}}.dump());
+  }
+  stream.work = work;
+  stream.emit = [&](int64_t, const std::string& bytes) {
+    const nlohmann::json result = nlohmann::json::parse(bytes);
+    if (result.contains("file")) {
+      WriteTextFile(result["file"].get<std::string>(), result["counterexample"].get<std::string>(),
+                    "--counterexamples");
+    }
+    summary.Add(
+        result["class"].get<std::string>(),
+        result.contains("gap") ? std::optional<std::string>(result["gap"].get<std::string>())
+                               : std::nullopt,
+        result["runs"].get<long>(), result["holds"].get<bool>(),
+        o.omit_times ? std::nullopt : std::optional<double>(result["seconds"].get<double>()),
+        std::pair<long, long>(result["runs_in_doubles"].get<long>(),
+                              result["runs_exact"].get<long>()));
     // Whole lines reach the output as each graph ends: a run stopped early
     // keeps every graph it finished, and a failed write stops the run.
-    FlushStandardOutput();
+    out->Write(result["out"].get<std::string>());
     if (progress.Due()) {
       progress.Draw(fmt::format("{}/{} graphs, {} violations, {:.3g} graphs/s", summary.graphs,
                                 inputs.size(), summary.violations,
                                 summary.graphs / progress.seconds()));
     }
-  }
+  };
+  // SIGINT or SIGTERM stops the run between graphs: every line written is
+  // a whole graph's, and no summary line follows.
+  stream.interrupted_where = [&](int64_t emitted) {
+    const size_t next = held.graphs + static_cast<size_t>(emitted);
+    std::string where = fmt::format(
+        "stopped after {} of {} graphs (each graph's line written whole, no summary); resume "
+        "from input line {}{}",
+        next, inputs.size(), inputs[next].line,
+        shard.count > 1 ? fmt::format(" (its graph {} of shard {})", next + 1, o.shard) : "");
+    if (!o.resume.empty()) {
+      where += fmt::format("; rerun the same command to continue {}", o.resume);
+    } else if (distribution.size() > 1) {
+      where += "; rerun with --json --resume FILE to continue an output FILE";
+    }
+    return where;
+  };
+  distribution.Run(stream);
+  if (!distribution.is_root()) return;
   progress.Finish();
-  summary.Print(o.json);
+  out->Write(summary.Text(o.json));
+  out->Close();
 }
 
 }  // namespace
@@ -491,6 +664,12 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   cmd->add_option("--counterexamples", o->counterexamples,
                   "folder for the frozen attacks of violations and gap findings (default: .)");
   cmd->add_flag("--json", o->json, "one JSON line per graph and a summary line");
+  cmd->add_flag("--omit-times", o->omit_times,
+                "leave out the wall times (each line's and the summary's seconds), so that "
+                "outputs compare byte for byte");
+  cmd->add_option("--resume", o->resume,
+                  "with --json: write to FILE, continuing the output an earlier run of the same "
+                  "command left there (a cut last line dropped), or all of it when absent");
   cmd->add_option("--summarize", o->summarize,
                   "print the summary of the per-graph lines of these --json outputs")
       ->expected(1, -1);
