@@ -15,6 +15,7 @@ add_subdirectory(verification)
 add_subdirectory(claims)
 add_subdirectory(proofs)
 add_subdirectory(mutation)
+add_subdirectory(distributed)
 
 # The installed package (label package; docs/library.md): `cmake --install`
 # of this build into a fresh prefix, the installed binary run, then
