@@ -14,5 +14,5 @@ if(DPMSR_HAVE_MPI)
                    $<TARGET_FILE:dpmsr> ${DPMSR_MPIEXEC}
                    ${PROJECT_SOURCE_DIR}/tests/verification/digraphs5.d6
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(mpi_test PROPERTIES LABELS mpi TIMEOUT 600)
+  set_tests_properties(mpi_test PROPERTIES LABELS mpi TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()

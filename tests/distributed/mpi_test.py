@@ -16,7 +16,8 @@ against the same commands in one process:
     replay), then continued by --resume on 2 ranks: identical to uncut;
   * bad input (a malformed line of the stream, a bad option): every rank
     exits 2 and standard error holds exactly one "error:" line.
-Every failed check is reported; exits 1 if any failed.
+Every failed check is reported; exits 1 if any failed. Skipped (exit 77)
+without nauty-geng, except in CI.
 """
 
 import os
@@ -62,6 +63,15 @@ def run(command, name, cwd, expect=0):
 def folder_files(path):
     return {f: open(os.path.join(path, f), "rb").read() for f in sorted(os.listdir(path))}
 
+
+if shutil.which("nauty-geng") is None:
+    # Skipped (ctest's skip code) with the package named, except in CI,
+    # which must run every test.
+    if os.environ.get("CI", "") not in ("", "false"):
+        print("FAIL: nauty-geng is not on PATH (Debian package nauty); CI must run every test")
+        sys.exit(1)
+    print("SKIP: needs nauty-geng (Debian package nauty: apt-get install nauty)")
+    sys.exit(77)
 
 work = tempfile.mkdtemp(prefix="dpmsr-mpi-test-")
 nauty = subprocess.run(["nauty-geng", "-q", "-c", "6"], stdout=subprocess.PIPE, check=True)
