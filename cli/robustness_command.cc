@@ -442,7 +442,8 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
     throw InputError("--resume", "continues a stream's answers, not an export");
   }
   // The root reads and checks the input; the other ranks get its graphs.
-  std::vector<Digraph> graphs;
+  const auto shared_graphs = std::make_shared<std::vector<Digraph>>();
+  std::vector<Digraph>& graphs = *shared_graphs;
   if (distribution.is_root()) graphs = ReadGraphFile(o.input, o.path);
   // s counts agents: the decision takes 1 <= s <= n, so an s beyond some
   // graph is refused before any graph is decided. An r beyond ceil(n/2) is
@@ -500,12 +501,20 @@ void RunRobustnessCommand(const RobustnessCommandOptions& o) {
                                                      (o.progress || isatty(STDERR_FILENO) == 1));
   WorkStream stream;
   for (size_t k = held.graphs; k < total; ++k) {
-    stream.payloads.push_back(
-        nlohmann::json{{"digraph6", ToDigraph6(graphs[k])}, {"index", k + 1}}.dump());
+    // On MPI ranks the graph itself; in one process its index, so that no
+    // graph is copied.
+    stream.payloads.push_back(nlohmann::json{
+        {distribution.size() > 1 ? "digraph6" : "at",
+         distribution.size() > 1 ? nlohmann::json(ToDigraph6(graphs[k])) : nlohmann::json(k)},
+        {"index", k + 1}}.dump());
   }
-  stream.work = [o, progress](const std::string& payload) {
+  stream.work = [o, progress, shared_graphs](const std::string& payload) {
     const nlohmann::json in = nlohmann::json::parse(payload);
-    const Digraph g = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
+    std::optional<Digraph> parsed;
+    if (!in.contains("at")) {
+      parsed = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
+    }
+    const Digraph& g = parsed ? *parsed : (*shared_graphs)[in["at"].get<size_t>()];
     const int64_t index = in["index"].get<int64_t>();
     const GraphAnswer answer =
         o.r ? Decide(o, g, index, *progress) : Profile(o, g, index, *progress);

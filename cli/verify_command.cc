@@ -433,7 +433,9 @@ Held ReadHeld(const VerifyCommandOptions& o, const std::vector<GraphInput>& inpu
 }
 
 // The work of one graph, on any rank: the payload is a JSON object with
-// the graph ("digraph6"), its text as given, input line and activity; the
+// the graph (on MPI ranks "digraph6"; in one process "at", its index in
+// `graphs`, so that no graph is copied), its text as given, input line and
+// activity; the
 // result a JSON object with the graph's output text ("out"), its counts
 // and its counterexample file's name and content.
 struct GraphWork {
@@ -443,13 +445,18 @@ struct GraphWork {
   std::string counterexamples;
   bool json = false;
   bool omit_times = false;
+  std::shared_ptr<const std::vector<GraphInput>> graphs;
 
   std::string operator()(const std::string& payload) const {
     const nlohmann::json in = nlohmann::json::parse(payload);
     const std::string text = in["text"].get<std::string>();
     const int line = in["line"].get<int>();
     const Activity activity(in["activity"].get<std::string>());
-    const Digraph graph = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
+    std::optional<Digraph> parsed;
+    if (!in.contains("at")) {
+      parsed = ParseDigraph6(in["digraph6"].get<std::string>(), "the graph handed out");
+    }
+    const Digraph& graph = parsed ? *parsed : (*graphs)[in["at"].get<size_t>()].graph;
     const auto graph_start = Clock::now();
     const GraphVerdict v =
         async ? VerifyAsynchronous(graph, options) : VerifySynchronous(graph, options);
@@ -531,7 +538,8 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
                      "needs --json: the plain output has no line for a graph that holds");
   }
   // The root reads and checks the input; the other ranks get its graphs.
-  std::vector<GraphInput> inputs;
+  const auto shared_inputs = std::make_shared<std::vector<GraphInput>>();
+  std::vector<GraphInput>& inputs = *shared_inputs;
   Summary summary;
   Held held;
   if (distribution.is_root()) {
@@ -567,11 +575,13 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   work.counterexamples = o.counterexamples;
   work.json = o.json;
   work.omit_times = o.omit_times;
+  work.graphs = shared_inputs;
   WorkStream stream;
   for (size_t k = held.graphs; k < inputs.size(); ++k) {
     const GraphInput& in = inputs[k];
     stream.payloads.push_back(nlohmann::json{
-        {"digraph6", ToDigraph6(in.graph)},
+        {distribution.size() > 1 ? "digraph6" : "at",
+         distribution.size() > 1 ? nlohmann::json(ToDigraph6(in.graph)) : nlohmann::json(k)},
         {"text", in.text},
         {"line", in.line},
         {"activity",
