@@ -135,7 +135,7 @@ if killed is None:
     fail("kill", "rank 1 was not found running after 10 graphs")
 elif p.returncode == 0:
     fail("kill", "mpirun exited 0 after a rank was killed")
-cut = open(out, "rb").read()
+cut = open(out, "rb").read() if os.path.exists(out) else b""
 lines = uncut["sync"].split(b"\n")
 if cut and not cut.endswith(b"\n"):
     fail("kill", f"the cut output ends with a partial line: {cut[-80:]!r}")
@@ -148,14 +148,14 @@ if cut == uncut["sync"]:
 if killed is not None and f"rerun the same command to continue {out}" not in err:
     fail("kill", f"the error does not name the rerun: {err[-600:]}")
 run(mpi(3, SYNC + ["--resume", out]), "resume after the kill", work)
-if open(out, "rb").read() != uncut["sync"]:
+if not os.path.exists(out) or open(out, "rb").read() != uncut["sync"]:
     fail("resume after the kill", "the resumed output differs from the uncut run's")
 
 # --- outputs cut at random bytes, continued
 for name, args in [("sync", SYNC), ("profile", PROFILE), ("profile-json", PROFILE_JSON),
                    ("profile-certificate", PROFILE_CERTIFICATE)]:
     whole = uncut[name]
-    for at in [0, len(whole)] + [rng.randrange(len(whole)) for _ in range(2)]:
+    for at in [0, len(whole)] + [rng.randrange(max(1, len(whole))) for _ in range(2)]:
         resumed = os.path.join(work, f"resumed-{name}-{at}")
         with open(resumed, "wb") as f:
             f.write(whole[:at])
