@@ -7,7 +7,7 @@ dpmsr_add_test(NAME distribution_test SOURCES distribution_test.cc LABEL unit
 # at -np 2 and 3, a rank killed then --resume, cut outputs resumed, bad
 # input exiting 2 on every rank with one error line. Needs nauty-geng.
 # Measured: 148 s wall (32 s CPU) in Release on the 2-core machine at a
-# load average of 13; at a load average of 25-29 it passed the 600 s
+# load average of 13; at a load average of 25-29 it ran past the 600 s
 # timeout.
 if(DPMSR_HAVE_MPI)
   add_test(NAME mpi_test
