@@ -6,7 +6,7 @@ dpmsr_add_test(NAME distribution_test SOURCES distribution_test.cc LABEL unit
 # (label mpi; only in an MPI build): identical outputs and counterexamples
 # at -np 2 and 3, a rank killed then --resume, cut outputs resumed, bad
 # input exiting 2 on every rank with one error line. Needs nauty-geng.
-# Measured: 148 s wall (32 s CPU) in Release on the 2-core machine at a
+# Measured: 94-148 s wall (32 s CPU) in Release on the 2-core machine at a
 # load average of 13; at a load average of 25-29 it ran past the 600 s
 # timeout.
 if(DPMSR_HAVE_MPI)
