@@ -86,6 +86,12 @@ function(dpmsr_install_package)
   if(DPMSR_HAVE_HDF5)
     set(DPMSR_PKG_CONFIG_HDF5 dpmsr_hdf5:hdf5:libhdf5-dev)
   endif()
+  # Likewise dpmsr::distributed links Open MPI's C library only in an MPI
+  # build (distributed/CMakeLists.txt).
+  set(DPMSR_PKG_CONFIG_MPI "")
+  if(DPMSR_HAVE_MPI)
+    set(DPMSR_PKG_CONFIG_MPI dpmsr_mpi:ompi-c:libopenmpi-dev)
+  endif()
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/dpmsrConfig.cmake.in
                                 ${dir}/dpmsrConfig.cmake
                                 INSTALL_DESTINATION ${DPMSR_INSTALL_CMAKEDIR})

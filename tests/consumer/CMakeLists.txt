@@ -13,8 +13,8 @@ message(STATUS "dpmsr ${dpmsr_VERSION} from ${dpmsr_DIR}")
 
 # Every library a user may link, each with its folder of headers; the
 # testing layer's libraries are not part of the package.
-set(libraries model reference optimized robustness trajectory crosscheck proofs adversaries
-              verification simulation claims cli)
+set(libraries model distributed reference optimized robustness trajectory crosscheck proofs
+              adversaries verification simulation claims cli)
 get_target_property(include_dir dpmsr::model INTERFACE_INCLUDE_DIRECTORIES)
 foreach(library IN LISTS libraries)
   if(NOT TARGET dpmsr::${library})
