@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -169,6 +170,7 @@ class Certifier {
         initial_(scripted_),
         adversaries_(MakeAdversaries(s_)),
         exact_(InitiallyExact()),
+        equal_class_(EqualClasses()),
         velocity_error_(s_.num_agents(), bound_.velocity_error()),
         moves_(s_.num_agents()),
         moves_made_(s_.malicious.size()),
@@ -179,6 +181,7 @@ class Certifier {
     damping_ = ToDouble(damping < 0 ? Rational(-damping) : damping) * kRoundUp;
     rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 0x1p-49;
     window_ = static_cast<size_t>(s_.tau) + 2;
+    exact_rows_ = AllNormalExact() ? window_ : 0;  // the window starts as x-hat[0] repeated
   }
 
   CertifiedRun Run(int64_t cap) {
@@ -186,7 +189,13 @@ class Certifier {
     while (fast_.k() < cap) {
       std::string why = Step();
       if (why.empty()) {
-        why = watch_.Observe(fast_, Row(), bound_.position_hat_error(), bound_.velocity_error());
+        // The bound of the speeds is 0 where every normal agent's v is
+        // exact, that of V where every x-hat of the window is.
+        const bool exact = AllNormalExact();
+        exact_rows_ = exact ? exact_rows_ + 1 : 0;
+        why =
+            watch_.Observe(fast_, Row(), exact_rows_ >= window_ ? 0.0 : bound_.position_hat_error(),
+                           exact ? 0.0 : bound_.velocity_error());
       }
       out.steps = fast_.k();
       if (!why.empty()) {
@@ -242,7 +251,55 @@ class Certifier {
     }
     return out;
   }
+  // Per agent, its class of agents whose exact x-hat and v are equal at
+  // every step, or -1 when it is alone in it. In a synchronous run with
+  // the kept or degree weights an agent's update is a function of its own
+  // state and the multiset of values it receives (the tie rule picks which
+  // of equal values is dropped, not what is kept); so the coarsest
+  // refinement of "equal x-hat[0] and v[0]" in which the agents of a class
+  // have as many in-neighbours in each class (colour refinement), each
+  // malicious agent alone (it sends one value to all), holds by induction.
+  std::vector<int> EqualClasses() const {
+    const int n = s_.num_agents();
+    std::vector<int> out(n, -1);
+    if (s_.tau > 0 || s_.IsAsynchronous() || s_.weights == WeightPolicy::kExplicit) return out;
+    std::vector<std::pair<Rational, Rational>> start;
+    for (int i = 0; i < n; ++i) start.emplace_back(s_.x0[i] - s_.delta[i], s_.v0[i]);
+    std::vector<int> cls(n);
+    for (int i = 0; i < n; ++i) {
+      cls[i] = i;
+      for (int j = 0; j < i && !s_.IsMalicious(i); ++j) {
+        if (!s_.IsMalicious(j) && start[j] == start[i]) {
+          cls[i] = cls[j];
+          break;
+        }
+      }
+    }
+    for (int classes = 0;;) {
+      std::map<std::vector<int>, int> ids;
+      std::vector<int> next(n);
+      for (int i = 0; i < n; ++i) {
+        std::vector<int> signature = {cls[i]};
+        for (int j : s_.graph.in_neighbours(i)) signature.push_back(cls[j]);
+        std::sort(signature.begin() + 1, signature.end());
+        next[i] = ids.emplace(std::move(signature), static_cast<int>(ids.size())).first->second;
+      }
+      cls = std::move(next);
+      if (static_cast<int>(ids.size()) == classes) break;
+      classes = static_cast<int>(ids.size());
+    }
+    std::vector<int> size(n, 0);
+    for (int c : cls) ++size[c];
+    for (int i = 0; i < n; ++i) out[i] = size[cls[i]] > 1 ? cls[i] : -1;
+    return out;
+  }
   double ErrorOf(int i) const { return exact_[i] ? 0.0 : bound_.position_hat_error(); }
+  bool AllNormalExact() const {
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      if (!s_.IsMalicious(i) && !exact_[i]) return false;
+    }
+    return true;
+  }
   // The normal agents' x-hat[k] with their bounds, ascending agent order.
   std::vector<Bounded> Row() const {
     std::vector<Bounded> out;
@@ -384,6 +441,10 @@ class Certifier {
     }
     const int trim = s_.f;
     std::vector<BoundedSample> samples;
+    // Per agent: whether it updated and every sample it kept is exact and
+    // equal to its own exact position, so that its neighbour term is exactly
+    // 0 in both engines.
+    std::vector<char> level(n, 0);
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i) || !fast_.updated_last_step(i)) continue;
       samples.clear();
@@ -391,13 +452,18 @@ class Certifier {
         const int64_t t = k - DelayOf(s_, j, i, k);
         // A malicious value read from k >= 1 on is a move, an exact double.
         const double e = s_.IsMalicious(j) && (t >= 1 || exact_[j]) ? 0.0 : error[j];
-        samples.push_back({j, fast_.position_hat(j, t), e});
+        samples.push_back({j, fast_.position_hat(j, t), e, equal_class_[j]});
       }
       const std::optional<std::vector<int>> ignored =
-          CertainIgnored(own[i], error[i], samples, trim);
+          CertainIgnored(own[i], error[i], samples, trim, equal_class_[i]);
       if (!ignored) return fmt::format("agent {}'s trimming at k = {} is a near tie", i + 1, k);
       if (*ignored != fast_.ignored(i)) {
         return fmt::format("agent {}'s trimming at k = {} is not the exact one", i + 1, k);
+      }
+      level[i] = error[i] == 0;
+      for (const BoundedSample& sample : samples) {
+        const bool kept = !std::binary_search(ignored->begin(), ignored->end(), sample.agent);
+        if (kept && (sample.error != 0 || sample.value != own[i])) level[i] = 0;
       }
     }
     // An agent that kept no neighbour moved by u = -alpha v in both
@@ -408,9 +474,13 @@ class Certifier {
     // conversions of T and alpha).
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i)) continue;
-      const bool decoupled = fast_.used(i).empty();
-      exact_[i] = exact_[i] && speed[i] == 0 && decoupled && fast_.velocity(i) == 0 &&
-                  fast_.position_hat(i, k + 1) == own[i];
+      // An exact agent at rest that kept only exact samples level with it
+      // stays where it is in the exact engine (u = 0); when the double
+      // engine kept it there too, both agree exactly, as if it kept none.
+      const bool unmoved = exact_[i] && speed[i] == 0 && fast_.velocity(i) == 0 &&
+                           fast_.position_hat(i, k + 1) == own[i];
+      const bool decoupled = fast_.used(i).empty() || (unmoved && level[i]);
+      exact_[i] = unmoved && decoupled;
       const double ev = velocity_error_[i];
       moves_[i].push_back({speed[i], ev, decoupled, static_cast<bool>(exact_[i])});
       if (moves_[i].size() > window_) moves_[i].pop_front();
@@ -430,6 +500,7 @@ class Certifier {
   ExactEngine initial_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;
   std::vector<char> exact_;
+  std::vector<int> equal_class_;
   // Per normal agent at k: a bound on |v - exact v| (at most the global
   // one), and what is proven about its last step.
   std::vector<double> velocity_error_;
@@ -442,6 +513,7 @@ class Certifier {
   std::vector<std::deque<Move>> moves_;
   std::vector<std::vector<Rational>> moves_made_;  // per malicious index, x_m[1..k]
   size_t window_ = 0;
+  size_t exact_rows_ = 0;              // the last rows of the window with every normal agent exact
   double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
   bool adaptive_ = false;
   CertifiedWatch watch_;
@@ -450,13 +522,14 @@ class Certifier {
 }  // namespace
 
 std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
-                                               const std::vector<BoundedSample>& samples,
-                                               int trim) {
+                                               const std::vector<BoundedSample>& samples, int trim,
+                                               int own_class) {
   const size_t t = static_cast<size_t>(std::max(trim, 0));
   std::vector<size_t> upper, lower;  // r >= 0, r <= 0, each proven
   for (size_t q = 0; q < samples.size(); ++q) {
     const BoundedSample& x = samples[q];
-    const bool exact_tie = x.error == 0 && own_error == 0 && x.value == own;
+    const bool exact_tie = (x.error == 0 && own_error == 0 && x.value == own) ||
+                           (x.equal_class >= 0 && x.equal_class == own_class);
     const bool above = CertainlyGreater(x.value, x.error, own, own_error);
     const bool below = CertainlyGreater(own, own_error, x.value, x.error);
     if (!above && !below && !exact_tie) return std::nullopt;
@@ -468,7 +541,10 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
   // every exact value within the bounds.
   auto before = [&](size_t a, size_t b, int side) {
     const BoundedSample &x = samples[a], &y = samples[b];
-    if (x.error == 0 && y.error == 0 && x.value == y.value) return a < b;
+    if ((x.error == 0 && y.error == 0 && x.value == y.value) ||
+        (x.equal_class >= 0 && x.equal_class == y.equal_class)) {
+      return a < b;
+    }
     return side > 0 ? CertainlyGreater(x.value, x.error, y.value, y.error)
                     : CertainlyGreater(y.value, y.error, x.value, x.error);
   };

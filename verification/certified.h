@@ -46,6 +46,9 @@ struct BoundedSample {
   int agent = 0;
   double value = 0;
   double error = 0;
+  // Samples of one class >= 0, and the own value when own_class is it,
+  // are exactly equal whatever their doubles (-1: no such knowledge).
+  int equal_class = -1;
 };
 
 // The neighbours step 2 of DP-MSR (reference/trimming.h) drops, ascending,
@@ -54,8 +57,11 @@ struct BoundedSample {
 // its value); nullopt when the bounds allow two outcomes. Values with error
 // 0 are exact, so ties between them are decided by the tie rule. `samples`
 // are in ascending agent order; `trim` >= 0 values are dropped per side.
+// Exactly equal values (both bounds 0 and equal doubles, or one equal_class)
+// are ties, decided by the tie rule.
 std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
-                                               const std::vector<BoundedSample>& samples, int trim);
+                                               const std::vector<BoundedSample>& samples, int trim,
+                                               int own_class = -1);
 
 // Whether the filter handles `scenario`: DP-MSR or the conventional law,
 // no omissions, a fixed graph, malicious strategies constant, random,

@@ -136,18 +136,23 @@ TEST(CertainIgnoredTest, RandomNearTiesAreUndecidedOrExact) {
   EXPECT_GT(open, 1000);
 }
 
-// K4 with agent 4 malicious at 0 and agents 2 and 3 both at 8: the two
-// keep the same neighbours and stay equal for ever, so agent 1 ranks two
-// equal doubles known only within the bound from k = 1 on, a near tie the
-// filter cannot decide: the run goes to the exact path, which decides it.
-// With agent 3 at 9 instead the same run is decided in doubles.
-Scenario K4Run(const Rational& x3) {
+// K4 with agent 4 malicious at 0, agent 2 at 8 and agent 3 at x3. With
+// x3 = 8 the two keep the same neighbours and stay equal for ever. In a
+// synchronous run they are one class of equal states (equal states and
+// in-neighbours), their values an exact tie at every step, which the tie
+// rule decides. With delay bound tau = 1 (every agent still updating at
+// every step, no delay) the filter knows no such classes: agent 1 ranks
+// two equal doubles known only within the bound from k = 1 on, a near tie
+// it cannot decide, and the run goes to the exact path, which decides it.
+// With agent 3 at 9 the same run is decided in doubles.
+Scenario K4Run(const Rational& x3, int64_t tau = 0) {
   Scenario s;
   s.graph = CompleteGraph(4);
   s.T = Rational(3, 10);
   s.alpha = Rational(367, 100);
   s.f = 1;
   s.steps = 3000;
+  s.tau = tau;
   s.x0 = {Rational(1, 2), Rational(8), x3, Rational(0)};
   s.v0.assign(4, Rational(0));
   s.delta.assign(4, Rational(0));
@@ -161,18 +166,52 @@ Scenario K4Run(const Rational& x3) {
 }
 
 TEST(CertifiedRunTest, ANearTieInTheTrimmingGoesToTheExactPath) {
-  const CertifiedRun tie = RunCertified(K4Run(Rational(8)), 3000);
+  const Scenario near = K4Run(Rational(8), 1);
+  const CertifiedRun tie = RunCertified(near, 3000);
   EXPECT_FALSE(tie.decided);
   EXPECT_NE(tie.undecided.find("near tie"), std::string::npos) << tie.undecided;
-  const AgreementRun run = RunToAgreement(K4Run(Rational(8)), 3000, Arithmetic::kCertified);
+  const AgreementRun run = RunToAgreement(near, 3000, Arithmetic::kCertified);
   EXPECT_FALSE(run.in_doubles);
   EXPECT_EQ(run.failure, "");
-  EXPECT_EQ(run.steps, RunToAgreement(K4Run(Rational(8)), 3000).steps);
+  EXPECT_EQ(run.steps, RunToAgreement(near, 3000).steps);
 
   const CertifiedRun apart = RunCertified(K4Run(Rational(9)), 3000);
   EXPECT_TRUE(apart.decided) << apart.undecided;
   EXPECT_TRUE(RunToAgreement(K4Run(Rational(9)), 3000, Arithmetic::kCertified).in_doubles);
   EXPECT_EQ(RunToAgreement(K4Run(Rational(9)), 3000).failure, "");
+}
+
+TEST(CertifiedRunTest, AgentsWithEqualStatesAndNeighbourhoodsAreExactTies) {
+  const CertifiedRun equal = RunCertified(K4Run(Rational(8)), 3000);
+  EXPECT_TRUE(equal.decided) << equal.undecided;
+  EXPECT_EQ(RunToAgreement(K4Run(Rational(8)), 3000).failure, "");
+  // Equal states whose in-neighbourhoods differ are no class: in K4 minus
+  // the edge 1 -> 2, agents 2 and 3 start equal but agent 2 no longer
+  // hears agent 1, and the run is still certified or left to the exact
+  // path, never decided by a tie that does not hold.
+  Scenario s = K4Run(Rational(8));
+  std::vector<Edge> edges;
+  for (const Edge& e : s.graph.edges()) {
+    if (!(e.from == 0 && e.to == 1)) edges.push_back(e);
+  }
+  s.graph = Digraph(4, edges);
+  const AgreementRun exact = RunToAgreement(s, 3000);
+  const AgreementRun certified = RunToAgreement(s, 3000, Arithmetic::kCertified);
+  EXPECT_EQ(certified.failure, exact.failure);
+}
+
+// A tie rule between samples of one class, whatever their doubles: the
+// first in list order is dropped, as between equal exact values.
+TEST(CertainIgnoredTest, SamplesOfOneClassAreTies) {
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0 + 1e-13, 1e-12, 0}, {2, 1.0, 1e-12, 0}}, 1),
+            (std::vector<int>{1}));
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0 + 1e-13, 1e-12}, {2, 1.0, 1e-12}}, 1), std::nullopt);
+  // A sample of the own class is level with it (relative position 0): on
+  // both sides, so dropped as the smallest of the lower side, while agent 2
+  // is the largest of the upper side.
+  EXPECT_EQ(CertainIgnored(1.0, 1e-12, {{1, 1.0, 1e-12, 3}, {2, 2.0, 1e-12}}, 1, 3),
+            (std::vector<int>{1, 2}));
+  EXPECT_EQ(CertainIgnored(1.0, 1e-12, {{1, 1.0, 1e-12}, {2, 2.0, 1e-12}}, 1), std::nullopt);
 }
 
 TEST(CertifiedRunTest, VerifyCountsTheRunsOfBothArithmeticsWithTheSameVerdicts) {
