@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -54,6 +55,29 @@ constexpr NameTable<Arithmetic, 2> kArithmeticNames = {{
     {"exact", Arithmetic::kExact},
 }};
 
+// The initial states of `verify --initial-states` (verification/verify.h).
+constexpr NameTable<InitialStateKind, 6> kInitialStateNames = {{
+    {"uniform", InitialStateKind::kUniform},
+    {"clusters", InitialStateKind::kClusters},
+    {"apart", InitialStateKind::kApart},
+    {"one-apart", InitialStateKind::kOneApart},
+    {"velocities", InitialStateKind::kVelocities},
+    {"random", InitialStateKind::kRandom},
+}};
+
+// The largest --random-states: each state reruns every malicious set
+// against every adversary.
+constexpr int kMaxRandomStates = 100;
+
+// The largest --look-ahead, as `attack --horizon`: each step of the
+// worst-case search runs the look-ahead on an exact copy for every
+// candidate.
+constexpr int kMaxLookAhead = 16;
+
+// The largest --steps-per-tau: with --steps and --tau-max at their bounds
+// a cap stays below 2^31 steps.
+constexpr int64_t kMaxStepsPerTau = 1'000'000;
+
 // The largest --steps and --freeze-steps: an exact run's fractions grow
 // with every step, so its time grows with the square of the steps (the
 // paper's 5-agent example: 1000 steps in 0.3 s, 2000 in 1.2 s on the
@@ -72,6 +96,10 @@ struct VerifyCommandOptions {
   int64_t steps = 3000;
   int64_t freeze_steps = 400;
   int tau_max = 3;
+  int64_t steps_per_tau = 1000;
+  std::string initial_states = "uniform,clusters,one-apart,velocities,random";
+  int random_states = 2;
+  int look_ahead = 2;
   std::string arithmetic = "certified";
   std::string shard = "0/1";
   std::string counterexamples = ".";
@@ -81,6 +109,32 @@ struct VerifyCommandOptions {
   std::vector<std::string> summarize;
   CommandMode mode = CommandMode::kRun;
 };
+
+// The kinds of a comma-separated --initial-states list, in its order
+// (each name once).
+std::vector<InitialStateKind> ParseInitialStates(const std::string& text) {
+  std::vector<InitialStateKind> out;
+  size_t at = 0;
+  while (true) {
+    const size_t comma = text.find(',', at);
+    const std::string name =
+        text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    const InitialStateKind kind = ParseChoice("--initial-states", name, kInitialStateNames);
+    if (std::find(out.begin(), out.end(), kind) != out.end()) {
+      throw InputError("--initial-states", fmt::format("\"{}\" is listed twice", Excerpt(name)));
+    }
+    out.push_back(kind);
+    const auto listed = [&](InitialStateKind k) {
+      return std::find(out.begin(), out.end(), k) != out.end();
+    };
+    if (listed(InitialStateKind::kApart) && listed(InitialStateKind::kOneApart)) {
+      throw InputError("--initial-states", "apart already holds one-apart's state: give one");
+    }
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
 
 struct Shard {
   int64_t index = 0, count = 1;
@@ -195,7 +249,18 @@ struct Summary {
   // Whether every line held its wall time (absent with --omit-times); the
   // summary's seconds are printed only then.
   bool timed = true;
+  // What the graphs whose runs used initial states tried: how many graphs,
+  // their states in all, and the graphs per look-ahead and per tau_max
+  // (asynchronous).
+  long tried_graphs = 0, tried_states = 0;
+  std::map<int64_t, long> look_ahead, tau_max;
 
+  void AddTried(long states, int64_t graph_look_ahead, std::optional<int64_t> graph_tau_max) {
+    ++tried_graphs;
+    tried_states += states;
+    ++look_ahead[graph_look_ahead];
+    if (graph_tau_max) ++tau_max[*graph_tau_max];
+  }
   void Add(const std::string& graph_class, const std::optional<std::string>& gap_outcome,
            long graph_runs, bool holds, std::optional<double> graph_seconds,
            std::optional<std::pair<long, long>> doubles_exact) {
@@ -230,6 +295,19 @@ struct Summary {
       }
       j["violations"] = violations;
       if (timed) j["seconds"] = seconds;
+      if (tried_graphs > 0) {
+        nlohmann::ordered_json tried;
+        tried["graphs"] = tried_graphs;
+        tried["initial_states"] = tried_states;
+        auto counts = [](const std::map<int64_t, long>& m) {
+          nlohmann::ordered_json out = nlohmann::ordered_json::object();
+          for (const auto& entry : m) out[std::to_string(entry.first)] = entry.second;
+          return out;
+        };
+        tried["look_ahead"] = counts(look_ahead);
+        if (!tau_max.empty()) tried["tau_max"] = counts(tau_max);
+        j["tried"] = tried;
+      }
       return nlohmann::ordered_json{{"summary", j}}.dump() + "\n";
     }
     std::string counts;
@@ -243,9 +321,19 @@ struct Summary {
     const std::string split =
         counted ? fmt::format(" ({} decided in doubles, {} exact)", runs_in_doubles, runs_exact)
                 : "";
-    return fmt::format("verified {} graphs ({}{}), {} runs{}, {} violations{}\n", graphs, counts,
+    std::string tried;
+    if (tried_graphs > 0) {
+      tried = fmt::format("; tried {} initial states on {} graphs", tried_states, tried_graphs);
+      for (const auto& entry : look_ahead) {
+        tried += fmt::format(", look-ahead {}: {}", entry.first, entry.second);
+      }
+      for (const auto& entry : tau_max) {
+        tried += fmt::format(", tau max {}: {}", entry.first, entry.second);
+      }
+    }
+    return fmt::format("verified {} graphs ({}{}), {} runs{}, {} violations{}{}\n", graphs, counts,
                        gaps, runs, split, violations,
-                       timed ? fmt::format(", {:.1f} s", seconds) : std::string());
+                       timed ? fmt::format(", {:.1f} s", seconds) : std::string(), tried);
   }
 };
 
@@ -347,6 +435,23 @@ std::optional<HeldGraph> ReadLine(std::string_view raw, const std::string& where
     doubles_exact = std::pair<long, long>(in_doubles, exact);
   }
   summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds, doubles_exact);
+  if (j.contains("tried")) {
+    const nlohmann::json& t = j["tried"];
+    if (!t.is_object()) {
+      throw InputError(where,
+                       fmt::format("tried: expected an object, got {}", internal::Describe(t)));
+    }
+    const nlohmann::json& states = LineKey(t, where + ": tried", "initial_states");
+    if (!states.is_array() || states.empty()) {
+      throw InputError(where, fmt::format("tried: initial_states: expected a non-empty list, "
+                                          "got {}",
+                                          internal::Describe(states)));
+    }
+    const int64_t look = LineInteger(t, where + ": tried", "look_ahead", 1);
+    std::optional<int64_t> tau;
+    if (t.contains("tau_max")) tau = LineInteger(t, where + ": tried", "tau_max", 1);
+    summary.AddTried(static_cast<long>(states.size()), look, tau);
+  }
   return held;
 }
 
@@ -481,6 +586,8 @@ struct GraphWork {
     result["seconds"] = seconds;
     result["runs_in_doubles"] = v.runs_in_doubles;
     result["runs_exact"] = v.runs_exact;
+    const bool tried = !v.initial_states.empty();
+    if (tried) result["tried_states"] = v.initial_states.size();
     std::string out;
     if (json) {
       nlohmann::ordered_json j;
@@ -496,6 +603,15 @@ struct GraphWork {
         gap["how"] =
             v.gap.how.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v.gap.how);
         j["gap"] = gap;
+      }
+      if (tried) {
+        nlohmann::ordered_json t;
+        t["initial_states"] = v.initial_states;
+        t["look_ahead"] = options.look_ahead;
+        if (async) t["tau_max"] = options.tau_max;
+        t["step_cap"] = options.max_steps;
+        t["steps_per_tau"] = async ? nlohmann::ordered_json(options.steps_per_tau) : nullptr;
+        j["tried"] = t;
       }
       j["runs"] = v.checks;
       j["runs_in_doubles"] = v.runs_in_doubles;
@@ -531,6 +647,7 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
   if (!o.f) throw InputError("--f", "missing (required)");
   const Arithmetic arithmetic = ParseChoice("--arithmetic", o.arithmetic, kArithmeticNames);
+  const std::vector<InitialStateKind> initial_states = ParseInitialStates(o.initial_states);
   if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
   const Shard shard = ParseShard(o.shard);
   if (!o.resume.empty() && !o.json) {
@@ -571,6 +688,10 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   work.options.max_steps = o.steps;
   work.options.freeze_steps = o.freeze_steps;
   work.options.tau_max = o.tau_max;
+  work.options.steps_per_tau = o.steps_per_tau;
+  work.options.initial_states = initial_states;
+  work.options.random_states = o.random_states;
+  work.options.look_ahead = o.look_ahead;
   work.options.arithmetic = arithmetic;
   work.counterexamples = o.counterexamples;
   work.json = o.json;
@@ -603,6 +724,10 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
         o.omit_times ? std::nullopt : std::optional<double>(result["seconds"].get<double>()),
         std::pair<long, long>(result["runs_in_doubles"].get<long>(),
                               result["runs_exact"].get<long>()));
+    if (result.contains("tried_states")) {
+      summary.AddTried(result["tried_states"].get<long>(), o.look_ahead,
+                       async ? std::optional<int64_t>(o.tau_max) : std::nullopt);
+    }
     // Whole lines reach the output as each graph ends: a run stopped early
     // keeps every graph it finished, and a failed write stops the run.
     out->Write(result["out"].get<std::string>());
@@ -663,6 +788,22 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
   AddBoundedOption(cmd, "--tau-max", &o->tau_max, 1, kMaxVerifyTau,
                    "async: every delay bound tau = 1..this, {range} (default 3)",
                    "each tau reruns every malicious set against every adversary");
+  AddBoundedOption(cmd, "--steps-per-tau", &o->steps_per_tau, 0, kMaxStepsPerTau,
+                   "async: the cap of a run with delay bound tau is --steps + this * tau, "
+                   "{range} (default 1000)",
+                   "with --steps and --tau-max at their bounds a cap stays below 2^31 steps");
+  cmd->add_option(
+      "--initial-states", o->initial_states,
+      fmt::format("the initial states of every run on a robust graph, a comma-separated "
+                  "list of {} (default "
+                  "uniform,clusters,one-apart,velocities,random; docs/verification.md)",
+                  NamesList(kInitialStateNames, ", ")));
+  AddBoundedOption(cmd, "--random-states", &o->random_states, 0, kMaxRandomStates,
+                   "how many random initial states (seeds 2, 3, ...), {range} (default 2)",
+                   "each state reruns every malicious set against every adversary");
+  AddBoundedOption(cmd, "--look-ahead", &o->look_ahead, 1, kMaxLookAhead,
+                   "look-ahead of the worst-case search, {range} (default 2)",
+                   "each step of the search runs the look-ahead for every candidate");
   cmd->add_option("--arithmetic", o->arithmetic,
                   "certified: each run that must agree decided in doubles under the proven error "
                   "bound, rerun exactly when that cannot decide it; exact: every run exact "

@@ -12,6 +12,7 @@
 #include "adversaries/measures.h"
 #include "adversaries/necessity.h"
 #include "model/input_error.h"
+#include "model/random.h"
 #include "reference/safety_interval.h"
 #include "robustness/robustness.h"
 #include "verification/certified.h"
@@ -84,9 +85,45 @@ std::string GroupsMove(AttackRun& run, const RobustnessPair& c, const Rational& 
 }
 
 // The worst-case search with adversarial timing, for a report.
-std::string AdversarialTimingName(int64_t tau, const std::vector<int>& set) {
-  return fmt::format("worst-case spread with adversarial timing, tau = {}, malicious {}", tau,
-                     AgentsText(set));
+std::string AdversarialTimingName(int64_t tau, const std::vector<int>& set,
+                                  const std::string& state) {
+  return fmt::format(
+      "worst-case spread with adversarial timing, tau = {}, malicious {}, initial state {}", tau,
+      AgentsText(set), state);
+}
+
+// Throws InputError naming the option at fault unless the options are
+// within what the runs accept.
+void CheckOptions(const VerifyOptions& o) {
+  if (o.look_ahead < 1 || o.look_ahead > 16) {
+    throw InputError("look_ahead", fmt::format("must be in [1, 16], got {}", o.look_ahead));
+  }
+  if (o.initial_states.empty()) throw InputError("initial_states", "empty: give at least one");
+  if (o.random_states < 0) {
+    throw InputError("random_states", fmt::format("must be >= 0, got {}", o.random_states));
+  }
+  if (o.steps_per_tau < 0) {
+    throw InputError("steps_per_tau", fmt::format("must be >= 0, got {}", o.steps_per_tau));
+  }
+}
+
+// The attack scenario on g from `state`, with the step cap `cap`.
+Scenario StateScenario(const Digraph& g, const VerifyOptions& o, const InitialState& state,
+                       int64_t cap) {
+  Scenario s = AttackScenario(g, o.f, MaliciousModel::kFTotal, cap, 1);
+  s.x0 = state.x0;
+  s.v0 = state.v0;
+  return s;
+}
+
+// The initial states of the runs on g, their names recorded in the verdict.
+std::vector<InitialState> RecordStates(const Digraph& g, const VerifyOptions& o,
+                                       GraphVerdict& verdict) {
+  std::vector<InitialState> states =
+      InitialStates(g.num_agents(), o.initial_states, o.random_states);
+  verdict.initial_states.clear();
+  for (const InitialState& state : states) verdict.initial_states.push_back(state.name);
+  return states;
 }
 
 // Not (f+1,f+1)-robust: the necessity attack must freeze S1 at a and S2 at
@@ -128,13 +165,13 @@ bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic ari
   return false;
 }
 
-// The worst-case search (spread, look-ahead 1) choosing update times and
-// delays within tau too.
-MaliciousAgent AdversarialTiming() {
+// The worst-case search (spread, look-ahead `look_ahead`) choosing update
+// times and delays within tau too.
+MaliciousAgent AdversarialTiming(int look_ahead) {
   MaliciousAgent a;
   a.strategy = MaliciousAgent::Strategy::kWorstCase;
   a.objective = AttackObjective::kSpread;
-  a.horizon = 1;
+  a.horizon = look_ahead;
   a.adversarial_timing = true;
   return a;
 }
@@ -170,32 +207,36 @@ void SearchGap(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) 
     gap.counterexample = run.Frozen();
     return;
   }
-  const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
   verdict.checked = {"safety", "monotone", "speed bound", "adversarial timing search"};
   gap.outcome = GapOutcome::kNothing;
+  const std::vector<InitialState> states = RecordStates(g, o, verdict);
   for (int64_t tau = 1; tau <= o.tau_max; ++tau) {
-    for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
-      Scenario s = base;
-      s.tau = tau;
-      SetMalicious(s, set, AdversarialTiming());
-      AttackRun run(s);
-      ++verdict.checks;
-      ++verdict.runs_exact;
-      bool unagreed = false;
-      const std::string failure = RunSufficiency(run, o.max_steps, &unagreed);
-      const std::string how = AdversarialTimingName(tau, set);
-      if (!failure.empty()) {
-        verdict.holds = false;
-        verdict.violation = fmt::format("{}: {}", how, failure);
-        verdict.counterexample = run.Frozen();
-        return;
-      }
-      if (unagreed) {
-        gap.outcome = GapOutcome::kUnagreed;
-        gap.tau = tau;
-        gap.how = how;
-        gap.counterexample = run.Frozen();
-        return;
+    const int64_t cap = StepCap(o, tau);
+    for (const InitialState& state : states) {
+      const Scenario base = StateScenario(g, o, state, cap);
+      for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
+        Scenario s = base;
+        s.tau = tau;
+        SetMalicious(s, set, AdversarialTiming(o.look_ahead));
+        AttackRun run(s);
+        ++verdict.checks;
+        ++verdict.runs_exact;
+        bool unagreed = false;
+        const std::string failure = RunSufficiency(run, cap, &unagreed);
+        const std::string how = AdversarialTimingName(tau, set, state.name);
+        if (!failure.empty()) {
+          verdict.holds = false;
+          verdict.violation = fmt::format("{}: {}", how, failure);
+          verdict.counterexample = run.Frozen();
+          return;
+        }
+        if (unagreed) {
+          gap.outcome = GapOutcome::kUnagreed;
+          gap.tau = tau;
+          gap.how = fmt::format("{}: no agreement within {} steps", how, cap);
+          gap.counterexample = run.Frozen();
+          return;
+        }
       }
     }
   }
@@ -242,7 +283,60 @@ AgreementRun RunToAgreement(Scenario scenario, int64_t cap, Arithmetic arithmeti
   return result;
 }
 
-std::vector<NamedAdversary> Adversaries() {
+std::vector<InitialState> InitialStates(int n, const std::vector<InitialStateKind>& kinds,
+                                        int random_states) {
+  std::vector<InitialState> out;
+  const std::vector<Rational> still(n, Rational(0));
+  std::vector<Rational> clusters;
+  for (int i = 0; i < n; ++i) clusters.push_back(Rational(i < (n + 1) / 2 ? 0 : 10));
+  for (InitialStateKind kind : kinds) {
+    switch (kind) {
+      case InitialStateKind::kUniform:
+        // The state of AttackScenario with seed 1.
+        out.push_back({"uniform",
+                       AttackScenario(Digraph(n, {}), 0, MaliciousModel::kFTotal, 1, 1).x0, still});
+        break;
+      case InitialStateKind::kClusters:
+        out.push_back({"clusters", clusters, still});
+        break;
+      case InitialStateKind::kApart:
+        for (int a = 0; a < n; ++a) {
+          std::vector<Rational> x(n, Rational(0));
+          x[a] = 10;
+          out.push_back({fmt::format("apart {}", a + 1), std::move(x), still});
+        }
+        break;
+      case InitialStateKind::kOneApart: {
+        std::vector<Rational> x(n, Rational(0));
+        x[0] = 10;
+        out.push_back({"apart 1", std::move(x), still});
+        break;
+      }
+      case InitialStateKind::kVelocities: {
+        std::vector<Rational> v;
+        for (const Rational& x : clusters) v.push_back(Rational(x == 0 ? -1 : 1));
+        out.push_back({"velocities", clusters, std::move(v)});
+        break;
+      }
+      case InitialStateKind::kRandom:
+        for (int q = 0; q < random_states; ++q) {
+          const uint64_t seed = 2 + static_cast<uint64_t>(q);
+          Random random(seed);
+          const DyadicUniform position(0, 10), velocity(-1, 1);
+          InitialState state{.name = fmt::format("random seed {}", seed), .x0 = {}, .v0 = {}};
+          for (int i = 0; i < n; ++i) state.x0.push_back(position(random));
+          for (int i = 0; i < n; ++i) state.v0.push_back(velocity(random));
+          out.push_back(std::move(state));
+        }
+        break;
+    }
+  }
+  return out;
+}
+
+int64_t StepCap(const VerifyOptions& o, int64_t tau) { return o.max_steps + o.steps_per_tau * tau; }
+
+std::vector<NamedAdversary> Adversaries(int look_ahead) {
   using S = MaliciousAgent::Strategy;
   std::vector<NamedAdversary> out;
   auto add = [&](std::string name, S kind, auto&& set) {
@@ -261,10 +355,12 @@ std::vector<NamedAdversary> Adversaries() {
   add("inside-trim up", S::kInsideTrim, [](MaliciousAgent& a) { a.side = 1; });
   add("inside-trim down", S::kInsideTrim, [](MaliciousAgent& a) { a.side = -1; });
   add("two-faced", S::kTwoFaced, [](MaliciousAgent&) {});
-  add("worst-case spread", S::kWorstCase, [](MaliciousAgent& a) {
-    a.objective = AttackObjective::kSpread;
-    a.horizon = 1;
-  });
+  add(look_ahead == 1 ? std::string("worst-case spread")
+                      : fmt::format("worst-case spread, look-ahead {}", look_ahead),
+      S::kWorstCase, [look_ahead](MaliciousAgent& a) {
+        a.objective = AttackObjective::kSpread;
+        a.horizon = look_ahead;
+      });
   return out;
 }
 
@@ -304,6 +400,7 @@ std::vector<NamedSchedule> Schedules(const Digraph& g, int64_t tau) {
 }
 
 GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& o) {
+  CheckOptions(o);
   GraphVerdict verdict;
   verdict.graph_class = Classify(g, o.f);
   if (verdict.graph_class == GraphClass::kNeither) {
@@ -311,15 +408,20 @@ GraphVerdict VerifySynchronous(const Digraph& g, const VerifyOptions& o) {
     return verdict;
   }
   verdict.checked = {"safety", "monotone", "speed bound", "agreement"};
-  const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
-  for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
-    for (const NamedAdversary& adversary : Adversaries()) {
-      Scenario s = base;
-      SetMalicious(s, set, adversary.strategy);
-      if (!Sufficient(std::move(s),
-                      fmt::format("{}, malicious {}", adversary.name, AgentsText(set)), o.max_steps,
-                      o.arithmetic, verdict)) {
-        return verdict;
+  const int64_t cap = StepCap(o, 0);
+  const std::vector<NamedAdversary> adversaries = Adversaries(o.look_ahead);
+  for (const InitialState& state : RecordStates(g, o, verdict)) {
+    const Scenario base = StateScenario(g, o, state, cap);
+    for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
+      for (const NamedAdversary& adversary : adversaries) {
+        Scenario s = base;
+        SetMalicious(s, set, adversary.strategy);
+        if (!Sufficient(std::move(s),
+                        fmt::format("{}, malicious {}, initial state {}", adversary.name,
+                                    AgentsText(set), state.name),
+                        cap, o.arithmetic, verdict)) {
+          return verdict;
+        }
       }
     }
   }
@@ -330,6 +432,7 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
   if (o.tau_max < 1) {
     throw InputError("tau_max", fmt::format("must be >= 1, got {}", o.tau_max));
   }
+  CheckOptions(o);
   GraphVerdict verdict;
   verdict.graph_class = Classify(g, o.f);
   switch (verdict.graph_class) {
@@ -345,31 +448,37 @@ GraphVerdict VerifyAsynchronous(const Digraph& g, const VerifyOptions& o) {
   verdict.checked = {
       "safety",           "monotone",          "speed bound", "agreement", "staggered schedule",
       "delayed schedule", "adversarial timing"};
-  const Scenario base = AttackScenario(g, o.f, MaliciousModel::kFTotal, o.max_steps, 1);
+  const std::vector<InitialState> states = RecordStates(g, o, verdict);
+  const std::vector<NamedAdversary> adversaries = Adversaries(o.look_ahead);
   for (int64_t tau = 1; tau <= o.tau_max; ++tau) {
+    const int64_t cap = StepCap(o, tau);
     const std::vector<NamedSchedule> schedules = Schedules(g, tau);
-    for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
-      for (const NamedSchedule& schedule : schedules) {
-        for (const NamedAdversary& adversary : Adversaries()) {
-          Scenario s = base;
-          s.tau = tau;
-          s.updates = schedule.updates;
-          s.delays = schedule.delays;
-          SetMalicious(s, set, adversary.strategy);
-          if (!Sufficient(std::move(s),
-                          fmt::format("{}, {} schedule, tau = {}, malicious {}", adversary.name,
-                                      schedule.name, tau, AgentsText(set)),
-                          o.max_steps, o.arithmetic, verdict)) {
-            return verdict;
+    for (const InitialState& state : states) {
+      const Scenario base = StateScenario(g, o, state, cap);
+      for (const std::vector<int>& set : MaliciousSets(g.num_agents(), o.f)) {
+        for (const NamedSchedule& schedule : schedules) {
+          for (const NamedAdversary& adversary : adversaries) {
+            Scenario s = base;
+            s.tau = tau;
+            s.updates = schedule.updates;
+            s.delays = schedule.delays;
+            SetMalicious(s, set, adversary.strategy);
+            if (!Sufficient(
+                    std::move(s),
+                    fmt::format("{}, {} schedule, tau = {}, malicious {}, initial state {}",
+                                adversary.name, schedule.name, tau, AgentsText(set), state.name),
+                    cap, o.arithmetic, verdict)) {
+              return verdict;
+            }
           }
         }
-      }
-      Scenario s = base;
-      s.tau = tau;
-      SetMalicious(s, set, AdversarialTiming());
-      if (!Sufficient(std::move(s), AdversarialTimingName(tau, set), o.max_steps, o.arithmetic,
-                      verdict)) {
-        return verdict;
+        Scenario s = base;
+        s.tau = tau;
+        SetMalicious(s, set, AdversarialTiming(o.look_ahead));
+        if (!Sufficient(std::move(s), AdversarialTimingName(tau, set, state.name), cap,
+                        o.arithmetic, verdict)) {
+          return verdict;
+        }
       }
     }
   }

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "model/rational.h"
 #include "model/scenario.h"
 
 namespace dpmsr {
@@ -64,6 +65,30 @@ GraphClass Classify(const Digraph& g, int f);
 // (verification/certified.h), or exact from the first step.
 enum class Arithmetic { kCertified, kExact };
 
+// The initial states of the runs on a robust graph, each with its x0 and
+// v0, dyadic so that the exact and the double engine start identical:
+//   uniform     x0 uniform on the dyadic grid of [0, 10] (seed 1), v0 = 0;
+//   clusters    agents 1..ceil(n/2) at 0, the others at 10, v0 = 0: the two
+//               ends of the range, where the proofs' extremes start;
+//   apart       for each agent a in turn: a at 10, every other agent at 0,
+//               v0 = 0 (n states);
+//   one-apart   the first of these alone: agent 1 at 10, the others at 0;
+//   velocities  the clusters moving apart: v0 = -1 at 0 and +1 at 10 (the
+//               velocity term of S at its widest);
+//   random      seeds 2, 3, ... (random_states of them): x0 uniform on the
+//               dyadic grid of [0, 10], v0 on that of [-1, 1].
+enum class InitialStateKind { kUniform, kClusters, kApart, kOneApart, kVelocities, kRandom };
+
+struct InitialState {
+  std::string name;  // "uniform", "clusters", "apart 3", "velocities", "random seed 2"
+  std::vector<Rational> x0, v0;
+};
+
+// The states of `kinds` in that order for n agents (apart: agents 1..n;
+// random: `random_states` of them).
+std::vector<InitialState> InitialStates(int n, const std::vector<InitialStateKind>& kinds,
+                                        int random_states);
+
 struct VerifyOptions {
   int f = 1;
   Arithmetic arithmetic = Arithmetic::kCertified;
@@ -74,7 +99,21 @@ struct VerifyOptions {
   // attack); the freeze holds for ever by the induction of their proofs.
   int64_t freeze_steps = 400;
   int tau_max = 3;  // asynchronous: every tau = 1..tau_max
+  // The cap of a run with delay bound tau is max_steps + steps_per_tau *
+  // tau (asynchronous agreement is slower: an agent may hold its samples
+  // for tau steps).
+  int64_t steps_per_tau = 0;
+  // The initial states of every run on a robust graph (the gap search's
+  // too), and how many random ones.
+  std::vector<InitialStateKind> initial_states = {InitialStateKind::kUniform};
+  int random_states = 0;
+  // The look-ahead (horizon) of the worst-case search, of the adversary
+  // list's and the adversarial timing's.
+  int look_ahead = 1;
 };
+
+// The cap of the runs with delay bound tau (0: synchronous) under `options`.
+int64_t StepCap(const VerifyOptions& options, int64_t tau);
 
 // One adversary of the verification, by name as the scenario format spells
 // its strategy and parameters.
@@ -84,8 +123,9 @@ struct NamedAdversary {
 };
 
 // constant at 0 and at 10 (the ends of the initial range), random on
-// [0, 10], inside-trim up and down, two-faced, worst-case (spread, horizon 1).
-std::vector<NamedAdversary> Adversaries();
+// [0, 10], inside-trim up and down, two-faced, worst-case (spread, horizon
+// `look_ahead`).
+std::vector<NamedAdversary> Adversaries(int look_ahead = 1);
 
 // A fixed asynchronous timing within tau for the adversaries that do not
 // choose one: a scenario's updates and delays.
@@ -130,6 +170,9 @@ struct GraphVerdict {
   // undecided and, with Arithmetic::kExact, every run).
   int runs_in_doubles = 0;
   int runs_exact = 0;
+  // The names of the initial states the runs started from (empty when no
+  // run used them: the necessity and gap attacks have their own).
+  std::vector<std::string> initial_states;
   bool holds = true;
   std::string violation;                   // empty when holds
   std::optional<Scenario> counterexample;  // the frozen run of the violation

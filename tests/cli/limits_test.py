@@ -289,6 +289,24 @@ expect("verify --steps 2^63 - 1", sync + ["--f", "1", "--steps", str(2**63 - 1)]
 expect("verify --freeze-steps 10^6", sync + ["--f", "0", "--freeze-steps", "1000000"], 0, "")
 expect("verify --freeze-steps 10^6 + 1", sync + ["--f", "1", "--freeze-steps", "1000001"], 2,
        "error: --freeze-steps: must be in [1, 1000000], got 1000001")
+# --look-ahead 1..16 (as attack --horizon), --random-states 0..100 (each
+# state reruns every set against every adversary), --steps-per-tau
+# 0..10^6; with f = 0 there is no malicious set, so no run.
+expect("verify --look-ahead 16", sync + ["--f", "0", "--look-ahead", "16"], 0, "")
+expect("verify --look-ahead 17", sync + ["--f", "1", "--look-ahead", "17"], 2,
+       "error: --look-ahead: must be in [1, 16], got 17")
+expect("verify --look-ahead 0", sync + ["--f", "1", "--look-ahead", "0"], 2,
+       "error: --look-ahead: must be in [1, 16], got 0")
+expect("verify --random-states 100", sync + ["--f", "0", "--random-states", "100"], 0, "")
+expect("verify --random-states 101", sync + ["--f", "1", "--random-states", "101"], 2,
+       "error: --random-states: must be in [0, 100], got 101")
+async_k4 = ["verify", k4, "--theorem", "async"]
+expect("verify --steps-per-tau 10^6", async_k4 + ["--f", "0", "--steps-per-tau", "1000000"], 0, "")
+expect("verify --steps-per-tau 10^6 + 1", async_k4 + ["--f", "1", "--steps-per-tau", "1000001"], 2,
+       "error: --steps-per-tau: must be in [0, 1000000], got 1000001")
+expect("verify --initial-states nope", sync + ["--f", "1", "--initial-states", "nope"], 2,
+       'error: --initial-states: unknown value "nope" (known: uniform, clusters, apart, one-apart, '
+       'velocities, random)')
 expect("verify --f 16383", sync + ["--f", "16383"], 2,
        "error: --f: f = 16383 needs at least 16384 agents; the graph on line 1 has 4")
 expect("verify --f 16384", sync + ["--f", "16384"], 2,

@@ -2,7 +2,8 @@
 # end to end through the built binary (sharding, summaries, bad input, one
 # shard of a whole family against its recorded counts).
 dpmsr_add_test(NAME verify_test SOURCES verify_test.cc LABEL unit
-               LIBS dpmsr::verification dpmsr::reference dpmsr::robustness dpmsr::test_support)
+               LIBS dpmsr::verification dpmsr::adversaries dpmsr::reference dpmsr::robustness
+                    dpmsr::test_support)
 dpmsr_add_test(NAME certified_test SOURCES certified_test.cc LABEL unit
                LIBS dpmsr::verification dpmsr::reference dpmsr::robustness dpmsr::model)
 dpmsr_add_test(NAME verify_cli_test SOURCES verify_cli_test.cc LABEL unit full

@@ -5,6 +5,7 @@
 // concatenated shards equal to that of one run, a violation's frozen attack
 // rerunning with `dpmsr simulate` on both engines, and exit status 2 naming
 // the option or line for every kind of bad input.
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -30,11 +31,26 @@ std::vector<nlohmann::json> JsonLines(const std::string& text) {
   return out;
 }
 
-std::string Verify(std::vector<std::string> args) {
+// `dpmsr verify ARGS` as given: its standard output, exit status 0.
+std::string VerifyAsGiven(std::vector<std::string> args) {
   args.insert(args.begin(), {DPMSR_BINARY, "verify"});
   const test::ProcessResult r = test::RunProgram(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return r.out;
+}
+
+// The same with the checks of the recorded runs (one uniform initial
+// state, look-ahead 1, one step cap for every tau) unless ARGS choose
+// states or only summarize: the counts these tests compare were made so.
+std::string Verify(std::vector<std::string> args) {
+  const auto given = [&](const char* option) {
+    return std::find(args.begin(), args.end(), option) != args.end();
+  };
+  if (!given("--summarize") && !given("--initial-states")) {
+    args.insert(args.end(),
+                {"--initial-states", "uniform", "--look-ahead", "1", "--steps-per-tau", "0"});
+  }
+  return VerifyAsGiven(std::move(args));
 }
 
 void ExpectError(std::vector<std::string> args, const std::string& field) {
@@ -53,7 +69,7 @@ bool Exhaustive(const Digraph& g, int r, int s) {
 // The summary without its wall time and the split of its runs by
 // arithmetic.
 nlohmann::json Counts(nlohmann::json summary) {
-  for (const char* key : {"seconds", "runs_in_doubles", "runs_exact"})
+  for (const char* key : {"seconds", "runs_in_doubles", "runs_exact", "tried"})
     summary["summary"].erase(key);
   return summary;
 }
@@ -234,6 +250,35 @@ TEST(VerifyFamilyTest, CertifiedAndExactVerdictsAgreeLineForLine) {
   EXPECT_GT(certified["runs_in_doubles"].get<long>(), 300) << certified.dump();
 }
 
+// The defaults: the initial states uniform, clusters, agent 1 apart,
+// velocities and two random ones, look-ahead 2; on K4 (f = 1, (2,2)-robust
+// only) every one of the 4 malicious sets against the 7 adversaries from
+// each state, 6 * 4 * 7 = 168 runs, and the line and the summary say what
+// was tried.
+TEST(VerifyCliTest, TheDefaultsTryEveryInitialStateWithLookAheadTwo) {
+  const std::string k4 = testing::TempDir() + "k4.g6";
+  std::ofstream(k4) << "C~\n";
+  const std::vector<nlohmann::json> lines =
+      JsonLines(VerifyAsGiven({k4, "--theorem", "sync", "--f", "1", "--json"}));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["runs"], 168) << lines[0];
+  EXPECT_EQ(lines[0]["holds"], true) << lines[0];
+  const nlohmann::json tried = {
+      {"initial_states",
+       {"uniform", "clusters", "apart 1", "velocities", "random seed 2", "random seed 3"}},
+      {"look_ahead", 2},
+      {"step_cap", 3000},
+      {"steps_per_tau", nullptr}};
+  EXPECT_EQ(lines[0]["tried"], tried);
+  EXPECT_EQ(lines[1]["summary"]["tried"],
+            nlohmann::json::parse(R"({"graphs": 1, "initial_states": 6, "look_ahead": {"2": 1}})"));
+  // --summarize counts the same from the line.
+  const std::string out = testing::TempDir() + "k4.jsonl";
+  std::ofstream(out) << lines[0].dump() << "\n";
+  EXPECT_EQ(JsonLines(Verify({"--summarize", out, "--json"}))[0]["summary"]["tried"],
+            lines[1]["summary"]["tried"]);
+}
+
 TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
   const std::string bad = testing::TempDir() + "bad.g6";
   std::ofstream(bad) << "C~\nC!!\n";
@@ -250,6 +295,15 @@ TEST(VerifyCliTest, BadInputNamesTheOptionOrTheLine) {
               "--freeze-steps");
   ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--arithmetic", "float"},
               "--arithmetic");
+  for (const char* states : {"nope", "uniform,uniform", "", "uniform,", "apart,one-apart"}) {
+    ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--initial-states", states},
+                "--initial-states");
+  }
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--look-ahead", "0"}, "--look-ahead");
+  ExpectError({DPMSR_GENG4, "--theorem", "sync", "--f", "1", "--random-states", "-1"},
+              "--random-states");
+  ExpectError({DPMSR_GENG4, "--theorem", "async", "--f", "1", "--steps-per-tau", "-1"},
+              "--steps-per-tau");
 }
 
 }  // namespace
