@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/rational.h"
+#include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
 
 namespace dpmsr {
@@ -22,6 +23,17 @@ class Adversary {
   // by adversaries called before this one (AttackRun calls the colluding
   // worst-case search last, so it sees the others' choices).
   virtual void Choose(const ExactEngine& engine, std::vector<Rational>& next) = 0;
+  // The same choice read from a double engine's state (the naive engine,
+  // optimized/naive_engine.h, one code for both arithmetics: the adaptive
+  // adversaries' kept ranges and look-ahead), for a certified run
+  // (verification/certified.h) that freezes the moves into exact values.
+  // `next` as for Choose, in doubles. Returns false, leaving `next`
+  // unchanged, for an adversary whose moves do not depend on the state
+  // (the oblivious ones, adversaries/scripted.h): their exact moves are
+  // taken from Choose.
+  virtual bool ChooseInDoubles(const NaiveEngine& /*engine*/, std::vector<double>& /*next*/) {
+    return false;
+  }
   // The update decisions and delays this adversary chose with its last
   // Choose for the coming step, or nullptr when it leaves them to the
   // scenario. At most one adversary of a run chooses them (the colluding

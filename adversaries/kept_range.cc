@@ -55,38 +55,47 @@ std::map<int, int> KeptRangeAdversary::TwoFacedSides(const Scenario& s,
   return sides;
 }
 
-void KeptRangeAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
-  std::vector<std::vector<SampleEvent>> predicted = PredictSamples(engine);
-  std::vector<SampleEvent> events;
-  for (SampleEvent& e : predicted[index_]) {
+template <typename Engine>
+void KeptRangeAdversary::ChooseOn(const Engine& engine,
+                                  std::vector<EngineNumber<Engine>>& next) const {
+  using Number = EngineNumber<Engine>;
+  std::vector<std::vector<SampleEventOf<Number>>> predicted = PredictSamples(engine);
+  std::vector<SampleEventOf<Number>> events;
+  for (SampleEventOf<Number>& e : predicted[index_]) {
     if (sides_.count(e.target)) events.push_back(std::move(e));
   }
-  const Rational delta = engine.scenario().delta[agent_];
+  const Number delta = NumberOf<Number>(engine.scenario().delta[agent_]);
   if (events.empty()) {
     next[index_] = engine.position(agent_);
     return;
   }
-  std::vector<Rational> candidates;
-  for (const SampleEvent& e : events) {
+  std::vector<Number> candidates;
+  for (const SampleEventOf<Number>& e : events) {
     for (int side : {1, -1}) {
-      if (std::optional<Rational> end = KeptEnd(e, agent_, side)) candidates.push_back(*end);
+      if (std::optional<Number> end = KeptEnd(e, agent_, side)) candidates.push_back(*end);
     }
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   // With no value kept by any target, the attack cannot be inside the
   // trim: it holds its position.
-  std::optional<Rational> best;
+  std::optional<Number> best;
   int best_kept = -1;
-  Rational best_pull;
-  for (const Rational& c : candidates) {
-    int kept = 0;
-    Rational pull = 0;
-    for (const SampleEvent& e : events) {
+  Number best_pull{};
+  for (const Number& c : candidates) {
+    // pull = sum of side * (c - own) over the targets keeping c, summed as
+    // (sum of sides) c - sum of side * own: equal to it exactly, and in
+    // doubles a set of targets whose sides cancel gives every candidate the
+    // same pull, as exactly (then the smaller value wins in both).
+    int kept = 0, sides = 0;
+    Number owns = 0;
+    for (const SampleEventOf<Number>& e : events) {
       if (!Kept(e, agent_, c)) continue;
       ++kept;
-      pull += sides_.at(e.target) * (c - e.own);
+      sides += sides_.at(e.target);
+      owns += sides_.at(e.target) * e.own;
     }
+    const Number pull = sides * c - owns;
     if (kept > best_kept || (kept == best_kept && pull > best_pull)) {
       best = c;
       best_kept = kept;
@@ -94,6 +103,15 @@ void KeptRangeAdversary::Choose(const ExactEngine& engine, std::vector<Rational>
     }
   }
   next[index_] = best ? *best + delta : engine.position(agent_);
+}
+
+void KeptRangeAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
+  ChooseOn(engine, next);
+}
+
+bool KeptRangeAdversary::ChooseInDoubles(const NaiveEngine& engine, std::vector<double>& next) {
+  ChooseOn(engine, next);
+  return true;
 }
 
 }  // namespace dpmsr

@@ -39,8 +39,13 @@ class KeptRangeAdversary : public Adversary {
   // that keep it); ties go to the smaller value. With no target sampling
   // x_m[k+1], holds x_m[k].
   void Choose(const ExactEngine& engine, std::vector<Rational>& next) override;
+  // The same rule in doubles (adversaries/sampling.h's double form).
+  bool ChooseInDoubles(const NaiveEngine& engine, std::vector<double>& next) override;
 
  private:
+  template <typename Engine>
+  void ChooseOn(const Engine& engine, std::vector<EngineNumber<Engine>>& next) const;
+
   int index_;
   int agent_;
   std::map<int, int> sides_;

@@ -5,10 +5,14 @@
 #ifndef DPMSR_ADVERSARIES_MEASURES_H_
 #define DPMSR_ADVERSARIES_MEASURES_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
+#include <utility>
 #include <vector>
 
+#include "model/debug_check.h"
+#include "model/engine.h"
 #include "model/rational.h"
 #include "model/scenario.h"
 #include "reference/exact_engine.h"
@@ -16,31 +20,60 @@
 
 namespace dpmsr {
 
-// x-hat_i[k] of the normal agents (ascending agent order).
-std::vector<Rational> NormalPositions(const ExactEngine& engine);
+// x-hat_i[k] of the normal agents (ascending agent order), in the engine's
+// numbers (any DpMsrEngine, model/engine.h).
+template <typename Engine>
+std::vector<EngineNumber<Engine>> NormalPositions(const Engine& engine) {
+  const Scenario& s = engine.scenario();
+  std::vector<EngineNumber<Engine>> out;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    if (!s.IsMalicious(i)) out.push_back(engine.position_hat(i, engine.k()));
+  }
+  return out;
+}
 
 // max and min of one vector (requires it nonempty).
-Rational MaxOf(const std::vector<Rational>& values);
-Rational MinOf(const std::vector<Rational>& values);
+template <typename Number>
+Number MaxOf(const std::vector<Number>& values) {
+  DPMSR_DCHECK(!values.empty());
+  return *std::max_element(values.begin(), values.end());
+}
+template <typename Number>
+Number MinOf(const std::vector<Number>& values) {
+  DPMSR_DCHECK(!values.empty());
+  return *std::min_element(values.begin(), values.end());
+}
 
 // Keeps the last `window` vectors of normal positions and reports
 //   x-bar[k] = max over them, x-under[k] = min over them, V = x-bar - x-under.
 // window = 2 gives `eqn: SecondOrderVariables` (x-hat^N[k], x-hat^N[k-1]),
 // window = tau + 2 gives `eqn: DelayVarDefine` (x-hat^N[k - tau - 1 .. k]).
 // Before the window is full it uses what it has (at k = 0: x-hat^N[0]).
-class ExtremesWindow {
+// Number is Rational (ExtremesWindow) or double.
+template <typename Number>
+class ExtremesWindowOf {
  public:
-  explicit ExtremesWindow(int window) : window_(window) {}
-  void Push(std::vector<Rational> normal_positions);
-  const Rational& upper() const { return upper_; }  // x-bar
-  const Rational& lower() const { return lower_; }  // x-under
-  Rational V() const { return upper_ - lower_; }
+  explicit ExtremesWindowOf(int window) : window_(window) {}
+  void Push(std::vector<Number> normal_positions) {
+    history_.push_back(std::move(normal_positions));
+    if (static_cast<int>(history_.size()) > window_) history_.pop_front();
+    upper_ = MaxOf(history_.front());
+    lower_ = MinOf(history_.front());
+    for (const auto& row : history_) {
+      upper_ = std::max(upper_, MaxOf(row));
+      lower_ = std::min(lower_, MinOf(row));
+    }
+  }
+  const Number& upper() const { return upper_; }  // x-bar
+  const Number& lower() const { return lower_; }  // x-under
+  Number V() const { return upper_ - lower_; }
 
  private:
   int window_;
-  std::deque<std::vector<Rational>> history_;
-  Rational upper_, lower_;
+  std::deque<std::vector<Number>> history_;
+  Number upper_{}, lower_{};
 };
+using ExtremesWindow = ExtremesWindowOf<Rational>;
 
 // Watches a run, one step at a time, for what Theorems `NecSufSynch` and
 // `Theorem: DelaySuf` promise the normal agents on a graph that meets their

@@ -17,10 +17,11 @@ constexpr int kOpenEndFraction = 1024;
 // The sampling by normal agent i, at the engine's current time t, of its
 // in-neighbour m's value taken at time t - tau_mi[t], with everything else
 // it receives then.
-SampleEvent EventAt(const ExactEngine& engine, int i, int m) {
+template <typename Engine>
+SampleEventOf<EngineNumber<Engine>> EventAt(const Engine& engine, int i, int m) {
   const Scenario& s = engine.scenario();
   const int64_t t = engine.k();
-  SampleEvent e;
+  SampleEventOf<EngineNumber<Engine>> e;
   e.target = i;
   e.time = t;
   e.own = engine.position_hat(i, t);
@@ -45,13 +46,15 @@ SampleEvent EventAt(const ExactEngine& engine, int i, int m) {
 
 }  // namespace
 
-std::vector<std::vector<SampleEvent>> PredictSamples(const ExactEngine& engine) {
+template <typename Engine>
+std::vector<std::vector<SampleEventOf<EngineNumber<Engine>>>> PredictSamples(const Engine& engine) {
+  using Number = EngineNumber<Engine>;
   const Scenario& s = engine.scenario();
   const int64_t sample_time = engine.k() + 1;
-  std::vector<std::vector<SampleEvent>> out(s.malicious.size());
-  std::vector<Rational> hold;
+  std::vector<std::vector<SampleEventOf<Number>>> out(s.malicious.size());
+  std::vector<Number> hold;
   for (const MaliciousAgent& m : s.malicious) hold.push_back(engine.position(m.agent));
-  ExactEngine ahead = engine;
+  Engine ahead = engine;
   for (int64_t d = 0; d <= s.tau; ++d) {
     ahead.Step(hold);  // now at time t = k + 1 + d
     const int64_t t = ahead.k();
@@ -71,10 +74,11 @@ std::vector<std::vector<SampleEvent>> PredictSamples(const ExactEngine& engine) 
   return out;
 }
 
-bool Kept(const SampleEvent& event, int m, const Rational& value) {
+template <typename Number>
+bool Kept(const SampleEventOf<Number>& event, int m, const Number& value) {
   // The list the target trims, in ascending agent order, relative to its
   // own position: the normal values, m and the colluders at `value`.
-  std::vector<std::pair<int, Rational>> received;
+  std::vector<std::pair<int, Number>> received;
   for (size_t q = 0; q < event.others.size(); ++q) {
     received.emplace_back(event.other_agents[q], event.others[q] - event.own);
   }
@@ -82,7 +86,7 @@ bool Kept(const SampleEvent& event, int m, const Rational& value) {
   for (int c : event.colluders) received.emplace_back(c, value - event.own);
   std::sort(received.begin(), received.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Rational> relative;
+  std::vector<Number> relative;
   std::vector<size_t> stack;  // m and the colluders
   for (size_t q = 0; q < received.size(); ++q) {
     const int j = received[q].first;
@@ -90,22 +94,23 @@ bool Kept(const SampleEvent& event, int m, const Rational& value) {
     relative.push_back(received[q].second);
   }
   const std::vector<bool> ignored =
-      IgnoredByDpMsr<Rational>(std::span<const Rational>(relative), event.trim);
+      IgnoredByDpMsr<Number>(std::span<const Number>(relative), event.trim);
   return std::none_of(stack.begin(), stack.end(), [&](size_t q) { return ignored[q]; });
 }
 
-std::optional<Rational> KeptEnd(const SampleEvent& event, int m, int side) {
-  std::vector<Rational> points = event.others;
+template <typename Number>
+std::optional<Number> KeptEnd(const SampleEventOf<Number>& event, int m, int side) {
+  std::vector<Number> points = event.others;
   points.push_back(event.own);
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   // Beyond every other value (kept only when nothing is trimmed): one span out.
-  const Rational span = std::max(Rational(1), points.back() - points.front());
-  std::vector<Rational> candidates = {points.front() - span};
+  const Number span = std::max(Number(1), Number(points.back() - points.front()));
+  std::vector<Number> candidates = {points.front() - span};
   for (size_t q = 0; q < points.size(); ++q) {
     candidates.push_back(points[q]);
     if (q + 1 < points.size()) {
-      const Rational gap = (points[q + 1] - points[q]) / kOpenEndFraction;
+      const Number gap = (points[q + 1] - points[q]) / kOpenEndFraction;
       candidates.push_back(points[q] + gap);
       candidates.push_back(points[q + 1] - gap);
     }
@@ -113,10 +118,17 @@ std::optional<Rational> KeptEnd(const SampleEvent& event, int m, int side) {
   candidates.push_back(points.back() + span);
   // Extreme first in the direction of `side`.
   if (side > 0) std::reverse(candidates.begin(), candidates.end());
-  for (const Rational& c : candidates) {
+  for (const Number& c : candidates) {
     if (Kept(event, m, c)) return c;
   }
   return std::nullopt;
 }
+
+template std::vector<std::vector<SampleEventOf<Rational>>> PredictSamples(const ExactEngine&);
+template std::vector<std::vector<SampleEventOf<double>>> PredictSamples(const NaiveEngine&);
+template bool Kept(const SampleEventOf<Rational>&, int, const Rational&);
+template bool Kept(const SampleEventOf<double>&, int, const double&);
+template std::optional<Rational> KeptEnd(const SampleEventOf<Rational>&, int, int);
+template std::optional<double> KeptEnd(const SampleEventOf<double>&, int, int);
 
 }  // namespace dpmsr

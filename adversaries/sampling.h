@@ -2,14 +2,23 @@
 // the normal agents will sample x-hat_m[k+1], what else they will have
 // received then, and which values of x-hat_m[k+1] survive step 2 of DP-MSR
 // (reference/trimming.h) at each such sampling.
+//
+// Written once for both arithmetics: on the exact engine (Rational, the
+// definition) and on the naive double engine (optimized/naive_engine.h),
+// from which a certified run's adaptive adversaries choose
+// (verification/certified.h). The same code, so the double form computes
+// what the exact one does, with each operation rounded.
 #ifndef DPMSR_ADVERSARIES_SAMPLING_H_
 #define DPMSR_ADVERSARIES_SAMPLING_H_
 
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
+#include "model/engine.h"
 #include "model/rational.h"
+#include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
 
 namespace dpmsr {
@@ -23,15 +32,27 @@ namespace dpmsr {
 // below assumes they stand with m at the same value, which is how malicious
 // agents of one strategy, computing the same range, stay inside the trim
 // together.
-struct SampleEvent {
+// `value` as a Number: itself (Rational) or rounded to the nearest double.
+template <typename Number>
+Number NumberOf(const Rational& value) {
+  if constexpr (std::is_same_v<Number, double>) {
+    return ToDouble(value);
+  } else {
+    return value;
+  }
+}
+
+template <typename Number>
+struct SampleEventOf {
   int target = 0;
   int64_t time = 0;
-  Rational own;
+  Number own{};
   std::vector<int> other_agents;
-  std::vector<Rational> others;
+  std::vector<Number> others;
   std::vector<int> colluders;
   int trim = 0;
 };
+using SampleEvent = SampleEventOf<Rational>;
 
 // For each malicious index m (into engine.scenario().malicious), the events
 // at which normal agents sample x-hat_m[k+1], at update times k+1 ..
@@ -39,13 +60,16 @@ struct SampleEvent {
 // positions at k+1 do not depend on x_m[k+1]); later samplings are
 // predicted with every malicious agent held at x_m[k], which is what the
 // adversary commits to only for this step (it re-plans at the next one).
-std::vector<std::vector<SampleEvent>> PredictSamples(const ExactEngine& engine);
+// Defined for ExactEngine and NaiveEngine.
+template <typename Engine>
+std::vector<std::vector<SampleEventOf<EngineNumber<Engine>>>> PredictSamples(const Engine& engine);
 
 // Whether agent `m` (the malicious agent's number, which orders ties) at
 // x-hat value `value`, with the colluders at the same value, survives the
 // trimming of `event`, and so do all the colluders (so that agents of one
-// strategy agree on what is kept).
-bool Kept(const SampleEvent& event, int m, const Rational& value);
+// strategy agree on what is kept). Defined for Rational and double.
+template <typename Number>
+bool Kept(const SampleEventOf<Number>& event, int m, const Number& value);
 
 // The largest (side = +1) or smallest (side = -1) x-hat value of agent m
 // that `event` keeps. The kept range is an interval whose ends are among the
@@ -54,8 +78,9 @@ bool Kept(const SampleEvent& event, int m, const Rational& value);
 // point 1/1024 of the gap inside it (an omniscient adversary can come as
 // close as it likes; this fixes how close). Beyond all breakpoints (only
 // kept when nothing is trimmed) the value is one span (at least 1) outside.
-// Empty when no value is kept.
-std::optional<Rational> KeptEnd(const SampleEvent& event, int m, int side);
+// Empty when no value is kept. Defined for Rational and double.
+template <typename Number>
+std::optional<Number> KeptEnd(const SampleEventOf<Number>& event, int m, int side);
 
 }  // namespace dpmsr
 

@@ -1,9 +1,12 @@
 #include "adversaries/worst_case.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -16,13 +19,15 @@
 namespace dpmsr {
 namespace {
 
-Rational Mean(const std::vector<Rational>& values) {
-  Rational sum = 0;
-  for (const Rational& v : values) sum += v;
+template <typename Number>
+Number Mean(const std::vector<Number>& values) {
+  Number sum = 0;
+  for (const Number& v : values) sum += v;
   return sum / static_cast<long>(values.size());
 }
 
 Rational Abs(const Rational& x) { return x < 0 ? Rational(-x) : x; }
+double Abs(double x) { return std::fabs(x); }
 
 }  // namespace
 
@@ -71,25 +76,28 @@ WorstCaseAdversary::WorstCaseAdversary(const Scenario& s, std::vector<int> indic
 }
 
 // Physical candidate positions of each agent moved, ascending and distinct.
-std::vector<std::vector<Rational>> WorstCaseAdversary::Candidates(const ExactEngine& engine) const {
+template <typename Engine>
+std::vector<std::vector<EngineNumber<Engine>>> WorstCaseAdversary::Candidates(
+    const Engine& engine) const {
+  using Number = EngineNumber<Engine>;
   const Scenario& s = engine.scenario();
-  const std::vector<std::vector<SampleEvent>> events = PredictSamples(engine);
-  const std::vector<Rational> normal = NormalPositions(engine);
-  std::vector<std::vector<Rational>> out;
+  const std::vector<std::vector<SampleEventOf<Number>>> events = PredictSamples(engine);
+  const std::vector<Number> normal = NormalPositions(engine);
+  std::vector<std::vector<Number>> out;
   long combinations = 1;
   for (int index : indices_) {
     const int m = s.malicious[index].agent;
-    std::vector<Rational> hat = {safe_lo_, safe_hi_, MinOf(normal), MaxOf(normal),
-                                 engine.position_hat(m, engine.k())};
-    for (const SampleEvent& e : events[index]) {
-      const std::optional<Rational> up = KeptEnd(e, m, 1), down = KeptEnd(e, m, -1);
+    std::vector<Number> hat = {NumberOf<Number>(safe_lo_), NumberOf<Number>(safe_hi_),
+                               MinOf(normal), MaxOf(normal), engine.position_hat(m, engine.k())};
+    for (const SampleEventOf<Number>& e : events[index]) {
+      const std::optional<Number> up = KeptEnd(e, m, 1), down = KeptEnd(e, m, -1);
       if (up) hat.push_back(*up);
       if (down) hat.push_back(*down);
       if (up && down) hat.push_back((*up + *down) / 2);
     }
     std::sort(hat.begin(), hat.end());
     hat.erase(std::unique(hat.begin(), hat.end()), hat.end());
-    for (Rational& x : hat) x += s.delta[m];
+    for (Number& x : hat) x += NumberOf<Number>(s.delta[m]);
     combinations *= static_cast<long>(hat.size());
     if (combinations > kMaxWorstCaseCombinations) {
       throw InputError("malicious",
@@ -105,54 +113,63 @@ std::vector<std::vector<Rational>> WorstCaseAdversary::Candidates(const ExactEng
 // The objective after holding `next` from `engine` until horizon_ steps
 // after it first acts: x_m[k+1] enters the normal agents' inputs at k+1, so
 // their positions feel it from k+2 on, and the copy runs horizon_ + 1 steps.
-std::pair<Rational, Rational> WorstCaseAdversary::Score(const ExactEngine& engine,
-                                                        const std::vector<Rational>& next,
-                                                        std::optional<TimingRule> rule) const {
-  ExactEngine ahead = engine;
-  ExtremesWindow window(window_);
-  std::vector<Rational> before = NormalPositions(ahead);
+template <typename Engine>
+std::pair<EngineNumber<Engine>, EngineNumber<Engine>> WorstCaseAdversary::Score(
+    const Engine& engine, const std::vector<EngineNumber<Engine>>& next,
+    std::optional<TimingRule> rule) const {
+  using Number = EngineNumber<Engine>;
+  Engine ahead = engine;
+  ExtremesWindowOf<Number> window(window_);
+  std::vector<Number> before = NormalPositions(ahead);
   window.Push(before);
-  Rational previous_v = window.V();
-  Rational slowest = 1;
-  std::vector<Rational> last;
+  Number previous_v = window.V();
+  Number slowest = 1;
+  std::vector<Number> last;
   for (int l = 0; l <= horizon_; ++l) {
-    if (rule) {
-      ahead.Step(next, MakeTiming(ahead, *rule));
+    if constexpr (std::is_same_v<Engine, ExactEngine>) {
+      if (rule) {
+        ahead.Step(next, MakeTiming(ahead, *rule));
+      } else {
+        ahead.Step(next);
+      }
     } else {
       ahead.Step(next);
     }
     last = NormalPositions(ahead);
     window.Push(last);
-    const Rational v = window.V();
-    const Rational ratio = previous_v == 0 ? Rational(1) : v / previous_v;
+    const Number v = window.V();
+    const Number ratio = previous_v == 0 ? Number(1) : Number(v / previous_v);
     if (l == 0 || ratio < slowest) slowest = ratio;
     previous_v = v;
   }
-  const Rational last_spread = MaxOf(last) - MinOf(last);
+  const Number last_spread = MaxOf(last) - MinOf(last);
   switch (objective_) {
     case AttackObjective::kSpread:
       return {window.V(), last_spread};
     case AttackObjective::kBias:
-      return {Abs(Mean(last) - initial_mean_), last_spread};
+      return {Abs(Mean(last) - NumberOf<Number>(initial_mean_)), last_spread};
     case AttackObjective::kRate:
       return {slowest, last_spread};
   }
   return {0, 0};
 }
 
-void WorstCaseAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
-  const std::vector<std::vector<Rational>> candidates = Candidates(engine);
+template <typename Engine>
+std::optional<TimingRule> WorstCaseAdversary::Search(
+    const Engine& engine, std::vector<EngineNumber<Engine>>& next) const {
+  using Number = EngineNumber<Engine>;
+  const std::vector<std::vector<Number>> candidates = Candidates(engine);
   std::vector<std::optional<TimingRule>> rules = {std::nullopt};
   if (adversarial_timing_) rules.assign(std::begin(kTimingRules), std::end(kTimingRules));
   std::vector<size_t> at(indices_.size(), 0);
-  std::optional<std::pair<Rational, Rational>> best_score;
-  std::vector<Rational> best = next;
+  std::optional<std::pair<Number, Number>> best_score;
+  std::vector<Number> best = next;
   std::optional<TimingRule> best_rule;
-  std::vector<Rational> trial = next;
+  std::vector<Number> trial = next;
   while (true) {
     for (size_t a = 0; a < indices_.size(); ++a) trial[indices_[a]] = candidates[a][at[a]];
     for (const std::optional<TimingRule>& rule : rules) {
-      const std::pair<Rational, Rational> score = Score(engine, trial, rule);
+      const std::pair<Number, Number> score = Score(engine, trial, rule);
       if (!best_score || score > *best_score) {
         best_score = score;
         best = trial;
@@ -165,8 +182,24 @@ void WorstCaseAdversary::Choose(const ExactEngine& engine, std::vector<Rational>
     if (a == 0) break;
   }
   next = std::move(best);
+  return best_rule;
+}
+
+void WorstCaseAdversary::Choose(const ExactEngine& engine, std::vector<Rational>& next) {
+  const std::optional<TimingRule> best_rule = Search(engine, next);
   timing_.reset();
   if (best_rule) timing_ = MakeTiming(engine, *best_rule);
+}
+
+bool WorstCaseAdversary::ChooseInDoubles(const NaiveEngine& engine, std::vector<double>& next) {
+  if (adversarial_timing_) {
+    throw std::invalid_argument(
+        "WorstCaseAdversary::ChooseInDoubles: adversarial timing searches on the exact engine "
+        "only");
+  }
+  Search(engine, next);
+  timing_.reset();
+  return true;
 }
 
 }  // namespace dpmsr

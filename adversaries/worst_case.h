@@ -62,15 +62,28 @@ class WorstCaseAdversary : public Adversary {
   // scenario without update schedules or delays (InputError otherwise).
   WorstCaseAdversary(const Scenario& scenario, std::vector<int> indices);
   void Choose(const ExactEngine& engine, std::vector<Rational>& next) override;
+  // The same search in doubles: candidates and look-ahead on copies of the
+  // double engine, each operation rounded. Requires the scenario's timing
+  // (std::invalid_argument for "timing": "adversarial", which chooses on
+  // the exact engine alone).
+  bool ChooseInDoubles(const NaiveEngine& engine, std::vector<double>& next) override;
   const StepTiming* timing() const override { return timing_ ? &*timing_ : nullptr; }
 
  private:
-  std::vector<std::vector<Rational>> Candidates(const ExactEngine& engine) const;
+  template <typename Engine>
+  std::vector<std::vector<EngineNumber<Engine>>> Candidates(const Engine& engine) const;
   // The objective after the look-ahead, under `rule` (nullopt: the
-  // scenario's timing), and the spread of x-hat^N at its end, which breaks
-  // ties of the objective.
-  std::pair<Rational, Rational> Score(const ExactEngine& engine, const std::vector<Rational>& next,
-                                      std::optional<TimingRule> rule) const;
+  // scenario's timing; a rule only on the exact engine), and the spread of
+  // x-hat^N at its end, which breaks ties of the objective.
+  template <typename Engine>
+  std::pair<EngineNumber<Engine>, EngineNumber<Engine>> Score(
+      const Engine& engine, const std::vector<EngineNumber<Engine>>& next,
+      std::optional<TimingRule> rule) const;
+  // The combination search of Choose on either engine; the best timing
+  // rule, nullopt for the scenario's.
+  template <typename Engine>
+  std::optional<TimingRule> Search(const Engine& engine,
+                                   std::vector<EngineNumber<Engine>>& next) const;
 
   std::vector<int> indices_;
   AttackObjective objective_;

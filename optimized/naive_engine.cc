@@ -60,14 +60,14 @@ std::vector<bool> Trimmed(const std::vector<UsedSample>& received, double own, i
 }  // namespace
 
 NaiveEngine::NaiveEngine(Scenario scenario)
-    : scenario_(std::move(scenario)),
-      n_(scenario_.num_agents()),
+    : scenario_(std::make_shared<const Scenario>(std::move(scenario))),
+      n_(scenario_->num_agents()),
       used_(n_),
       divisor_(n_, 1),
       ignored_(n_),
       missed_(n_, 0),
       updated_(n_, false) {
-  const Scenario& s = scenario_;
+  const Scenario& s = *scenario_;
   Validate(s);
   RequireScripted(s);
   T_ = Convert(s.T, "T");
@@ -120,14 +120,15 @@ double NaiveEngine::position_hat(int i, int64_t time) const {
   return hat_[hat_.size() - 1 - back][i];
 }
 
-int64_t NaiveEngine::DelayOf(int j, int i) const {
-  if (scenario_.delays.empty()) return 0;
-  const int d = delay_index_[scenario_.graph.EdgeIndex(j, i)];
-  return d < 0 ? 0 : scenario_.delays[d].At(k_);
+int64_t NaiveEngine::delay(int j, int i, int64_t k) const {
+  const Scenario& s = *scenario_;
+  if (s.delays.empty()) return 0;
+  const int d = delay_index_[s.graph.EdgeIndex(j, i)];
+  return d < 0 ? 0 : s.delays[d].At(k);
 }
 
 void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
-  const Scenario& s = scenario_;
+  const Scenario& s = *scenario_;
   const double own = hat_.back()[i];
   std::vector<UsedSample> received;
   received.reserve(graph.in_degree(i));
@@ -138,7 +139,7 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
       ++missed;
       continue;
     }
-    const int64_t t = k_ - DelayOf(j, i);
+    const int64_t t = k_ - delay(j, i, k_);
     received.push_back({j, t, 0.0, position_hat(j, t)});
   }
   const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
@@ -162,8 +163,16 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
   }
 }
 
+void NaiveEngine::Step(const std::vector<double>& malicious_next) {
+  const Scenario& s = *scenario_;
+  for (size_t m = 0; m < s.malicious.size(); ++m) {
+    targets_[m].assign(1, malicious_next[m] - delta_[s.malicious[m].agent]);
+  }
+  Step();
+}
+
 void NaiveEngine::Step() {
-  const Scenario& s = scenario_;
+  const Scenario& s = *scenario_;
   const Digraph& graph = GraphAt(s, k_);
   const double T = T_, alpha = alpha_, h = half_t2_;
   const std::vector<double>& x = hat_.back();

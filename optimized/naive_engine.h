@@ -40,6 +40,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "model/engine.h"
@@ -57,12 +58,19 @@ class NaiveEngine {
   // the state at k = 0 from x0, v0, delta and the history z[0].
   explicit NaiveEngine(Scenario scenario);
 
-  const Scenario& scenario() const { return scenario_; }
+  // A copy shares the scenario (it is never changed), so copying an engine
+  // to look ahead costs its state alone.
+  const Scenario& scenario() const { return *scenario_; }
   int64_t k() const { return k_; }
 
   // Advances from k to k + 1. Throws std::overflow_error when a new state
   // value is not finite.
   void Step();
+  // The same with x_m[k+1] of each malicious index m (physical, as the
+  // exact engine's Step(malicious_next)) in place of the script: x-hat_m =
+  // x_m - delta_m in doubles, and later steps keep that value unless given
+  // another. Requires one value per entry of scenario().malicious.
+  void Step(const std::vector<double>& malicious_next);
 
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
   double position(int i) const { return position_hat(i, k_) + delta_[i]; }
@@ -77,6 +85,8 @@ class NaiveEngine {
   const std::vector<int>& ignored(int i) const { return ignored_[i]; }
   // The number of values agent i missed at its last update (omissions).
   int missed(int i) const { return missed_[i]; }
+  // tau_ji[k], the delay of edge (j, i) at time k (0 for unlisted edges).
+  int64_t delay(int j, int i, int64_t k) const;
   // What normal agent i used in the last step: the neighbours it did not
   // ignore at its last update, ascending, with the values read then. Empty
   // for malicious agents and before the first step.
@@ -85,10 +95,8 @@ class NaiveEngine {
  private:
   // Steps 1-2 for normal agent i at an update time k on G0[k].
   void SampleAndTrim(int i, const Digraph& graph);
-  // tau_ij[k] of graph edge (j, i).
-  int64_t DelayOf(int j, int i) const;
 
-  Scenario scenario_;
+  std::shared_ptr<const Scenario> scenario_;
   int n_ = 0;
   int64_t k_ = 0;
   double T_ = 0, alpha_ = 0;

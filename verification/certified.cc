@@ -16,6 +16,7 @@
 #include "adversaries/sampling.h"
 #include "optimized/fast_engine.h"
 #include "optimized/forward_error.h"
+#include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
 #include "reference/safety_interval.h"
 
@@ -166,6 +167,7 @@ class Certifier {
       : s_(scenario),
         scripted_(Scripted(scenario)),
         fast_(scripted_),
+        twin_(scripted_),
         bound_(fast_),
         initial_(scripted_),
         adversaries_(MakeAdversaries(s_)),
@@ -334,61 +336,47 @@ class Certifier {
     return out;
   }
 
-  // The exact engine the adaptive adversaries read: the double state at k
-  // as exact dyadic values (synchronous scenarios only, see Certifiable).
-  ExactEngine Shadow() const {
-    Scenario s = scripted_;
-    for (int i = 0; i < s.num_agents(); ++i) {
-      s.x0[i] = FromDouble(fast_.position_hat(i, fast_.k())) + s.delta[i];
-      s.v0[i] = FromDouble(fast_.velocity(i));
-    }
-    return ExactEngine(std::move(s));
-  }
-
   // An adaptive adversary often moves onto a value it will be compared
   // with (a kept-range end at a normal agent's position, the normal
-  // extremes), an exact tie in its exact engine but, against positions
-  // known only within the bound, a near tie no filter decides. Such a move
+  // extremes), a tie in the engine it reads but, against positions known
+  // only within the bound, a near tie no filter decides. Such a move
   // of an adaptive agent is moved off by a margin far above the bound
   // (8 E + 2^-40 (1 + |x|), about 1e-12), to the side that keeps it at the
   // same predicted samplings (adversaries/sampling.h), else at as many,
   // when a side does; the attack then differs from the chosen one by that
   // margin.
-  void MoveOffTies(const ExactEngine& shadow, std::vector<Rational>& next) const {
-    const std::vector<std::vector<SampleEvent>> events = PredictSamples(shadow);
+  void MoveOffTies(std::vector<Rational>& next) const {
+    const std::vector<std::vector<SampleEventOf<double>>> events = PredictSamples(twin_);
     const double E = bound_.position_hat_error();
     for (size_t m = 0; m < next.size(); ++m) {
       const MaliciousAgent& agent = s_.malicious[m];
       if (!Adaptive(agent.strategy) || events[m].empty()) continue;
-      const Rational hat = next[m] - s_.delta[agent.agent];
-      const double x = ToDouble(hat);
+      const double x = ToDouble(next[m] - s_.delta[agent.agent]);
       const double margin = 8 * E + 0x1p-40 * (1 + std::fabs(x));
-      bool near = false;
-      for (const SampleEvent& e : events[m]) {
-        near = near || std::fabs(ToDouble(e.own) - x) <= 2 * margin;
-        for (const Rational& y : e.others) near = near || std::fabs(ToDouble(y) - x) <= 2 * margin;
-      }
-      if (!near) continue;
-      auto kept = [&](const Rational& value) {
+      // Whether a value is within `reach` of a value it will be compared with.
+      auto near = [&](double value, double reach) {
+        for (const SampleEventOf<double>& e : events[m]) {
+          if (std::fabs(e.own - value) <= reach) return true;
+          for (double y : e.others) {
+            if (std::fabs(y - value) <= reach) return true;
+          }
+        }
+        return false;
+      };
+      if (!near(x, 2 * margin)) continue;
+      auto kept = [&](double value) {
         std::vector<bool> out;
-        for (const SampleEvent& e : events[m]) out.push_back(Kept(e, agent.agent, value));
+        for (const SampleEventOf<double>& e : events[m]) out.push_back(Kept(e, agent.agent, value));
         return out;
       };
       // Kept by the same targets, else by as many.
-      const std::vector<bool> wanted = kept(hat);
-      std::optional<Rational> best;
+      const std::vector<bool> wanted = kept(x);
+      std::optional<double> best;
       for (double side : {-1.0, 1.0}) {
-        const Rational moved = FromDouble(x + side * 4 * margin);
-        bool clear = true;
-        for (const SampleEvent& e : events[m]) {
-          clear = clear && std::fabs(ToDouble(e.own - moved)) > 2 * margin;
-          for (const Rational& y : e.others) {
-            clear = clear && std::fabs(ToDouble(y - moved)) > 2 * margin;
-          }
-        }
+        const double moved = x + side * 4 * margin;
         const std::vector<bool> now = kept(moved);
-        if (!clear || std::count(now.begin(), now.end(), true) <
-                          std::count(wanted.begin(), wanted.end(), true)) {
+        if (near(moved, 2 * margin) || std::count(now.begin(), now.end(), true) <
+                                           std::count(wanted.begin(), wanted.end(), true)) {
           continue;
         }
         if (now == wanted) {
@@ -397,7 +385,7 @@ class Certifier {
         }
         if (!best) best = moved;
       }
-      if (best) next[m] = *best + s_.delta[agent.agent];
+      if (best) next[m] = FromDouble(*best) + s_.delta[agent.agent];
     }
   }
 
@@ -410,13 +398,25 @@ class Certifier {
     for (const MaliciousAgent& m : s_.malicious) {
       next.push_back(FromDouble(fast_.position_hat(m.agent, k)) + s_.delta[m.agent]);
     }
-    if (adaptive_) {
-      const ExactEngine shadow = Shadow();
-      for (const auto& adversary : adversaries_) adversary->Choose(shadow, next);
-      MoveOffTies(shadow, next);
-    } else {
-      for (const auto& adversary : adversaries_) adversary->Choose(initial_, next);
+    for (const auto& adversary : adversaries_) {
+      if (!adaptive_) {
+        adversary->Choose(initial_, next);
+        continue;
+      }
+      // The adaptive ones choose in doubles from the twin; the others'
+      // moves (which read nothing of the state) stay exact.
+      std::vector<double> in_doubles;
+      for (const Rational& x : next) in_doubles.push_back(ToDouble(x));
+      if (!adversary->ChooseInDoubles(twin_, in_doubles)) {
+        adversary->Choose(initial_, next);
+        continue;
+      }
+      for (size_t m = 0; m < next.size(); ++m) {
+        if (Adaptive(s_.malicious[m].strategy)) next[m] = FromDouble(in_doubles[m]);
+      }
     }
+    if (adaptive_) MoveOffTies(next);
+    std::vector<double> twin_moves(next.size());
     for (size_t m = 0; m < next.size(); ++m) {
       const int agent = s_.malicious[m].agent;
       const Rational hat = FromDouble(ToDouble(next[m])) - s_.delta[agent];
@@ -426,6 +426,7 @@ class Certifier {
       }
       fast_.SetMaliciousTarget(static_cast<int>(m), target);
       moves_made_[m].push_back(hat + s_.delta[agent]);
+      twin_moves[m] = ToDouble(moves_made_[m].back());
     }
     const int n = s_.num_agents();
     std::vector<double> error(n), own(n), speed(n);
@@ -436,6 +437,7 @@ class Certifier {
     }
     try {
       bound_.Step(fast_);
+      if (adaptive_) twin_.Step(twin_moves);
     } catch (const std::overflow_error& e) {
       return e.what();
     }
@@ -496,6 +498,11 @@ class Certifier {
   const Scenario& s_;
   Scenario scripted_;
   FastEngine fast_;
+  // The adaptive adversaries' view: the naive double engine stepped with
+  // the same moves (synchronous only, see Certifiable), each of its
+  // positions within its own forward error bound of the exact one, as the
+  // fast engine's are.
+  NaiveEngine twin_;
   ForwardErrorBound bound_;
   ExactEngine initial_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;

@@ -20,14 +20,17 @@
 // path, which stays the definition.
 //
 // The adversaries are those of AttackRun (adversaries/attack_run.h),
-// choosing from the double positions: before each step they read an exact
-// engine built from the double state (x-hat, v, as dyadic rationals), and
-// each move is rounded to a double, so the frozen attack is a scripted
-// scenario with dyadic positions that both engines represent exactly. For
-// the oblivious strategies (constant, random) the moves are those of the
-// exact path; the adaptive ones (inside-trim, two-faced, worst-case) choose
-// from positions within the error bound of the exact ones, so their attack
-// may differ from the exact path's in the last bits of a move.
+// choosing from double positions: the adaptive ones (inside-trim,
+// two-faced, worst-case) read a naive double engine (optimized/
+// naive_engine.h) stepped with the same moves, through the double form of
+// their code (Adversary::ChooseInDoubles: the kept ranges and the
+// look-ahead written once for both arithmetics), and each move is a
+// double, so the frozen attack is a scripted scenario with dyadic
+// positions that both engines represent exactly. For the oblivious
+// strategies (constant, random) the moves are those of the exact path; the
+// adaptive ones choose from positions within the error bound of the exact
+// ones, with every operation of their search rounded, so their attack may
+// differ from the exact path's in the last bits of a move.
 #ifndef DPMSR_VERIFICATION_CERTIFIED_H_
 #define DPMSR_VERIFICATION_CERTIFIED_H_
 
@@ -66,9 +69,8 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
 // Whether the filter handles `scenario`: DP-MSR or the conventional law,
 // no omissions, a fixed graph, malicious strategies constant, random,
 // inside-trim, two-faced or worst-case, and no adaptive strategy when the
-// scenario is asynchronous or delayed (the exact engine built from a
-// double state has no held samples or history); adversarial timing is
-// never handled.
+// scenario is asynchronous or delayed; adversarial timing is never
+// handled.
 bool Certifiable(const Scenario& scenario);
 
 struct CertifiedRun {

@@ -5,11 +5,14 @@
 // search does at least as much damage as the constant attacker, and the
 // necessity construction freezes its groups exactly.
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "adversaries/attack_run.h"
@@ -23,6 +26,7 @@
 #include "adversaries/timing.h"
 #include "model/input_error.h"
 #include "model/scenario_json.h"
+#include "optimized/naive_engine.h"
 #include "reference/exact_engine.h"
 #include "robustness/constructions.h"
 #include "test_support/examples.h"
@@ -151,6 +155,64 @@ TEST(KeptRangeTest, ColludersStandWithTheAgentInTheTieOrder) {
   alone.colluders.clear();
   EXPECT_TRUE(Kept(alone, 3, Rational(1)));
   EXPECT_EQ(KeptEnd(alone, 3, 1), Rational(1));
+}
+
+// The double form of the kept range is the same code: on values that
+// doubles hold exactly, the hand values of the test above.
+TEST(KeptRangeTest, TheDoubleFormKeepsWhatTheExactOneKeeps) {
+  SampleEventOf<double> event;
+  event.own = 0;
+  event.other_agents = {1};
+  event.others = {1.0};
+  event.colluders = {0};
+  event.trim = 1;
+  EXPECT_FALSE(Kept(event, 3, 1.0));
+  EXPECT_TRUE(Kept(event, 3, 1023.0 / 1024));
+  EXPECT_EQ(KeptEnd(event, 3, 1), 1023.0 / 1024);
+  SampleEventOf<double> alone = event;
+  alone.colluders.clear();
+  EXPECT_TRUE(Kept(alone, 3, 1.0));
+  EXPECT_EQ(KeptEnd(alone, 3, 1), 1.0);
+}
+
+// The adaptive adversaries choose in doubles (ChooseInDoubles on the naive
+// engine) the moves they choose exactly: along each exact attack, a naive
+// engine stepped with the exact moves (as doubles) gives every move of the
+// exact run to within rounding (1e-9 relative), on Fig. 1 with agent 1
+// malicious (f = 1) and on the complete graph of 6 agents with agents 2
+// and 5 (f = 2), 40 steps.
+TEST(AdaptiveAdversaryTest, ChoosesInDoublesTheMovesItChoosesExactly) {
+  const Scenario fig1 = test::LoadExample("paper-sync-dpmsr");
+  for (S kind : {S::kInsideTrim, S::kTwoFaced, S::kWorstCase}) {
+    for (bool complete : {false, true}) {
+      Scenario s = complete ? Attack(Complete(6), 2, {1, 4}, Strategy(kind), 40) : fig1;
+      if (!complete) {
+        s.steps = 40;
+        s.malicious[0] = Strategy(kind, 0);
+        s.malicious[0].side = -1;
+      }
+      const std::string name =
+          fmt::format("{} on {}", StrategyName(kind), complete ? "K6" : "Fig. 1");
+      AttackRun run(s);
+      NaiveEngine twin(Scripted(s));
+      std::vector<std::unique_ptr<Adversary>> in_doubles = MakeAdversaries(s);
+      for (int64_t k = 0; k < s.steps; ++k) {
+        std::vector<double> next;
+        for (const MaliciousAgent& m : s.malicious) next.push_back(twin.position(m.agent));
+        for (const auto& adversary : in_doubles) {
+          ASSERT_TRUE(adversary->ChooseInDoubles(twin, next)) << name;
+        }
+        run.Step();
+        std::vector<double> exact;
+        for (size_t m = 0; m < s.malicious.size(); ++m) {
+          exact.push_back(ToDouble(run.trajectory(static_cast<int>(m)).back()));
+          EXPECT_NEAR(next[m], exact[m], 1e-9 * (1 + std::fabs(exact[m])))
+              << name << ", malicious index " << m << " at k = " << k;
+        }
+        twin.Step(exact);
+      }
+    }
+  }
 }
 
 // On the complete graph of 7 agents with f = 2 every normal agent receives
