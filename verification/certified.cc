@@ -213,6 +213,22 @@ class Certifier {
     return out;
   }
 
+  // Whether every agent of `frozen` is proven to stay exactly at its value
+  // at every step 1..steps (see CertifiedFrozen).
+  bool Frozen(int64_t steps, const std::vector<std::pair<int, Rational>>& frozen) {
+    while (fast_.k() < steps) {
+      if (!Step().empty()) return false;
+      for (const std::pair<int, Rational>& entry : frozen) {
+        const int i = entry.first;
+        if (!exact_[i] ||
+            FromDouble(fast_.position_hat(i, fast_.k())) + s_.delta[i] != entry.second) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   // The attack alone for `steps` steps, whatever the checks say: the
   // moves as a scripted scenario (see ChosenInDoubles).
   Scenario Attack(int64_t steps) {
@@ -419,6 +435,9 @@ class Certifier {
     std::vector<double> twin_moves(next.size());
     for (size_t m = 0; m < next.size(); ++m) {
       const int agent = s_.malicious[m].agent;
+      if (!Adaptive(s_.malicious[m].strategy) && FromDouble(ToDouble(next[m])) != next[m]) {
+        return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
+      }
       const Rational hat = FromDouble(ToDouble(next[m])) - s_.delta[agent];
       const double target = ToDouble(hat);
       if (FromDouble(target) != hat) {
@@ -468,12 +487,11 @@ class Certifier {
         if (kept && (sample.error != 0 || sample.value != own[i])) level[i] = 0;
       }
     }
-    // An agent that kept no neighbour moved by u = -alpha v in both
-    // engines: exactly x' - x = (T - alpha T^2/2) v and v' = (1 - alpha T) v,
-    // so the sign of its exact step is that of v (T - alpha T^2/2 > 0 under
-    // eqn:alpha_T), and the error of v contracts by |1 - alpha T| plus the
-    // step's rounding (four operations on v, each within 2^-53, and the
-    // conversions of T and alpha).
+    // An agent that kept no neighbour, or only exact values equal to its
+    // own exact position, moved by u = -alpha v in both engines: exactly x' - x = (T - alpha T^2/2)
+    // v and v' = (1 - alpha T) v, so the sign of its exact step is that of v (T - alpha T^2/2 > 0
+    // under eqn:alpha_T), and the error of v contracts by |1 - alpha T| plus the step's rounding
+    // (four operations on v, each within 2^-53, and the conversions of T and alpha).
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i)) continue;
       // An exact agent at rest that kept only exact samples level with it
@@ -586,7 +604,8 @@ bool Certifiable(const Scenario& s) {
   const bool asynchronous = s.IsAsynchronous() || s.tau > 0;
   for (const MaliciousAgent& m : s.malicious) {
     if (!m.omit_times.empty() || m.adversarial_timing) return false;
-    if (m.strategy != S::kConstant && m.strategy != S::kRandom && !Adaptive(m.strategy)) {
+    if (m.strategy != S::kConstant && m.strategy != S::kNecessity && m.strategy != S::kRandom &&
+        !Adaptive(m.strategy)) {
       return false;
     }
     if (asynchronous && Adaptive(m.strategy)) return false;
@@ -602,6 +621,17 @@ CertifiedRun RunCertified(const Scenario& scenario, int64_t cap) {
   } catch (const std::invalid_argument& e) {
     // No forward error bound (eqn:alpha_T violated) or no speed bound.
     return {.decided = false, .steps = 0, .undecided = e.what()};
+  }
+}
+
+bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
+                     const std::vector<std::pair<int, Rational>>& frozen) {
+  if (!Certifiable(scenario)) return false;
+  try {
+    Certifier certifier(scenario);
+    return certifier.Frozen(steps, frozen);
+  } catch (const std::invalid_argument&) {
+    return false;
   }
 }
 

@@ -37,6 +37,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/scenario.h"
@@ -67,7 +68,8 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
                                                int own_class = -1);
 
 // Whether the filter handles `scenario`: DP-MSR or the conventional law,
-// no omissions, a fixed graph, malicious strategies constant, random,
+// no omissions, a fixed graph, malicious strategies constant, necessity
+// (constant at its x0), random,
 // inside-trim, two-faced or worst-case, and no adaptive strategy when the
 // scenario is asynchronous or delayed; adversarial timing is never
 // handled.
@@ -82,6 +84,16 @@ struct CertifiedRun {
 // Runs `scenario` in doubles until its normal agents provably agree or
 // `cap` steps have passed (see the file comment).
 CertifiedRun RunCertified(const Scenario& scenario, int64_t cap);
+
+// Whether the exact run of `scenario` keeps every agent of `frozen`
+// (agent, physical value) exactly at its value at every step 1..steps,
+// proven in doubles: the trimming at every update as in RunCertified, and
+// each listed agent's state known exactly throughout (v = 0 and every value
+// it used exact and equal to its position, so u = 0 in both engines).
+// false when that is not proven, for the caller to run the exact check,
+// which stays the definition (a group that moves is found there).
+bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
+                     const std::vector<std::pair<int, Rational>>& frozen);
 
 // The attack of `scenario` as a certified run chooses it, for `steps` steps
 // whatever the checks find: every malicious agent scripted with its moves

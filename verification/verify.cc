@@ -127,15 +127,29 @@ std::vector<InitialState> RecordStates(const Digraph& g, const VerifyOptions& o,
 }
 
 // Not (f+1,f+1)-robust: the necessity attack must freeze S1 at a and S2 at
-// b for the whole run.
+// b for the whole run; certified in doubles when `o.arithmetic` says so and
+// the filter proves it (CertifiedFrozen), else run exactly.
 void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verdict) {
   NecessityAttack attack =
       BuildNecessityAttack(g, o.f, Rational(3, 10), Rational(367, 100), o.freeze_steps);
-  AttackRun run(attack.scenario);
   verdict.checked = {"necessity"};
   verdict.checks = 1;
-  verdict.runs_exact = 1;
   const RobustnessPair& c = attack.certificate;
+  if (o.arithmetic == Arithmetic::kCertified) {
+    std::vector<std::pair<int, Rational>> frozen;
+    for (int i : c.s1) {
+      if (!attack.scenario.IsMalicious(i)) frozen.emplace_back(i, attack.a);
+    }
+    for (int i : c.s2) {
+      if (!attack.scenario.IsMalicious(i)) frozen.emplace_back(i, attack.b);
+    }
+    if (CertifiedFrozen(attack.scenario, o.freeze_steps, frozen)) {
+      verdict.runs_in_doubles = 1;
+      return;
+    }
+  }
+  AttackRun run(attack.scenario);
+  verdict.runs_exact = 1;
   const std::string moved = GroupsMove(run, c, attack.a, attack.b, o.freeze_steps);
   if (!moved.empty()) {
     verdict.holds = false;

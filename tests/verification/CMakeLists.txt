@@ -5,7 +5,7 @@ dpmsr_add_test(NAME verify_test SOURCES verify_test.cc LABEL unit
                LIBS dpmsr::verification dpmsr::adversaries dpmsr::reference dpmsr::robustness
                     dpmsr::test_support)
 dpmsr_add_test(NAME certified_test SOURCES certified_test.cc LABEL unit
-               LIBS dpmsr::verification dpmsr::reference dpmsr::robustness dpmsr::model)
+               LIBS dpmsr::verification dpmsr::adversaries dpmsr::reference dpmsr::robustness dpmsr::model)
 dpmsr_add_test(NAME verify_cli_test SOURCES verify_cli_test.cc LABEL unit full
                LIBS dpmsr::robustness dpmsr::test_support nlohmann_json::nlohmann_json fmt::fmt
                ARGS --gtest_filter=-VerifyFamilyTest.*)

@@ -9,6 +9,7 @@
 // verdicts of both arithmetics equal.
 #include "verification/certified.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -18,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include "adversaries/attack_run.h"
+#include "adversaries/necessity.h"
 #include "model/rational.h"
 #include "reference/trimming.h"
 #include "robustness/constructions.h"
@@ -242,6 +245,60 @@ TEST(CertifiedRunTest, AViolationIsReportedByTheExactPath) {
   EXPECT_EQ(c.violation, e.violation);
   EXPECT_EQ(c.runs_exact, 1);
   ASSERT_TRUE(c.counterexample);
+}
+
+// The necessity attack's frozen groups proven in doubles, against the exact
+// run as the oracle: on the undirected path of 6 agents (not (2,2)-robust),
+// f = 1, 400 steps, every normal agent claimed frozen at its x0 alone is
+// certified only if the exact run keeps it there at every step (some
+// agent does not stay), and the agents of both groups are certified; a
+// group agent claimed at the other group's value is not. verify then decides the graph in doubles
+// with the exact path's verdict.
+TEST(CertifiedFrozenTest, ProvesTheGroupsTheExactRunFreezesAndNothingElse) {
+  std::vector<Edge> edges;
+  for (int i = 0; i + 1 < 6; ++i) {
+    edges.push_back({i, i + 1});
+    edges.push_back({i + 1, i});
+  }
+  const Digraph path(6, edges);
+  const NecessityAttack attack =
+      BuildNecessityAttack(path, 1, Rational(3, 10), Rational(367, 100), 400);
+  const Scenario& s = attack.scenario;
+  AttackRun run(s);
+  std::vector<bool> stays(6, true);
+  while (run.engine().k() < 400) {
+    run.Step();
+    for (int i = 0; i < 6; ++i) stays[i] = stays[i] && run.engine().position(i) == s.x0[i];
+  }
+  int groups = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (s.IsMalicious(i)) continue;
+    const bool certified = CertifiedFrozen(s, 400, {{i, s.x0[i]}});
+    if (certified) {
+      EXPECT_TRUE(stays[i]) << "agent " << i + 1;
+    }
+    const bool grouped =
+        std::count(attack.certificate.s1.begin(), attack.certificate.s1.end(), i) +
+            std::count(attack.certificate.s2.begin(), attack.certificate.s2.end(), i) >
+        0;
+    if (grouped) {
+      ++groups;
+      EXPECT_TRUE(certified) << "agent " << i + 1;
+      const Rational& other = s.x0[i] == attack.a ? attack.b : attack.a;
+      EXPECT_FALSE(CertifiedFrozen(s, 400, {{i, other}})) << "agent " << i + 1;
+    }
+  }
+  EXPECT_GT(groups, 0);
+  EXPECT_NE(std::count(stays.begin(), stays.end(), false), 0);
+  VerifyOptions certified, exact;
+  exact.arithmetic = Arithmetic::kExact;
+  const GraphVerdict c = VerifySynchronous(path, certified);
+  const GraphVerdict e = VerifySynchronous(path, exact);
+  EXPECT_EQ(c.graph_class, GraphClass::kNeither);
+  EXPECT_TRUE(c.holds);
+  EXPECT_EQ(c.holds, e.holds);
+  EXPECT_EQ(c.runs_in_doubles, 1);
+  EXPECT_EQ(e.runs_exact, 1);
 }
 
 }  // namespace
