@@ -49,35 +49,6 @@ constexpr NameTable<Theorem, 2> kTheoremNames = {{
     {"async", Theorem::kAsynchronous},
 }};
 
-// The arithmetics of `verify --arithmetic`.
-constexpr NameTable<Arithmetic, 2> kArithmeticNames = {{
-    {"certified", Arithmetic::kCertified},
-    {"exact", Arithmetic::kExact},
-}};
-
-// The initial states of `verify --initial-states` (verification/verify.h).
-constexpr NameTable<InitialStateKind, 6> kInitialStateNames = {{
-    {"uniform", InitialStateKind::kUniform},
-    {"clusters", InitialStateKind::kClusters},
-    {"apart", InitialStateKind::kApart},
-    {"one-apart", InitialStateKind::kOneApart},
-    {"velocities", InitialStateKind::kVelocities},
-    {"random", InitialStateKind::kRandom},
-}};
-
-// The largest --random-states: each state reruns every malicious set
-// against every adversary.
-constexpr int kMaxRandomStates = 100;
-
-// The largest --look-ahead, as `attack --horizon`: each step of the
-// worst-case search runs the look-ahead on an exact copy for every
-// candidate.
-constexpr int kMaxLookAhead = 16;
-
-// The largest --steps-per-tau: with --steps and --tau-max at their bounds
-// a cap stays below 2^31 steps.
-constexpr int64_t kMaxStepsPerTau = 1'000'000;
-
 // The largest --steps and --freeze-steps: an exact run's fractions grow
 // with every step, so its time grows with the square of the steps (the
 // paper's 5-agent example: 1000 steps in 0.3 s, 2000 in 1.2 s on the
@@ -96,10 +67,10 @@ struct VerifyCommandOptions {
   int64_t steps = 3000;
   int64_t freeze_steps = 400;
   int tau_max = 3;
-  int64_t steps_per_tau = 1000;
-  std::string initial_states = "uniform,clusters,one-apart,velocities,random";
-  int random_states = 2;
-  int look_ahead = 2;
+  int64_t steps_per_tau = kDefaultStepsPerTau;
+  std::string initial_states = kDefaultInitialStates;
+  int random_states = kDefaultRandomStates;
+  int look_ahead = kDefaultLookAhead;
   std::string arithmetic = "certified";
   std::string shard = "0/1";
   std::string counterexamples = ".";
@@ -109,32 +80,6 @@ struct VerifyCommandOptions {
   std::vector<std::string> summarize;
   CommandMode mode = CommandMode::kRun;
 };
-
-// The kinds of a comma-separated --initial-states list, in its order
-// (each name once).
-std::vector<InitialStateKind> ParseInitialStates(const std::string& text) {
-  std::vector<InitialStateKind> out;
-  size_t at = 0;
-  while (true) {
-    const size_t comma = text.find(',', at);
-    const std::string name =
-        text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
-    const InitialStateKind kind = ParseChoice("--initial-states", name, kInitialStateNames);
-    if (std::find(out.begin(), out.end(), kind) != out.end()) {
-      throw InputError("--initial-states", fmt::format("\"{}\" is listed twice", Excerpt(name)));
-    }
-    out.push_back(kind);
-    const auto listed = [&](InitialStateKind k) {
-      return std::find(out.begin(), out.end(), k) != out.end();
-    };
-    if (listed(InitialStateKind::kApart) && listed(InitialStateKind::kOneApart)) {
-      throw InputError("--initial-states", "apart already holds one-apart's state: give one");
-    }
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
 
 struct Shard {
   int64_t index = 0, count = 1;
@@ -647,7 +592,8 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
   const bool async = ParseChoice("--theorem", o.theorem, kTheoremNames) == Theorem::kAsynchronous;
   if (!o.f) throw InputError("--f", "missing (required)");
   const Arithmetic arithmetic = ParseChoice("--arithmetic", o.arithmetic, kArithmeticNames);
-  const std::vector<InitialStateKind> initial_states = ParseInitialStates(o.initial_states);
+  const std::vector<InitialStateKind> initial_states =
+      ParseInitialStates(o.initial_states, "--initial-states");
   if (o.path.empty()) throw InputError("GRAPHS", "missing: a file, or - for standard input");
   const Shard shard = ParseShard(o.shard);
   if (!o.resume.empty() && !o.json) {

@@ -459,14 +459,10 @@ py::dict AttackGraph(int n, const std::vector<std::pair<int, int>>& edges,
   return d;
 }
 
-constexpr NameTable<Arithmetic, 2> kArithmeticNames = {{
-    {"certified", Arithmetic::kCertified},
-    {"exact", Arithmetic::kExact},
-}};
-
 py::dict VerifyGraph(int n, const std::vector<std::pair<int, int>>& edges,
                      const std::string& theorem, int f, int64_t steps, int64_t freeze_steps,
-                     int tau_max, const std::string& arithmetic) {
+                     int tau_max, const std::string& arithmetic, const std::string& initial_states,
+                     int random_states, int look_ahead, int64_t steps_per_tau) {
   const Digraph g = MakeGraph(n, edges);
   if (theorem != "sync" && theorem != "async") {
     throw InputError("theorem",
@@ -478,6 +474,13 @@ py::dict VerifyGraph(int n, const std::vector<std::pair<int, int>>& edges,
   options.freeze_steps = freeze_steps;
   options.tau_max = tau_max;
   options.arithmetic = ParseChoice("arithmetic", arithmetic, kArithmeticNames);
+  options.initial_states = ParseInitialStates(initial_states, "initial_states");
+  CheckBounds("random_states", random_states, 0, kMaxRandomStates);
+  options.random_states = random_states;
+  CheckBounds("look_ahead", look_ahead, 1, kMaxLookAhead);
+  options.look_ahead = look_ahead;
+  CheckBounds("steps_per_tau", steps_per_tau, 0, kMaxStepsPerTau);
+  options.steps_per_tau = steps_per_tau;
   if (f < 0 || f >= n) {
     throw InputError("f",
                      fmt::format("f = {} needs at least {} agents; the graph has {}", f, f + 1, n));
@@ -579,6 +582,13 @@ PYBIND11_MODULE(_dpmsr, m) {
       py::arg("strategy"), py::arg("model"), py::arg("malicious"), py::arg("tau"),
       py::arg("objective"), py::arg("horizon"), py::arg("timing"), py::arg("side"),
       py::arg("steps"), py::arg("seed"));
+  // The defaults of dpmsr verify's stronger checks, for verify()'s signature.
+  m.attr("DEFAULT_INITIAL_STATES") = std::string(kDefaultInitialStates);
+  m.attr("DEFAULT_RANDOM_STATES") = kDefaultRandomStates;
+  m.attr("DEFAULT_LOOK_AHEAD") = kDefaultLookAhead;
+  m.attr("DEFAULT_STEPS_PER_TAU") = kDefaultStepsPerTau;
   m.def("verify", &VerifyGraph, py::arg("n"), py::arg("edges"), py::arg("theorem"), py::arg("f"),
-        py::arg("steps"), py::arg("freeze_steps"), py::arg("tau_max"), py::arg("arithmetic"));
+        py::arg("steps"), py::arg("freeze_steps"), py::arg("tau_max"), py::arg("arithmetic"),
+        py::arg("initial_states"), py::arg("random_states"), py::arg("look_ahead"),
+        py::arg("steps_per_tau"));
 }

@@ -348,6 +348,31 @@ std::vector<InitialState> InitialStates(int n, const std::vector<InitialStateKin
   return out;
 }
 
+std::vector<InitialStateKind> ParseInitialStates(const std::string& text,
+                                                 const std::string& field) {
+  std::vector<InitialStateKind> out;
+  size_t at = 0;
+  while (true) {
+    const size_t comma = text.find(',', at);
+    const std::string name =
+        text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    const InitialStateKind kind = ParseChoice(field, name, kInitialStateNames);
+    if (std::find(out.begin(), out.end(), kind) != out.end()) {
+      throw InputError(field, fmt::format("\"{}\" is listed twice", Excerpt(name)));
+    }
+    out.push_back(kind);
+    const auto listed = [&](InitialStateKind k) {
+      return std::find(out.begin(), out.end(), k) != out.end();
+    };
+    if (listed(InitialStateKind::kApart) && listed(InitialStateKind::kOneApart)) {
+      throw InputError(field, "apart already holds one-apart's state: give one");
+    }
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
+
 int64_t StepCap(const VerifyOptions& o, int64_t tau) { return o.max_steps + o.steps_per_tau * tau; }
 
 std::vector<NamedAdversary> Adversaries(int look_ahead) {

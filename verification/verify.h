@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "model/digraph.h"
+#include "model/names.h"
 #include "model/rational.h"
 #include "model/scenario.h"
 
@@ -111,6 +112,47 @@ struct VerifyOptions {
   // list's and the adversarial timing's.
   int look_ahead = 1;
 };
+
+// The names of the arithmetics and initial states, as `dpmsr verify
+// --arithmetic` and `--initial-states` and the Python module spell them.
+inline constexpr NameTable<Arithmetic, 2> kArithmeticNames = {{
+    {"certified", Arithmetic::kCertified},
+    {"exact", Arithmetic::kExact},
+}};
+inline constexpr NameTable<InitialStateKind, 6> kInitialStateNames = {{
+    {"uniform", InitialStateKind::kUniform},
+    {"clusters", InitialStateKind::kClusters},
+    {"apart", InitialStateKind::kApart},
+    {"one-apart", InitialStateKind::kOneApart},
+    {"velocities", InitialStateKind::kVelocities},
+    {"random", InitialStateKind::kRandom},
+}};
+
+// The kinds of a comma-separated list of those names, in its order.
+// Throws InputError(field) on an unknown or empty name, a name listed
+// twice, or apart with one-apart (which apart already holds).
+std::vector<InitialStateKind> ParseInitialStates(const std::string& text, const std::string& field);
+
+// The stronger checks of `dpmsr verify` and of the Python module's verify
+// when not given (VerifyOptions{} keeps one uniform state and look-ahead 1,
+// the checks of the claims registry's runs).
+inline constexpr char kDefaultInitialStates[] = "uniform,clusters,one-apart,velocities,random";
+inline constexpr int kDefaultRandomStates = 2;
+inline constexpr int kDefaultLookAhead = 2;
+inline constexpr int64_t kDefaultStepsPerTau = 1000;
+
+// The largest random_states (--random-states): each state reruns every malicious set
+// against every adversary.
+inline constexpr int kMaxRandomStates = 100;
+
+// The largest look_ahead (--look-ahead), as `attack --horizon`: each step of the
+// worst-case search runs the look-ahead on an exact copy for every
+// candidate.
+inline constexpr int kMaxLookAhead = 16;
+
+// The largest steps_per_tau (--steps-per-tau): with --steps and --tau-max at their bounds
+// a cap stays below 2^31 steps.
+inline constexpr int64_t kMaxStepsPerTau = 1'000'000;
 
 // The cap of the runs with delay bound tau (0: synchronous) under `options`.
 int64_t StepCap(const VerifyOptions& options, int64_t tau);

@@ -556,15 +556,21 @@ def _verify_inputs(graphs) -> Iterator[Tuple[Any, Optional[int], _Graph]]:
 
 
 def verify(graphs, theorem: str, f: int, *, steps: int = 3000, freeze_steps: int = 400,
-           tau_max: int = 3, arithmetic: str = "certified") -> Iterator[VerifyResult]:
+           tau_max: int = 3, arithmetic: str = "certified",
+           initial_states: str = _dpmsr.DEFAULT_INITIAL_STATES,
+           random_states: int = _dpmsr.DEFAULT_RANDOM_STATES,
+           look_ahead: int = _dpmsr.DEFAULT_LOOK_AHEAD,
+           steps_per_tau: int = _dpmsr.DEFAULT_STEPS_PER_TAU) -> Iterator[VerifyResult]:
     """Checks Theorem NecSufSynch (theorem="sync") or Theorem DelaySuf and
-    the search of its gap ("async") on every graph, as `dpmsr verify`: a
-    generator of one VerifyResult per graph. `graphs`: an iterable of
+    the search of its gap ("async") on every graph, as `dpmsr verify` with
+    the same options and defaults (docs/verification.md): a generator of
+    one VerifyResult per graph. `graphs`: an iterable of
     NetworkX graphs (or anything robustness() takes), of graph6 / digraph6
     lines (a nauty stream: a file object, subprocess output, a list), or
     the path of such a file."""
     for given, line, g in _verify_inputs(graphs):
-        d = _dpmsr.verify(g.n, g.edges, theorem, f, steps, freeze_steps, tau_max, arithmetic)
+        d = _dpmsr.verify(g.n, g.edges, theorem, f, steps, freeze_steps, tau_max, arithmetic,
+                          initial_states, random_states, look_ahead, steps_per_tau)
         counterexample = d["counterexample"]
         yield VerifyResult(
             graph=given, line=line, agents=d["agents"], graph_class=d["class"],

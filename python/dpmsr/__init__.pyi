@@ -164,4 +164,8 @@ def verify(
     freeze_steps: int = 400,
     tau_max: int = 3,
     arithmetic: str = "certified",
+    initial_states: str = "uniform,clusters,one-apart,velocities,random",
+    random_states: int = 2,
+    look_ahead: int = 2,
+    steps_per_tau: int = 1000,
 ) -> Iterator[VerifyResult]: ...
