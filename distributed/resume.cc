@@ -18,7 +18,15 @@ namespace dpmsr {
 
 std::string ReadHeldOutput(const std::string& path, const std::string& option) {
   struct stat info;
-  if (stat(path.c_str(), &info) != 0 && errno == ENOENT) return "";
+  if (stat(path.c_str(), &info) != 0) {
+    if (errno == ENOENT) return "";
+  } else if (!S_ISREG(info.st_mode)) {
+    // A device or pipe has no earlier output to continue (and /dev/zero or
+    // /dev/full would be read for ever).
+    throw InputError(option, fmt::format("\"{}\" is not a regular file: it continues an earlier "
+                                         "output file",
+                                         Excerpt(path)));
+  }
   std::string text;
   try {
     text = ReadTextFile(path);

@@ -16,7 +16,8 @@ namespace dpmsr {
 
 // The earlier output at `path` up to and including its last '\n' (a last
 // line without its newline is cut, never trusted), or "" when no file is
-// there. Throws InputError(option, ...) when it exists and cannot be read.
+// there. Throws InputError(option, ...) when it exists and is not a regular
+// file or cannot be read.
 std::string ReadHeldOutput(const std::string& path, const std::string& option);
 
 // The lines of `held` (text ending with '\n', or empty), without their

@@ -96,6 +96,19 @@ TEST(ReadHeldOutput, AFolderIsRefusedNamingTheOption) {
   }
 }
 
+// A device has no earlier output: /dev/zero would be read for ever.
+TEST(ReadHeldOutput, ADeviceIsRefusedNamingTheOption) {
+  for (const char* device : {"/dev/null", "/dev/zero"}) {
+    try {
+      ReadHeldOutput(device, "--resume");
+      FAIL() << device << ": no InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--resume");
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(HeldLines, SplitsAtNewlines) {
   EXPECT_EQ(HeldLines("a\n\nbc\n"), (std::vector<std::string_view>{"a", "", "bc"}));
   EXPECT_TRUE(HeldLines("").empty());
