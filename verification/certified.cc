@@ -43,12 +43,15 @@ bool CertainlyAtLeast(double a, double ea, double b, double eb) {
 // A double value with a bound on its distance from the exact one. For a
 // normal agent's position at k, also what is proven about its exact
 // displacement from earlier times: steps[d - 1] for x[k] - x[k-d], kUp
-// (>= 0), kDown (<= 0), kStill (= 0) or kUnknown.
+// (>= 0), kDown (<= 0), kStill (= 0) or kUnknown; and `alternating`:
+// x[k] - x[k-1] and x[k] - x[k-2] are proven to be of opposite signs or
+// one of them 0, so that x[k] lies between x[k-1] and x[k-2].
 enum StepSign { kUnknown, kUp, kDown, kStill };
 struct Bounded {
   double value = 0;
   double error = 0;
   std::vector<StepSign> steps;
+  bool alternating = false;
 };
 
 // double(r), with a double upper bound of |double(r) - r|.
@@ -91,6 +94,8 @@ class CertifiedWatch {
     // iff each is at most some value of the last window; x-under alike.
     if (k >= 2) {
       for (const Bounded& x : row) {
+        // Between two values of the window, each of its own.
+        if (x.alternating && history_.size() >= 2) continue;
         bool below = false, above = false;
         for (size_t r = 0; r < history_.size(); ++r) {
           const std::vector<Bounded>& old = history_[r];
@@ -182,6 +187,7 @@ class Certifier {
     const Rational damping = 1 - s_.alpha * s_.T;
     damping_ = ToDouble(damping < 0 ? Rational(-damping) : damping) * kRoundUp;
     rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 0x1p-49;
+    alternates_ = s_.alpha * s_.T >= 1 && s_.alpha * s_.T < 2;
     window_ = static_cast<size_t>(s_.tau) + 2;
     exact_rows_ = AllNormalExact() ? window_ : 0;  // the window starts as x-hat[0] repeated
   }
@@ -323,7 +329,8 @@ class Certifier {
     std::vector<Bounded> out;
     for (int i = 0; i < s_.num_agents(); ++i) {
       if (!s_.IsMalicious(i)) {
-        out.push_back({fast_.position_hat(i, fast_.k()), ErrorOf(i), Displacements(i)});
+        out.push_back(
+            {fast_.position_hat(i, fast_.k()), ErrorOf(i), Displacements(i), Alternating(i)});
       }
     }
     return out;
@@ -350,6 +357,21 @@ class Certifier {
                                                                     : kUnknown);
     }
     return out;
+  }
+
+  // Whether agent i kept no neighbour in its last two steps (u = -alpha v
+  // in both) under 1 <= alpha T < 2, which eqn:alpha_T implies. Then
+  // exactly v[k-1] = (1 - alpha T) v[k-2] and x[k] - x[k-1] = a v[k-1],
+  // x[k] - x[k-2] = a (2 - alpha T) v[k-2], a = T - alpha T^2/2 > 0: the
+  // factors 1 - alpha T <= 0 < 2 - alpha T give the two displacements
+  // opposite signs (or the first 0), whatever the sign of v[k-2]. Such an
+  // agent's velocity decays by |1 - alpha T| a step until no double or
+  // error bound tells its sign (it underflows after about 330 steps at the
+  // paper's gains), while its place between its last two positions, all
+  // that the monotone extremes need of it, stays proven.
+  bool Alternating(int i) const {
+    const std::deque<Move>& m = moves_[i];
+    return alternates_ && m.size() >= 2 && m[m.size() - 1].decoupled && m[m.size() - 2].decoupled;
   }
 
   // An adaptive adversary often moves onto a value it will be compared
@@ -506,8 +528,11 @@ class Certifier {
       if (moves_[i].size() > window_) moves_[i].pop_front();
       velocity_error_[i] = bound_.velocity_error();
       if (decoupled) {
-        velocity_error_[i] = std::min(velocity_error_[i],
-                                      (damping_ * ev + std::fabs(speed[i]) * rounding_) * kRoundUp);
+        // (+ 2^-1072: below the normal range each rounding is up to
+        // 2^-1075 absolute, not relative.)
+        velocity_error_[i] =
+            std::min(velocity_error_[i],
+                     (damping_ * ev + std::fabs(speed[i]) * rounding_) * kRoundUp + 0x1p-1072);
       }
     }
     return "";
@@ -541,6 +566,7 @@ class Certifier {
   size_t exact_rows_ = 0;              // the last rows of the window with every normal agent exact
   double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
   bool adaptive_ = false;
+  bool alternates_ = false;  // 1 <= alpha T < 2 (see Alternating)
   CertifiedWatch watch_;
 };
 

@@ -20,10 +20,13 @@
 #include <gtest/gtest.h>
 
 #include "adversaries/attack_run.h"
+#include "adversaries/attack_setup.h"
 #include "adversaries/necessity.h"
 #include "model/rational.h"
+#include "reference/exact_engine.h"
 #include "reference/trimming.h"
 #include "robustness/constructions.h"
+#include "robustness/graph_io.h"
 #include "verification/verify.h"
 
 namespace dpmsr {
@@ -201,6 +204,66 @@ TEST(CertifiedRunTest, AgentsWithEqualStatesAndNeighbourhoodsAreExactTies) {
   const AgreementRun exact = RunToAgreement(s, 3000);
   const AgreementRun certified = RunToAgreement(s, 3000, Arithmetic::kCertified);
   EXPECT_EQ(certified.failure, exact.failure);
+}
+
+// What the monotone check takes of an agent that keeps no neighbour, on
+// the exact engine as the oracle: agent 1 hears agent 2 alone and trims it
+// (f = 1), agent 2 hears no one, so u = -alpha v for both at every step;
+// under 1 <= alpha T < 2 (eqn:alpha_T: 1.101 at the paper's gains, and
+// its ends) x[k] lies between x[k-1] and x[k-2] at every k >= 2. At
+// alpha T = 0.9 (outside eqn:alpha_T) the velocity keeps its sign and the
+// statement is false at every step, so the rule needs its hypothesis.
+TEST(CertifiedRunTest, AnAgentThatKeepsNoNeighbourLiesBetweenItsLastTwoPositions) {
+  auto signs = [](const Rational& alpha) {
+    Scenario s;
+    s.graph = Digraph(2, {{1, 0}});
+    s.T = Rational(3, 10);
+    s.alpha = alpha;
+    s.f = 1;
+    s.steps = 60;
+    s.x0 = {Rational(0), Rational(5)};
+    s.v0 = {Rational(1), Rational(-1, 2)};
+    s.delta.assign(2, Rational(0));
+    s.updates.assign(2, UpdateSchedule{});
+    s.allow_alpha_T_violation = true;  // alpha T = 1 and 0.9
+    ExactEngine e(s);
+    std::vector<std::vector<Rational>> x = {{e.position(0), e.position(1)}};
+    int between = 0, outside = 0;
+    for (int k = 1; k <= 60; ++k) {
+      e.Step();
+      x.push_back({e.position(0), e.position(1)});
+      for (int i = 0; i < 2 && k >= 2; ++i) {
+        const Rational d1 = x[k][i] - x[k - 1][i], d2 = x[k][i] - x[k - 2][i];
+        (d1 * d2 <= 0 ? between : outside) += 1;
+      }
+    }
+    return std::pair{between, outside};
+  };
+  // alpha T = 1.101, 1 + T^2/2, 2 - T^2/2, 1.
+  for (const Rational& alpha :
+       {Rational(367, 100), Rational(109, 30), Rational(191, 30), Rational(10, 3)}) {
+    EXPECT_EQ(signs(alpha), std::pair(118, 0)) << alpha;
+  }
+  EXPECT_EQ(signs(Rational(3)), std::pair(0, 118));
+}
+
+// The top agent of this run trims both its neighbours from the start, so
+// its velocity decays by |1 - alpha T| = 0.101 a step and underflows near
+// k = 328, where no bound tells the sign of its steps: the monotone check
+// is decided by its place between its last two positions (above), and the
+// run is certified as the exact path finds it.
+TEST(CertifiedRunTest, AnAgentWhoseVelocityUnderflowsIsDecidedInDoubles) {
+  Scenario s =
+      AttackScenario(ParseDigraph6("&EFECrl[", "test"), 1, MaliciousModel::kFTotal, 3000, 1);
+  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
+  s.x0 = uniform.x0;
+  s.v0 = uniform.v0;
+  SetMalicious(s, {4}, Adversaries()[1].strategy);  // constant 10
+  const CertifiedRun certified = RunCertified(s, 3000);
+  EXPECT_TRUE(certified.decided) << certified.undecided;
+  const AgreementRun exact = RunToAgreement(s, 3000);
+  EXPECT_EQ(exact.failure, "");
+  EXPECT_EQ(certified.steps, exact.steps);
 }
 
 // A tie rule between samples of one class, whatever their doubles: the
