@@ -1,11 +1,17 @@
 #!/usr/bin/env python3
 """Usage: scale_out_bench.py --build BUILD_DIR --graphs FILE --name NAME
                              [--format digraph6|graph6] [--np 2] [--out JSON]
+                             [--options "VERIFY OPTIONS"]
+                             [--runs one_process,dynamic,static]
+                             [--outputs PREFIX]
 
 `dpmsr verify FILE --theorem sync --f 1 --json` in one process, on
 `mpirun -np NP` ranks (dynamic balancing), and as NP static shards
 (`--shard I/NP`, the NP processes side by side), one after the other on
-this machine (docs/scale-out.md). Prints and stores (--out, JSON) for each:
+this machine (docs/scale-out.md); --options adds verify options to every
+run (for example the checks of a recorded run), --runs picks the runs,
+--outputs keeps each run's verify output (PREFIX-one_process.jsonl,
+PREFIX-dynamic.jsonl, PREFIX-static-I.jsonl). Prints and stores (--out, JSON) for each:
 the wall time, and per rank or shard the busy time (dynamic: the ranks'
 "note: ranks:" line; static: the sum of each shard's per-graph seconds)
 and the slowest busy time over the mean; the CPU seconds of all its
@@ -32,12 +38,19 @@ parser.add_argument("--name", required=True)
 parser.add_argument("--format", default="digraph6")
 parser.add_argument("--np", type=int, default=2)
 parser.add_argument("--out")
+parser.add_argument("--options", default="")
+parser.add_argument("--runs", default="one_process,dynamic,static")
+parser.add_argument("--outputs")
 args = parser.parse_args()
+RUNS = args.runs.split(",")
+for run in RUNS:
+    if run not in ("one_process", "dynamic", "static"):
+        parser.error(f"--runs: unknown run {run!r} (one_process, dynamic, static)")
 
 DPMSR = os.path.join(args.build, "cli", "dpmsr")
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 VERIFY = ["verify", args.graphs, "--format", args.format, "--theorem", "sync", "--f", "1",
-          "--json"]
+          "--json"] + args.options.split()
 
 
 def load():
@@ -55,10 +68,18 @@ def per_graph_seconds(out):
             if line and "summary" not in json.loads(line)]
 
 
+def keep(run, text):
+    """Writes a run's verify output to PREFIX-RUN.jsonl under --outputs."""
+    if args.outputs:
+        with open(f"{args.outputs}-{run}.jsonl", "w") as f:
+            f.write(text)
+
+
 def one_process():
     before, start = load(), time.monotonic()
     r = subprocess.run([DPMSR] + VERIFY, stdout=subprocess.PIPE, check=True, text=True)
     wall = time.monotonic() - start
+    keep("one_process", r.stdout)
     seconds = per_graph_seconds(r.stdout)
     return {"wall": wall, "busy": [sum(seconds)], "load": [before, load()],
             "per_graph_seconds": seconds}
@@ -70,6 +91,7 @@ def dynamic():
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=True, text=True,
                        env=ENV)
     wall = time.monotonic() - start
+    keep("dynamic", r.stdout)
     note = next(line for line in r.stderr.splitlines() if line.startswith("note: ranks:"))
     busy = [float(b) for b in re.findall(r"items, ([0-9.]+) s busy", note)]
     cpu = [float(c) for c in re.findall(r"busy \(([0-9.]+) s CPU\)", note)]
@@ -91,9 +113,11 @@ def static():
                 walls[i] = time.monotonic() - start
         time.sleep(0.05)
     busy = []
-    for out in outputs:
+    for i, out in enumerate(outputs):
         out.seek(0)
-        busy.append(sum(per_graph_seconds(out.read())))
+        text = out.read()
+        keep(f"static-{i}", text)
+        busy.append(sum(per_graph_seconds(text)))
     return {"wall": max(walls), "shard_walls": walls, "busy": busy, "load": [before, load()]}
 
 
@@ -102,34 +126,34 @@ def imbalance(run):
     return max(run["busy"]) / mean if mean > 0 else None
 
 
-results = {"name": args.name, "graphs": args.graphs, "np": args.np,
+results = {"name": args.name, "graphs": args.graphs, "np": args.np, "options": args.options,
            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
            "machine": os.uname().nodename, "cores": os.cpu_count(),
            "revision": subprocess.run([DPMSR, "--version"], stdout=subprocess.PIPE,
                                       text=True).stdout.strip()}
 for name, run in [("one_process", one_process), ("dynamic", dynamic), ("static", static)]:
+    if name not in RUNS:
+        continue
     cpu = children_cpu()
     results[name] = run()
     results[name]["cpu"] = children_cpu() - cpu
     results[name]["slowest_over_mean"] = imbalance(results[name])
     print(name, {k: v for k, v in results[name].items() if k != "per_graph_seconds"}, flush=True)
-results["efficiency_dynamic"] = results["one_process"]["wall"] / (
-    args.np * results["dynamic"]["wall"])
-results["efficiency_static"] = results["one_process"]["wall"] / (
-    args.np * results["static"]["wall"])
 # On a shared machine the wall times measure the load as much as the run:
 # the CPU form, one process's CPU over the ranks' (all their processes'),
 # shows the cost of distributing, and the slowest busy rank over the mean
 # the cost of balance; their quotient is the efficiency an idle machine
 # would see.
 for name in ["dynamic", "static"]:
+    if "one_process" not in results or name not in results:
+        continue
+    results[f"efficiency_{name}"] = results["one_process"]["wall"] / (
+        args.np * results[name]["wall"])
     cpu_share = results["one_process"]["cpu"] / results[name]["cpu"]
     results[f"cpu_efficiency_{name}"] = cpu_share
     results[f"idle_efficiency_{name}"] = cpu_share / results[name]["slowest_over_mean"]
-print("efficiency (wall): dynamic {:.3f}, static {:.3f}".format(results["efficiency_dynamic"],
-                                                                results["efficiency_static"]))
-print("efficiency (CPU / balance): dynamic {:.3f}, static {:.3f}".format(
-    results["idle_efficiency_dynamic"], results["idle_efficiency_static"]))
+    print("{}: efficiency (wall) {:.3f}, (CPU / balance) {:.3f}".format(
+        name, results[f"efficiency_{name}"], results[f"idle_efficiency_{name}"]))
 if args.out:
     with open(args.out, "w") as f:
         json.dump(results, f, indent=1)
