@@ -576,16 +576,28 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
                                                const std::vector<BoundedSample>& samples, int trim,
                                                int own_class) {
   const size_t t = static_cast<size_t>(std::max(trim, 0));
-  std::vector<size_t> upper, lower;  // r >= 0, r <= 0, each proven
+  // Each sample's side: r > 0 (upper), r < 0 (lower), r = 0 (both), each
+  // proven; a sample whose sign the bounds leave open is tried on each
+  // (kOpenSides of them at most), and the decision stands only when every
+  // try gives it.
+  enum Side { kUpper, kLower, kBoth };
+  constexpr size_t kOpenSides = 3;
+  std::vector<Side> side_of(samples.size());
+  std::vector<size_t> open;
   for (size_t q = 0; q < samples.size(); ++q) {
     const BoundedSample& x = samples[q];
     const bool exact_tie = (x.error == 0 && own_error == 0 && x.value == own) ||
                            (x.equal_class >= 0 && x.equal_class == own_class);
-    const bool above = CertainlyGreater(x.value, x.error, own, own_error);
-    const bool below = CertainlyGreater(own, own_error, x.value, x.error);
-    if (!above && !below && !exact_tie) return std::nullopt;
-    if (above || exact_tie) upper.push_back(q);
-    if (below || exact_tie) lower.push_back(q);
+    if (exact_tie) {
+      side_of[q] = kBoth;
+    } else if (CertainlyGreater(x.value, x.error, own, own_error)) {
+      side_of[q] = kUpper;
+    } else if (CertainlyGreater(own, own_error, x.value, x.error)) {
+      side_of[q] = kLower;
+    } else {
+      if (open.size() == kOpenSides) return std::nullopt;
+      open.push_back(q);
+    }
   }
   // Whether sample a goes before sample b on a side (the larger first on the
   // upper side, the smaller on the lower; equal values in list order), for
@@ -599,26 +611,46 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
     return side > 0 ? CertainlyGreater(x.value, x.error, y.value, y.error)
                     : CertainlyGreater(y.value, y.error, x.value, x.error);
   };
-  std::vector<bool> ignored(samples.size(), false);
-  // (Named copies, not structured bindings: the sort's lambda captures
-  // the side, which clang 14 refuses for a binding.)
-  for (const auto& entry : {std::pair{1, &upper}, std::pair{-1, &lower}}) {
-    const int side = entry.first;
-    std::vector<size_t>& l = *entry.second;
-    std::stable_sort(l.begin(), l.end(), [&](size_t a, size_t b) {
-      return side > 0 ? samples[a].value > samples[b].value : samples[a].value < samples[b].value;
-    });
-    const size_t dropped = std::min(t, l.size());
-    for (size_t a = 0; a < dropped; ++a) {
-      for (size_t b = dropped; b < l.size(); ++b) {
-        if (!before(l[a], l[b], side)) return std::nullopt;
-      }
-      ignored[l[a]] = true;
+  // The dropped samples for the sides in side_of, if the bounds decide them.
+  auto dropped_for_sides = [&]() -> std::optional<std::vector<bool>> {
+    std::vector<size_t> upper, lower;
+    for (size_t q = 0; q < samples.size(); ++q) {
+      if (side_of[q] != kLower) upper.push_back(q);
+      if (side_of[q] != kUpper) lower.push_back(q);
     }
+    std::vector<bool> ignored(samples.size(), false);
+    // (Named copies, not structured bindings: the sort's lambda captures
+    // the side, which clang 14 refuses for a binding.)
+    for (const auto& entry : {std::pair{1, &upper}, std::pair{-1, &lower}}) {
+      const int side = entry.first;
+      std::vector<size_t>& l = *entry.second;
+      std::stable_sort(l.begin(), l.end(), [&](size_t a, size_t b) {
+        return side > 0 ? samples[a].value > samples[b].value : samples[a].value < samples[b].value;
+      });
+      const size_t dropped = std::min(t, l.size());
+      for (size_t a = 0; a < dropped; ++a) {
+        for (size_t b = dropped; b < l.size(); ++b) {
+          if (!before(l[a], l[b], side)) return std::nullopt;
+        }
+        ignored[l[a]] = true;
+      }
+    }
+    return ignored;
+  };
+  std::optional<std::vector<bool>> ignored;
+  size_t tries = 1;
+  for (size_t q = 0; q < open.size(); ++q) tries *= 3;
+  for (size_t code = 0; code < tries; ++code) {
+    for (size_t q = 0, rest = code; q < open.size(); ++q, rest /= 3) {
+      side_of[open[q]] = static_cast<Side>(rest % 3);
+    }
+    const std::optional<std::vector<bool>> here = dropped_for_sides();
+    if (!here || (ignored && *here != *ignored)) return std::nullopt;
+    ignored = here;
   }
   std::vector<int> out;
   for (size_t q = 0; q < samples.size(); ++q) {
-    if (ignored[q]) out.push_back(samples[q].agent);
+    if ((*ignored)[q]) out.push_back(samples[q].agent);
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -62,8 +62,14 @@ TEST(CertainIgnoredTest, SeparatedValuesAreDecidedNearTiesAreNot) {
   EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0, 1e-12}, {2, 1.5, 1e-12}}, 1), (std::vector<int>{2}));
   // The two largest within their bounds: which one is dropped is open.
   EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 1.0, 1e-12}, {2, 1.0 + 1e-13, 1e-12}}, 1), std::nullopt);
-  // A sign within the bounds.
-  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 5e-13, 0}}, 1), std::nullopt);
+  // A sign within the bounds that decides: agent 1 alone above (dropped)
+  // or the largest below (kept).
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 5e-13, 0}, {2, -1.0, 0}, {3, -2.0, 0}}, 1), std::nullopt);
+  // A sign within the bounds that does not: agent 1 is dropped above, below
+  // and at 0 (alone, on both sides), agents 2 and 3 as the extremes.
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 5e-13, 0}}, 1), (std::vector<int>{1}));
+  EXPECT_EQ(CertainIgnored(0, 1e-12, {{1, 5e-13, 0}, {2, 3.0, 0}, {3, -2.0, 0}}, 1),
+            (std::vector<int>{2, 3}));
   // Equal doubles that are not exact: a near tie, not the tie rule.
   EXPECT_EQ(CertainIgnored(0, 0, {{1, 1.0, 1e-15}, {2, 1.0, 1e-15}}, 1), std::nullopt);
   // A decision only the kept order needs: the third value is far from the
