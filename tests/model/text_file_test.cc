@@ -146,9 +146,16 @@ TEST(RemoveStaleTemporariesTest, TheNextWriteRemovesOnlyTheTargetsTemporariesOfD
   EXPECT_EQ(err, "note: removed " + target + ".tmp-" + dead + "-0 left by a killed run\n" +
                      "note: removed " + target + ".tmp-" + dead + "-1 left by a killed run\n")
       << err;
-  EXPECT_EQ(Names(folder), "other.csv.tmp-" + dead + "-0 out.csv out.csv.tmp-" + alive +
-                               "-0 out.csv.tmp-" + dead + " out.csv.tmp-" + dead +
-                               "-0.incomplete " + "out.csv.tmp-" + dead + "-0x ");
+  // In Names' order (sorted as strings: where the live process's name goes
+  // depends on the digits of both process IDs).
+  std::string kept;
+  for (const std::string& name : std::set<std::string>{
+           "other.csv.tmp-" + dead + "-0", "out.csv", "out.csv.tmp-" + alive + "-0",
+           "out.csv.tmp-" + dead, "out.csv.tmp-" + dead + "-0.incomplete",
+           "out.csv.tmp-" + dead + "-0x"}) {
+    kept += name + " ";
+  }
+  EXPECT_EQ(Names(folder), kept);
 }
 
 TEST(RemoveStaleTemporariesTest, ATargetInTheWorkingFolderIsNamedAsGiven) {
