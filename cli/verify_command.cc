@@ -179,15 +179,21 @@ std::vector<GraphInput> ReadShard(const VerifyCommandOptions& o, const Shard& sh
   return out;
 }
 
+// How a graph's runs were decided: in doubles, in long double, exactly.
+struct RunCounts {
+  long in_doubles = 0, in_long_double = 0, exact = 0;
+};
+
 // The counts of a run, or of the per-graph lines of several.
 struct Summary {
   long graphs = 0;
   std::map<std::string, long> classes;
   std::map<std::string, long> gap;  // outcome of the gap search (async)
   long runs = 0;
-  // Of the runs: decided in doubles, and run exactly; absent from lines of
-  // outputs that do not count them (then neither is printed).
-  long runs_in_doubles = 0, runs_exact = 0;
+  // Of the runs: decided in doubles, in long double, and run exactly;
+  // absent from lines of outputs that do not count them (then none is
+  // printed).
+  RunCounts decided;
   bool counted = true;
   long violations = 0;
   double seconds = 0;
@@ -208,11 +214,12 @@ struct Summary {
   }
   void Add(const std::string& graph_class, const std::optional<std::string>& gap_outcome,
            long graph_runs, bool holds, std::optional<double> graph_seconds,
-           std::optional<std::pair<long, long>> doubles_exact) {
+           std::optional<RunCounts> counts) {
     ++graphs;
-    if (doubles_exact) {
-      runs_in_doubles += doubles_exact->first;
-      runs_exact += doubles_exact->second;
+    if (counts) {
+      decided.in_doubles += counts->in_doubles;
+      decided.in_long_double += counts->in_long_double;
+      decided.exact += counts->exact;
     } else {
       counted = false;
     }
@@ -235,8 +242,9 @@ struct Summary {
       if (!gap.empty()) j["gap"] = gap;
       j["runs"] = runs;
       if (counted) {
-        j["runs_in_doubles"] = runs_in_doubles;
-        j["runs_exact"] = runs_exact;
+        j["runs_in_doubles"] = decided.in_doubles;
+        j["runs_in_long_double"] = decided.in_long_double;
+        j["runs_exact"] = decided.exact;
       }
       j["violations"] = violations;
       if (timed) j["seconds"] = seconds;
@@ -264,7 +272,8 @@ struct Summary {
       gaps += fmt::format("{}{}: {}", gaps.empty() ? "; gap: " : ", ", name, count);
     }
     const std::string split =
-        counted ? fmt::format(" ({} decided in doubles, {} exact)", runs_in_doubles, runs_exact)
+        counted ? fmt::format(" ({} decided in doubles, {} in long double, {} exact)",
+                              decided.in_doubles, decided.in_long_double, decided.exact)
                 : "";
     std::string tried;
     if (tried_graphs > 0) {
@@ -368,18 +377,22 @@ std::optional<HeldGraph> ReadLine(std::string_view raw, const std::string& where
     }
     seconds = s.get<double>();
   }
-  std::optional<std::pair<long, long>> doubles_exact;
+  // (runs_in_long_double is absent from the lines of older outputs: 0.)
+  std::optional<RunCounts> counts;
   if (j.contains("runs_in_doubles") || j.contains("runs_exact")) {
     const int64_t in_doubles = LineInteger(j, where, "runs_in_doubles", 0);
+    const int64_t in_long_double =
+        j.contains("runs_in_long_double") ? LineInteger(j, where, "runs_in_long_double", 0) : 0;
     const int64_t exact = LineInteger(j, where, "runs_exact", 0);
-    if (in_doubles > runs || exact != runs - in_doubles) {
-      throw InputError(where, fmt::format("runs_in_doubles + runs_exact: expected runs = {}, "
-                                          "got {} + {}",
-                                          runs, in_doubles, exact));
+    if (in_doubles > runs || in_long_double > runs - in_doubles ||
+        exact != runs - in_doubles - in_long_double) {
+      throw InputError(where, fmt::format("runs_in_doubles + runs_in_long_double + runs_exact: "
+                                          "expected runs = {}, got {} + {} + {}",
+                                          runs, in_doubles, in_long_double, exact));
     }
-    doubles_exact = std::pair<long, long>(in_doubles, exact);
+    counts = RunCounts{in_doubles, in_long_double, exact};
   }
-  summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds, doubles_exact);
+  summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds, counts);
   if (j.contains("tried")) {
     const nlohmann::json& t = j["tried"];
     if (!t.is_object()) {
@@ -530,6 +543,7 @@ struct GraphWork {
     result["holds"] = v.holds;
     result["seconds"] = seconds;
     result["runs_in_doubles"] = v.runs_in_doubles;
+    result["runs_in_long_double"] = v.runs_in_long_double;
     result["runs_exact"] = v.runs_exact;
     const bool tried = !v.initial_states.empty();
     if (tried) result["tried_states"] = v.initial_states.size();
@@ -560,6 +574,7 @@ struct GraphWork {
       }
       j["runs"] = v.checks;
       j["runs_in_doubles"] = v.runs_in_doubles;
+      j["runs_in_long_double"] = v.runs_in_long_double;
       j["runs_exact"] = v.runs_exact;
       j["holds"] = v.holds;
       j["violation"] =
@@ -668,8 +683,8 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
                                : std::nullopt,
         result["runs"].get<long>(), result["holds"].get<bool>(),
         o.omit_times ? std::nullopt : std::optional<double>(result["seconds"].get<double>()),
-        std::pair<long, long>(result["runs_in_doubles"].get<long>(),
-                              result["runs_exact"].get<long>()));
+        RunCounts{result["runs_in_doubles"].get<long>(), result["runs_in_long_double"].get<long>(),
+                  result["runs_exact"].get<long>()});
     if (result.contains("tried_states")) {
       summary.AddTried(result["tried_states"].get<long>(), o.look_ahead,
                        async ? std::optional<int64_t>(o.tau_max) : std::nullopt);
@@ -752,8 +767,9 @@ void AddVerifyCommand(CLI::App& app, CommandMode mode) {
                    "each step of the search runs the look-ahead for every candidate");
   cmd->add_option("--arithmetic", o->arithmetic,
                   "certified: each run that must agree decided in doubles under the proven error "
-                  "bound, rerun exactly when that cannot decide it; exact: every run exact "
-                  "(default certified; the verdicts are the same)");
+                  "bound, then in long double where doubles cannot decide it, rerun exactly when "
+                  "neither can; exact: every run exact (default certified; the verdicts are the "
+                  "same)");
   cmd->add_option("--shard", o->shard,
                   fmt::format("I/N: only the graphs with index = I mod N, 0-based, N in 1..{} "
                               "(default 0/1)",

@@ -1,7 +1,10 @@
 #include "model/rational.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -167,6 +170,43 @@ Rational FromDouble(double value) {
   // frac * 2^53 is an integer for every double.
   BigInt mantissa(static_cast<long long>(std::ldexp(frac, 53)));
   exp -= 53;
+  BigInt power = 1;
+  power <<= std::abs(exp);
+  return exp >= 0 ? Rational(BigInt(mantissa * power)) : Rational(mantissa, power);
+}
+
+long double ToLongDouble(const Rational& value) {
+  constexpr int kDigits = std::numeric_limits<long double>::digits;
+  static_assert(kDigits <= 64, "the mantissa is taken as a 64-bit integer");
+  if (value == 0) return 0;
+  const BigInt num = abs(numerator(value));
+  const BigInt den = denominator(value);
+  // q = floor(num / den * 2^-e) with 2^(kDigits - 1) <= q < 2^kDigits:
+  // the first guess of e is off by at most one.
+  int64_t e = static_cast<int64_t>(msb(num)) - static_cast<int64_t>(msb(den)) - (kDigits - 1);
+  auto quotient = [&](int64_t shift) {
+    return shift >= 0 ? BigInt(num / (den << static_cast<unsigned>(shift)))
+                      : BigInt((num << static_cast<unsigned>(-shift)) / den);
+  };
+  BigInt q = quotient(e);
+  if (msb(q) < static_cast<unsigned>(kDigits - 1)) q = quotient(--e);
+  const long double magnitude = std::ldexp(static_cast<long double>(q.convert_to<uint64_t>()),
+                                           static_cast<int>(std::clamp<int64_t>(e, -70000, 70000)));
+  return value < 0 ? -magnitude : magnitude;
+}
+
+Rational FromLongDouble(long double value) {
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument(fmt::format("{} is not finite", static_cast<double>(value)));
+  }
+  constexpr int kDigits = std::numeric_limits<long double>::digits;
+  int exp = 0;
+  const long double frac = std::frexp(value, &exp);
+  // |frac| * 2^kDigits is an integer below 2^64 for every long double.
+  const long double scaled = std::ldexp(std::fabs(frac), kDigits);
+  BigInt mantissa(static_cast<unsigned long long>(scaled));
+  if (value < 0) mantissa = -mantissa;
+  exp -= kDigits;
   BigInt power = 1;
   power <<= std::abs(exp);
   return exp >= 0 ? Rational(BigInt(mantissa * power)) : Rational(mantissa, power);

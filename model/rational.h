@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <boost/multiprecision/gmp.hpp>
 
@@ -47,6 +48,28 @@ double ToDouble(const Rational& value);
 
 // The exact value of a finite double (every double is a dyadic rational).
 Rational FromDouble(double value);
+
+// The long double truncated toward zero from `value`: within one unit in the
+// last place of it (the forward error bound counts a conversion as two
+// roundings). Infinite beyond the range; subnormal results may round.
+long double ToLongDouble(const Rational& value);
+
+// The exact value of a finite long double.
+Rational FromLongDouble(long double value);
+
+// The conversions for a floating type Float (double or long double), for
+// code written once over both.
+template <typename Float>
+Float ToFloat(const Rational& value) {
+  if constexpr (std::is_same_v<Float, long double>) {
+    return ToLongDouble(value);
+  } else {
+    static_assert(std::is_same_v<Float, double>);
+    return ToDouble(value);
+  }
+}
+inline Rational FromFloat(double value) { return FromDouble(value); }
+inline Rational FromFloat(long double value) { return FromLongDouble(value); }
 
 // Bits of the numerator plus bits of the denominator of the reduced value.
 size_t BitLength(const Rational& value);

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dpmsr {
 namespace {
 
-constexpr double kUnitRoundoff = 0x1p-53;
 // Relative slack for evaluating the bound itself in double.
 constexpr double kSlack = 1 + 0x1p-40;
 
@@ -16,9 +16,10 @@ Rational Abs(const Rational& r) { return r < 0 ? Rational(-r) : r; }
 // An upper bound in double of a nonnegative rational.
 double Up(const Rational& r) { return ToDouble(r) * kSlack + 0x1p-1074; }
 
-// |computed - exact|, exactly, for a finite double.
-Rational ErrorOf(double computed, const Rational& exact) {
-  return Abs(FromDouble(computed) - exact);
+// |computed - exact|, exactly, for a finite double or long double.
+template <typename Float>
+Rational ErrorOf(Float computed, const Rational& exact) {
+  return Abs(FromFloat(computed) - exact);
 }
 
 // Chooses c in the feasible set described in forward_error.h, exactly: the
@@ -47,7 +48,11 @@ Rational ChooseC(const Rational& T, const Rational& alpha) {
 
 }  // namespace
 
-ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engine.scenario()) {
+template <typename Engine>
+BasicForwardErrorBound<Engine>::BasicForwardErrorBound(const Engine& engine)
+    : scenario_(engine.scenario()) {
+  using Float = EngineNumber<Engine>;
+  const double unit_roundoff = std::ldexp(1.0, -std::numeric_limits<Float>::digits);
   const Scenario& s = scenario_;
   if (engine.k() != 0) throw std::invalid_argument("forward error bound: engine must be at k = 0");
   const Rational c = ChooseC(s.T, s.alpha);
@@ -55,7 +60,7 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
   int max_degree = 0;
   for (int i = 0; i < s.num_agents(); ++i) max_degree = std::max(max_degree, s.graph.in_degree(i));
   const double K = max_degree + 10;
-  gamma_ = K * kUnitRoundoff / (1 - K * kUnitRoundoff) * kSlack;
+  gamma_ = K * unit_roundoff / (1 - K * unit_roundoff) * kSlack;
 
   auto exact_hat = [&](int j, int64_t t) {
     return (t == 0 ? s.x0[j] : s.HistoryPosition(-t, j)) - s.delta[j];
@@ -66,9 +71,10 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
     Rational worst = 0;
     for (int64_t t = -s.tau; t <= 0; ++t)
       worst = std::max(worst, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
-    // The engine's targets are ToDouble(p) - ToDouble(delta), as here.
+    // The engine's targets are ToFloat(p) - ToFloat(delta), as here.
     for (const Rational& p : a.positions) {
-      worst = std::max(worst, ErrorOf(ToDouble(p) - ToDouble(s.delta[j]), p - s.delta[j]));
+      const Float target = ToFloat<Float>(p) - ToFloat<Float>(s.delta[j]);
+      worst = std::max(worst, ErrorOf(target, p - s.delta[j]));
     }
     malicious_error_[j] = Up(worst);
   }
@@ -77,8 +83,8 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
     if (s.IsMalicious(j)) continue;
     for (int64_t t = -s.tau; t <= 0; ++t)
       e0 = std::max(e0, ErrorOf(engine.position_hat(j, t), exact_hat(j, t)));
-    const Rational ex = FromDouble(engine.position_hat(j, 0)) - exact_hat(j, 0);
-    const Rational ev = FromDouble(engine.velocity(j)) - s.v0[j];
+    const Rational ex = FromFloat(engine.position_hat(j, 0)) - exact_hat(j, 0);
+    const Rational ev = FromFloat(engine.velocity(j)) - s.v0[j];
     e0 = std::max(e0, Abs(Rational(ex + c * ev)));
   }
   error_ = Up(e0);
@@ -86,28 +92,30 @@ ForwardErrorBound::ForwardErrorBound(const FastEngine& engine) : scenario_(engin
   abs_v_.resize(s.num_agents());
 }
 
-double ForwardErrorBound::sample_error(int j) const {
+template <typename Engine>
+double BasicForwardErrorBound<Engine>::sample_error(int j) const {
   return scenario_.IsMalicious(j) ? malicious_error_[j] : error_;
 }
 
-void ForwardErrorBound::Step(FastEngine& engine) {
+template <typename Engine>
+void BasicForwardErrorBound<Engine>::Step(Engine& engine) {
   const Scenario& s = scenario_;
   const int n = s.num_agents();
   const double T = ToDouble(s.T) * kSlack, alpha = ToDouble(s.alpha) * kSlack;
   const double h = T * T / 2 * kSlack;
   for (int i = 0; i < n; ++i) {
-    abs_x_[i] = std::fabs(engine.position_hat(i, engine.k()));
-    abs_v_[i] = std::fabs(engine.velocity(i));
+    abs_x_[i] = static_cast<double>(std::fabs(engine.position_hat(i, engine.k())));
+    abs_v_[i] = static_cast<double>(std::fabs(engine.velocity(i)));
   }
   engine.Step();
   double next = error_;
   for (int i = 0; i < n; ++i) {
     if (s.IsMalicious(i)) continue;
     double read = error_, weighted = 0, weight = 0;
-    for (const UsedSample& sample : engine.used(i)) {
+    for (const auto& sample : engine.used(i)) {
       read = std::max(read, malicious_error_[sample.neighbour]);
-      weighted += sample.weight * std::fabs(sample.value);
-      weight += sample.weight;
+      weighted += static_cast<double>(sample.weight) * static_cast<double>(std::fabs(sample.value));
+      weight += static_cast<double>(sample.weight);
     }
     const double U = (weighted + weight * abs_x_[i] + alpha * abs_v_[i]) * kSlack;
     const double rho =
@@ -116,5 +124,8 @@ void ForwardErrorBound::Step(FastEngine& engine) {
   }
   error_ = next;
 }
+
+template class BasicForwardErrorBound<FastEngine>;
+template class BasicForwardErrorBound<LongDoubleEngine>;
 
 }  // namespace dpmsr

@@ -1,5 +1,7 @@
-// A rigorous running bound on how far the fast engine's state is from the
-// exact engine's, as long as both take the same trimming decisions. The
+// A rigorous running bound on how far a floating-point engine's state (the
+// fast engine's in double, or the naive engine's in double or long double)
+// is from the exact engine's, as long as both take the same trimming
+// decisions. The
 // derivation is in docs/fast-engine.md ("Forward error bound");
 // in short:
 //
@@ -18,13 +20,15 @@
 //   E_{k+1} = max_i (max(E_k, errors of the malicious values i kept) + rho_i),
 //   rho_i   = gamma_K (|x_i| + T|v_i| + h U_i + c (|v_i| + T U_i)),
 //   U_i     = sum_kept a_ij |y_j| + W_i |x_i| + alpha |v_i|,
-// gamma_K = K u / (1 - K u), u = 2^-53, K = max in-degree + 10 (every
-// rounding of the engine's formulas, conversions of T, alpha, T^2/2 and
-// weights counted twice since ToDouble may truncate). E_0 and the malicious
+// gamma_K = K u / (1 - K u), u = 2^-p the unit roundoff of the engine's
+// type (p = 53 for double, 64 for the x87 long double), K = max in-degree
+// + 10 (every rounding of the engine's formulas, conversions of T, alpha,
+// T^2/2 and weights counted twice since ToFloat may truncate). E_0 and the malicious
 // values' errors are computed exactly from the scenario. Then
 //   |x-hat_i[t] - exact| <= E_k,  |v_i[k] - exact| <= 2 E_k / c.
 // The bound itself is evaluated in double and inflated by 2^-40 relative,
-// far more than its own rounding.
+// far more than its own rounding (and than reading a long double's
+// magnitude as a double).
 #ifndef DPMSR_OPTIMIZED_FORWARD_ERROR_H_
 #define DPMSR_OPTIMIZED_FORWARD_ERROR_H_
 
@@ -32,18 +36,21 @@
 
 #include "model/rational.h"
 #include "optimized/fast_engine.h"
+#include "optimized/naive_engine.h"
 
 namespace dpmsr {
 
-class ForwardErrorBound {
+// Engine: FastEngine, NaiveEngine or LongDoubleEngine.
+template <typename Engine>
+class BasicForwardErrorBound {
  public:
   // The bound for `engine` at its current time, which must be k = 0.
   // Throws std::invalid_argument when no c exists (eqn:alpha_T violated).
-  explicit ForwardErrorBound(const FastEngine& engine);
+  explicit BasicForwardErrorBound(const Engine& engine);
 
   // Steps `engine` from k to k + 1 and the bound with it. Valid only while
   // the engine takes the exact engine's trimming decisions.
-  void Step(FastEngine& engine);
+  void Step(Engine& engine);
 
   // E_k: bounds |error of x-hat_i[t]| for every normal agent i and every
   // time t the next step can read (t in [k - tau, k]).
@@ -64,6 +71,10 @@ class ForwardErrorBound {
   std::vector<double> malicious_error_;  // per agent; 0 for normal agents
   std::vector<double> abs_x_, abs_v_;    // |x_i[k]|, |v_i[k]| before a step
 };
+
+using ForwardErrorBound = BasicForwardErrorBound<FastEngine>;
+extern template class BasicForwardErrorBound<FastEngine>;
+extern template class BasicForwardErrorBound<LongDoubleEngine>;
 
 }  // namespace dpmsr
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -13,21 +14,27 @@
 namespace dpmsr {
 namespace {
 
-double Convert(const Rational& value, const std::string& field) {
-  const double out = ToDouble(value);
+template <typename Float>
+constexpr const char* kFloatName = std::is_same_v<Float, double> ? "a double" : "a long double";
+
+template <typename Float>
+Float Convert(const Rational& value, const std::string& field) {
+  const Float out = ToFloat<Float>(value);
   if (!std::isfinite(out)) {
-    throw InputError(field, fmt::format("{} is beyond the range of a double; the naive engine "
+    throw InputError(field, fmt::format("{} is beyond the range of {}; the naive engine "
                                         "cannot represent it (use --engine exact)",
-                                        FormatSignificant(value, 6)));
+                                        FormatSignificant(value, 6), kFloatName<Float>));
   }
   return out;
 }
 
 // x - delta, refused when it overflows.
-double Hat(const Rational& x, double delta, const std::string& field) {
-  const double out = Convert(x, field) - delta;
+template <typename Float>
+Float Hat(const Rational& x, Float delta, const std::string& field) {
+  const Float out = Convert<Float>(x, field) - delta;
   if (!std::isfinite(out)) {
-    throw InputError(field, "position minus delta overflows a double (use --engine exact)");
+    throw InputError(field, fmt::format("position minus delta overflows {} (use --engine exact)",
+                                        kFloatName<Float>));
   }
   return out;
 }
@@ -39,7 +46,8 @@ double Hat(const Rational& x, double delta, const std::string& field) {
 // once. The signs and the order of the r_j are read from the values
 // themselves: comparing the rounded differences fl(x-hat_j - own) could
 // merge two distinct doubles into a tie, comparing the doubles cannot.
-std::vector<bool> Trimmed(const std::vector<UsedSample>& received, double own, int t) {
+template <typename Float>
+std::vector<bool> Trimmed(const std::vector<BasicUsedSample<Float>>& received, Float own, int t) {
   std::vector<size_t> upper, lower;
   upper.reserve(received.size());
   lower.reserve(received.size());
@@ -59,7 +67,8 @@ std::vector<bool> Trimmed(const std::vector<UsedSample>& received, double own, i
 
 }  // namespace
 
-NaiveEngine::NaiveEngine(Scenario scenario)
+template <typename Float>
+BasicNaiveEngine<Float>::BasicNaiveEngine(Scenario scenario)
     : scenario_(std::make_shared<const Scenario>(std::move(scenario))),
       n_(scenario_->num_agents()),
       used_(n_),
@@ -70,18 +79,18 @@ NaiveEngine::NaiveEngine(Scenario scenario)
   const Scenario& s = *scenario_;
   Validate(s);
   RequireScripted(s);
-  T_ = Convert(s.T, "T");
-  alpha_ = Convert(s.alpha, "alpha");
-  half_t2_ = Convert(s.T * s.T / 2, "T");
+  T_ = Convert<Float>(s.T, "T");
+  alpha_ = Convert<Float>(s.alpha, "alpha");
+  half_t2_ = Convert<Float>(s.T * s.T / 2, "T");
   velocity_.resize(n_);
   delta_.resize(n_);
   for (int j = 0; j < n_; ++j) {
-    delta_[j] = Convert(s.delta[j], fmt::format("delta[{}]", j + 1));
-    velocity_[j] = Convert(s.v0[j], fmt::format("v0[{}]", j + 1));
+    delta_[j] = Convert<Float>(s.delta[j], fmt::format("delta[{}]", j + 1));
+    velocity_[j] = Convert<Float>(s.v0[j], fmt::format("v0[{}]", j + 1));
   }
   // z[0]: x-hat[-tau], ..., x-hat[0].
   for (int64_t l = s.tau; l >= 0; --l) {
-    std::vector<double> row(n_);
+    std::vector<Float> row(n_);
     for (int j = 0; j < n_; ++j) {
       row[j] = l == 0 ? Hat(s.x0[j], delta_[j], fmt::format("x0[{}]", j + 1))
                       : Hat(s.HistoryPosition(l, j), delta_[j],
@@ -90,7 +99,7 @@ NaiveEngine::NaiveEngine(Scenario scenario)
     hat_.push_back(std::move(row));
   }
   for (const MaliciousAgent& a : s.malicious) {
-    std::vector<double> targets;
+    std::vector<Float> targets;
     for (size_t q = 0; q < a.positions.size(); ++q) {
       targets.push_back(Hat(a.positions[q], delta_[a.agent],
                             fmt::format("malicious[{}].positions[{}]", a.agent + 1, q)));
@@ -99,7 +108,7 @@ NaiveEngine::NaiveEngine(Scenario scenario)
   }
   if (s.weights == WeightPolicy::kExplicit) {
     for (int e = 0; e < s.graph.num_edges(); ++e) {
-      edge_weight_.push_back(Convert(
+      edge_weight_.push_back(Convert<Float>(
           s.edge_weights[e], fmt::format("weights of edge {}", EdgeName(s.graph.edges()[e]))));
     }
   }
@@ -110,7 +119,8 @@ NaiveEngine::NaiveEngine(Scenario scenario)
   }
 }
 
-double NaiveEngine::position_hat(int i, int64_t time) const {
+template <typename Float>
+Float BasicNaiveEngine<Float>::position_hat(int i, int64_t time) const {
   const int64_t back = k_ - time;
   if (i < 0 || i >= n_ || back < 0 || back >= static_cast<int64_t>(hat_.size())) {
     throw std::out_of_range(
@@ -120,17 +130,19 @@ double NaiveEngine::position_hat(int i, int64_t time) const {
   return hat_[hat_.size() - 1 - back][i];
 }
 
-int64_t NaiveEngine::delay(int j, int i, int64_t k) const {
+template <typename Float>
+int64_t BasicNaiveEngine<Float>::delay(int j, int i, int64_t k) const {
   const Scenario& s = *scenario_;
   if (s.delays.empty()) return 0;
   const int d = delay_index_[s.graph.EdgeIndex(j, i)];
   return d < 0 ? 0 : s.delays[d].At(k);
 }
 
-void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
+template <typename Float>
+void BasicNaiveEngine<Float>::SampleAndTrim(int i, const Digraph& graph) {
   const Scenario& s = *scenario_;
-  const double own = hat_.back()[i];
-  std::vector<UsedSample> received;
+  const Float own = hat_.back()[i];
+  std::vector<BasicUsedSample<Float>> received;
   received.reserve(graph.in_degree(i));
   int missed = 0;
   for (int j : graph.in_neighbours(i)) {
@@ -140,7 +152,7 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
       continue;
     }
     const int64_t t = k_ - delay(j, i, k_);
-    received.push_back({j, t, 0.0, position_hat(j, t)});
+    received.push_back({j, t, Float{0}, position_hat(j, t)});
   }
   const int trim = s.algorithm == Algorithm::kDpMsr ? std::max(0, s.f - missed) : 0;
   const std::vector<bool> drop = Trimmed(received, own, trim);
@@ -156,14 +168,15 @@ void NaiveEngine::SampleAndTrim(int i, const Digraph& graph) {
   }
   divisor_[i] = 1 + (s.weights == WeightPolicy::kDegree ? graph.in_degree(i)
                                                         : static_cast<int>(used_[i].size()));
-  for (UsedSample& sample : used_[i]) {
+  for (BasicUsedSample<Float>& sample : used_[i]) {
     sample.weight = s.weights == WeightPolicy::kExplicit
                         ? edge_weight_[s.graph.EdgeIndex(sample.neighbour, i)]
-                        : 1.0 / divisor_[i];
+                        : Float{1} / divisor_[i];
   }
 }
 
-void NaiveEngine::Step(const std::vector<double>& malicious_next) {
+template <typename Float>
+void BasicNaiveEngine<Float>::Step(const std::vector<Float>& malicious_next) {
   const Scenario& s = *scenario_;
   for (size_t m = 0; m < s.malicious.size(); ++m) {
     targets_[m].assign(1, malicious_next[m] - delta_[s.malicious[m].agent]);
@@ -171,33 +184,34 @@ void NaiveEngine::Step(const std::vector<double>& malicious_next) {
   Step();
 }
 
-void NaiveEngine::Step() {
+template <typename Float>
+void BasicNaiveEngine<Float>::Step() {
   const Scenario& s = *scenario_;
   const Digraph& graph = GraphAt(s, k_);
-  const double T = T_, alpha = alpha_, h = half_t2_;
-  const std::vector<double>& x = hat_.back();
-  std::vector<double> x_next(n_), v_next(n_);
+  const Float T = T_, alpha = alpha_, h = half_t2_;
+  const std::vector<Float>& x = hat_.back();
+  std::vector<Float> x_next(n_), v_next(n_);
   for (int i = 0; i < n_; ++i) {
     const int m = s.MaliciousIndex(i);
     if (m >= 0) {
       // The scripted next position; u follows from
       // eqn: SecondOrderDynamicsDicrete.
-      const std::vector<double>& targets = targets_[m];
+      const std::vector<Float>& targets = targets_[m];
       x_next[i] = targets[static_cast<size_t>(k_) % targets.size()];
-      const double u = (x_next[i] - x[i] - T * velocity_[i]) / h;
+      const Float u = (x_next[i] - x[i] - T * velocity_[i]) / h;
       v_next[i] = velocity_[i] + T * u;
       updated_[i] = false;
     } else {
       updated_[i] = s.updates[i].IsUpdateTime(k_);
       if (updated_[i]) SampleAndTrim(i, graph);
       // u_i = sum_kept a_ij (x-hat_j[t_j] - x-hat_i[k]) - alpha v_i.
-      double sum = 0;
-      for (const UsedSample& sample : used_[i]) {
-        const double r = sample.value - x[i];
+      Float sum = 0;
+      for (const BasicUsedSample<Float>& sample : used_[i]) {
+        const Float r = sample.value - x[i];
         sum += s.weights == WeightPolicy::kExplicit ? sample.weight * r : r;
       }
-      const double consensus = s.weights == WeightPolicy::kExplicit ? sum : sum / divisor_[i];
-      const double u = consensus - alpha * velocity_[i];
+      const Float consensus = s.weights == WeightPolicy::kExplicit ? sum : sum / divisor_[i];
+      const Float u = consensus - alpha * velocity_[i];
       // eqn: SecondOrderDynamicsDicrete.
       x_next[i] = x[i] + T * velocity_[i] + h * u;
       v_next[i] = velocity_[i] + T * u;
@@ -214,5 +228,8 @@ void NaiveEngine::Step() {
   velocity_ = std::move(v_next);
   ++k_;
 }
+
+template class BasicNaiveEngine<double>;
+template class BasicNaiveEngine<long double>;
 
 }  // namespace dpmsr

@@ -1,9 +1,14 @@
-// The naive double engine: DP-MSR and the conventional law on IEEE double,
+// The naive floating-point engine: DP-MSR and the conventional law on IEEE
+// double (NaiveEngine) or on long double (LongDoubleEngine: the x87 80-bit
+// format on x86-64, a 64-bit mantissa, so 2^11 times finer than double),
 // written plainly so that it is obviously right. It is the baseline the fast
 // engine's speed is measured against (bench/optimized/fast_engine_bench.cc)
 // and the third engine of the differential check (crosscheck/), an
 // implementation of the same model that shares no code with the fast
 // engine (optimized/fast_engine.h and its sources, optimized/trimming_kernel.h).
+// In long double it is the certified runs' finer tier
+// (verification/certified.h), with the forward error bound of
+// optimized/forward_error.h at the unit roundoff of that type.
 //
 // Contract: the whole scripted model of the exact engine
 // (reference/exact_engine.h), step for step as it states it:
@@ -29,10 +34,10 @@
 // count of the forward error bound (optimized/forward_error.h);
 // crosscheck/differential.h bounds this engine's error from it.
 //
-// Inputs convert as in the fast engine: x-hat = ToDouble(x) - ToDouble(delta)
+// Inputs convert as in the fast engine: x-hat = ToFloat(x) - ToFloat(delta)
 // (and the same for malicious positions), so both double engines start from
 // the same doubles. The constructor refuses (InputError naming the field) a
-// value that does not convert to a finite double; Step() throws
+// value that does not convert to a finite Float; Step() throws
 // std::overflow_error naming the agent and time when a new position or
 // velocity is not finite, after which the engine may only be destroyed.
 #ifndef DPMSR_OPTIMIZED_NAIVE_ENGINE_H_
@@ -49,14 +54,15 @@
 
 namespace dpmsr {
 
-class NaiveEngine {
+template <typename Float>
+class BasicNaiveEngine {
  public:
-  using Number = double;
+  using Number = Float;
 
-  // Validates the scenario (throws InputError), converts it to double
-  // (throws InputError for a value that is not a finite double) and sets
+  // Validates the scenario (throws InputError), converts it to Float
+  // (throws InputError for a value that is not a finite Float) and sets
   // the state at k = 0 from x0, v0, delta and the history z[0].
-  explicit NaiveEngine(Scenario scenario);
+  explicit BasicNaiveEngine(Scenario scenario);
 
   // A copy shares the scenario (it is never changed), so copying an engine
   // to look ahead costs its state alone.
@@ -68,16 +74,19 @@ class NaiveEngine {
   void Step();
   // The same with x_m[k+1] of each malicious index m (physical, as the
   // exact engine's Step(malicious_next)) in place of the script: x-hat_m =
-  // x_m - delta_m in doubles, and later steps keep that value unless given
+  // x_m - delta_m in Float, and later steps keep that value unless given
   // another. Requires one value per entry of scenario().malicious.
-  void Step(const std::vector<double>& malicious_next);
+  void Step(const std::vector<Float>& malicious_next);
+  // Sets x-hat_m of malicious index m for the next steps, in place of the
+  // script (as the fast engine's SetMaliciousTarget).
+  void SetMaliciousTarget(int m, Float x_hat) { targets_[m].assign(1, x_hat); }
 
   // Physical position x_i[k] = x-hat_i[k] + delta_i and velocity v_i[k].
-  double position(int i) const { return position_hat(i, k_) + delta_[i]; }
-  double velocity(int i) const { return velocity_[i]; }
+  Float position(int i) const { return position_hat(i, k_) + delta_[i]; }
+  Float velocity(int i) const { return velocity_[i]; }
   // x-hat_i[time] for time in [k - tau - 1, k] and time >= -tau (as the
   // fast engine); throws std::out_of_range outside that window.
-  double position_hat(int i, int64_t time) const;
+  Float position_hat(int i, int64_t time) const;
 
   // Whether agent i sampled and trimmed at time k-1 (an update time).
   bool updated_last_step(int i) const { return updated_[i]; }
@@ -90,7 +99,7 @@ class NaiveEngine {
   // What normal agent i used in the last step: the neighbours it did not
   // ignore at its last update, ascending, with the values read then. Empty
   // for malicious agents and before the first step.
-  const std::vector<UsedSample>& used(int i) const { return used_[i]; }
+  const std::vector<BasicUsedSample<Float>>& used(int i) const { return used_[i]; }
 
  private:
   // Steps 1-2 for normal agent i at an update time k on G0[k].
@@ -99,25 +108,30 @@ class NaiveEngine {
   std::shared_ptr<const Scenario> scenario_;
   int n_ = 0;
   int64_t k_ = 0;
-  double T_ = 0, alpha_ = 0;
-  double half_t2_ = 0;  // T^2/2 rounded once from the exact value
+  Float T_ = 0, alpha_ = 0;
+  Float half_t2_ = 0;  // T^2/2 rounded once from the exact value
   // hat_.back() = x-hat[k], hat_[hat_.size() - 1 - l] = x-hat[k - l].
-  std::deque<std::vector<double>> hat_;
-  std::vector<double> velocity_, delta_;
-  std::vector<std::vector<double>> targets_;  // malicious x-hat targets, per entry of malicious
-  std::vector<double> edge_weight_;           // kExplicit: per graph edge
-  std::vector<int> delay_index_;              // per graph edge: index into delays or -1
+  std::deque<std::vector<Float>> hat_;
+  std::vector<Float> velocity_, delta_;
+  std::vector<std::vector<Float>> targets_;  // malicious x-hat targets, per entry of malicious
+  std::vector<Float> edge_weight_;           // kExplicit: per graph edge
+  std::vector<int> delay_index_;             // per graph edge: index into delays or -1
   // Per agent, fixed at its last update: the used samples, the divisor
   // 1 + (kept count or d_i[k]) of the uniform weights, the ignored
   // neighbours and the missed count.
-  std::vector<std::vector<UsedSample>> used_;
+  std::vector<std::vector<BasicUsedSample<Float>>> used_;
   std::vector<int> divisor_;
   std::vector<std::vector<int>> ignored_;
   std::vector<int> missed_;
   std::vector<bool> updated_;
 };
 
+using NaiveEngine = BasicNaiveEngine<double>;
+using LongDoubleEngine = BasicNaiveEngine<long double>;
+extern template class BasicNaiveEngine<double>;
+extern template class BasicNaiveEngine<long double>;
 static_assert(DpMsrEngine<NaiveEngine>);
+static_assert(DpMsrEngine<LongDoubleEngine>);
 
 }  // namespace dpmsr
 

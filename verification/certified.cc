@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -23,6 +25,12 @@
 namespace dpmsr {
 namespace {
 
+// CertainIgnored for Float values (double or long double), defined below.
+template <typename Float>
+std::optional<std::vector<int>> CertainIgnoredOf(
+    Float own, double own_error, const std::vector<BasicBoundedSample<Float>>& samples, int trim,
+    int own_class);
+
 // Relative slack of the filter's own double arithmetic: a few roundings of
 // 2^-53 each, far within it.
 constexpr double kRoundUp = 1 + 0x1p-50;
@@ -30,47 +38,64 @@ constexpr double kRoundDown = 1 - 0x1p-50;
 
 // Whether every exact a within ea of double a exceeds every exact b within
 // eb of double b. With both bounds 0 the doubles are the exact values.
-bool CertainlyGreater(double a, double ea, double b, double eb) {
+template <typename Float>
+bool CertainlyGreater(Float a, double ea, Float b, double eb) {
   if (ea == 0 && eb == 0) return a > b;
   return (a - b) * kRoundDown > (ea + eb) * kRoundUp;
 }
 
 // The same for a >= b.
-bool CertainlyAtLeast(double a, double ea, double b, double eb) {
+template <typename Float>
+bool CertainlyAtLeast(Float a, double ea, Float b, double eb) {
   return ea == 0 && eb == 0 ? a >= b : CertainlyGreater(a, ea, b, eb);
 }
 
-// A double value with a bound on its distance from the exact one. For a
+// A floating value (double or long double) with a double bound on its
+// distance from the exact one. For a
 // normal agent's position at k, also what is proven about its exact
 // displacement from earlier times: steps[d - 1] for x[k] - x[k-d], kUp
 // (>= 0), kDown (<= 0), kStill (= 0) or kUnknown; and `alternating`:
 // x[k] - x[k-1] and x[k] - x[k-2] are proven to be of opposite signs or
 // one of them 0, so that x[k] lies between x[k-1] and x[k-2].
 enum StepSign { kUnknown, kUp, kDown, kStill };
+template <typename Float>
 struct Bounded {
-  double value = 0;
+  Float value = 0;
   double error = 0;
   std::vector<StepSign> steps;
   bool alternating = false;
 };
 
-// double(r), with a double upper bound of |double(r) - r|.
-Bounded BoundedOf(const Rational& r) {
-  const double d = ToDouble(r);
-  const Rational e = FromDouble(d) - r;
+// Float(r), with a double upper bound of |Float(r) - r|.
+template <typename Float>
+Bounded<Float> BoundedOf(const Rational& r) {
+  const Float d = ToFloat<Float>(r);
+  const Rational e = FromFloat(d) - r;
   if (e == 0) return {d, 0, {}};
   return {d, ToDouble(e < 0 ? Rational(-e) : e) * kRoundUp + 0x1p-1074, {}};
 }
 
-// The ConsensusWatch checks on the double trajectory, each proven for every
-// exact state within the bound (see certified.h).
+// The unit roundoff 2^-p of Float (p = 53 for double).
+template <typename Float>
+double UnitRoundoff() {
+  return std::ldexp(1.0, -std::numeric_limits<Float>::digits);
+}
+
+template <typename Float>
+constexpr const char* kFloatName = std::is_same_v<Float, double> ? "double" : "long double";
+
+// The ConsensusWatch checks on the floating trajectory, each proven for
+// every exact state within the bound (see certified.h).
+template <typename Engine>
 class CertifiedWatch {
  public:
+  using Float = EngineNumber<Engine>;
+
   // `row`: the normal agents' x-hat[0] (ascending agent order) with their
   // bounds.
-  CertifiedWatch(const FastEngine& engine, const Interval& safe, int window,
-                 const std::vector<Bounded>& row)
-      : lo_(BoundedOf(safe.lo)), hi_(BoundedOf(safe.hi)), window_(window) {
+  CertifiedWatch(const Engine& engine, const Interval& safe, int window,
+                 const std::vector<Bounded<Float>>& row)
+      : lo_(BoundedOf<Float>(safe.lo)), hi_(BoundedOf<Float>(safe.hi)), window_(window) {
     const Rational factor = SpeedBoundFactor(engine.scenario());
     speed_factor_lo_ = ToDouble(factor) * kRoundDown;
     agreement_factor_hi_ = std::max(ToDouble(factor) * kRoundUp, 1.0);
@@ -80,10 +105,10 @@ class CertifiedWatch {
   // After each step, with `row` the normal agents' x-hat[k] and their
   // bounds, E a bound on every x-hat the window holds and ev on every
   // normal velocity: empty when every check is proven, else why not.
-  std::string Observe(const FastEngine& e, std::vector<Bounded> row, double E, double ev) {
+  std::string Observe(const Engine& e, std::vector<Bounded<Float>> row, double E, double ev) {
     const Scenario& s = e.scenario();
     const int64_t k = e.k();
-    for (const Bounded& x : row) {
+    for (const Bounded<Float>& x : row) {
       if (!CertainlyAtLeast(x.value, x.error, lo_.value, lo_.error) ||
           !CertainlyAtLeast(hi_.value, hi_.error, x.value, x.error)) {
         return fmt::format("safety undecided at k = {}", k);
@@ -93,18 +118,18 @@ class CertifiedWatch {
     // position is (the rest of the window was in the last one), that is
     // iff each is at most some value of the last window; x-under alike.
     if (k >= 2) {
-      for (const Bounded& x : row) {
+      for (const Bounded<Float>& x : row) {
         // Between two values of the window, each of its own.
         if (x.alternating && history_.size() >= 2) continue;
         bool below = false, above = false;
         for (size_t r = 0; r < history_.size(); ++r) {
-          const std::vector<Bounded>& old = history_[r];
+          const std::vector<Bounded<Float>>& old = history_[r];
           // The agent's own displacement from that time, when proven.
           const size_t d = history_.size() - r;
           const StepSign step = d <= x.steps.size() ? x.steps[d - 1] : kUnknown;
           below = below || step == kDown || step == kStill;
           above = above || step == kUp || step == kStill;
-          for (const Bounded& y : old) {
+          for (const Bounded<Float>& y : old) {
             below = below || CertainlyAtLeast(y.value, y.error, x.value, x.error);
             above = above || CertainlyAtLeast(x.value, x.error, y.value, y.error);
           }
@@ -116,27 +141,27 @@ class CertifiedWatch {
     if (static_cast<int>(history_.size()) > window_) history_.pop_front();
     const auto [lo, hi] = Extremes();
     // V within [V_d - 2E, V_d + 2E], V_d evaluated with slack.
-    const double v_lo = ((hi - lo) * kRoundDown - 2 * E * kRoundUp) * kRoundDown;
-    const double v_hi = ((hi - lo) * kRoundUp + 2 * E * kRoundUp) * kRoundUp;
-    double speed = 0;
+    const Float v_lo = ((hi - lo) * kRoundDown - 2 * E * kRoundUp) * kRoundDown;
+    const Float v_hi = ((hi - lo) * kRoundUp + 2 * E * kRoundUp) * kRoundUp;
+    Float speed = 0;
     for (int i = 0; i < s.num_agents(); ++i) {
       if (!s.IsMalicious(i)) speed = std::max(speed, std::fabs(e.velocity(i)));
     }
-    const double speed_hi = speed == 0 && ev == 0 ? 0 : (speed + ev) * kRoundUp;
-    if (speed_hi != 0 && !(speed_hi < speed_factor_lo_ * std::max(v_lo, 0.0) * kRoundDown)) {
+    const Float speed_hi = speed == 0 && ev == 0 ? 0 : (speed + ev) * kRoundUp;
+    if (speed_hi != 0 && !(speed_hi < speed_factor_lo_ * std::max(v_lo, Float{0}) * kRoundDown)) {
       return fmt::format("speed bound undecided at k = {}", k);
     }
-    if (k == 1) eps_lo_ = std::max(v_lo, 0.0) / 64 * kRoundDown;
+    if (k == 1) eps_lo_ = std::max(v_lo, Float{0}) / 64 * kRoundDown;
     agreed_ = k >= 1 && agreement_factor_hi_ * v_hi * kRoundUp <= eps_lo_;
     return "";
   }
   bool agreed() const { return agreed_; }
 
  private:
-  std::pair<double, double> Extremes() const {
-    double lo = history_.front().front().value, hi = lo;
+  std::pair<Float, Float> Extremes() const {
+    Float lo = history_.front().front().value, hi = lo;
     for (const auto& row : history_) {
-      for (const Bounded& x : row) {
+      for (const Bounded<Float>& x : row) {
         lo = std::min(lo, x.value);
         hi = std::max(hi, x.value);
       }
@@ -144,11 +169,11 @@ class CertifiedWatch {
     return {lo, hi};
   }
 
-  Bounded lo_, hi_;
+  Bounded<Float> lo_, hi_;
   int window_;
   double speed_factor_lo_ = 0, agreement_factor_hi_ = 0;
-  std::deque<std::vector<Bounded>> history_;
-  double eps_lo_ = 0;
+  std::deque<std::vector<Bounded<Float>>> history_;
+  Float eps_lo_ = 0;
   bool agreed_ = false;
 };
 
@@ -164,10 +189,14 @@ int64_t DelayOf(const Scenario& s, int j, int i, int64_t k) {
   return 0;
 }
 
-// The run itself: the double engine and its bound, the adversaries and the
-// exact engine they read.
+// The run itself: the floating engine (FastEngine in double,
+// LongDoubleEngine in long double) and its bound, the adversaries and the
+// engines they read.
+template <typename Engine>
 class Certifier {
  public:
+  using Float = EngineNumber<Engine>;
+
   explicit Certifier(const Scenario& scenario)
       : s_(scenario),
         scripted_(Scripted(scenario)),
@@ -186,7 +215,7 @@ class Certifier {
     for (const MaliciousAgent& m : s_.malicious) adaptive_ = adaptive_ || Adaptive(m.strategy);
     const Rational damping = 1 - s_.alpha * s_.T;
     damping_ = ToDouble(damping < 0 ? Rational(-damping) : damping) * kRoundUp;
-    rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 0x1p-49;
+    rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 16 * UnitRoundoff<Float>();
     alternates_ = s_.alpha * s_.T >= 1 && s_.alpha * s_.T < 2;
     window_ = static_cast<size_t>(s_.tau) + 2;
     exact_rows_ = AllNormalExact() ? window_ : 0;  // the window starts as x-hat[0] repeated
@@ -208,6 +237,7 @@ class Certifier {
       out.steps = fast_.k();
       if (!why.empty()) {
         out.undecided = why;
+        out.close = !unfit_;
         return out;
       }
       if (watch_.agreed()) {
@@ -216,6 +246,7 @@ class Certifier {
       }
     }
     out.undecided = fmt::format("no proven agreement within {} steps", cap);
+    out.close = true;
     return out;
   }
 
@@ -227,7 +258,7 @@ class Certifier {
       for (const std::pair<int, Rational>& entry : frozen) {
         const int i = entry.first;
         if (!exact_[i] ||
-            FromDouble(fast_.position_hat(i, fast_.k())) + s_.delta[i] != entry.second) {
+            FromFloat(fast_.position_hat(i, fast_.k())) + s_.delta[i] != entry.second) {
           return false;
         }
       }
@@ -240,7 +271,7 @@ class Certifier {
   Scenario Attack(int64_t steps) {
     while (fast_.k() < steps) {
       const std::string why = Step();
-      if (why.find("is not a double") != std::string::npos) break;
+      if (why.find("is not a ") != std::string::npos) break;
     }
     Scenario out = s_;
     for (size_t m = 0; m < out.malicious.size(); ++m) {
@@ -266,10 +297,10 @@ class Certifier {
   std::vector<char> InitiallyExact() const {
     std::vector<char> out(s_.num_agents(), 0);
     for (int i = 0; i < s_.num_agents(); ++i) {
-      bool exact = s_.IsMalicious(i) || FromDouble(fast_.velocity(i)) == s_.v0[i];
+      bool exact = s_.IsMalicious(i) || FromFloat(fast_.velocity(i)) == s_.v0[i];
       for (int64_t t = -s_.tau; exact && t <= 0; ++t) {
         const Rational x = t == 0 ? s_.x0[i] : s_.HistoryPosition(-t, i);
-        exact = FromDouble(fast_.position_hat(i, t)) == x - s_.delta[i];
+        exact = FromFloat(fast_.position_hat(i, t)) == x - s_.delta[i];
       }
       out[i] = exact;
     }
@@ -325,8 +356,8 @@ class Certifier {
     return true;
   }
   // The normal agents' x-hat[k] with their bounds, ascending agent order.
-  std::vector<Bounded> Row() const {
-    std::vector<Bounded> out;
+  std::vector<Bounded<Float>> Row() const {
+    std::vector<Bounded<Float>> out;
     for (int i = 0; i < s_.num_agents(); ++i) {
       if (!s_.IsMalicious(i)) {
         out.push_back(
@@ -342,7 +373,8 @@ class Certifier {
   // velocities' bounds may decide.
   std::vector<StepSign> Displacements(int i) const {
     std::vector<StepSign> out;
-    double sum = 0, error = 0, magnitude = 0;
+    Float sum = 0, magnitude = 0;
+    double error = 0;
     bool still = true;
     for (auto move = moves_[i].rbegin(); move != moves_[i].rend(); ++move) {
       if (!move->decoupled) break;
@@ -350,11 +382,13 @@ class Certifier {
       sum += move->v;
       error += move->error;
       magnitude += std::fabs(move->v);
-      const double slack = (error + magnitude * 0x1p-50 * static_cast<double>(out.size() + 1));
-      out.push_back(still                                           ? kStill
-                    : CertainlyGreater(sum, slack * kRoundUp, 0, 0) ? kUp
-                    : CertainlyGreater(0, 0, sum, slack * kRoundUp) ? kDown
-                                                                    : kUnknown);
+      // (Read as a double, rounded to nearest, then raised by kRoundUp.)
+      const double slack =
+          static_cast<double>(error + magnitude * 0x1p-50 * static_cast<double>(out.size() + 1));
+      out.push_back(still                                                    ? kStill
+                    : CertainlyGreater(sum, slack * kRoundUp, Float{0}, 0.0) ? kUp
+                    : CertainlyGreater(Float{0}, 0.0, sum, slack * kRoundUp) ? kDown
+                                                                             : kUnknown);
     }
     return out;
   }
@@ -434,7 +468,7 @@ class Certifier {
     const int64_t k = fast_.k();
     std::vector<Rational> next;
     for (const MaliciousAgent& m : s_.malicious) {
-      next.push_back(FromDouble(fast_.position_hat(m.agent, k)) + s_.delta[m.agent]);
+      next.push_back(FromFloat(fast_.position_hat(m.agent, k)) + s_.delta[m.agent]);
     }
     for (const auto& adversary : adversaries_) {
       if (!adaptive_) {
@@ -458,19 +492,23 @@ class Certifier {
     for (size_t m = 0; m < next.size(); ++m) {
       const int agent = s_.malicious[m].agent;
       if (!Adaptive(s_.malicious[m].strategy) && FromDouble(ToDouble(next[m])) != next[m]) {
+        unfit_ = true;
         return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
       }
       const Rational hat = FromDouble(ToDouble(next[m])) - s_.delta[agent];
-      const double target = ToDouble(hat);
-      if (FromDouble(target) != hat) {
-        return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
+      const Float target = ToFloat<Float>(hat);
+      if (FromFloat(target) != hat) {
+        unfit_ = true;
+        return fmt::format("malicious agent {}'s move at k = {} is not a {}", agent + 1, k,
+                           kFloatName<Float>);
       }
       fast_.SetMaliciousTarget(static_cast<int>(m), target);
       moves_made_[m].push_back(hat + s_.delta[agent]);
       twin_moves[m] = ToDouble(moves_made_[m].back());
     }
     const int n = s_.num_agents();
-    std::vector<double> error(n), own(n), speed(n);
+    std::vector<double> error(n);
+    std::vector<Float> own(n), speed(n);
     for (int j = 0; j < n; ++j) {
       error[j] = s_.IsMalicious(j) ? bound_.sample_error(j) : ErrorOf(j);
       own[j] = fast_.position_hat(j, k);
@@ -480,10 +518,11 @@ class Certifier {
       bound_.Step(fast_);
       if (adaptive_) twin_.Step(twin_moves);
     } catch (const std::overflow_error& e) {
+      unfit_ = true;
       return e.what();
     }
     const int trim = s_.f;
-    std::vector<BoundedSample> samples;
+    std::vector<BasicBoundedSample<Float>> samples;
     // Per agent: whether it updated and every sample it kept is exact and
     // equal to its own exact position, so that its neighbour term is exactly
     // 0 in both engines.
@@ -498,13 +537,13 @@ class Certifier {
         samples.push_back({j, fast_.position_hat(j, t), e, equal_class_[j]});
       }
       const std::optional<std::vector<int>> ignored =
-          CertainIgnored(own[i], error[i], samples, trim, equal_class_[i]);
+          CertainIgnoredOf(own[i], error[i], samples, trim, equal_class_[i]);
       if (!ignored) return fmt::format("agent {}'s trimming at k = {} is a near tie", i + 1, k);
       if (*ignored != fast_.ignored(i)) {
         return fmt::format("agent {}'s trimming at k = {} is not the exact one", i + 1, k);
       }
       level[i] = error[i] == 0;
-      for (const BoundedSample& sample : samples) {
+      for (const BasicBoundedSample<Float>& sample : samples) {
         const bool kept = !std::binary_search(ignored->begin(), ignored->end(), sample.agent);
         if (kept && (sample.error != 0 || sample.value != own[i])) level[i] = 0;
       }
@@ -530,9 +569,10 @@ class Certifier {
       if (decoupled) {
         // (+ 2^-1072: below the normal range each rounding is up to
         // 2^-1075 absolute, not relative.)
-        velocity_error_[i] =
-            std::min(velocity_error_[i],
-                     (damping_ * ev + std::fabs(speed[i]) * rounding_) * kRoundUp + 0x1p-1072);
+        // (Read as a double, rounded to nearest, then raised by kRoundUp.)
+        const double recurrence =
+            static_cast<double>(damping_ * ev + std::fabs(speed[i]) * rounding_);
+        velocity_error_[i] = std::min(velocity_error_[i], recurrence * kRoundUp + 0x1p-1072);
       }
     }
     return "";
@@ -540,13 +580,14 @@ class Certifier {
 
   const Scenario& s_;
   Scenario scripted_;
-  FastEngine fast_;
+  Engine fast_;
   // The adaptive adversaries' view: the naive double engine stepped with
   // the same moves (synchronous only, see Certifiable), each of its
   // positions within its own forward error bound of the exact one, as the
-  // fast engine's are.
+  // fast engine's are. The same in both precisions, so that the long
+  // double run certifies the attack the double run chose.
   NaiveEngine twin_;
-  ForwardErrorBound bound_;
+  BasicForwardErrorBound<Engine> bound_;
   ExactEngine initial_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;
   std::vector<char> exact_;
@@ -557,7 +598,8 @@ class Certifier {
   // Per normal agent, its last tau + 2 steps, oldest first: v and its bound
   // at the start, whether it kept no neighbour, whether it stayed exactly.
   struct Move {
-    double v = 0, error = 0;
+    Float v = 0;
+    double error = 0;
     bool decoupled = false, still = false;
   };
   std::vector<std::deque<Move>> moves_;
@@ -567,14 +609,18 @@ class Certifier {
   double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
   bool adaptive_ = false;
   bool alternates_ = false;  // 1 <= alpha T < 2 (see Alternating)
-  CertifiedWatch watch_;
+  bool unfit_ = false;       // undecided for a reason no precision removes
+  CertifiedWatch<Engine> watch_;
 };
 
 }  // namespace
 
-std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
-                                               const std::vector<BoundedSample>& samples, int trim,
-                                               int own_class) {
+namespace {
+
+template <typename Float>
+std::optional<std::vector<int>> CertainIgnoredOf(
+    Float own, double own_error, const std::vector<BasicBoundedSample<Float>>& samples, int trim,
+    int own_class) {
   const size_t t = static_cast<size_t>(std::max(trim, 0));
   // Each sample's side: r > 0 (upper), r < 0 (lower), r = 0 (both), each
   // proven; a sample whose sign the bounds leave open is tried on each
@@ -585,7 +631,7 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
   std::vector<Side> side_of(samples.size());
   std::vector<size_t> open;
   for (size_t q = 0; q < samples.size(); ++q) {
-    const BoundedSample& x = samples[q];
+    const BasicBoundedSample<Float>& x = samples[q];
     const bool exact_tie = (x.error == 0 && own_error == 0 && x.value == own) ||
                            (x.equal_class >= 0 && x.equal_class == own_class);
     if (exact_tie) {
@@ -603,7 +649,7 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
   // upper side, the smaller on the lower; equal values in list order), for
   // every exact value within the bounds.
   auto before = [&](size_t a, size_t b, int side) {
-    const BoundedSample &x = samples[a], &y = samples[b];
+    const BasicBoundedSample<Float>&x = samples[a], &y = samples[b];
     if ((x.error == 0 && y.error == 0 && x.value == y.value) ||
         (x.equal_class >= 0 && x.equal_class == y.equal_class)) {
       return a < b;
@@ -656,6 +702,14 @@ std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
   return out;
 }
 
+}  // namespace
+
+std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
+                                               const std::vector<BoundedSample>& samples, int trim,
+                                               int own_class) {
+  return CertainIgnoredOf(own, own_error, samples, trim, own_class);
+}
+
 bool Certifiable(const Scenario& s) {
   using S = MaliciousAgent::Strategy;
   if (s.algorithm != Algorithm::kDpMsr || !s.edge_sets.empty()) return false;
@@ -671,11 +725,11 @@ bool Certifiable(const Scenario& s) {
   return true;
 }
 
-CertifiedRun RunCertified(const Scenario& scenario, int64_t cap) {
+CertifiedRun RunCertified(const Scenario& scenario, int64_t cap, Precision precision) {
   if (!Certifiable(scenario)) return {.decided = false, .steps = 0, .undecided = "not handled"};
   try {
-    Certifier certifier(scenario);
-    return certifier.Run(cap);
+    if (precision == Precision::kLongDouble) return Certifier<LongDoubleEngine>(scenario).Run(cap);
+    return Certifier<FastEngine>(scenario).Run(cap);
   } catch (const std::invalid_argument& e) {
     // No forward error bound (eqn:alpha_T violated) or no speed bound.
     return {.decided = false, .steps = 0, .undecided = e.what()};
@@ -686,7 +740,7 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
                      const std::vector<std::pair<int, Rational>>& frozen) {
   if (!Certifiable(scenario)) return false;
   try {
-    Certifier certifier(scenario);
+    Certifier<FastEngine> certifier(scenario);
     return certifier.Frozen(steps, frozen);
   } catch (const std::invalid_argument&) {
     return false;
@@ -695,7 +749,7 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
 
 Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps) {
   if (!Certifiable(scenario)) throw std::invalid_argument("ChosenInDoubles: not handled");
-  Certifier certifier(scenario);
+  Certifier<FastEngine> certifier(scenario);
   return certifier.Attack(steps);
 }
 

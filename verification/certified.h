@@ -19,6 +19,14 @@
 // run undecided, so every violation is found and reported by the exact
 // path, which stays the definition.
 //
+// The same run in long double (Precision::kLongDouble: the naive engine in
+// that type, optimized/naive_engine.h, with the bound at its unit
+// roundoff) decides what is too close to call in doubles but not closer
+// than about 2^-11 of that: agents converging on each other, an extreme
+// agent nearly at rest, a move a double's rounding away from a value it is
+// compared with. Its adversaries choose from the same double twin, so it
+// certifies the attack the double run chose.
+//
 // The adversaries are those of AttackRun (adversaries/attack_run.h),
 // choosing from double positions: the adaptive ones (inside-trim,
 // two-faced, worst-case) read a naive double engine (optimized/
@@ -44,16 +52,19 @@
 
 namespace dpmsr {
 
-// A value a normal agent received at an update: the sender, the double
-// value read and a bound on its distance from the exact value.
-struct BoundedSample {
+// A value a normal agent received at an update: the sender, the floating
+// value read (double or long double) and a bound on its distance from the
+// exact value.
+template <typename Float>
+struct BasicBoundedSample {
   int agent = 0;
-  double value = 0;
+  Float value = 0;
   double error = 0;
   // Samples of one class >= 0, and the own value when own_class is it,
   // are exactly equal whatever their doubles (-1: no such knowledge).
   int equal_class = -1;
 };
+using BoundedSample = BasicBoundedSample<double>;
 
 // The neighbours step 2 of DP-MSR (reference/trimming.h) drops, ascending,
 // when that set is the same for every choice of exact values within the
@@ -63,6 +74,7 @@ struct BoundedSample {
 // are in ascending agent order; `trim` >= 0 values are dropped per side.
 // Exactly equal values (both bounds 0 and equal doubles, or one equal_class)
 // are ties, decided by the tie rule.
+// (The long double run uses the same rule on long double values.)
 std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
                                                const std::vector<BoundedSample>& samples, int trim,
                                                int own_class = -1);
@@ -77,13 +89,21 @@ bool Certifiable(const Scenario& scenario);
 
 struct CertifiedRun {
   bool decided = false;   // every check proven for the exact run of the attack
-  int64_t steps = 0;      // the steps run in doubles
+  int64_t steps = 0;      // the steps run in floating point
   std::string undecided;  // why not decided, for a report
+  // Undecided only because a comparison was within the bound (or no
+  // agreement was proven within the cap), which a finer precision may
+  // decide; false for what no precision decides here (a scenario not
+  // handled, a move the type cannot hold, an overflow, no error bound).
+  bool close = false;
 };
 
-// Runs `scenario` in doubles until its normal agents provably agree or
+enum class Precision { kDouble, kLongDouble };
+
+// Runs `scenario` in `precision` until its normal agents provably agree or
 // `cap` steps have passed (see the file comment).
-CertifiedRun RunCertified(const Scenario& scenario, int64_t cap);
+CertifiedRun RunCertified(const Scenario& scenario, int64_t cap,
+                          Precision precision = Precision::kDouble);
 
 // Whether the exact run of `scenario` keeps every agent of `frozen`
 // (agent, physical value) exactly at its value at every step 1..steps,

@@ -159,15 +159,22 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
   }
 }
 
-// Runs `s` under the sufficiency checks, certified in doubles when
-// `arithmetic` says so and the filter decides it, else exactly; on a
-// failure records the violation and returns false.
+// Runs `s` under the sufficiency checks, certified in doubles, else in long
+// double, when `arithmetic` says so and a filter decides it, else exactly;
+// on a failure records the violation and returns false.
 bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic arithmetic,
                 GraphVerdict& verdict) {
   ++verdict.checks;
-  if (arithmetic == Arithmetic::kCertified && RunCertified(s, cap).decided) {
-    ++verdict.runs_in_doubles;
-    return true;
+  if (arithmetic == Arithmetic::kCertified) {
+    const CertifiedRun run = RunCertified(s, cap);
+    if (run.decided) {
+      ++verdict.runs_in_doubles;
+      return true;
+    }
+    if (run.close && RunCertified(s, cap, Precision::kLongDouble).decided) {
+      ++verdict.runs_in_long_double;
+      return true;
+    }
   }
   ++verdict.runs_exact;
   AttackRun run(std::move(s));
@@ -288,6 +295,14 @@ AgreementRun RunToAgreement(Scenario scenario, int64_t cap, Arithmetic arithmeti
       result.steps = certified.steps;
       result.in_doubles = true;
       return result;
+    }
+    if (certified.close) {
+      const CertifiedRun finer = RunCertified(scenario, cap, Precision::kLongDouble);
+      if (finer.decided) {
+        result.steps = finer.steps;
+        result.in_long_double = true;
+        return result;
+      }
     }
   }
   AttackRun run(std::move(scenario));

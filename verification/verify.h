@@ -207,10 +207,12 @@ struct GraphVerdict {
   GraphClass graph_class = GraphClass::kNeither;
   std::vector<std::string> checked;  // what was checked, for a report
   int checks = 0;                    // runs made
-  // Of the runs made: decided in doubles (certified), and run exactly
-  // (the freeze runs, the adversarial timing, the runs the filter left
+  // Of the runs made: decided in doubles (certified), decided in long
+  // double (certified, after doubles left them undecided), and run exactly
+  // (the freeze runs, the adversarial timing, the runs both filters left
   // undecided and, with Arithmetic::kExact, every run).
   int runs_in_doubles = 0;
+  int runs_in_long_double = 0;
   int runs_exact = 0;
   // The names of the initial states the runs started from (empty when no
   // run used them: the necessity and gap attacks have their own).
@@ -228,14 +230,16 @@ struct GraphVerdict {
 // first check that failed, or "no agreement to V(1)/64 within CAP steps",
 // or empty when the run agreed with every check holding; `counterexample`
 // is the frozen run when it failed. With Arithmetic::kCertified the run is
-// first certified in doubles (verification/certified.h; `in_doubles` when
-// that decided it, `steps` then the certified run's, which may pass the
-// exact run's first agreed step) and else run exactly.
+// first certified in doubles, then in long double (verification/
+// certified.h; `in_doubles` or `in_long_double` when that decided it,
+// `steps` then the certified run's, which may pass the exact run's first
+// agreed step) and else run exactly.
 struct AgreementRun {
   std::string failure;
   int64_t steps = 0;
   std::optional<Scenario> counterexample;
   bool in_doubles = false;
+  bool in_long_double = false;
 };
 AgreementRun RunToAgreement(Scenario scenario, int64_t cap,
                             Arithmetic arithmetic = Arithmetic::kExact);

@@ -148,6 +148,7 @@ class VerifyResult:
     checked: List[str]
     runs: int
     runs_in_doubles: int
+    runs_in_long_double: int
     runs_exact: int
     holds: bool
     violation: Optional[str]

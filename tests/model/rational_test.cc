@@ -248,6 +248,55 @@ TEST(DoubleConversionTest, DyadicValuesAreExact) {
   EXPECT_EQ(FromDouble(std::numeric_limits<double>::denorm_min()), Rational(BigInt(1), two1074));
 }
 
+// ------------------------------------------- FromLongDouble / ToLongDouble
+
+TEST(LongDoubleConversionTest, DyadicValuesAreExactBeyondADouble) {
+  EXPECT_EQ(FromLongDouble(0.5L), Q(1, 2));
+  EXPECT_EQ(FromLongDouble(-0.375L), Q(-3, 8));
+  EXPECT_EQ(FromLongDouble(0.0L), Q(0));
+  // 1 + 2^-63 has a 64-bit mantissa: a long double (x87) holds it, a
+  // double does not.
+  BigInt two63 = 1;
+  two63 <<= 63;
+  const Rational fine = 1 + Rational(BigInt(1), two63);
+  if (std::numeric_limits<long double>::digits >= 64) {
+    EXPECT_EQ(FromLongDouble(1.0L + std::ldexp(1.0L, -63)), fine);
+    EXPECT_EQ(ToLongDouble(fine), 1.0L + std::ldexp(1.0L, -63));
+  }
+  EXPECT_THROW(FromLongDouble(std::numeric_limits<long double>::infinity()), std::invalid_argument);
+}
+
+TEST(LongDoubleConversionTest, RoundTrip) {
+  for (long double d :
+       {0.5L, -0.375L, 3.0L, 0.0L, 1e300L, -1e-300L, 0.1L, 1.0L / 3.0L,
+        std::numeric_limits<long double>::max(), std::numeric_limits<long double>::min()}) {
+    EXPECT_EQ(ToLongDouble(FromLongDouble(d)), d) << static_cast<double>(d);
+  }
+}
+
+// Truncated toward zero: within one unit in the last place, at or below
+// the value in magnitude, and finer than the nearest double.
+TEST(LongDoubleConversionTest, ToLongDoubleIsWithinOneUnitInTheLastPlace) {
+  constexpr int kDigits = std::numeric_limits<long double>::digits;
+  for (const Rational& q : {Q(1, 3), Q(-2, 3), Q(10, 7), Q(367, 100), Q(1, 1000000007),
+                            Rational(ParseRational("123456789.123456789"))}) {
+    const long double d = ToLongDouble(q);
+    const Rational got = FromLongDouble(d);
+    int e = 0;
+    std::frexp(d, &e);
+    const Rational ulp = FromLongDouble(std::ldexp(1.0L, e - kDigits));
+    const Rational error = q > got ? Rational(q - got) : Rational(got - q);
+    EXPECT_LT(error, ulp) << FormatExact(q);
+    EXPECT_LE(got < 0 ? Rational(-got) : got, q < 0 ? Rational(-q) : q) << FormatExact(q);
+    if (kDigits > 53) {
+      const Rational nearest_double = FromDouble(ToDouble(q));
+      const Rational double_error =
+          q > nearest_double ? Rational(q - nearest_double) : Rational(nearest_double - q);
+      EXPECT_LT(error, double_error) << FormatExact(q);
+    }
+  }
+}
+
 TEST(DoubleConversionTest, RoundTrip) {
   for (double d : {0.5, -0.375, 3.0, 0.0, 1e300, -1e-300, 0.1, 1.0 / 3.0,
                    std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min()}) {

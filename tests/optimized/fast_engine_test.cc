@@ -2,7 +2,8 @@
 // within its forward error bound on the paper's examples, large
 // neighbourhoods and a scenario above the parallel threshold, results
 // independent of the thread count, huge malicious values, and the bound's
-// refusal of a violated alpha T. Its hand-computed steps and trimming
+// refusal of a violated alpha T; and the naive engine in long double within
+// its own, finer bound. Its hand-computed steps and trimming
 // decisions, and the values a double cannot hold, run with the other
 // engines' in tests/engines/engine_test.cc.
 #include "optimized/fast_engine.h"
@@ -184,6 +185,44 @@ TEST(FastEngineTest, BoundRefusesViolatedAlphaT) {
                          "allow_alpha_T_violation": true, "x0": [0, 1], "v0": [0, 0], "steps": 1})");
   FastEngine e(s);
   EXPECT_THROW(ForwardErrorBound b(e), std::invalid_argument);
+}
+
+// The naive engine in long double against the exact engine on the paper's
+// examples (T = 0.3 and alpha = 3.67, not dyadic; the asynchronous one with
+// tau = 11): at every step the exact trimming decisions and every normal
+// position within its bound, a bound below 2^-10 of the fast engine's,
+// and which the fast engine's actual error exceeds somewhere, so the long
+// double run is finer than any double run (a conversion through double
+// would fail this).
+TEST(LongDoubleEngineTest, StaysWithinItsBoundWhichTheDoubleErrorExceeds) {
+  auto abs = [](const Rational& r) { return r < 0 ? Rational(-r) : r; };
+  for (const char* name : {"paper-sync-dpmsr", "paper-async-dpmsr"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = Example(name);
+    ExactEngine exact(s);
+    LongDoubleEngine fine(s);
+    FastEngine fast(s);
+    BasicForwardErrorBound<LongDoubleEngine> fine_bound(fine);
+    ForwardErrorBound fast_bound(fast);
+    bool finer = false;
+    for (int64_t k = 0; k < s.steps; ++k) {
+      exact.Step();
+      fine_bound.Step(fine);
+      fast_bound.Step(fast);
+      ASSERT_LT(fine_bound.position_hat_error(), fast_bound.position_hat_error() / 1024)
+          << "k " << k + 1;
+      const Rational bound = FromDouble(fine_bound.position_hat_error());
+      for (int i = 0; i < s.num_agents(); ++i) {
+        if (s.IsMalicious(i)) continue;
+        ASSERT_EQ(fine.ignored(i), exact.ignored(i)) << "agent " << i + 1 << " k " << k + 1;
+        const Rational x = exact.position_hat(i, exact.k());
+        ASSERT_LE(abs(FromLongDouble(fine.position_hat(i, fine.k())) - x), bound)
+            << "agent " << i + 1 << " k " << k + 1;
+        finer = finer || abs(FromDouble(fast.position_hat(i, fast.k())) - x) > bound;
+      }
+    }
+    EXPECT_TRUE(finer);
+  }
 }
 
 }  // namespace

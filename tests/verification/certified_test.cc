@@ -182,8 +182,13 @@ TEST(CertifiedRunTest, ANearTieInTheTrimmingGoesToTheExactPath) {
   const CertifiedRun tie = RunCertified(near, 3000);
   EXPECT_FALSE(tie.decided);
   EXPECT_NE(tie.undecided.find("near tie"), std::string::npos) << tie.undecided;
+  // An exact tie stays one in long double too.
+  const CertifiedRun finer = RunCertified(near, 3000, Precision::kLongDouble);
+  EXPECT_FALSE(finer.decided);
+  EXPECT_NE(finer.undecided.find("near tie"), std::string::npos) << finer.undecided;
   const AgreementRun run = RunToAgreement(near, 3000, Arithmetic::kCertified);
   EXPECT_FALSE(run.in_doubles);
+  EXPECT_FALSE(run.in_long_double);
   EXPECT_EQ(run.failure, "");
   EXPECT_EQ(run.steps, RunToAgreement(near, 3000).steps);
 
@@ -272,6 +277,38 @@ TEST(CertifiedRunTest, AnAgentWhoseVelocityUnderflowsIsDecidedInDoubles) {
   EXPECT_EQ(certified.steps, exact.steps);
 }
 
+// Two agents of this run converge on each other late (their difference is
+// below the double bound by k = 293, where agent 4 must tell which of them
+// is above it): the double run is undecided there, a near tie; in long
+// double, whose bound is 2^11 times smaller, every decision and check is
+// proven, and the run is certified as the exact path finds it (the same
+// attack: a constant one).
+TEST(CertifiedRunTest, WhatDoublesLeaveOpenLongDoubleDecides) {
+  Scenario s =
+      AttackScenario(ParseDigraph6("&EMIbrl{", "test"), 1, MaliciousModel::kFTotal, 3000, 1);
+  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
+  s.x0 = uniform.x0;
+  s.v0 = uniform.v0;
+  const std::vector<NamedAdversary> adversaries = Adversaries();
+  const auto constant =
+      std::find_if(adversaries.begin(), adversaries.end(),
+                   [](const NamedAdversary& a) { return a.name == "constant 0"; });
+  ASSERT_NE(constant, adversaries.end());
+  SetMalicious(s, {5}, constant->strategy);
+  const CertifiedRun coarse = RunCertified(s, 3000);
+  EXPECT_FALSE(coarse.decided);
+  EXPECT_TRUE(coarse.close);
+  EXPECT_NE(coarse.undecided.find("near tie"), std::string::npos) << coarse.undecided;
+  const CertifiedRun fine = RunCertified(s, 3000, Precision::kLongDouble);
+  EXPECT_TRUE(fine.decided) << fine.undecided;
+  const AgreementRun exact = RunToAgreement(s, 3000);
+  EXPECT_EQ(exact.failure, "");
+  EXPECT_EQ(fine.steps, exact.steps);
+  const AgreementRun certified = RunToAgreement(s, 3000, Arithmetic::kCertified);
+  EXPECT_TRUE(certified.in_long_double);
+  EXPECT_FALSE(certified.in_doubles);
+}
+
 // A tie rule between samples of one class, whatever their doubles: the
 // first in list order is dropped, as between equal exact values.
 TEST(CertainIgnoredTest, SamplesOfOneClassAreTies) {
@@ -295,9 +332,10 @@ TEST(CertifiedRunTest, VerifyCountsTheRunsOfBothArithmeticsWithTheSameVerdicts) 
     EXPECT_EQ(c.holds, e.holds);
     EXPECT_EQ(c.violation, e.violation);
     EXPECT_EQ(c.checks, e.checks);
-    EXPECT_EQ(c.runs_in_doubles + c.runs_exact, c.checks);
+    EXPECT_EQ(c.runs_in_doubles + c.runs_in_long_double + c.runs_exact, c.checks);
     EXPECT_GT(c.runs_in_doubles, 0);
     EXPECT_EQ(e.runs_in_doubles, 0);
+    EXPECT_EQ(e.runs_in_long_double, 0);
     EXPECT_EQ(e.runs_exact, e.checks);
   }
 }
