@@ -126,6 +126,7 @@ void BasicForwardErrorBound<Engine>::Step(Engine& engine) {
 }
 
 template class BasicForwardErrorBound<FastEngine>;
+template class BasicForwardErrorBound<NaiveEngine>;
 template class BasicForwardErrorBound<LongDoubleEngine>;
 
 }  // namespace dpmsr

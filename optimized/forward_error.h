@@ -74,6 +74,7 @@ class BasicForwardErrorBound {
 
 using ForwardErrorBound = BasicForwardErrorBound<FastEngine>;
 extern template class BasicForwardErrorBound<FastEngine>;
+extern template class BasicForwardErrorBound<NaiveEngine>;
 extern template class BasicForwardErrorBound<LongDoubleEngine>;
 
 }  // namespace dpmsr

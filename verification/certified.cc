@@ -7,7 +7,6 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
-#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -80,9 +79,6 @@ template <typename Float>
 double UnitRoundoff() {
   return std::ldexp(1.0, -std::numeric_limits<Float>::digits);
 }
-
-template <typename Float>
-constexpr const char* kFloatName = std::is_same_v<Float, double> ? "double" : "long double";
 
 // The ConsensusWatch checks on the floating trajectory, each proven for
 // every exact state within the bound (see certified.h).
@@ -202,6 +198,7 @@ class Certifier {
         scripted_(Scripted(scenario)),
         fast_(scripted_),
         twin_(scripted_),
+        twin_bound_(twin_),
         bound_(fast_),
         initial_(scripted_),
         adversaries_(MakeAdversaries(s_)),
@@ -413,13 +410,13 @@ class Certifier {
   // extremes), a tie in the engine it reads but, against positions known
   // only within the bound, a near tie no filter decides. Such a move
   // of an adaptive agent is moved off by a margin far above the bound
-  // (8 E + 2^-40 (1 + |x|), about 1e-12), to the side that keeps it at the
-  // same predicted samplings (adversaries/sampling.h), else at as many,
-  // when a side does; the attack then differs from the chosen one by that
-  // margin.
+  // (8 E + 2^-40 (1 + |x|), about 1e-12, E the twin's bound, so that both
+  // precisions move alike), to the side that keeps it at the same
+  // predicted samplings (adversaries/sampling.h), else at as many, when a
+  // side does; the attack then differs from the chosen one by that margin.
   void MoveOffTies(std::vector<Rational>& next) const {
     const std::vector<std::vector<SampleEventOf<double>>> events = PredictSamples(twin_);
-    const double E = bound_.position_hat_error();
+    const double E = twin_bound_.position_hat_error();
     for (size_t m = 0; m < next.size(); ++m) {
       const MaliciousAgent& agent = s_.malicious[m];
       if (!Adaptive(agent.strategy) || events[m].empty()) continue;
@@ -488,23 +485,22 @@ class Certifier {
       }
     }
     if (adaptive_) MoveOffTies(next);
-    std::vector<double> twin_moves(next.size());
     for (size_t m = 0; m < next.size(); ++m) {
       const int agent = s_.malicious[m].agent;
       if (!Adaptive(s_.malicious[m].strategy) && FromDouble(ToDouble(next[m])) != next[m]) {
         unfit_ = true;
         return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
       }
+      // x-hat_m as a double, for the twin and (exactly) the engine.
       const Rational hat = FromDouble(ToDouble(next[m])) - s_.delta[agent];
-      const Float target = ToFloat<Float>(hat);
-      if (FromFloat(target) != hat) {
+      const double target = ToDouble(hat);
+      if (FromDouble(target) != hat) {
         unfit_ = true;
-        return fmt::format("malicious agent {}'s move at k = {} is not a {}", agent + 1, k,
-                           kFloatName<Float>);
+        return fmt::format("malicious agent {}'s move at k = {} is not a double", agent + 1, k);
       }
-      fast_.SetMaliciousTarget(static_cast<int>(m), target);
+      fast_.SetMaliciousTarget(static_cast<int>(m), static_cast<Float>(target));
+      if (adaptive_) twin_.SetMaliciousTarget(static_cast<int>(m), target);
       moves_made_[m].push_back(hat + s_.delta[agent]);
-      twin_moves[m] = ToDouble(moves_made_[m].back());
     }
     const int n = s_.num_agents();
     std::vector<double> error(n);
@@ -516,7 +512,7 @@ class Certifier {
     }
     try {
       bound_.Step(fast_);
-      if (adaptive_) twin_.Step(twin_moves);
+      if (adaptive_) twin_bound_.Step(twin_);
     } catch (const std::overflow_error& e) {
       unfit_ = true;
       return e.what();
@@ -584,9 +580,11 @@ class Certifier {
   // The adaptive adversaries' view: the naive double engine stepped with
   // the same moves (synchronous only, see Certifiable), each of its
   // positions within its own forward error bound of the exact one, as the
-  // fast engine's are. The same in both precisions, so that the long
-  // double run certifies the attack the double run chose.
+  // fast engine's are. The same in both precisions, with its own bound
+  // for MoveOffTies, so that the long double run certifies the attack the
+  // double run chose.
   NaiveEngine twin_;
+  BasicForwardErrorBound<NaiveEngine> twin_bound_;
   BasicForwardErrorBound<Engine> bound_;
   ExactEngine initial_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;
@@ -747,10 +745,12 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
   }
 }
 
-Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps) {
+Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps, Precision precision) {
   if (!Certifiable(scenario)) throw std::invalid_argument("ChosenInDoubles: not handled");
-  Certifier<FastEngine> certifier(scenario);
-  return certifier.Attack(steps);
+  if (precision == Precision::kLongDouble) {
+    return Certifier<LongDoubleEngine>(scenario).Attack(steps);
+  }
+  return Certifier<FastEngine>(scenario).Attack(steps);
 }
 
 }  // namespace dpmsr

@@ -24,8 +24,9 @@
 // roundoff) decides what is too close to call in doubles but not closer
 // than about 2^-11 of that: agents converging on each other, an extreme
 // agent nearly at rest, a move a double's rounding away from a value it is
-// compared with. Its adversaries choose from the same double twin, so it
-// certifies the attack the double run chose.
+// compared with. Its adversaries choose from the same double twin (with
+// the twin's own bound where a move is moved off a tie), so it certifies
+// the attack the double run chose.
 //
 // The adversaries are those of AttackRun (adversaries/attack_run.h),
 // choosing from double positions: the adaptive ones (inside-trim,
@@ -119,9 +120,11 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
 // whatever the checks find: every malicious agent scripted with its moves
 // x_m[1..k] (dyadic), steps = k (fewer than `steps` only if a move was not
 // a double). Its exact rerun measures how strong the attack chosen from
-// double positions is. Requires Certifiable(scenario)
+// double positions is. Both precisions choose the same attack (their
+// adversaries read the same double twin). Requires Certifiable(scenario)
 // (std::invalid_argument otherwise).
-Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps);
+Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps,
+                         Precision precision = Precision::kDouble);
 
 }  // namespace dpmsr
 

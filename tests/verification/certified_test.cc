@@ -309,6 +309,34 @@ TEST(CertifiedRunTest, WhatDoublesLeaveOpenLongDoubleDecides) {
   EXPECT_FALSE(certified.in_doubles);
 }
 
+// The adaptive adversaries of a long double run read the same double twin
+// as those of the double run, so both certify one attack: on the 6-agent
+// digraph `&EIM`b|w`, whose inside-trim and two-faced attacks move onto
+// breakpoints (near ties in both precisions), each adaptive strategy's 300
+// moves are the same in both.
+TEST(CertifiedRunTest, BothPrecisionsCertifyTheSameAdaptiveAttack) {
+  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
+  int adaptive = 0;
+  for (const NamedAdversary& a : Adversaries(2)) {
+    Scenario s =
+        AttackScenario(ParseDigraph6("&EIM`b|w", "test"), 1, MaliciousModel::kFTotal, 300, 1);
+    s.x0 = uniform.x0;
+    s.v0 = uniform.v0;
+    SetMalicious(s, {5}, a.strategy);
+    if (s.malicious[0].strategy == MaliciousAgent::Strategy::kConstant ||
+        s.malicious[0].strategy == MaliciousAgent::Strategy::kRandom) {
+      continue;
+    }
+    SCOPED_TRACE(a.name);
+    ++adaptive;
+    const Scenario coarse = ChosenInDoubles(s, 300);
+    const Scenario fine = ChosenInDoubles(s, 300, Precision::kLongDouble);
+    ASSERT_EQ(coarse.steps, 300);
+    EXPECT_EQ(coarse.malicious[0].positions, fine.malicious[0].positions);
+  }
+  EXPECT_GE(adaptive, 4);
+}
+
 // A tie rule between samples of one class, whatever their doubles: the
 // first in list order is dropped, as between equal exact values.
 TEST(CertainIgnoredTest, SamplesOfOneClassAreTies) {
