@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -91,7 +92,10 @@ class CertifiedWatch {
   // bounds.
   CertifiedWatch(const Engine& engine, const Interval& safe, int window,
                  const std::vector<Bounded<Float>>& row)
-      : lo_(BoundedOf<Float>(safe.lo)), hi_(BoundedOf<Float>(safe.hi)), window_(window) {
+      : safe_(safe),
+        lo_(BoundedOf<Float>(safe.lo)),
+        hi_(BoundedOf<Float>(safe.hi)),
+        window_(window) {
     const Rational factor = SpeedBoundFactor(engine.scenario());
     speed_factor_lo_ = ToDouble(factor) * kRoundDown;
     agreement_factor_hi_ = std::max(ToDouble(factor) * kRoundUp, 1.0);
@@ -99,12 +103,24 @@ class CertifiedWatch {
   }
 
   // After each step, with `row` the normal agents' x-hat[k] and their
-  // bounds, E a bound on every x-hat the window holds and ev on every
-  // normal velocity: empty when every check is proven, else why not.
-  std::string Observe(const Engine& e, std::vector<Bounded<Float>> row, double E, double ev) {
+  // bounds, `known` their exact x-hat[k] where the run knows it (else
+  // null; same order), E a bound on every x-hat the window holds and ev on
+  // every normal velocity: empty when every check is proven, else why not.
+  std::string Observe(const Engine& e, std::vector<Bounded<Float>> row,
+                      const std::vector<const Rational*>& known, double E, double ev) {
     const Scenario& s = e.scenario();
     const int64_t k = e.k();
-    for (const Bounded<Float>& x : row) {
+    for (size_t q = 0; q < row.size(); ++q) {
+      const Bounded<Float>& x = row[q];
+      if (known[q]) {
+        // An agent on an end of S (one that kept no neighbour from an end
+        // with the extreme velocity lands exactly on it) is decided
+        // exactly; the exact path reports one outside.
+        if (*known[q] < safe_.lo || safe_.hi < *known[q]) {
+          return fmt::format("safety undecided at k = {}", k);
+        }
+        continue;
+      }
       if (!CertainlyAtLeast(x.value, x.error, lo_.value, lo_.error) ||
           !CertainlyAtLeast(hi_.value, hi_.error, x.value, x.error)) {
         return fmt::format("safety undecided at k = {}", k);
@@ -165,6 +181,7 @@ class CertifiedWatch {
     return {lo, hi};
   }
 
+  Interval safe_;
   Bounded<Float> lo_, hi_;
   int window_;
   double speed_factor_lo_ = 0, agreement_factor_hi_ = 0;
@@ -203,7 +220,7 @@ class Certifier {
         initial_(scripted_),
         adversaries_(MakeAdversaries(s_)),
         exact_(InitiallyExact()),
-        equal_class_(EqualClasses()),
+        classes_(StartClasses()),
         velocity_error_(s_.num_agents(), bound_.velocity_error()),
         moves_(s_.num_agents()),
         moves_made_(s_.malicious.size()),
@@ -212,6 +229,12 @@ class Certifier {
     for (const MaliciousAgent& m : s_.malicious) adaptive_ = adaptive_ || Adaptive(m.strategy);
     const Rational damping = 1 - s_.alpha * s_.T;
     damping_ = ToDouble(damping < 0 ? Rational(-damping) : damping) * kRoundUp;
+    exact_damping_ = damping;
+    exact_gain_ = s_.T - s_.alpha * s_.T * s_.T / 2;
+    known_.resize(s_.num_agents());
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      if (!s_.IsMalicious(i)) known_[i] = Known{s_.x0[i] - s_.delta[i], s_.v0[i]};
+    }
     rounding_ = (1 + ToDouble(s_.alpha * s_.T) * kRoundUp) * 16 * UnitRoundoff<Float>();
     alternates_ = s_.alpha * s_.T >= 1 && s_.alpha * s_.T < 2;
     window_ = static_cast<size_t>(s_.tau) + 2;
@@ -227,9 +250,9 @@ class Certifier {
         // exact, that of V where every x-hat of the window is.
         const bool exact = AllNormalExact();
         exact_rows_ = exact ? exact_rows_ + 1 : 0;
-        why =
-            watch_.Observe(fast_, Row(), exact_rows_ >= window_ ? 0.0 : bound_.position_hat_error(),
-                           exact ? 0.0 : bound_.velocity_error());
+        why = watch_.Observe(fast_, Row(), KnownRow(),
+                             exact_rows_ >= window_ ? 0.0 : bound_.position_hat_error(),
+                             exact ? 0.0 : bound_.velocity_error());
       }
       out.steps = fast_.k();
       if (!why.empty()) {
@@ -303,48 +326,69 @@ class Certifier {
     }
     return out;
   }
-  // Per agent, its class of agents whose exact x-hat and v are equal at
-  // every step, or -1 when it is alone in it. In a synchronous run with
-  // the kept or degree weights an agent's update is a function of its own
-  // state and the multiset of values it receives (the tie rule picks which
-  // of equal values is dropped, not what is kept); so the coarsest
-  // refinement of "equal x-hat[0] and v[0]" in which the agents of a class
-  // have as many in-neighbours in each class (colour refinement), each
-  // malicious agent alone (it sends one value to all), holds by induction.
-  std::vector<int> EqualClasses() const {
+  // Per agent at k = 0, its class of the normal agents whose exact x-hat[0]
+  // and v[0] are equal, or -1 when it is alone in it; all -1 unless the run
+  // is synchronous with the kept or degree weights, where an agent's update
+  // is a function of its own state and the multiset of values it keeps (the
+  // tie rule picks which of equal values is dropped, not what is kept), so
+  // that RefineClasses keeps them a step at a time.
+  std::vector<int> StartClasses() const {
     const int n = s_.num_agents();
     std::vector<int> out(n, -1);
     if (s_.tau > 0 || s_.IsAsynchronous() || s_.weights == WeightPolicy::kExplicit) return out;
-    std::vector<std::pair<Rational, Rational>> start;
-    for (int i = 0; i < n; ++i) start.emplace_back(s_.x0[i] - s_.delta[i], s_.v0[i]);
-    std::vector<int> cls(n);
+    std::vector<int> size(n, 0);
     for (int i = 0; i < n; ++i) {
-      cls[i] = i;
-      for (int j = 0; j < i && !s_.IsMalicious(i); ++j) {
-        if (!s_.IsMalicious(j) && start[j] == start[i]) {
-          cls[i] = cls[j];
+      if (s_.IsMalicious(i)) continue;
+      out[i] = i;
+      for (int j = 0; j < i; ++j) {
+        if (!s_.IsMalicious(j) && s_.x0[j] - s_.delta[j] == s_.x0[i] - s_.delta[i] &&
+            s_.v0[j] == s_.v0[i]) {
+          out[i] = out[j];
           break;
         }
       }
+      ++size[out[i]];
     }
-    for (int classes = 0;;) {
-      std::map<std::vector<int>, int> ids;
-      std::vector<int> next(n);
-      for (int i = 0; i < n; ++i) {
-        std::vector<int> signature = {cls[i]};
-        for (int j : s_.graph.in_neighbours(i)) signature.push_back(cls[j]);
-        std::sort(signature.begin() + 1, signature.end());
-        next[i] = ids.emplace(std::move(signature), static_cast<int>(ids.size())).first->second;
-      }
-      cls = std::move(next);
-      if (static_cast<int>(ids.size()) == classes) break;
-      classes = static_cast<int>(ids.size());
+    for (int i = 0; i < n; ++i) {
+      if (out[i] >= 0 && size[out[i]] < 2) out[i] = -1;
     }
-    std::vector<int> size(n, 0);
-    for (int c : cls) ++size[c];
-    for (int i = 0; i < n; ++i) out[i] = size[cls[i]] > 1 ? cls[i] : -1;
     return out;
   }
+
+  // What a kept sample is known to equal exactly, for RefineClasses: its
+  // exact value (bound 0: a malicious move, an exact input), else its
+  // sender's class at k, else its sender.
+  std::pair<int, double> KeptKey(const BasicBoundedSample<Float>& sample) const {
+    const int n = s_.num_agents();
+    if (sample.error == 0) return {2 * n, static_cast<double>(sample.value)};
+    if (sample.equal_class >= 0) return {sample.equal_class, 0.0};
+    return {n + sample.agent, 0.0};
+  }
+
+  // The classes at k + 1 from those at k (classes_) and each normal agent's
+  // kept samples at k as KeptKey values, sorted (and its in-degree under the
+  // degree weights): agents of one class whose kept values are exactly the
+  // same multiset have the same u, so the same x-hat and v at k + 1; the
+  // others leave it. (This keeps every class that colour refinement of the
+  // graph proves, and classes of agents whose neighbourhoods differ while
+  // they keep the same values, as two agents of one cluster that keep the
+  // same neighbours' values.)
+  void RefineClasses(const std::vector<std::vector<std::pair<int, double>>>& kept) {
+    const int n = s_.num_agents();
+    if (std::all_of(classes_.begin(), classes_.end(), [](int c) { return c < 0; })) return;
+    std::map<std::pair<int, std::vector<std::pair<int, double>>>, int> ids;
+    std::vector<int> next(n, -1), size(n, 0);
+    for (int i = 0; i < n; ++i) {
+      if (classes_[i] < 0) continue;
+      next[i] = ids.emplace(std::pair(classes_[i], kept[i]), i).first->second;
+      ++size[next[i]];
+    }
+    for (int i = 0; i < n; ++i) {
+      if (next[i] >= 0 && size[next[i]] < 2) next[i] = -1;
+    }
+    classes_ = std::move(next);
+  }
+
   double ErrorOf(int i) const { return exact_[i] ? 0.0 : bound_.position_hat_error(); }
   bool AllNormalExact() const {
     for (int i = 0; i < s_.num_agents(); ++i) {
@@ -352,6 +396,33 @@ class Certifier {
     }
     return true;
   }
+  // The exact x-hat[k] of the normal agents where known_ holds it, else
+  // null, in the order of Row().
+  std::vector<const Rational*> KnownRow() const {
+    std::vector<const Rational*> out;
+    for (int i = 0; i < s_.num_agents(); ++i) {
+      if (!s_.IsMalicious(i)) out.push_back(known_[i] ? &known_[i]->x : nullptr);
+    }
+    return out;
+  }
+
+  // Keeps agent i's exact state across a step in which it was decoupled
+  // (u = -alpha v in the exact engine: it kept no neighbour, or only exact
+  // values level with its exact position), where eqn: SecondOrderDynamicsDicrete
+  // gives exactly x' = x + (T - alpha T^2/2) v and v' = (1 - alpha T) v;
+  // forgets it at the first step it was not, or when its numbers grow past
+  // kKnownBits (each step adds a few bits).
+  void FollowKnown(int i, bool decoupled) {
+    if (!known_[i]) return;
+    Known& state = *known_[i];
+    if (!decoupled || BitLength(state.x) + BitLength(state.v) > kKnownBits) {
+      known_[i].reset();
+      return;
+    }
+    state.x += exact_gain_ * state.v;
+    state.v *= exact_damping_;
+  }
+
   // The normal agents' x-hat[k] with their bounds, ascending agent order.
   std::vector<Bounded<Float>> Row() const {
     std::vector<Bounded<Float>> out;
@@ -523,6 +594,7 @@ class Certifier {
     // equal to its own exact position, so that its neighbour term is exactly
     // 0 in both engines.
     std::vector<char> level(n, 0);
+    std::vector<std::vector<std::pair<int, double>>> kept_keys(n);
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i) || !fast_.updated_last_step(i)) continue;
       samples.clear();
@@ -530,10 +602,10 @@ class Certifier {
         const int64_t t = k - DelayOf(s_, j, i, k);
         // A malicious value read from k >= 1 on is a move, an exact double.
         const double e = s_.IsMalicious(j) && (t >= 1 || exact_[j]) ? 0.0 : error[j];
-        samples.push_back({j, fast_.position_hat(j, t), e, equal_class_[j]});
+        samples.push_back({j, fast_.position_hat(j, t), e, t == k ? classes_[j] : -1});
       }
       const std::optional<std::vector<int>> ignored =
-          CertainIgnoredOf(own[i], error[i], samples, trim, equal_class_[i]);
+          CertainIgnoredOf(own[i], error[i], samples, trim, classes_[i]);
       if (!ignored) return fmt::format("agent {}'s trimming at k = {} is a near tie", i + 1, k);
       if (*ignored != fast_.ignored(i)) {
         return fmt::format("agent {}'s trimming at k = {} is not the exact one", i + 1, k);
@@ -542,8 +614,12 @@ class Certifier {
       for (const BasicBoundedSample<Float>& sample : samples) {
         const bool kept = !std::binary_search(ignored->begin(), ignored->end(), sample.agent);
         if (kept && (sample.error != 0 || sample.value != own[i])) level[i] = 0;
+        if (kept) kept_keys[i].push_back(KeptKey(sample));
       }
+      if (s_.weights == WeightPolicy::kDegree) kept_keys[i].push_back({-1, s_.graph.in_degree(i)});
+      std::sort(kept_keys[i].begin(), kept_keys[i].end());
     }
+    RefineClasses(kept_keys);
     // An agent that kept no neighbour, or only exact values equal to its
     // own exact position, moved by u = -alpha v in both engines: exactly x' - x = (T - alpha T^2/2)
     // v and v' = (1 - alpha T) v, so the sign of its exact step is that of v (T - alpha T^2/2 > 0
@@ -557,6 +633,9 @@ class Certifier {
       const bool unmoved = exact_[i] && speed[i] == 0 && fast_.velocity(i) == 0 &&
                            fast_.position_hat(i, k + 1) == own[i];
       const bool decoupled = fast_.used(i).empty() || (unmoved && level[i]);
+      // Kept nothing, or only exact values level with its exact position:
+      // the neighbour term is exactly 0, u = -alpha v, whatever v.
+      FollowKnown(i, fast_.used(i).empty() || level[i]);
       exact_[i] = unmoved && decoupled;
       const double ev = velocity_error_[i];
       moves_[i].push_back({speed[i], ev, decoupled, static_cast<bool>(exact_[i])});
@@ -589,7 +668,7 @@ class Certifier {
   ExactEngine initial_;
   std::vector<std::unique_ptr<Adversary>> adversaries_;
   std::vector<char> exact_;
-  std::vector<int> equal_class_;
+  std::vector<int> classes_;  // per agent at k (StartClasses, RefineClasses)
   // Per normal agent at k: a bound on |v - exact v| (at most the global
   // one), and what is proven about its last step.
   std::vector<double> velocity_error_;
@@ -605,6 +684,14 @@ class Certifier {
   size_t window_ = 0;
   size_t exact_rows_ = 0;              // the last rows of the window with every normal agent exact
   double damping_ = 0, rounding_ = 0;  // |1 - alpha T| and the rounding of v' per |v|, bounds
+  // Per normal agent, its exact x-hat and v while every step since k = 0
+  // was decoupled (FollowKnown); what the safety check reads first.
+  struct Known {
+    Rational x, v;
+  };
+  static constexpr size_t kKnownBits = 4096;
+  std::vector<std::optional<Known>> known_;
+  Rational exact_gain_, exact_damping_;  // T - alpha T^2/2, 1 - alpha T
   bool adaptive_ = false;
   bool alternates_ = false;  // 1 <= alpha T < 2 (see Alternating)
   bool unfit_ = false;       // undecided for a reason no precision removes

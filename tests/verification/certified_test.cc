@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "adversaries/attack_run.h"
@@ -335,6 +336,48 @@ TEST(CertifiedRunTest, BothPrecisionsCertifyTheSameAdaptiveAttack) {
     EXPECT_EQ(coarse.malicious[0].positions, fine.malicious[0].positions);
   }
   EXPECT_GE(adaptive, 4);
+}
+
+// Symmetric initial states against the exact path, with the oblivious
+// adversaries (the same attack in both): two clusters at 0 and 10, and the
+// same with opposite velocities, on two (2,2)-robust 6-agent digraphs,
+// every malicious agent. Agents of one cluster keep the same values while
+// their neighbourhoods differ (ties the classes of the run decide: a class
+// that split and were still called one would give the wrong trimming), and
+// an agent that keeps nothing from the end of the range at the extreme
+// velocity lands exactly on the end of S at k = 1 (decided on its exact
+// state). Every run certified must be the exact path's, to the step, and
+// most are certified.
+TEST(CertifiedRunTest, SymmetricStatesAreDecidedAsTheExactPathDecidesThem) {
+  int runs = 0, certified = 0;
+  for (const char* graph : {"&EFECrl[", "&EMBbrX{"}) {
+    for (const InitialState& state :
+         InitialStates(6, {InitialStateKind::kClusters, InitialStateKind::kVelocities}, 0)) {
+      for (int bad = 0; bad < 6; ++bad) {
+        for (const char* name : {"constant 0", "constant 10"}) {
+          SCOPED_TRACE(fmt::format("{} {} agent {} {}", graph, state.name, bad + 1, name));
+          Scenario s =
+              AttackScenario(ParseDigraph6(graph, "test"), 1, MaliciousModel::kFTotal, 3000, 1);
+          s.x0 = state.x0;
+          s.v0 = state.v0;
+          const std::vector<NamedAdversary> adversaries = Adversaries();
+          const auto a = std::find_if(adversaries.begin(), adversaries.end(),
+                                      [&](const NamedAdversary& x) { return x.name == name; });
+          ASSERT_NE(a, adversaries.end());
+          SetMalicious(s, {bad}, a->strategy);
+          ++runs;
+          const CertifiedRun run = RunCertified(s, 3000);
+          if (!run.decided) continue;
+          ++certified;
+          const AgreementRun exact = RunToAgreement(s, 3000);
+          EXPECT_EQ(exact.failure, "");
+          EXPECT_EQ(run.steps, exact.steps);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(runs, 48);
+  EXPECT_GE(certified, runs / 2);  // not vacuous: 28 of the 48 when written
 }
 
 // A tie rule between samples of one class, whatever their doubles: the
