@@ -179,9 +179,10 @@ std::vector<GraphInput> ReadShard(const VerifyCommandOptions& o, const Shard& sh
   return out;
 }
 
-// How a graph's runs were decided: in doubles, in long double, exactly.
+// How a graph's runs were decided: in doubles, in long double, in 192
+// bits, exactly.
 struct RunCounts {
-  long in_doubles = 0, in_long_double = 0, exact = 0;
+  long in_doubles = 0, in_long_double = 0, in_192_bits = 0, exact = 0;
 };
 
 // The counts of a run, or of the per-graph lines of several.
@@ -190,7 +191,8 @@ struct Summary {
   std::map<std::string, long> classes;
   std::map<std::string, long> gap;  // outcome of the gap search (async)
   long runs = 0;
-  // Of the runs: decided in doubles, in long double, and run exactly;
+  // Of the runs: decided in doubles, in long double, in 192 bits, and run
+  // exactly;
   // absent from lines of outputs that do not count them (then none is
   // printed).
   RunCounts decided;
@@ -219,6 +221,7 @@ struct Summary {
     if (counts) {
       decided.in_doubles += counts->in_doubles;
       decided.in_long_double += counts->in_long_double;
+      decided.in_192_bits += counts->in_192_bits;
       decided.exact += counts->exact;
     } else {
       counted = false;
@@ -244,6 +247,7 @@ struct Summary {
       if (counted) {
         j["runs_in_doubles"] = decided.in_doubles;
         j["runs_in_long_double"] = decided.in_long_double;
+        j["runs_in_192_bits"] = decided.in_192_bits;
         j["runs_exact"] = decided.exact;
       }
       j["violations"] = violations;
@@ -272,9 +276,11 @@ struct Summary {
       gaps += fmt::format("{}{}: {}", gaps.empty() ? "; gap: " : ", ", name, count);
     }
     const std::string split =
-        counted ? fmt::format(" ({} decided in doubles, {} in long double, {} exact)",
-                              decided.in_doubles, decided.in_long_double, decided.exact)
-                : "";
+        counted
+            ? fmt::format(" ({} decided in doubles, {} in long double, {} in 192 bits, {} exact)",
+                          decided.in_doubles, decided.in_long_double, decided.in_192_bits,
+                          decided.exact)
+            : "";
     std::string tried;
     if (tried_graphs > 0) {
       tried = fmt::format("; tried {} initial states on {} graphs", tried_states, tried_graphs);
@@ -377,20 +383,26 @@ std::optional<HeldGraph> ReadLine(std::string_view raw, const std::string& where
     }
     seconds = s.get<double>();
   }
-  // (runs_in_long_double is absent from the lines of older outputs: 0.)
+  // (runs_in_long_double and runs_in_192_bits are absent from the lines of
+  // older outputs: 0.)
   std::optional<RunCounts> counts;
   if (j.contains("runs_in_doubles") || j.contains("runs_exact")) {
+    auto optional = [&](const char* key) {
+      return j.contains(key) ? LineInteger(j, where, key, 0) : int64_t{0};
+    };
     const int64_t in_doubles = LineInteger(j, where, "runs_in_doubles", 0);
-    const int64_t in_long_double =
-        j.contains("runs_in_long_double") ? LineInteger(j, where, "runs_in_long_double", 0) : 0;
+    const int64_t in_long_double = optional("runs_in_long_double");
+    const int64_t in_192_bits = optional("runs_in_192_bits");
     const int64_t exact = LineInteger(j, where, "runs_exact", 0);
     if (in_doubles > runs || in_long_double > runs - in_doubles ||
-        exact != runs - in_doubles - in_long_double) {
-      throw InputError(where, fmt::format("runs_in_doubles + runs_in_long_double + runs_exact: "
-                                          "expected runs = {}, got {} + {} + {}",
-                                          runs, in_doubles, in_long_double, exact));
+        in_192_bits > runs - in_doubles - in_long_double ||
+        exact != runs - in_doubles - in_long_double - in_192_bits) {
+      throw InputError(where,
+                       fmt::format("runs_in_doubles + runs_in_long_double + runs_in_192_bits + "
+                                   "runs_exact: expected runs = {}, got {} + {} + {} + {}",
+                                   runs, in_doubles, in_long_double, in_192_bits, exact));
     }
-    counts = RunCounts{in_doubles, in_long_double, exact};
+    counts = RunCounts{in_doubles, in_long_double, in_192_bits, exact};
   }
   summary.Add(graph_class, gap, runs, holds.get<bool>(), seconds, counts);
   if (j.contains("tried")) {
@@ -544,6 +556,7 @@ struct GraphWork {
     result["seconds"] = seconds;
     result["runs_in_doubles"] = v.runs_in_doubles;
     result["runs_in_long_double"] = v.runs_in_long_double;
+    result["runs_in_192_bits"] = v.runs_in_192_bits;
     result["runs_exact"] = v.runs_exact;
     const bool tried = !v.initial_states.empty();
     if (tried) result["tried_states"] = v.initial_states.size();
@@ -575,6 +588,7 @@ struct GraphWork {
       j["runs"] = v.checks;
       j["runs_in_doubles"] = v.runs_in_doubles;
       j["runs_in_long_double"] = v.runs_in_long_double;
+      j["runs_in_192_bits"] = v.runs_in_192_bits;
       j["runs_exact"] = v.runs_exact;
       j["holds"] = v.holds;
       j["violation"] =
@@ -684,7 +698,7 @@ void RunVerifyCommand(const VerifyCommandOptions& o) {
         result["runs"].get<long>(), result["holds"].get<bool>(),
         o.omit_times ? std::nullopt : std::optional<double>(result["seconds"].get<double>()),
         RunCounts{result["runs_in_doubles"].get<long>(), result["runs_in_long_double"].get<long>(),
-                  result["runs_exact"].get<long>()});
+                  result["runs_in_192_bits"].get<long>(), result["runs_exact"].get<long>()});
     if (result.contains("tried_states")) {
       summary.AddTried(result["tried_states"].get<long>(), o.look_ahead,
                        async ? std::optional<int64_t>(o.tau_max) : std::nullopt);

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/gmp.hpp>
 
 namespace dpmsr {
@@ -57,12 +58,23 @@ long double ToLongDouble(const Rational& value);
 // The exact value of a finite long double.
 Rational FromLongDouble(long double value);
 
-// The conversions for a floating type Float (double or long double), for
-// code written once over both.
+// A binary floating type with a 192-bit mantissa and the exponent range
+// of the x87 long double, every operation correctly rounded (Boost's
+// cpp_bin_float): for the certified runs' finest tier.
+using WideFloat = boost::multiprecision::number<
+    boost::multiprecision::cpp_bin_float<192, boost::multiprecision::digit_base_2, void, int,
+                                         -16382, 16383>,
+    boost::multiprecision::et_off>;
+
+// The conversions for a floating type Float (double, long double or
+// WideFloat), for code written once over them: ToFloat within one unit in
+// the last place (WideFloat: rounded to nearest), FromFloat exact.
 template <typename Float>
 Float ToFloat(const Rational& value) {
   if constexpr (std::is_same_v<Float, long double>) {
     return ToLongDouble(value);
+  } else if constexpr (std::is_same_v<Float, WideFloat>) {
+    return WideFloat(value);
   } else {
     static_assert(std::is_same_v<Float, double>);
     return ToDouble(value);
@@ -70,6 +82,7 @@ Float ToFloat(const Rational& value) {
 }
 inline Rational FromFloat(double value) { return FromDouble(value); }
 inline Rational FromFloat(long double value) { return FromLongDouble(value); }
+inline Rational FromFloat(const WideFloat& value) { return Rational(value); }
 
 // Bits of the numerator plus bits of the denominator of the reduced value.
 size_t BitLength(const Rational& value);

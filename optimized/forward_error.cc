@@ -104,8 +104,9 @@ void BasicForwardErrorBound<Engine>::Step(Engine& engine) {
   const double T = ToDouble(s.T) * kSlack, alpha = ToDouble(s.alpha) * kSlack;
   const double h = T * T / 2 * kSlack;
   for (int i = 0; i < n; ++i) {
-    abs_x_[i] = static_cast<double>(std::fabs(engine.position_hat(i, engine.k())));
-    abs_v_[i] = static_cast<double>(std::fabs(engine.velocity(i)));
+    using std::fabs;  // and Boost's for WideFloat
+    abs_x_[i] = static_cast<double>(fabs(engine.position_hat(i, engine.k())));
+    abs_v_[i] = static_cast<double>(fabs(engine.velocity(i)));
   }
   engine.Step();
   double next = error_;
@@ -114,7 +115,8 @@ void BasicForwardErrorBound<Engine>::Step(Engine& engine) {
     double read = error_, weighted = 0, weight = 0;
     for (const auto& sample : engine.used(i)) {
       read = std::max(read, malicious_error_[sample.neighbour]);
-      weighted += static_cast<double>(sample.weight) * static_cast<double>(std::fabs(sample.value));
+      using std::fabs;
+      weighted += static_cast<double>(sample.weight) * static_cast<double>(fabs(sample.value));
       weight += static_cast<double>(sample.weight);
     }
     const double U = (weighted + weight * abs_x_[i] + alpha * abs_v_[i]) * kSlack;
@@ -128,5 +130,6 @@ void BasicForwardErrorBound<Engine>::Step(Engine& engine) {
 template class BasicForwardErrorBound<FastEngine>;
 template class BasicForwardErrorBound<NaiveEngine>;
 template class BasicForwardErrorBound<LongDoubleEngine>;
+template class BasicForwardErrorBound<WideEngine>;
 
 }  // namespace dpmsr

@@ -40,7 +40,7 @@
 
 namespace dpmsr {
 
-// Engine: FastEngine, NaiveEngine or LongDoubleEngine.
+// Engine: FastEngine, NaiveEngine, LongDoubleEngine or WideEngine.
 template <typename Engine>
 class BasicForwardErrorBound {
  public:
@@ -76,6 +76,7 @@ using ForwardErrorBound = BasicForwardErrorBound<FastEngine>;
 extern template class BasicForwardErrorBound<FastEngine>;
 extern template class BasicForwardErrorBound<NaiveEngine>;
 extern template class BasicForwardErrorBound<LongDoubleEngine>;
+extern template class BasicForwardErrorBound<WideEngine>;
 
 }  // namespace dpmsr
 

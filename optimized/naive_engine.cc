@@ -15,12 +15,21 @@ namespace dpmsr {
 namespace {
 
 template <typename Float>
-constexpr const char* kFloatName = std::is_same_v<Float, double> ? "a double" : "a long double";
+constexpr const char* kFloatName = std::is_same_v<Float, double>        ? "a double"
+                                   : std::is_same_v<Float, long double> ? "a long double"
+                                                                        : "a 192-bit float";
+
+// std::isfinite, and Boost's for WideFloat (found by argument lookup).
+template <typename Float>
+bool IsFinite(const Float& x) {
+  using std::isfinite;
+  return isfinite(x);
+}
 
 template <typename Float>
 Float Convert(const Rational& value, const std::string& field) {
   const Float out = ToFloat<Float>(value);
-  if (!std::isfinite(out)) {
+  if (!IsFinite(out)) {
     throw InputError(field, fmt::format("{} is beyond the range of {}; the naive engine "
                                         "cannot represent it (use --engine exact)",
                                         FormatSignificant(value, 6), kFloatName<Float>));
@@ -32,7 +41,7 @@ Float Convert(const Rational& value, const std::string& field) {
 template <typename Float>
 Float Hat(const Rational& x, Float delta, const std::string& field) {
   const Float out = Convert<Float>(x, field) - delta;
-  if (!std::isfinite(out)) {
+  if (!IsFinite(out)) {
     throw InputError(field, fmt::format("position minus delta overflows {} (use --engine exact)",
                                         kFloatName<Float>));
   }
@@ -216,7 +225,7 @@ void BasicNaiveEngine<Float>::Step() {
       x_next[i] = x[i] + T * velocity_[i] + h * u;
       v_next[i] = velocity_[i] + T * u;
     }
-    if (!std::isfinite(x_next[i]) || !std::isfinite(v_next[i])) {
+    if (!IsFinite(x_next[i]) || !IsFinite(v_next[i])) {
       throw std::overflow_error(fmt::format(
           "naive engine: the state of agent {} at k = {} is not finite (use --engine exact)", i + 1,
           k_ + 1));
@@ -231,5 +240,6 @@ void BasicNaiveEngine<Float>::Step() {
 
 template class BasicNaiveEngine<double>;
 template class BasicNaiveEngine<long double>;
+template class BasicNaiveEngine<WideFloat>;
 
 }  // namespace dpmsr

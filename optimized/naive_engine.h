@@ -1,12 +1,13 @@
 // The naive floating-point engine: DP-MSR and the conventional law on IEEE
-// double (NaiveEngine) or on long double (LongDoubleEngine: the x87 80-bit
-// format on x86-64, a 64-bit mantissa, so 2^11 times finer than double),
+// double (NaiveEngine), on long double (LongDoubleEngine: the x87 80-bit
+// format on x86-64, a 64-bit mantissa, so 2^11 times finer than double) or
+// on a 192-bit binary float (WideEngine, model/rational.h's WideFloat),
 // written plainly so that it is obviously right. It is the baseline the fast
 // engine's speed is measured against (bench/optimized/fast_engine_bench.cc)
 // and the third engine of the differential check (crosscheck/), an
 // implementation of the same model that shares no code with the fast
 // engine (optimized/fast_engine.h and its sources, optimized/trimming_kernel.h).
-// In long double it is the certified runs' finer tier
+// In long double and WideFloat it is the certified runs' finer tiers
 // (verification/certified.h), with the forward error bound of
 // optimized/forward_error.h at the unit roundoff of that type.
 //
@@ -128,10 +129,13 @@ class BasicNaiveEngine {
 
 using NaiveEngine = BasicNaiveEngine<double>;
 using LongDoubleEngine = BasicNaiveEngine<long double>;
+using WideEngine = BasicNaiveEngine<WideFloat>;
 extern template class BasicNaiveEngine<double>;
 extern template class BasicNaiveEngine<long double>;
+extern template class BasicNaiveEngine<WideFloat>;
 static_assert(DpMsrEngine<NaiveEngine>);
 static_assert(DpMsrEngine<LongDoubleEngine>);
+static_assert(DpMsrEngine<WideEngine>);
 
 }  // namespace dpmsr
 

@@ -496,6 +496,7 @@ py::dict VerifyGraph(int n, const std::vector<std::pair<int, int>>& edges,
   d["runs"] = v.checks;
   d["runs_in_doubles"] = v.runs_in_doubles;
   d["runs_in_long_double"] = v.runs_in_long_double;
+  d["runs_in_192_bits"] = v.runs_in_192_bits;
   d["runs_exact"] = v.runs_exact;
   d["holds"] = v.holds;
   d["violation"] = v.holds ? py::object(py::none()) : py::str(v.violation);

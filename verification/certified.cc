@@ -75,6 +75,13 @@ Bounded<Float> BoundedOf(const Rational& r) {
   return {d, ToDouble(e < 0 ? Rational(-e) : e) * kRoundUp + 0x1p-1074, {}};
 }
 
+// |x|: std::fabs, and Boost's for WideFloat (found by argument lookup).
+template <typename Float>
+Float Abs(const Float& x) {
+  using std::fabs;
+  return fabs(x);
+}
+
 // The unit roundoff 2^-p of Float (p = 53 for double).
 template <typename Float>
 double UnitRoundoff() {
@@ -157,7 +164,7 @@ class CertifiedWatch {
     const Float v_hi = ((hi - lo) * kRoundUp + 2 * E * kRoundUp) * kRoundUp;
     Float speed = 0;
     for (int i = 0; i < s.num_agents(); ++i) {
-      if (!s.IsMalicious(i)) speed = std::max(speed, std::fabs(e.velocity(i)));
+      if (!s.IsMalicious(i)) speed = std::max(speed, Abs(e.velocity(i)));
     }
     const Float speed_hi = speed == 0 && ev == 0 ? 0 : (speed + ev) * kRoundUp;
     if (speed_hi != 0 && !(speed_hi < speed_factor_lo_ * std::max(v_lo, Float{0}) * kRoundDown)) {
@@ -358,11 +365,11 @@ class Certifier {
   // What a kept sample is known to equal exactly, for RefineClasses: its
   // exact value (bound 0: a malicious move, an exact input), else its
   // sender's class at k, else its sender.
-  std::pair<int, double> KeptKey(const BasicBoundedSample<Float>& sample) const {
+  std::pair<int, Float> KeptKey(const BasicBoundedSample<Float>& sample) const {
     const int n = s_.num_agents();
-    if (sample.error == 0) return {2 * n, static_cast<double>(sample.value)};
-    if (sample.equal_class >= 0) return {sample.equal_class, 0.0};
-    return {n + sample.agent, 0.0};
+    if (sample.error == 0) return {2 * n, sample.value};
+    if (sample.equal_class >= 0) return {sample.equal_class, Float{0}};
+    return {n + sample.agent, Float{0}};
   }
 
   // The classes at k + 1 from those at k (classes_) and each normal agent's
@@ -373,10 +380,10 @@ class Certifier {
   // graph proves, and classes of agents whose neighbourhoods differ while
   // they keep the same values, as two agents of one cluster that keep the
   // same neighbours' values.)
-  void RefineClasses(const std::vector<std::vector<std::pair<int, double>>>& kept) {
+  void RefineClasses(const std::vector<std::vector<std::pair<int, Float>>>& kept) {
     const int n = s_.num_agents();
     if (std::all_of(classes_.begin(), classes_.end(), [](int c) { return c < 0; })) return;
-    std::map<std::pair<int, std::vector<std::pair<int, double>>>, int> ids;
+    std::map<std::pair<int, std::vector<std::pair<int, Float>>>, int> ids;
     std::vector<int> next(n, -1), size(n, 0);
     for (int i = 0; i < n; ++i) {
       if (classes_[i] < 0) continue;
@@ -449,7 +456,7 @@ class Certifier {
       still = still && move->still;
       sum += move->v;
       error += move->error;
-      magnitude += std::fabs(move->v);
+      magnitude += Abs(move->v);
       // (Read as a double, rounded to nearest, then raised by kRoundUp.)
       const double slack =
           static_cast<double>(error + magnitude * 0x1p-50 * static_cast<double>(out.size() + 1));
@@ -594,7 +601,7 @@ class Certifier {
     // equal to its own exact position, so that its neighbour term is exactly
     // 0 in both engines.
     std::vector<char> level(n, 0);
-    std::vector<std::vector<std::pair<int, double>>> kept_keys(n);
+    std::vector<std::vector<std::pair<int, Float>>> kept_keys(n);
     for (int i = 0; i < n; ++i) {
       if (s_.IsMalicious(i) || !fast_.updated_last_step(i)) continue;
       samples.clear();
@@ -616,7 +623,9 @@ class Certifier {
         if (kept && (sample.error != 0 || sample.value != own[i])) level[i] = 0;
         if (kept) kept_keys[i].push_back(KeptKey(sample));
       }
-      if (s_.weights == WeightPolicy::kDegree) kept_keys[i].push_back({-1, s_.graph.in_degree(i)});
+      if (s_.weights == WeightPolicy::kDegree) {
+        kept_keys[i].push_back({-1, Float{s_.graph.in_degree(i)}});
+      }
       std::sort(kept_keys[i].begin(), kept_keys[i].end());
     }
     RefineClasses(kept_keys);
@@ -645,8 +654,7 @@ class Certifier {
         // (+ 2^-1072: below the normal range each rounding is up to
         // 2^-1075 absolute, not relative.)
         // (Read as a double, rounded to nearest, then raised by kRoundUp.)
-        const double recurrence =
-            static_cast<double>(damping_ * ev + std::fabs(speed[i]) * rounding_);
+        const double recurrence = static_cast<double>(damping_ * ev + Abs(speed[i]) * rounding_);
         velocity_error_[i] = std::min(velocity_error_[i], recurrence * kRoundUp + 0x1p-1072);
       }
     }
@@ -813,7 +821,14 @@ bool Certifiable(const Scenario& s) {
 CertifiedRun RunCertified(const Scenario& scenario, int64_t cap, Precision precision) {
   if (!Certifiable(scenario)) return {.decided = false, .steps = 0, .undecided = "not handled"};
   try {
-    if (precision == Precision::kLongDouble) return Certifier<LongDoubleEngine>(scenario).Run(cap);
+    switch (precision) {
+      case Precision::kLongDouble:
+        return Certifier<LongDoubleEngine>(scenario).Run(cap);
+      case Precision::kWide:
+        return Certifier<WideEngine>(scenario).Run(cap);
+      case Precision::kDouble:
+        break;
+    }
     return Certifier<FastEngine>(scenario).Run(cap);
   } catch (const std::invalid_argument& e) {
     // No forward error bound (eqn:alpha_T violated) or no speed bound.
@@ -834,8 +849,13 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
 
 Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps, Precision precision) {
   if (!Certifiable(scenario)) throw std::invalid_argument("ChosenInDoubles: not handled");
-  if (precision == Precision::kLongDouble) {
-    return Certifier<LongDoubleEngine>(scenario).Attack(steps);
+  switch (precision) {
+    case Precision::kLongDouble:
+      return Certifier<LongDoubleEngine>(scenario).Attack(steps);
+    case Precision::kWide:
+      return Certifier<WideEngine>(scenario).Attack(steps);
+    case Precision::kDouble:
+      break;
   }
   return Certifier<FastEngine>(scenario).Attack(steps);
 }

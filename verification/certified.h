@@ -24,7 +24,11 @@
 // roundoff) decides what is too close to call in doubles but not closer
 // than about 2^-11 of that: agents converging on each other, an extreme
 // agent nearly at rest, a move a double's rounding away from a value it is
-// compared with. Its adversaries choose from the same double twin (with
+// compared with. Precision::kWide (a 192-bit mantissa, 2^139 finer than
+// double; Boost's cpp_bin_float, about 70 ns an operation) decides what
+// long double leaves open a few hundred steps later (agents converging
+// exponentially), at a small part of an exact run's cost when that run is
+// long. Its adversaries choose from the same double twin (with
 // the twin's own bound where a move is moved off a tie), so it certifies
 // the attack the double run chose.
 //
@@ -99,7 +103,8 @@ struct CertifiedRun {
   bool close = false;
 };
 
-enum class Precision { kDouble, kLongDouble };
+// kWide: WideFloat (model/rational.h), a 192-bit mantissa.
+enum class Precision { kDouble, kLongDouble, kWide };
 
 // Runs `scenario` in `precision` until its normal agents provably agree or
 // `cap` steps have passed (see the file comment).

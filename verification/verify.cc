@@ -160,7 +160,8 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
 }
 
 // Runs `s` under the sufficiency checks, certified in doubles, else in long
-// double, when `arithmetic` says so and a filter decides it, else exactly;
+// double, else in 192 bits, when `arithmetic` says so and a filter decides
+// it, else exactly;
 // on a failure records the violation and returns false.
 bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic arithmetic,
                 GraphVerdict& verdict) {
@@ -171,9 +172,16 @@ bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic ari
       ++verdict.runs_in_doubles;
       return true;
     }
-    if (run.close && RunCertified(s, cap, Precision::kLongDouble).decided) {
-      ++verdict.runs_in_long_double;
-      return true;
+    if (run.close) {
+      const CertifiedRun finer = RunCertified(s, cap, Precision::kLongDouble);
+      if (finer.decided) {
+        ++verdict.runs_in_long_double;
+        return true;
+      }
+      if (finer.close && RunCertified(s, cap, Precision::kWide).decided) {
+        ++verdict.runs_in_192_bits;
+        return true;
+      }
     }
   }
   ++verdict.runs_exact;
@@ -302,6 +310,14 @@ AgreementRun RunToAgreement(Scenario scenario, int64_t cap, Arithmetic arithmeti
         result.steps = finer.steps;
         result.in_long_double = true;
         return result;
+      }
+      if (finer.close) {
+        const CertifiedRun finest = RunCertified(scenario, cap, Precision::kWide);
+        if (finest.decided) {
+          result.steps = finest.steps;
+          result.in_192_bits = true;
+          return result;
+        }
       }
     }
   }

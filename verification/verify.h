@@ -213,6 +213,7 @@ struct GraphVerdict {
   // undecided and, with Arithmetic::kExact, every run).
   int runs_in_doubles = 0;
   int runs_in_long_double = 0;
+  int runs_in_192_bits = 0;  // then in WideFloat
   int runs_exact = 0;
   // The names of the initial states the runs started from (empty when no
   // run used them: the necessity and gap attacks have their own).
@@ -230,7 +231,7 @@ struct GraphVerdict {
 // first check that failed, or "no agreement to V(1)/64 within CAP steps",
 // or empty when the run agreed with every check holding; `counterexample`
 // is the frozen run when it failed. With Arithmetic::kCertified the run is
-// first certified in doubles, then in long double (verification/
+// first certified in doubles, then in long double, then in 192 bits (verification/
 // certified.h; `in_doubles` or `in_long_double` when that decided it,
 // `steps` then the certified run's, which may pass the exact run's first
 // agreed step) and else run exactly.
@@ -240,6 +241,7 @@ struct AgreementRun {
   std::optional<Scenario> counterexample;
   bool in_doubles = false;
   bool in_long_double = false;
+  bool in_192_bits = false;
 };
 AgreementRun RunToAgreement(Scenario scenario, int64_t cap,
                             Arithmetic arithmetic = Arithmetic::kExact);

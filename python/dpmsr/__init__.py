@@ -516,7 +516,7 @@ def attack(graph, f: int, strategy: str, *, model: str = "f-total",
 class VerifyResult:
     """One graph's verdict from verify(), as a line of `dpmsr verify
     --json`: its class, what was checked, the runs (decided in doubles,
-    in long double, exact), whether the theorem's claim held and else the violation with
+    in long double, in 192 bits, exact), whether the theorem's claim held and else the violation with
     its frozen counterexample (a Scenario), and the gap search's outcome
     (async)."""
     graph: Any
@@ -527,6 +527,7 @@ class VerifyResult:
     runs: int
     runs_in_doubles: int
     runs_in_long_double: int
+    runs_in_192_bits: int
     runs_exact: int
     holds: bool
     violation: Optional[str]
@@ -576,6 +577,7 @@ def verify(graphs, theorem: str, f: int, *, steps: int = 3000, freeze_steps: int
         yield VerifyResult(
             graph=given, line=line, agents=d["agents"], graph_class=d["class"],
             checked=list(d["checked"]), runs=d["runs"], runs_in_doubles=d["runs_in_doubles"],
-            runs_in_long_double=d["runs_in_long_double"], runs_exact=d["runs_exact"], holds=d["holds"], violation=d["violation"],
+            runs_in_long_double=d["runs_in_long_double"], runs_in_192_bits=d["runs_in_192_bits"],
+            runs_exact=d["runs_exact"], holds=d["holds"], violation=d["violation"],
             counterexample=None if counterexample is None else Scenario(counterexample, g.labels),
             gap=d.get("gap"), seconds=d["seconds"])

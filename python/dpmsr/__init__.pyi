@@ -149,6 +149,7 @@ class VerifyResult:
     runs: int
     runs_in_doubles: int
     runs_in_long_double: int
+    runs_in_192_bits: int
     runs_exact: int
     holds: bool
     violation: Optional[str]

@@ -312,9 +312,10 @@ def test_verify_as_the_cli():
     assert len(got) == len(cli) == len(lines)
     for g, c in zip(got, cli):
         assert (g.graph, g.line, g.graph_class, g.checked, g.runs, g.runs_in_doubles,
-                g.runs_in_long_double, g.runs_exact, g.holds) == (
+                g.runs_in_long_double, g.runs_in_192_bits, g.runs_exact, g.holds) == (
                     c["graph"], c["line"], c["class"], c["checked"], c["runs"],
-                    c["runs_in_doubles"], c["runs_in_long_double"], c["runs_exact"], c["holds"])
+                    c["runs_in_doubles"], c["runs_in_long_double"], c["runs_in_192_bits"],
+                    c["runs_exact"], c["holds"])
     # NetworkX graphs give the same verdicts.
     nets = [nx.from_graph6_bytes(l.encode()) for l in lines[:5]]
     for g, c in zip(dpmsr.verify(nets, "sync", 1), cli):

@@ -235,18 +235,18 @@ if [ "$(cat "$work/out")" != "verified 4 graphs (3-robust: 3, neither: 1), 13 ru
 fi
 
 # The split of the runs by arithmetic: the counts or none, summing to runs
-# (runs_in_long_double may be absent, as in older outputs: 0).
+# (runs_in_long_double and runs_in_192_bits may be absent, as in older outputs: 0).
 split() {  # split IN_DOUBLES_AND_EXACT
   printf '{"graph": "C~", "line": 1, "class": "3-robust", "runs": 3, %s "holds": true, "seconds": 0}\n' "$1"
 }
 split '"runs_in_doubles": 2, "runs_exact": 2,' >"$work/bad.jsonl"
 run verify --summarize "$work/bad.jsonl"
 expect_error "--summarize runs_in_doubles + runs_exact != runs" 2 \
-  "error: $work/bad.jsonl:1: runs_in_doubles + runs_in_long_double + runs_exact: expected runs = 3, got 2 + 0 + 2"
+  "error: $work/bad.jsonl:1: runs_in_doubles + runs_in_long_double + runs_in_192_bits + runs_exact: expected runs = 3, got 2 + 0 + 0 + 2"
 split '"runs_in_doubles": 1, "runs_in_long_double": 1, "runs_exact": 0,' >"$work/bad.jsonl"
 run verify --summarize "$work/bad.jsonl"
 expect_error "--summarize the three counts != runs" 2 \
-  "error: $work/bad.jsonl:1: runs_in_doubles + runs_in_long_double + runs_exact: expected runs = 3, got 1 + 1 + 0"
+  "error: $work/bad.jsonl:1: runs_in_doubles + runs_in_long_double + runs_in_192_bits + runs_exact: expected runs = 3, got 1 + 1 + 0 + 0"
 split '"runs_in_doubles": 2,' >"$work/bad.jsonl"
 run verify --summarize "$work/bad.jsonl"
 expect_error "--summarize runs_exact missing" 2 \
@@ -254,13 +254,13 @@ expect_error "--summarize runs_exact missing" 2 \
 split '"runs_in_doubles": 2, "runs_exact": 1,' >"$work/good.jsonl"
 run verify --summarize "$work/good.jsonl"
 expect_error "--summarize with the split" 0
-if [ "$(cat "$work/out")" != "verified 1 graphs (3-robust: 1), 3 runs (2 decided in doubles, 0 in long double, 1 exact), 0 violations, 0.0 s" ]; then
+if [ "$(cat "$work/out")" != "verified 1 graphs (3-robust: 1), 3 runs (2 decided in doubles, 0 in long double, 0 in 192 bits, 1 exact), 0 violations, 0.0 s" ]; then
   fail "--summarize with the split: $(cat "$work/out")"
 fi
 split '"runs_in_doubles": 1, "runs_in_long_double": 1, "runs_exact": 1,' >"$work/good.jsonl"
 run verify --summarize "$work/good.jsonl"
 expect_error "--summarize with the three counts" 0
-if [ "$(cat "$work/out")" != "verified 1 graphs (3-robust: 1), 3 runs (1 decided in doubles, 1 in long double, 1 exact), 0 violations, 0.0 s" ]; then
+if [ "$(cat "$work/out")" != "verified 1 graphs (3-robust: 1), 3 runs (1 decided in doubles, 1 in long double, 0 in 192 bits, 1 exact), 0 violations, 0.0 s" ]; then
   fail "--summarize with the three counts: $(cat "$work/out")"
 fi
 

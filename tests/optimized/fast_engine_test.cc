@@ -225,5 +225,33 @@ TEST(LongDoubleEngineTest, StaysWithinItsBoundWhichTheDoubleErrorExceeds) {
   }
 }
 
+// The naive engine in 192 bits against the exact engine on the paper's
+// synchronous example: every normal position within its bound at every
+// step, a bound below 2^-100 of the long double engine's.
+TEST(WideEngineTest, StaysWithinItsBoundFarBelowLongDoubles) {
+  auto abs = [](const Rational& r) { return r < 0 ? Rational(-r) : r; };
+  const Scenario s = Example("paper-sync-dpmsr");
+  ExactEngine exact(s);
+  WideEngine wide(s);
+  LongDoubleEngine fine(s);
+  BasicForwardErrorBound<WideEngine> wide_bound(wide);
+  BasicForwardErrorBound<LongDoubleEngine> fine_bound(fine);
+  for (int64_t k = 0; k < s.steps; ++k) {
+    exact.Step();
+    wide_bound.Step(wide);
+    fine_bound.Step(fine);
+    ASSERT_LT(wide_bound.position_hat_error(), std::ldexp(fine_bound.position_hat_error(), -100))
+        << "k " << k + 1;
+    const Rational bound = FromDouble(wide_bound.position_hat_error());
+    for (int i = 0; i < s.num_agents(); ++i) {
+      if (s.IsMalicious(i)) continue;
+      ASSERT_EQ(wide.ignored(i), exact.ignored(i)) << "agent " << i + 1 << " k " << k + 1;
+      ASSERT_LE(abs(FromFloat(wide.position_hat(i, wide.k())) - exact.position_hat(i, exact.k())),
+                bound)
+          << "agent " << i + 1 << " k " << k + 1;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dpmsr

@@ -310,6 +310,40 @@ TEST(CertifiedRunTest, WhatDoublesLeaveOpenLongDoubleDecides) {
   EXPECT_FALSE(certified.in_doubles);
 }
 
+// An attack on the tie rule: inside-trim moves agent 6 onto a breakpoint
+// (a normal agent's position as the double twin has it), which the double
+// and the long double bounds cannot tell from the exact position (near
+// ties at k = 60 and later); 192 bits can, and certify the run. The
+// oracle: the exact run of that very attack (ChosenInDoubles, the same in
+// every precision) agrees at the same step with every check holding.
+TEST(CertifiedRunTest, WhatLongDoubleLeavesOpen192BitsDecides) {
+  Scenario s =
+      AttackScenario(ParseDigraph6("&ENCezSY", "test"), 1, MaliciousModel::kFTotal, 3000, 1);
+  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
+  s.x0 = uniform.x0;
+  s.v0 = uniform.v0;
+  const std::vector<NamedAdversary> adversaries = Adversaries();
+  const auto down =
+      std::find_if(adversaries.begin(), adversaries.end(),
+                   [](const NamedAdversary& a) { return a.name == "inside-trim down"; });
+  ASSERT_NE(down, adversaries.end());
+  SetMalicious(s, {5}, down->strategy);
+  const CertifiedRun coarse = RunCertified(s, 3000);
+  EXPECT_FALSE(coarse.decided);
+  EXPECT_NE(coarse.undecided.find("near tie"), std::string::npos) << coarse.undecided;
+  const CertifiedRun finer = RunCertified(s, 3000, Precision::kLongDouble);
+  EXPECT_FALSE(finer.decided);
+  EXPECT_TRUE(finer.close);
+  const CertifiedRun finest = RunCertified(s, 3000, Precision::kWide);
+  ASSERT_TRUE(finest.decided) << finest.undecided;
+  const Scenario attack = ChosenInDoubles(s, finest.steps, Precision::kWide);
+  EXPECT_EQ(attack.malicious[0].positions, ChosenInDoubles(s, finest.steps).malicious[0].positions);
+  const AgreementRun exact = RunToAgreement(attack, 3000);
+  EXPECT_EQ(exact.failure, "");
+  EXPECT_EQ(exact.steps, finest.steps);
+  EXPECT_TRUE(RunToAgreement(s, 3000, Arithmetic::kCertified).in_192_bits);
+}
+
 // The adaptive adversaries of a long double run read the same double twin
 // as those of the double run, so both certify one attack: on the 6-agent
 // digraph `&EIM`b|w`, whose inside-trim and two-faced attacks move onto

@@ -69,15 +69,16 @@ bool Exhaustive(const Digraph& g, int r, int s) {
 // The summary without its wall time and the split of its runs by
 // arithmetic.
 nlohmann::json Counts(nlohmann::json summary) {
-  for (const char* key :
-       {"seconds", "runs_in_doubles", "runs_in_long_double", "runs_exact", "tried"})
+  for (const char* key : {"seconds", "runs_in_doubles", "runs_in_long_double", "runs_in_192_bits",
+                          "runs_exact", "tried"})
     summary["summary"].erase(key);
   return summary;
 }
 
 // A per-graph line without what differs between the arithmetics.
 nlohmann::json Verdict(nlohmann::json line) {
-  for (const char* key : {"seconds", "runs_in_doubles", "runs_in_long_double", "runs_exact"})
+  for (const char* key :
+       {"seconds", "runs_in_doubles", "runs_in_long_double", "runs_in_192_bits", "runs_exact"})
     line.erase(key);
   return line;
 }
@@ -245,9 +246,11 @@ TEST(VerifyFamilyTest, CertifiedAndExactVerdictsAgreeLineForLine) {
   EXPECT_EQ(Counts(lines[0].back()), Counts(lines[1].back()));
   EXPECT_EQ(exact["runs_in_doubles"], 0);
   EXPECT_EQ(exact["runs_in_long_double"], 0);
+  EXPECT_EQ(exact["runs_in_192_bits"], 0);
   EXPECT_EQ(exact["runs_exact"], exact["runs"]);
   EXPECT_EQ(certified["runs_in_doubles"].get<long>() +
-                certified["runs_in_long_double"].get<long>() + certified["runs_exact"].get<long>(),
+                certified["runs_in_long_double"].get<long>() +
+                certified["runs_in_192_bits"].get<long>() + certified["runs_exact"].get<long>(),
             certified["runs"].get<long>());
   // The 141 non-robust graphs' necessity runs are exact; of the 350 runs
   // on the 10 robust ones most are decided in doubles.
