@@ -25,7 +25,8 @@
 namespace dpmsr {
 namespace {
 
-// CertainIgnored for Float values (double or long double), defined below.
+// CertainIgnored for Float values (double, long double or WideFloat),
+// defined below.
 template <typename Float>
 std::optional<std::vector<int>> CertainIgnoredOf(
     Float own, double own_error, const std::vector<BasicBoundedSample<Float>>& samples, int trim,
@@ -50,7 +51,7 @@ bool CertainlyAtLeast(Float a, double ea, Float b, double eb) {
   return ea == 0 && eb == 0 ? a >= b : CertainlyGreater(a, ea, b, eb);
 }
 
-// A floating value (double or long double) with a double bound on its
+// A floating value (double, long double or WideFloat) with a double bound on its
 // distance from the exact one. For a
 // normal agent's position at k, also what is proven about its exact
 // displacement from earlier times: steps[d - 1] for x[k] - x[k-d], kUp
@@ -210,8 +211,8 @@ int64_t DelayOf(const Scenario& s, int j, int i, int64_t k) {
 }
 
 // The run itself: the floating engine (FastEngine in double,
-// LongDoubleEngine in long double) and its bound, the adversaries and the
-// engines they read.
+// LongDoubleEngine in long double, WideEngine in 192 bits) and its bound,
+// the adversaries and the engines they read.
 template <typename Engine>
 class Certifier {
  public:
@@ -376,10 +377,11 @@ class Certifier {
   // kept samples at k as KeptKey values, sorted (and its in-degree under the
   // degree weights): agents of one class whose kept values are exactly the
   // same multiset have the same u, so the same x-hat and v at k + 1; the
-  // others leave it. (This keeps every class that colour refinement of the
-  // graph proves, and classes of agents whose neighbourhoods differ while
-  // they keep the same values, as two agents of one cluster that keep the
-  // same neighbours' values.)
+  // others leave it. (Classes that colour refinement of the graph proves
+  // stay, as long as their senders' values are known the same way (exact
+  // doubles or classes), and so do classes of agents whose neighbourhoods
+  // differ while they keep the same values: two agents of one cluster, one
+  // keeping a malicious value at 0, the other a normal one at 0.)
   void RefineClasses(const std::vector<std::vector<std::pair<int, Float>>>& kept) {
     const int n = s_.num_agents();
     if (std::all_of(classes_.begin(), classes_.end(), [](int c) { return c < 0; })) return;
@@ -488,8 +490,8 @@ class Certifier {
   // extremes), a tie in the engine it reads but, against positions known
   // only within the bound, a near tie no filter decides. Such a move
   // of an adaptive agent is moved off by a margin far above the bound
-  // (8 E + 2^-40 (1 + |x|), about 1e-12, E the twin's bound, so that both
-  // precisions move alike), to the side that keeps it at the same
+  // (8 E + 2^-40 (1 + |x|), about 1e-12, E the twin's bound, so that every
+  // precision moves alike), to the side that keeps it at the same
   // predicted samplings (adversaries/sampling.h), else at as many, when a
   // side does; the attack then differs from the chosen one by that margin.
   void MoveOffTies(std::vector<Rational>& next) const {
@@ -667,9 +669,9 @@ class Certifier {
   // The adaptive adversaries' view: the naive double engine stepped with
   // the same moves (synchronous only, see Certifiable), each of its
   // positions within its own forward error bound of the exact one, as the
-  // fast engine's are. The same in both precisions, with its own bound
-  // for MoveOffTies, so that the long double run certifies the attack the
-  // double run chose.
+  // fast engine's are. The same in every precision, with its own bound
+  // for MoveOffTies, so that the finer runs certify the attack the double
+  // run chose.
   NaiveEngine twin_;
   BasicForwardErrorBound<NaiveEngine> twin_bound_;
   BasicForwardErrorBound<Engine> bound_;

@@ -58,8 +58,8 @@
 namespace dpmsr {
 
 // A value a normal agent received at an update: the sender, the floating
-// value read (double or long double) and a bound on its distance from the
-// exact value.
+// value read (double, long double or WideFloat) and a bound on its
+// distance from the exact value.
 template <typename Float>
 struct BasicBoundedSample {
   int agent = 0;
@@ -79,7 +79,7 @@ using BoundedSample = BasicBoundedSample<double>;
 // are in ascending agent order; `trim` >= 0 values are dropped per side.
 // Exactly equal values (both bounds 0 and equal doubles, or one equal_class)
 // are ties, decided by the tie rule.
-// (The long double run uses the same rule on long double values.)
+// (The finer runs use the same rule on their values.)
 std::optional<std::vector<int>> CertainIgnored(double own, double own_error,
                                                const std::vector<BoundedSample>& samples, int trim,
                                                int own_class = -1);
@@ -125,7 +125,7 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
 // whatever the checks find: every malicious agent scripted with its moves
 // x_m[1..k] (dyadic), steps = k (fewer than `steps` only if a move was not
 // a double). Its exact rerun measures how strong the attack chosen from
-// double positions is. Both precisions choose the same attack (their
+// double positions is. Every precision chooses the same attack (their
 // adversaries read the same double twin). Requires Certifiable(scenario)
 // (std::invalid_argument otherwise).
 Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps,
