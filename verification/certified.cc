@@ -626,7 +626,7 @@ class Certifier {
         if (kept) kept_keys[i].push_back(KeptKey(sample));
       }
       if (s_.weights == WeightPolicy::kDegree) {
-        kept_keys[i].push_back({-1, Float{s_.graph.in_degree(i)}});
+        kept_keys[i].push_back({-1, static_cast<Float>(s_.graph.in_degree(i))});
       }
       std::sort(kept_keys[i].begin(), kept_keys[i].end());
     }
