@@ -820,18 +820,33 @@ bool Certifiable(const Scenario& s) {
   return true;
 }
 
+namespace {
+
+// f(certifier) on the Certifier of `scenario` in `precision`.
+template <typename F>
+auto WithCertifier(const Scenario& scenario, Precision precision, F f) {
+  switch (precision) {
+    case Precision::kLongDouble: {
+      Certifier<LongDoubleEngine> certifier(scenario);
+      return f(certifier);
+    }
+    case Precision::kWide: {
+      Certifier<WideEngine> certifier(scenario);
+      return f(certifier);
+    }
+    case Precision::kDouble:
+      break;
+  }
+  Certifier<FastEngine> certifier(scenario);
+  return f(certifier);
+}
+
+}  // namespace
+
 CertifiedRun RunCertified(const Scenario& scenario, int64_t cap, Precision precision) {
   if (!Certifiable(scenario)) return {.decided = false, .steps = 0, .undecided = "not handled"};
   try {
-    switch (precision) {
-      case Precision::kLongDouble:
-        return Certifier<LongDoubleEngine>(scenario).Run(cap);
-      case Precision::kWide:
-        return Certifier<WideEngine>(scenario).Run(cap);
-      case Precision::kDouble:
-        break;
-    }
-    return Certifier<FastEngine>(scenario).Run(cap);
+    return WithCertifier(scenario, precision, [&](auto& certifier) { return certifier.Run(cap); });
   } catch (const std::invalid_argument& e) {
     // No forward error bound (eqn:alpha_T violated) or no speed bound.
     return {.decided = false, .steps = 0, .undecided = e.what()};
@@ -851,15 +866,8 @@ bool CertifiedFrozen(const Scenario& scenario, int64_t steps,
 
 Scenario ChosenInDoubles(const Scenario& scenario, int64_t steps, Precision precision) {
   if (!Certifiable(scenario)) throw std::invalid_argument("ChosenInDoubles: not handled");
-  switch (precision) {
-    case Precision::kLongDouble:
-      return Certifier<LongDoubleEngine>(scenario).Attack(steps);
-    case Precision::kWide:
-      return Certifier<WideEngine>(scenario).Attack(steps);
-    case Precision::kDouble:
-      break;
-  }
-  return Certifier<FastEngine>(scenario).Attack(steps);
+  return WithCertifier(scenario, precision,
+                       [&](auto& certifier) { return certifier.Attack(steps); });
 }
 
 }  // namespace dpmsr

@@ -1,6 +1,7 @@
 #include "verification/verify.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -159,6 +160,33 @@ void CheckNecessity(const Digraph& g, const VerifyOptions& o, GraphVerdict& verd
   }
 }
 
+// The precision that certified `s` to agreement within `cap` (doubles,
+// then long double, then 192 bits, each tried only while the last was
+// undecided for closeness alone) with the certified run, or nullopt.
+std::optional<std::pair<Precision, CertifiedRun>> CertifyInTiers(const Scenario& s, int64_t cap) {
+  for (const Precision p : {Precision::kDouble, Precision::kLongDouble, Precision::kWide}) {
+    CertifiedRun run = RunCertified(s, cap, p);
+    if (run.decided) return std::pair(p, std::move(run));
+    if (!run.close) break;
+  }
+  return std::nullopt;
+}
+
+// Counts a run certified in `p` into the verdict's split.
+void CountCertified(Precision p, GraphVerdict& verdict) {
+  switch (p) {
+    case Precision::kDouble:
+      ++verdict.runs_in_doubles;
+      return;
+    case Precision::kLongDouble:
+      ++verdict.runs_in_long_double;
+      return;
+    case Precision::kWide:
+      ++verdict.runs_in_192_bits;
+      return;
+  }
+}
+
 // Runs `s` under the sufficiency checks, certified in doubles, else in long
 // double, else in 192 bits, when `arithmetic` says so and a filter decides
 // it, else exactly;
@@ -167,21 +195,9 @@ bool Sufficient(Scenario s, const std::string& what, int64_t cap, Arithmetic ari
                 GraphVerdict& verdict) {
   ++verdict.checks;
   if (arithmetic == Arithmetic::kCertified) {
-    const CertifiedRun run = RunCertified(s, cap);
-    if (run.decided) {
-      ++verdict.runs_in_doubles;
+    if (const auto certified = CertifyInTiers(s, cap)) {
+      CountCertified(certified->first, verdict);
       return true;
-    }
-    if (run.close) {
-      const CertifiedRun finer = RunCertified(s, cap, Precision::kLongDouble);
-      if (finer.decided) {
-        ++verdict.runs_in_long_double;
-        return true;
-      }
-      if (finer.close && RunCertified(s, cap, Precision::kWide).decided) {
-        ++verdict.runs_in_192_bits;
-        return true;
-      }
     }
   }
   ++verdict.runs_exact;
@@ -298,27 +314,12 @@ GraphClass Classify(const Digraph& g, int f) {
 AgreementRun RunToAgreement(Scenario scenario, int64_t cap, Arithmetic arithmetic) {
   AgreementRun result;
   if (arithmetic == Arithmetic::kCertified) {
-    const CertifiedRun certified = RunCertified(scenario, cap);
-    if (certified.decided) {
-      result.steps = certified.steps;
-      result.in_doubles = true;
+    if (const auto certified = CertifyInTiers(scenario, cap)) {
+      result.steps = certified->second.steps;
+      result.in_doubles = certified->first == Precision::kDouble;
+      result.in_long_double = certified->first == Precision::kLongDouble;
+      result.in_192_bits = certified->first == Precision::kWide;
       return result;
-    }
-    if (certified.close) {
-      const CertifiedRun finer = RunCertified(scenario, cap, Precision::kLongDouble);
-      if (finer.decided) {
-        result.steps = finer.steps;
-        result.in_long_double = true;
-        return result;
-      }
-      if (finer.close) {
-        const CertifiedRun finest = RunCertified(scenario, cap, Precision::kWide);
-        if (finest.decided) {
-          result.steps = finest.steps;
-          result.in_192_bits = true;
-          return result;
-        }
-      }
     }
   }
   AttackRun run(std::move(scenario));

@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -278,6 +279,21 @@ TEST(CertifiedRunTest, AnAgentWhoseVelocityUnderflowsIsDecidedInDoubles) {
   EXPECT_EQ(certified.steps, exact.steps);
 }
 
+// Digraph `graph` (digraph6) on 6 agents from the uniform state, f = 1,
+// cap 3000, with agent `bad` (0-based) the named adversary of Adversaries().
+Scenario UniformRun(const char* graph, int bad, const std::string& adversary) {
+  Scenario s = AttackScenario(ParseDigraph6(graph, "test"), 1, MaliciousModel::kFTotal, 3000, 1);
+  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
+  s.x0 = uniform.x0;
+  s.v0 = uniform.v0;
+  const std::vector<NamedAdversary> adversaries = Adversaries();
+  const auto a = std::find_if(adversaries.begin(), adversaries.end(),
+                              [&](const NamedAdversary& x) { return x.name == adversary; });
+  if (a == adversaries.end()) throw std::invalid_argument("no adversary " + adversary);
+  SetMalicious(s, {bad}, a->strategy);
+  return s;
+}
+
 // Two agents of this run converge on each other late (their difference is
 // below the double bound by k = 293, where agent 4 must tell which of them
 // is above it): the double run is undecided there, a near tie; in long
@@ -285,17 +301,7 @@ TEST(CertifiedRunTest, AnAgentWhoseVelocityUnderflowsIsDecidedInDoubles) {
 // proven, and the run is certified as the exact path finds it (the same
 // attack: a constant one).
 TEST(CertifiedRunTest, WhatDoublesLeaveOpenLongDoubleDecides) {
-  Scenario s =
-      AttackScenario(ParseDigraph6("&EMIbrl{", "test"), 1, MaliciousModel::kFTotal, 3000, 1);
-  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
-  s.x0 = uniform.x0;
-  s.v0 = uniform.v0;
-  const std::vector<NamedAdversary> adversaries = Adversaries();
-  const auto constant =
-      std::find_if(adversaries.begin(), adversaries.end(),
-                   [](const NamedAdversary& a) { return a.name == "constant 0"; });
-  ASSERT_NE(constant, adversaries.end());
-  SetMalicious(s, {5}, constant->strategy);
+  const Scenario s = UniformRun("&EMIbrl{", 5, "constant 0");
   const CertifiedRun coarse = RunCertified(s, 3000);
   EXPECT_FALSE(coarse.decided);
   EXPECT_TRUE(coarse.close);
@@ -317,17 +323,7 @@ TEST(CertifiedRunTest, WhatDoublesLeaveOpenLongDoubleDecides) {
 // oracle: the exact run of that very attack (ChosenInDoubles, the same in
 // every precision) agrees at the same step with every check holding.
 TEST(CertifiedRunTest, WhatLongDoubleLeavesOpen192BitsDecides) {
-  Scenario s =
-      AttackScenario(ParseDigraph6("&ENCezSY", "test"), 1, MaliciousModel::kFTotal, 3000, 1);
-  const InitialState uniform = InitialStates(6, {InitialStateKind::kUniform}, 0)[0];
-  s.x0 = uniform.x0;
-  s.v0 = uniform.v0;
-  const std::vector<NamedAdversary> adversaries = Adversaries();
-  const auto down =
-      std::find_if(adversaries.begin(), adversaries.end(),
-                   [](const NamedAdversary& a) { return a.name == "inside-trim down"; });
-  ASSERT_NE(down, adversaries.end());
-  SetMalicious(s, {5}, down->strategy);
+  const Scenario s = UniformRun("&ENCezSY", 5, "inside-trim down");
   const CertifiedRun coarse = RunCertified(s, 3000);
   EXPECT_FALSE(coarse.decided);
   EXPECT_NE(coarse.undecided.find("near tie"), std::string::npos) << coarse.undecided;
