@@ -1,6 +1,7 @@
 # Writes OUTPUT, a C++ source defining the accessors of claims/embedded_data.h:
-# every examples/*.json and the claims registry (claims/registry.json) as raw
-# strings, so the binary runs them without files.
+# every examples/*.json, the claims registry (claims/registry.json) and the
+# recorded verification runs (claims/recorded_runs.json) as raw strings, so
+# the binary runs them without files.
 file(GLOB files "${EXAMPLES_DIR}/*.json")
 list(SORT files)
 set(body "")
@@ -10,7 +11,9 @@ foreach(f ${files})
   string(APPEND body "      {\"${name}\", R\"dpmsr_json(${text})dpmsr_json\"},\n")
 endforeach()
 file(READ ${REGISTRY} registry)
-file(WRITE ${OUTPUT}.tmp "// Generated from examples/*.json and claims/registry.json by claims/embed_data.cmake.
+file(READ ${RECORDED} recorded)
+file(WRITE ${OUTPUT}.tmp "// Generated from examples/*.json, claims/registry.json and claims/recorded_runs.json by
+// claims/embed_data.cmake.
 #include \"claims/embedded_data.h\"
 
 namespace dpmsr {
@@ -23,6 +26,10 @@ ${body}  };
 
 std::string_view EmbeddedRegistry() {
   return R\"dpmsr_json(${registry})dpmsr_json\";
+}
+
+std::string_view EmbeddedRecordedRuns() {
+  return R\"dpmsr_json(${recorded})dpmsr_json\";
 }
 
 }  // namespace dpmsr

@@ -19,6 +19,7 @@
 #include "adversaries/measures.h"
 #include "adversaries/proposition_attack.h"
 #include "claims/claim_checks.h"
+#include "claims/recorded_runs.h"
 #include "claims/small_graphs.h"
 #include "model/random.h"
 #include "model/scenario_json.h"
@@ -78,10 +79,12 @@ const std::vector<FamilyRun>& AsynchronousRuns(ClaimContext& context) {
 }
 
 // The verdicts of one class over the runs: how many graphs and runs, and
-// the first violation as a counterexample file.
+// the first violation as a counterexample file; then the recorded runs of
+// the same theorem (claims/recorded_runs.h) over the class, whose first
+// violation refutes as well.
 ClaimResult OverClass(ClaimContext& context, const std::vector<FamilyRun>& runs,
                       const std::vector<GraphClass>& classes, const std::string& label,
-                      const std::string& what, const std::string& theorem) {
+                      const std::string& what, const std::string& theorem, bool asynchronous) {
   int graphs = 0, checks = 0;
   double seconds = 0;
   std::vector<std::string> families, without;
@@ -115,6 +118,11 @@ ClaimResult OverClass(ClaimContext& context, const std::vector<FamilyRun>& runs,
   if (graphs == 0)
     return Result(ClaimStatus::kNotCheckable,
                   fmt::format("No graph of {} meets the condition.", fmt::join(without, ", ")));
+  const RecordedPart recorded = OverRecorded(RecordedRuns(), asynchronous, classes);
+  if (recorded.violation)
+    return Result(ClaimStatus::kRefuted,
+                  fmt::format("{} fails in a recorded run of `dpmsr verify` on {}.", what,
+                              *recorded.violation));
   ClaimResult r = Result(
       ClaimStatus::kReproduced,
       fmt::format("{} holds on every one of the {} graphs that meet the condition, of {}, f = 1 "
@@ -123,8 +131,16 @@ ClaimResult OverClass(ClaimContext& context, const std::vector<FamilyRun>& runs,
                   without.empty()
                       ? ""
                       : fmt::format("; no graph of {} meets it", fmt::join(without, " or "))));
+  if (recorded.graphs > 0)
+    r.evidence += fmt::format(
+        " The recorded runs of `dpmsr verify` (not rerun here; their checks in "
+        "docs/verification.md, \"Results\", their outputs' SHA-256 in "
+        "claims/recorded_runs.json) check it on {} more graphs (a graph counted once per f), "
+        "with no violation: {}.",
+        recorded.graphs, fmt::join(recorded.families, "; "));
   r.values["graphs"] = std::to_string(graphs);
   r.values["runs"] = std::to_string(checks);
+  r.values["recorded graphs"] = std::to_string(recorded.graphs);
   return r;
 }
 
@@ -969,9 +985,10 @@ ClaimResult Gap(ClaimContext& c) {
 
 void AddTheoremChecks(CheckTable& t) {
   t["NecSufSynch (sufficiency)"] = [](ClaimContext& c) {
-    ClaimResult r = OverClass(
-        c, SynchronousRuns(c), {GraphClass::kAsyncRobust, GraphClass::kSyncRobustOnly},
-        "NecSufSynch (sufficiency)", "Resilient consensus on (2,2)-robust graphs", kSyncRuns);
+    ClaimResult r =
+        OverClass(c, SynchronousRuns(c), {GraphClass::kAsyncRobust, GraphClass::kSyncRobustOnly},
+                  "NecSufSynch (sufficiency)", "Resilient consensus on (2,2)-robust graphs",
+                  kSyncRuns, false);
     r.control = VerdictControl(
         SynchronousRuns(c),
         "Synchronous DP-MSR reaches resilient consensus if the graph is (f+1,f)-robust",
@@ -984,9 +1001,9 @@ void AddTheoremChecks(CheckTable& t) {
     return r;
   };
   t["NecSufSynch (necessity)"] = [](ClaimContext& c) {
-    ClaimResult r =
-        OverClass(c, SynchronousRuns(c), {GraphClass::kNeither}, "NecSufSynch (necessity)",
-                  "No consensus under the proof's attack on graphs not (2,2)-robust", kSyncRuns);
+    ClaimResult r = OverClass(
+        c, SynchronousRuns(c), {GraphClass::kNeither}, "NecSufSynch (necessity)",
+        "No consensus under the proof's attack on graphs not (2,2)-robust", kSyncRuns, false);
     r.control = VerdictControl(
         SynchronousRuns(c),
         "Synchronous DP-MSR reaches resilient consensus only if the graph is (f+1,f+2)-robust",
@@ -1000,14 +1017,14 @@ void AddTheoremChecks(CheckTable& t) {
   t["eqn:  SafetyInterval"] = [](ClaimContext& c) {
     ClaimResult r =
         OverClass(c, SynchronousRuns(c), {GraphClass::kAsyncRobust, GraphClass::kSyncRobustOnly},
-                  "eqn:  SafetyInterval", "The normal agents in S at every step", kSyncRuns);
+                  "eqn:  SafetyInterval", "The normal agents in S at every step", kSyncRuns, false);
     SafetyControlAndMargin(false, r);
     return r;
   };
   t["Theorem: DelaySuf (sufficiency)"] = [](ClaimContext& c) {
     ClaimResult r = OverClass(c, AsynchronousRuns(c), {GraphClass::kAsyncRobust},
                               "Theorem: DelaySuf (sufficiency)",
-                              "Resilient consensus on 3-robust graphs", AsyncRuns(c));
+                              "Resilient consensus on 3-robust graphs", AsyncRuns(c), true);
     // The proof's attack of Proposition `Prop: Asynch2frobust` on its
     // 2-robust graph, f = 1: G1 stays at c and G3 at a.
     const Scenario s = PropositionAttackScenario(1, 40);
@@ -1030,7 +1047,7 @@ void AddTheoremChecks(CheckTable& t) {
   t["Theorem: DelaySuf (necessity)"] = [](ClaimContext& c) {
     ClaimResult r = OverClass(
         c, AsynchronousRuns(c), {GraphClass::kNeither}, "Theorem: DelaySuf (necessity)",
-        "No consensus under the necessity attack on graphs not (2,2)-robust", AsyncRuns(c));
+        "No consensus under the necessity attack on graphs not (2,2)-robust", AsyncRuns(c), true);
     r.control = VerdictControl(
         AsynchronousRuns(c),
         "(f+1,f+1)-robustness is also sufficient under asynchrony and delays (necessary and "
@@ -1048,7 +1065,7 @@ void AddTheoremChecks(CheckTable& t) {
   t["eqn:  DelaySafetyInterval"] = [](ClaimContext& c) {
     ClaimResult r =
         OverClass(c, AsynchronousRuns(c), {GraphClass::kAsyncRobust}, "eqn:  DelaySafetyInterval",
-                  "The normal agents in S_tau at every step", AsyncRuns(c));
+                  "The normal agents in S_tau at every step", AsyncRuns(c), true);
     SafetyControlAndMargin(true, r);
     return r;
   };

@@ -14,8 +14,9 @@ data); the bound claims print their margins and the rate is flagged weak;
 report.md has a table row per claim with the same status, a headline
 counting every status, shows every figure, and every link in it resolves
 (docs/check_links.py: each `(#anchor)` to a heading as GitHub anchors it); the statuses equal those of
-the committed full-budget report (the table of docs/reproduction.md); and
-an unknown --claim, an unknown --budget and an unwritable --out exit 2
+the committed full-budget report (the table of docs/reproduction.md); the
+theorem claims cite as many graphs of the recorded runs as
+claims/recorded_runs.json holds in their classes; and an unknown --claim, an unknown --budget and an unwritable --out exit 2
 naming the option. Exits 1 with every failure printed.
 """
 
@@ -33,6 +34,20 @@ ROW = re.compile(r"^\| `(?P<label>[^`]*)` \|.*\| (?P<status>" + "|".join(STATUSE
 # Claims that are bounds: each must print the measured quantity beside it.
 BOUNDS = ["eqn:  SafetyInterval", "eqn:  DelaySafetyInterval", "cor:Synch",
           "cor:Synch (from time 1)", "fig:syncposrobust", "fig:asyncposrobust"]
+# The theorem claims over graph families: the theorem of the recorded runs
+# they cite and the classes of their condition, f spelled out as
+# `dpmsr verify` names them ("3-robust" is (2f+1)-robust for f = 1).
+ROBUST_2F1 = lambda f: f"{2 * f + 1}-robust"
+ROBUST_F1 = lambda f: f"({f + 1},{f + 1})-robust only"
+NEITHER = lambda f: "neither"
+RECORDED = {
+    "NecSufSynch (sufficiency)": ("sync", [ROBUST_2F1, ROBUST_F1]),
+    "NecSufSynch (necessity)": ("sync", [NEITHER]),
+    "eqn:  SafetyInterval": ("sync", [ROBUST_2F1, ROBUST_F1]),
+    "Theorem: DelaySuf (sufficiency)": ("async", [ROBUST_2F1]),
+    "Theorem: DelaySuf (necessity)": ("async", [NEITHER]),
+    "eqn:  DelaySafetyInterval": ("async", [ROBUST_2F1]),
+}
 
 
 def table_statuses(markdown):
@@ -108,6 +123,19 @@ def main():
             for path in claim.get("files", []):
                 if not os.path.isfile(os.path.join(out, path)):
                     failures.append(f"{label}: file {path} missing")
+        with open(os.path.join(os.path.dirname(registry_path), "recorded_runs.json"),
+                  encoding="utf-8") as f:
+            recorded = json.load(f)["runs"]
+        for label, (theorem, classes) in RECORDED.items():
+            claim = next((c for c in claims if c["label"] == label), None)
+            expected = sum(run["classes"].get(name(run["f"]), 0) for run in recorded
+                           if run["theorem"] == theorem for name in classes)
+            got = (claim or {}).get("values", {}).get("recorded graphs")
+            if got != str(expected):
+                failures.append(f"{label}: cites {got} graphs of the recorded runs, "
+                                f"claims/recorded_runs.json has {expected}")
+            if claim and "recorded runs of `dpmsr verify`" not in claim.get("evidence", ""):
+                failures.append(f"{label}: the evidence does not cite the recorded runs")
         rate = next((c for c in claims if c["label"] == "cor:Synch (from time 1)"), None)
         if rate and not any(m.get("weak") for m in rate.get("margins", [])):
             failures.append("cor:Synch (from time 1): the rate bound is not flagged weak")
