@@ -12,7 +12,7 @@ if(EXISTS ${DPMSR_PAPER_TEX})
   target_compile_definitions(claims_test PRIVATE DPMSR_PAPER_TEX="${DPMSR_PAPER_TEX}")
 endif()
 # claims/recorded_runs.json against the committed outputs it names (counts,
-# violations, SHA-256), with a control record that must fail. Measured: 3 s.
+# violations, SHA-256), with a control record that must fail. Measured: 7 s.
 add_test(NAME recorded_outputs_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/recorded_outputs_test.py
                  ${PROJECT_SOURCE_DIR}/claims/recorded_runs.json

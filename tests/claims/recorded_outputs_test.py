@@ -119,11 +119,11 @@ def main():
         record = json.load(f)
     failures = check(record, evidence)
     # Control: one count off by one must be caught in every run.
-    for i in range(len(record["runs"])):
-        changed = copy.deepcopy(record)
-        name = sorted(changed["runs"][i]["classes"])[0]
-        changed["runs"][i]["classes"][name] += 1
-        if not check(changed, evidence):
+    for i, run in enumerate(record["runs"]):
+        changed = copy.deepcopy(run)
+        name = sorted(changed["classes"])[0]
+        changed["classes"][name] += 1
+        if not check_run(changed, evidence, f"runs[{i}]"):
             failures.append(f"control: runs[{i}] with classes.{name} one more still passes")
     for failure in failures:
         print("FAIL:", failure)
